@@ -1,0 +1,211 @@
+#include "config.hpp"
+
+#include <cmath>
+#include <regex>
+
+#include "mpctune/core/error.hpp"
+
+namespace mpctune::cli {
+namespace {
+
+using YAML::Node;
+
+std::string index_path(const std::string& path, std::size_t i) {
+  return path + "[" + std::to_string(i) + "]";
+}
+
+double positive(YamlReader& r, const Node& map, const char* key, const std::string& path,
+                const char* unit) {
+  const double v = r.number(YamlReader::child(map, key), path);
+  if (!(v > 0.0)) r.fail(YamlReader::child(map, key), path, format_number(v), std::string("a value > 0") + unit);
+  return v;
+}
+
+Poles read_poles(YamlReader& r, const Node& node, const std::string& path) {
+  r.expect_sequence(node, path);
+  Poles poles;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const std::string at = index_path(path, i);
+    const Node pair = node[i];
+    if (!pair.IsSequence() || pair.size() != 2) {
+      r.fail(pair, at, describe(pair) + (pair.IsSequence() ? " of " + std::to_string(pair.size()) + " numbers" : ""),
+             "a [re, im] pair in the z-plane, e.g. [0.3, 0] for a real pole");
+    }
+    poles.emplace_back(r.number(pair[0], at + "[0]"), r.number(pair[1], at + "[1]"));
+  }
+  return poles;
+}
+
+void read_plant(YamlReader& r, const Node& node, Config& c) {
+  r.expect_mapping(node, "plant", {"inertia", "damping", "A", "B", "C", "E", "sample_time_s"});
+  const bool shaft = YamlReader::has(node, "inertia") || YamlReader::has(node, "damping");
+  const bool model = YamlReader::has(node, "A") || YamlReader::has(node, "B") ||
+                     YamlReader::has(node, "C") || YamlReader::has(node, "E");
+  if (shaft && model) {
+    r.fail_at("plant", "plant: got both a shaft (inertia, damping) and a model (A, B, C, E); "
+                       "expected one of the two");
+  }
+  if (!shaft && !model) {
+    r.fail(node, "plant", "neither inertia/damping nor A/B/C",
+           "a shaft (inertia, damping) or a model (A, B, C and optionally E)");
+  }
+  c.design.sample_time_s = r.number(YamlReader::child(node, "sample_time_s"), "plant.sample_time_s");
+  if (shaft) {
+    c.shaft = true;
+    c.inertia = r.number(YamlReader::child(node, "inertia"), "plant.inertia");
+    c.damping = r.number(YamlReader::child(node, "damping"), "plant.damping");
+    c.design.plant = make_shaft(c.inertia, c.damping);
+    return;
+  }
+  const Node a = YamlReader::child(node, "A");
+  r.expect_sequence(a, "plant.A");
+  const auto n = static_cast<Eigen::Index>(a.size());
+  Eigen::MatrixXd A(n, n);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const std::string at = index_path("plant.A", i);
+    const std::vector<double> row = r.number_list(a[i], at);
+    if (static_cast<Eigen::Index>(row.size()) != n) {
+      r.fail(a[i], at, "a row of " + std::to_string(row.size()) + " numbers",
+             std::to_string(n) + " numbers (A is a list of " + std::to_string(n) + " rows, so square)");
+    }
+    for (Eigen::Index j = 0; j < n; ++j) A(static_cast<Eigen::Index>(i), j) = row[static_cast<std::size_t>(j)];
+  }
+  auto vector = [&](const char* key) {
+    const std::string path = std::string("plant.") + key;
+    const std::vector<double> v = r.number_list(YamlReader::child(node, key), path);
+    if (static_cast<Eigen::Index>(v.size()) != n) {
+      r.fail(YamlReader::child(node, key), path, std::to_string(v.size()) + " numbers",
+             std::to_string(n) + " numbers (the order of A)");
+    }
+    return Eigen::Map<const Eigen::VectorXd>(v.data(), n).eval();
+  };
+  c.design.plant.A = A;
+  c.design.plant.B = vector("B");
+  c.design.plant.C = vector("C").transpose();
+  c.design.plant.E = YamlReader::has(node, "E") ? vector("E") : c.design.plant.B;
+}
+
+void read_shift(YamlReader& r, const Node& node, Config& c) {
+  r.expect_mapping(node, "shift", {"motor_speed_rpm", "from_ratio", "to_ratio", "sync_tolerance_rpm"});
+  GearShift s;
+  s.motor_speed_rpm = r.number(YamlReader::child(node, "motor_speed_rpm"), "shift.motor_speed_rpm");
+  s.from_ratio = r.number(YamlReader::child(node, "from_ratio"), "shift.from_ratio");
+  s.to_ratio = r.number(YamlReader::child(node, "to_ratio"), "shift.to_ratio");
+  validate(s);
+  if (YamlReader::has(node, "sync_tolerance_rpm")) {
+    c.sync_tolerance_rpm = positive(r, node, "sync_tolerance_rpm", "shift.sync_tolerance_rpm", " [rpm]");
+  }
+  c.shift = s;
+}
+
+void read_spec(YamlReader& r, const Node& node, Config& c) {
+  r.expect_mapping(node, "spec", {"overshoot", "settling_time_s", "settling_band", "settling_band_rpm",
+                                  "settling_rule", "poles", "extra_poles"});
+  if (YamlReader::has(node, "poles")) {
+    for (const char* other : {"overshoot", "settling_time_s", "settling_band", "settling_band_rpm",
+                              "settling_rule", "extra_poles"}) {
+      if (YamlReader::has(node, other)) {
+        r.fail_at(std::string("spec.") + other,
+                  std::string("spec.") + other + ": got it together with spec.poles; expected "
+                  "either poles (all of them, given directly) or a transient spec (overshoot, "
+                  "settling_time_s, ...), not both");
+      }
+    }
+    c.design.spec = read_poles(r, YamlReader::child(node, "poles"), "spec.poles");
+    return;
+  }
+  TransientSpec spec;
+  spec.overshoot = r.number(YamlReader::child(node, "overshoot"), "spec.overshoot");
+  spec.settling_time_s = r.number(YamlReader::child(node, "settling_time_s"), "spec.settling_time_s");
+  if (YamlReader::has(node, "settling_band") && YamlReader::has(node, "settling_band_rpm")) {
+    r.fail_at("spec.settling_band_rpm", "spec.settling_band_rpm: got it together with "
+              "spec.settling_band; expected one of the two (a fraction of the step, or rpm)");
+  }
+  if (YamlReader::has(node, "settling_band")) {
+    spec.settling_band = r.number(YamlReader::child(node, "settling_band"), "spec.settling_band");
+  }
+  if (YamlReader::has(node, "settling_band_rpm")) {
+    const double band_rpm = r.number(YamlReader::child(node, "settling_band_rpm"), "spec.settling_band_rpm");
+    if (!c.shift) {
+      r.fail_at("spec.settling_band_rpm", "spec.settling_band_rpm: got " + format_number(band_rpm) +
+                " rpm without a shift; expected a shift: section (its speed step turns rpm into a "
+                "fraction) or spec.settling_band as a fraction");
+    }
+    c.settling_band_rpm = band_rpm;
+    spec.settling_band = settling_band_from_rpm(band_rpm, step_rpm(*c.shift));
+  }
+  if (YamlReader::has(node, "settling_rule")) {
+    const Node rule = YamlReader::child(node, "settling_rule");
+    const std::string text = r.string(rule, "spec.settling_rule");
+    const auto parsed = settling_rule_from_string(text);
+    if (!parsed) r.fail(rule, "spec.settling_rule", "'" + text + "'", "envelope, damped_envelope or classic");
+    spec.rule = *parsed;
+  }
+  if (YamlReader::has(node, "extra_poles")) {
+    c.design.extra_poles = read_poles(r, YamlReader::child(node, "extra_poles"), "spec.extra_poles");
+  }
+  c.design.spec = spec;
+}
+
+void read_mpc(YamlReader& r, const Node& node, Config& c) {
+  r.expect_mapping(node, "mpc", {"prediction_horizon", "control_horizon"});
+  c.prediction_horizon = r.integer(YamlReader::child(node, "prediction_horizon"), "mpc.prediction_horizon");
+  if (YamlReader::has(node, "control_horizon")) {
+    c.control_horizon = r.integer(YamlReader::child(node, "control_horizon"), "mpc.control_horizon");
+  }
+}
+
+void read_weights(YamlReader& r, const Node& node, Config& c) {
+  r.expect_mapping(node, "weights", {"Q", "R"});
+  if (!c.prediction_horizon) {
+    r.fail_at("weights", "weights: got weights without an mpc: section; expected "
+              "mpc.prediction_horizon (and control_horizon) to size Q and R");
+  }
+  const std::vector<double> q = r.number_list(YamlReader::child(node, "Q"), "weights.Q");
+  c.weights_q = Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size()));
+  const Node rn = YamlReader::child(node, "R");
+  if (rn.IsSequence()) {
+    const std::vector<double> rv = r.number_list(rn, "weights.R");
+    c.weights_r = Eigen::Map<const Eigen::VectorXd>(rv.data(), static_cast<Eigen::Index>(rv.size()));
+  } else {
+    c.weights_r = Eigen::VectorXd::Constant(c.control_horizon, r.number(rn, "weights.R"));
+  }
+}
+
+}  // namespace
+
+Config parse_config(const std::string& text, YamlReader& r) {
+  const Node root = r.parse(text);
+  r.expect_mapping(root, "", {"name", "plant", "spec", "mpc", "weights", "verify", "shift"});
+  Config c;
+  const Node name = YamlReader::child(root, "name");
+  c.name = r.string(name, "name");
+  static const std::regex identifier("[A-Za-z_][A-Za-z0-9_]*");
+  if (!std::regex_match(c.name, identifier) || c.name.size() > 31) {
+    r.fail(name, "name", "'" + c.name + "'",
+           "a C identifier of at most 31 characters (letters, digits, _; not starting with a digit)");
+  }
+  read_plant(r, YamlReader::child(root, "plant"), c);
+  if (YamlReader::has(root, "shift")) read_shift(r, YamlReader::child(root, "shift"), c);
+  read_spec(r, YamlReader::child(root, "spec"), c);
+  if (YamlReader::has(root, "mpc")) read_mpc(r, YamlReader::child(root, "mpc"), c);
+  if (YamlReader::has(root, "weights")) read_weights(r, YamlReader::child(root, "weights"), c);
+  if (YamlReader::has(root, "verify")) {
+    const Node v = YamlReader::child(root, "verify");
+    r.expect_mapping(v, "verify", {"pole_tolerance"});
+    if (YamlReader::has(v, "pole_tolerance")) {
+      c.pole_tolerance = positive(r, v, "pole_tolerance", "verify.pole_tolerance", "");
+    }
+  }
+  return c;
+}
+
+Error locate(const Error& error, const YamlReader& reader) {
+  const std::string message = error.what();
+  if (message.rfind(reader.file() + ":", 0) == 0) return error;  // placed by the reader
+  const auto colon = message.find(": ");
+  const std::string field = message.substr(0, colon);
+  return Error(error.kind(), reader.file() + ":" + std::to_string(reader.line_of(field)) + ": " + message);
+}
+
+}  // namespace mpctune::cli

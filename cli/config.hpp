@@ -1,0 +1,44 @@
+// The YAML configuration of design.md §5, read and checked (docs/config.md).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <Eigen/Dense>
+
+#include "mpctune/core/design.hpp"
+#include "mpctune/core/error.hpp"
+#include "mpctune/core/shift.hpp"
+#include "yaml_reader.hpp"
+
+namespace mpctune::cli {
+
+/// Largest config file read, in bytes.
+inline constexpr std::size_t kMaxConfigBytes = 1 << 20;
+
+struct Config {
+  std::string name;            ///< C identifier, at most 31 characters
+  DesignInputs design;         ///< plant, sample time and spec, ready for mpctune::design
+  bool shaft = false;          ///< the plant was given as inertia and damping
+  double inertia = 0.0;        ///< [kg m^2], when shaft
+  double damping = 0.0;        ///< [N m s/rad], when shaft
+  std::optional<double> settling_band_rpm;  ///< the band as given in rpm, if it was
+  std::optional<GearShift> shift;
+  std::optional<double> sync_tolerance_rpm;
+  std::optional<int> prediction_horizon;
+  int control_horizon = 1;
+  std::optional<Eigen::VectorXd> weights_q;  ///< Np entries
+  std::optional<Eigen::VectorXd> weights_r;  ///< Nc entries (a scalar R is r I)
+  double pole_tolerance = 1.0e-3;
+};
+
+/// Reads `text` as the config in `file` (the name used in messages). Throws Error of kind
+/// kInvalidInput with "file:line: key: got ...; expected ..." for any problem.
+/// The reader keeps the line of every key so that errors found later (in core) can be placed.
+Config parse_config(const std::string& text, YamlReader& reader);
+
+/// Prefixes an Error raised by core for this config with "file:line: " (the line of the key
+/// the message names) and returns it.
+Error locate(const Error& error, const YamlReader& reader);
+
+}  // namespace mpctune::cli

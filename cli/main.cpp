@@ -1,0 +1,181 @@
+// mpctune command line: one options struct per command, one exit path (design.md §4).
+#include <CLI/CLI.hpp>
+
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "config.hpp"
+#include "mpctune/core/error.hpp"
+#include "output.hpp"
+#include "report.hpp"
+#include "version.hpp"
+
+namespace mpctune::cli {
+namespace {
+
+enum ExitCode : int {
+  kSuccess = 0,
+  kInternal = 1,
+  kInvalidInput = 2,
+  kInfeasible = 3,
+  kSolverFailure = 4,
+  kVerificationFailed = 5,
+  kOutputFailed = 6,
+};
+
+struct Options {
+  std::string config;
+  std::string json;  // "" = none, "-" = stdout
+  // poles
+  std::string overshoot, settling_time, sample_time, band = "0.02", rule = "envelope";
+};
+
+std::string read_config_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(ErrorKind::kInvalidInput, path + ": cannot open the config file");
+  std::string text;
+  std::array<char, 65536> chunk{};
+  while (in.read(chunk.data(), chunk.size()) || in.gcount() > 0) {
+    text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxConfigBytes) {
+      throw Error(ErrorKind::kInvalidInput, path + ": the file is larger than " +
+                                                std::to_string(kMaxConfigBytes) +
+                                                " bytes; expected a config of a few kilobytes");
+    }
+  }
+  if (in.bad()) throw Error(ErrorKind::kInvalidInput, path + ": cannot read the config file");
+  return text;
+}
+
+/// design and verify: config -> design -> (MPC) -> verdict.
+void run_config_command(const Options& o, Report& report) {
+  report.config_file = o.config;
+  YamlReader reader(o.config);
+  try {
+    report.config = parse_config(read_config_file(o.config), reader);
+    const Config& c = *report.config;
+    report.sample_time_s = c.design.sample_time_s;
+    if (const auto* spec = std::get_if<TransientSpec>(&c.design.spec)) report.spec = *spec;
+    if (report.command == "verify" && !c.weights_q) {
+      reader.fail_at("weights", "weights: got nothing (the key is missing); expected weights.Q "
+                                "and weights.R (and mpc:) for verify to check");
+    }
+    try {
+      report.design = design(c.design);
+    } catch (const Error& e) {
+      if (e.kind() != ErrorKind::kInfeasible) throw;
+      report.exit_code = kInfeasible;
+      report.failure = e.what();
+      return;
+    }
+    report.second_order = report.design->second_order;
+    report.poles = report.design->requested_poles;
+    if (c.prediction_horizon) {
+      make_prediction(report.design->model, *c.prediction_horizon, c.control_horizon);
+    }
+    if (c.weights_q) {
+      report.mpc = check_mpc(*report.design, *c.prediction_horizon, c.control_horizon,
+                             *c.weights_q, *c.weights_r);
+    }
+  } catch (const Error& e) {
+    throw locate(e, reader);
+  }
+  if (report.command == "verify" && !(report.mpc->pole_distance <= report.config->pole_tolerance)) {
+    report.exit_code = kVerificationFailed;
+    report.failure = "the MPC's closed-loop poles miss the requested poles by " +
+                     fmt(report.mpc->pole_distance, 3) + " (verify.pole_tolerance " +
+                     fmt(report.config->pole_tolerance, 3) + ")";
+  }
+}
+
+double option_number(const std::string& text, const char* option) {
+  std::string why;
+  const auto value = parse_decimal(text, &why);
+  if (!value) {
+    throw Error(ErrorKind::kInvalidInput, std::string(option) + ": got '" + text + "'" + why +
+                                              "; expected " + kDecimalExpected);
+  }
+  return *value;
+}
+
+void run_poles_command(const Options& o, Report& report) {
+  TransientSpec spec;
+  spec.overshoot = option_number(o.overshoot, "--overshoot");
+  spec.settling_time_s = option_number(o.settling_time, "--settling-time");
+  spec.settling_band = option_number(o.band, "--band");
+  const auto rule = settling_rule_from_string(o.rule);
+  if (!rule) {
+    throw Error(ErrorKind::kInvalidInput,
+                "--rule: got '" + o.rule + "'; expected envelope, damped_envelope or classic");
+  }
+  spec.rule = *rule;
+  const double T = option_number(o.sample_time, "--sample-time");
+  if (!(T > 0.0)) {
+    throw Error(ErrorKind::kInvalidInput, "--sample-time: got " + o.sample_time +
+                                              "; expected a time > 0 [s]");
+  }
+  report.spec = spec;
+  report.sample_time_s = T;
+  report.second_order = second_order_from_spec(spec);
+  const auto pair = dominant_poles(*report.second_order, T);
+  report.poles = {pair[0], pair[1]};
+}
+
+void emit(const Options& o, const Report& report) {
+  if (o.json != "-") std::cout << to_text(report) << std::flush;
+  if (!o.json.empty()) write_output(o.json, to_json(report).dump(2) + "\n");
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"mpctune: from a gear-shift speed requirement to verified MPC gains", "mpctune"};
+  app.set_version_flag("--version", MPCTUNE_VERSION);
+  app.require_subcommand(1);
+  Options o;
+  auto add_common = [&](CLI::App* sub, bool with_config) {
+    if (with_config) sub->add_option("CONFIG", o.config, "YAML configuration")->required();
+    sub->add_option("--json", o.json, "also write the report as JSON to FILE (- for stdout)");
+  };
+  add_common(app.add_subcommand("design", "plant, discrete plant, poles and Ackermann gain"), true);
+  add_common(app.add_subcommand("verify", "MPC gain of the config's weights vs the spec's poles"), true);
+  CLI::App* poles = app.add_subcommand("poles", "discrete poles of a transient spec (no config)");
+  poles->add_option("--overshoot", o.overshoot, "maximum overshoot, a fraction in [0, 1)")->required();
+  poles->add_option("--settling-time", o.settling_time, "settling time [s]")->required();
+  poles->add_option("--sample-time", o.sample_time, "sample time [s]")->required();
+  poles->add_option("--band", o.band, "settling band, a fraction of the step (default 0.02)");
+  poles->add_option("--rule", o.rule, "envelope (default), damped_envelope or classic");
+  add_common(poles, false);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kSuccess : kInvalidInput;
+  }
+
+  Report report;
+  report.command = app.get_subcommands().front()->get_name();
+  try {
+    if (report.command == "poles") {
+      run_poles_command(o, report);
+    } else {
+      run_config_command(o, report);
+    }
+    emit(o, report);
+    return report.exit_code;
+  } catch (const Error& e) {
+    std::cerr << "mpctune: error: " << e.what() << "\n";
+    return e.kind() == ErrorKind::kInfeasible ? kInfeasible : kInvalidInput;
+  } catch (const WriteError& e) {
+    std::cerr << "mpctune: error: " << e.what() << "\n";
+    return kOutputFailed;
+  } catch (const std::exception& e) {
+    std::cerr << "mpctune: internal error: " << e.what() << "\n";
+    return kInternal;
+  }
+}
+
+}  // namespace
+}  // namespace mpctune::cli
+
+int main(int argc, char** argv) { return mpctune::cli::run(argc, argv); }

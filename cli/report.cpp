@@ -1,0 +1,234 @@
+#include "report.hpp"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+
+#include "mpctune/core/shift.hpp"
+#include "version.hpp"
+
+namespace mpctune::cli {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json vector_json(const Eigen::MatrixXd& v) {  // a row or column vector as a list
+  Json out = Json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(v.data()[i]);
+  return out;
+}
+
+Json matrix_json(const Eigen::MatrixXd& m) {
+  Json out = Json::array();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) out.push_back(vector_json(m.row(i)));
+  return out;
+}
+
+Json poles_json(const Poles& poles) {
+  Json out = Json::array();
+  for (const Pole& p : poles) out.push_back(Json::array({p.real(), p.imag()}));
+  return out;
+}
+
+template <typename T>
+Json optional_json(const std::optional<T>& v) {
+  return v ? Json(*v) : Json(nullptr);
+}
+
+std::string vector_text(const Eigen::MatrixXd& v, int digits = 6) {
+  std::string out = "[";
+  for (Eigen::Index i = 0; i < v.size(); ++i) out += (i ? ", " : "") + fmt(v.data()[i], digits);
+  return out + "]";
+}
+
+std::string matrix_text(const Eigen::MatrixXd& m) {
+  if (m.rows() == 1) return "[" + vector_text(m.row(0)) + "]";
+  std::string out = "[";
+  for (Eigen::Index i = 0; i < m.rows(); ++i) out += (i ? ", " : "") + vector_text(m.row(i));
+  return out + "]";
+}
+
+std::string poles_text(const Poles& poles) {
+  std::string out;
+  for (std::size_t i = 0; i < poles.size(); ++i) {
+    const Pole& p = poles[i];
+    if (p.imag() < 0.0 && i > 0 && poles[i - 1] == std::conj(p)) continue;  // shown with its pair
+    if (!out.empty()) out += ", ";
+    out += fmt(p.real());
+    if (p.imag() != 0.0) {
+      const bool pair = i + 1 < poles.size() && poles[i + 1] == std::conj(p);
+      out += std::string(pair ? " ± " : (p.imag() > 0 ? " + " : " - ")) + fmt(std::abs(p.imag())) + "i";
+    }
+  }
+  return out;
+}
+
+void line(std::string& out, const char* label, const std::string& text) {
+  std::string padded = label;
+  padded.resize(13, ' ');
+  out += padded + text + "\n";
+}
+
+}  // namespace
+
+std::string fmt(double value, int digits) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  if (value == 0.0) value = 0.0;  // no "-0"
+  std::array<char, 64> buffer{};
+  const auto r = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value,
+                               std::chars_format::general, digits);
+  return std::string(buffer.data(), r.ptr);
+}
+
+Json to_json(const Report& r) {
+  Json j;
+  j["tool"] = {{"name", "mpctune"}, {"version", MPCTUNE_VERSION}};
+  j["command"] = r.command;
+  j["config"] = r.config_file.empty() ? Json(nullptr) : Json(r.config_file);
+  j["name"] = r.config ? Json(r.config->name) : Json(nullptr);
+  j["exit_code"] = r.exit_code;
+  j["verdict"] = r.failure.empty() ? "pass" : "fail";
+  j["failure"] = r.failure.empty() ? Json(nullptr) : Json(r.failure);
+
+  j["plant"] = nullptr;
+  if (r.config) {
+    const ContinuousPlant& p = r.config->design.plant;
+    Json plant;
+    plant["kind"] = r.config->shaft ? "shaft" : "model";
+    if (r.config->shaft) {
+      plant["inertia"] = r.config->inertia;
+      plant["damping"] = r.config->damping;
+    }
+    plant["order"] = p.order();
+    plant["A"] = matrix_json(p.A);
+    plant["B"] = vector_json(p.B);
+    plant["C"] = vector_json(p.C);
+    plant["E"] = vector_json(p.E);
+    plant["sample_time_s"] = r.config->design.sample_time_s;
+    if (r.design) {
+      plant["Ad"] = matrix_json(r.design->discrete.Ad);
+      plant["Bd"] = vector_json(r.design->discrete.Bd);
+      plant["Ed"] = vector_json(r.design->discrete.Ed);
+      plant["Cd"] = vector_json(r.design->discrete.Cd);
+    }
+    j["plant"] = plant;
+  }
+  j["shift"] = nullptr;
+  if (r.config && r.config->shift) {
+    const GearShift& s = *r.config->shift;
+    j["shift"] = {{"motor_speed_rpm", s.motor_speed_rpm}, {"from_ratio", s.from_ratio},
+                  {"to_ratio", s.to_ratio}, {"target_speed_rpm", target_speed_rpm(s)},
+                  {"step_rpm", step_rpm(s)},
+                  {"sync_tolerance_rpm", optional_json(r.config->sync_tolerance_rpm)}};
+  }
+
+  Json spec;
+  spec["overshoot"] = r.spec ? Json(r.spec->overshoot) : Json(nullptr);
+  spec["settling_time_s"] = r.spec ? Json(r.spec->settling_time_s) : Json(nullptr);
+  spec["settling_band"] = r.spec ? Json(r.spec->settling_band) : Json(nullptr);
+  spec["settling_band_rpm"] = r.config ? optional_json(r.config->settling_band_rpm) : Json(nullptr);
+  spec["settling_rule"] = r.spec ? Json(to_string(r.spec->rule)) : Json(nullptr);
+  spec["zeta"] = r.second_order ? Json(r.second_order->zeta) : Json(nullptr);
+  spec["sigma"] = r.second_order ? Json(r.second_order->sigma) : Json(nullptr);
+  spec["omega_n"] = r.second_order ? Json(r.second_order->omega_n) : Json(nullptr);
+  spec["omega_d"] = r.second_order ? Json(r.second_order->omega_d) : Json(nullptr);
+  spec["poles"] = poles_json(r.poles);
+  j["spec"] = spec;
+
+  j["ackermann"] = nullptr;
+  if (r.design) {
+    const AckermannResult& a = r.design->ackermann;
+    j["ackermann"] = {{"Kx", vector_json(a.K)}, {"Ky", a.Ky},
+                      {"controllability_condition", a.controllability_condition},
+                      {"closed_loop_poles", poles_json(a.closed_loop_poles)},
+                      {"placement_error", a.placement_error}};
+  }
+  j["weights"] = nullptr;
+  j["mpc"] = nullptr;
+  if (r.mpc) {
+    const MpcCheck& m = *r.mpc;
+    j["weights"] = {{"status", "given"}, {"Q", vector_json(m.q)}, {"R", vector_json(m.r)},
+                    {"residual", m.gain_residual}, {"exact", m.exact()},
+                    {"min_prediction_horizon", nullptr}};
+    j["mpc"] = {{"prediction_horizon", m.prediction_horizon},
+                {"control_horizon", m.control_horizon},
+                {"Kx", vector_json(m.gain.Kx)}, {"Ky", m.gain.Ky},
+                {"closed_loop_poles", poles_json(m.closed_loop_poles)},
+                {"pole_distance", m.pole_distance},
+                {"pole_tolerance", r.config ? Json(r.config->pole_tolerance) : Json(nullptr)}};
+  }
+  j["simulation"] = nullptr;
+  return j;
+}
+
+std::string to_text(const Report& r) {
+  std::string out = "mpctune " + std::string(MPCTUNE_VERSION) + " " + r.command;
+  if (r.config) out += ": " + r.config->name + " (" + r.config_file + ")";
+  out += "\n\n";
+  if (r.config) {
+    const Config& c = *r.config;
+    if (c.shaft) {
+      line(out, "plant", "shaft, J = " + fmt(c.inertia) + " kg m^2, b = " + fmt(c.damping) +
+                             " N m s/rad");
+    } else {
+      line(out, "plant", "model of order " + std::to_string(c.design.plant.order()) +
+                             ", A = " + matrix_text(c.design.plant.A));
+      line(out, "", "B = " + vector_text(c.design.plant.B) + ", C = " + vector_text(c.design.plant.C) +
+                        ", E = " + vector_text(c.design.plant.E));
+    }
+    if (c.shift) {
+      line(out, "shift", fmt(c.shift->motor_speed_rpm) + " rpm -> " +
+                             fmt(target_speed_rpm(*c.shift)) + " rpm (ratio " +
+                             fmt(c.shift->from_ratio) + " -> " + fmt(c.shift->to_ratio) +
+                             "), step " + fmt(step_rpm(*c.shift)) + " rpm");
+    }
+  }
+  if (r.sample_time_s) line(out, "sample time", fmt(*r.sample_time_s) + " s");
+  if (r.design) {
+    const DiscretePlant& d = r.design->discrete;
+    line(out, "discrete", "Ad = " + matrix_text(d.Ad) + ", Bd = " + vector_text(d.Bd) +
+                              ", Ed = " + vector_text(d.Ed) + ", Cd = " + vector_text(d.Cd));
+  }
+  if (r.spec) {
+    std::string band = r.spec->rule == SettlingRule::kClassic
+                           ? "band not used by the classic rule"
+                           : "band " + fmt(r.spec->settling_band) + " of the step";
+    if (r.config && r.config->settling_band_rpm) {
+      band = fmt(*r.config->settling_band_rpm) + " rpm = " + band;
+    }
+    line(out, "spec", "overshoot " + fmt(r.spec->overshoot) + ", settling time " +
+                          fmt(r.spec->settling_time_s) + " s, " + band + ", rule " +
+                          to_string(r.spec->rule));
+  }
+  if (r.second_order) {
+    const SecondOrder& s = *r.second_order;
+    line(out, "", "zeta " + fmt(s.zeta) + ", sigma " + fmt(s.sigma) + " 1/s, omega_n " +
+                      fmt(s.omega_n) + " rad/s, omega_d " + fmt(s.omega_d) + " rad/s");
+  }
+  if (!r.poles.empty()) line(out, "poles", poles_text(r.poles));
+  if (r.design) {
+    const AckermannResult& a = r.design->ackermann;
+    line(out, "ackermann", "K = " + vector_text(a.K, 9) + ", Ky = " + fmt(a.Ky, 9));
+    line(out, "", "controllability condition " + fmt(a.controllability_condition, 3) +
+                      ", eig(At - Bt K) within " + fmt(a.placement_error, 2) + " of the request");
+  }
+  if (r.mpc) {
+    const MpcCheck& m = *r.mpc;
+    line(out, "mpc", "Np = " + std::to_string(m.prediction_horizon) + ", Nc = " +
+                         std::to_string(m.control_horizon) + ", Q = diag" + vector_text(m.q) +
+                         ", R = diag" + vector_text(m.r));
+    line(out, "", "Kx = " + vector_text(m.gain.Kx, 9) + ", Ky = " + fmt(m.gain.Ky, 9));
+    line(out, "", "closed-loop poles " + poles_text(m.closed_loop_poles));
+    line(out, "check", "poles within " + fmt(m.pole_distance, 3) + " of the request (tolerance " +
+                           fmt(r.config ? r.config->pole_tolerance : 0.0, 3) + ")");
+    line(out, "", "gain residual ||Kx - K||_inf = " + fmt(m.gain_residual, 3) +
+                      (m.exact() ? " (an exact match)" : " (not an exact match)"));
+  }
+  out += "\n";
+  line(out, "verdict", r.failure.empty() ? "pass" : "fail (exit " + std::to_string(r.exit_code) +
+                                                        "): " + r.failure);
+  return out;
+}
+
+}  // namespace mpctune::cli

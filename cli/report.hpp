@@ -1,0 +1,34 @@
+// What a command found, as a readable report or as the JSON object of design.md §4.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "config.hpp"
+#include "mpctune/core/design.hpp"
+
+namespace mpctune::cli {
+
+struct Report {
+  std::string command;                 ///< design | verify | poles
+  std::string config_file;             ///< as given on the command line ("" for poles)
+  std::optional<Config> config;
+  std::optional<TransientSpec> spec;   ///< the transient spec used (poles command, or config)
+  std::optional<SecondOrder> second_order;
+  Poles poles;                         ///< requested closed-loop poles (all n + 1 with a plant)
+  std::optional<double> sample_time_s;
+  std::optional<Design> design;
+  std::optional<MpcCheck> mpc;
+  int exit_code = 0;
+  std::string failure;                 ///< why the verdict is "fail" (empty on pass)
+};
+
+nlohmann::ordered_json to_json(const Report& report);
+std::string to_text(const Report& report);
+
+/// Human-readable number: `digits` significant digits, locale-free (std::to_chars).
+std::string fmt(double value, int digits = 6);
+
+}  // namespace mpctune::cli

@@ -1,0 +1,235 @@
+#include "yaml_reader.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <climits>
+#include <cmath>
+#include <regex>
+
+#include "mpctune/core/error.hpp"
+
+namespace mpctune::cli {
+namespace {
+
+int line(const YAML::Node& node) { return node.Mark().line + 1; }
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string join(const std::vector<std::string>& words) {
+  std::string out;
+  for (const auto& w : words) out += (out.empty() ? "" : ", ") + w;
+  return out;
+}
+
+}  // namespace
+
+std::optional<double> parse_decimal(const std::string& text, std::string* why) {
+  static const std::regex decimal(R"([-+]?([0-9]+(\.[0-9]*)?|\.[0-9]+)([eE][-+]?[0-9]+)?)");
+  std::string lower = text;
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (!std::regex_match(text, decimal)) {
+    if (lower.find("nan") != std::string::npos || lower.find("inf") != std::string::npos) {
+      *why = " (not finite)";
+    } else if (lower.find("0x") != std::string::npos || lower.find("0o") != std::string::npos) {
+      *why = " (hexadecimal or octal)";
+    } else {
+      *why = "";
+    }
+    return std::nullopt;
+  }
+  const std::size_t digits = text.find_first_not_of("+-");
+  if (text.size() > digits + 1 && text[digits] == '0' &&
+      std::isdigit(static_cast<unsigned char>(text[digits + 1]))) {
+    *why = " (a leading zero: YAML 1.1 reads it as octal)";
+    return std::nullopt;
+  }
+  const char* begin = text.c_str() + (text[0] == '+' ? 1 : 0);
+  double value = 0.0;
+  const auto result = std::from_chars(begin, text.c_str() + text.size(), value);
+  if (result.ec != std::errc() || result.ptr != text.c_str() + text.size() || !std::isfinite(value)) {
+    *why = " (outside the range of a double)";
+    return std::nullopt;
+  }
+  return value;
+}
+
+std::string describe(const YAML::Node& node) {
+  if (!node.IsDefined()) return "nothing (the key is missing)";
+  if (node.IsNull()) return "nothing (null)";
+  if (node.IsSequence()) return "a list";
+  if (node.IsMap()) return "a mapping";
+  return "'" + node.Scalar() + "'";
+}
+
+YAML::Node YamlReader::parse(const std::string& text) {
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    throw Error(ErrorKind::kInvalidInput,
+                file_ + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  }
+  if (documents.empty() || documents[0].IsNull()) {
+    throw Error(ErrorKind::kInvalidInput, file_ + ":1: the file holds no configuration; "
+                                          "expected a mapping with name, plant and spec");
+  }
+  if (documents.size() > 1) {
+    throw Error(ErrorKind::kInvalidInput,
+                file_ + ":" + std::to_string(line(documents[1])) + ": the file holds " +
+                    std::to_string(documents.size()) +
+                    " YAML documents; expected exactly one (remove the extra '---')");
+  }
+  return documents[0];
+}
+
+void YamlReader::record(const std::string& path, const YAML::Node& node) {
+  lines_.emplace(path, line(node));
+}
+
+void YamlReader::fail(const YAML::Node& node, const std::string& path, const std::string& value,
+                      const std::string& expected) const {
+  const int at = node.IsDefined() ? line(node) : line_of(path);
+  throw Error(ErrorKind::kInvalidInput, file_ + ":" + std::to_string(at) + ": " + path +
+                                            ": got " + value + "; expected " + expected);
+}
+
+void YamlReader::fail_at(const std::string& path, const std::string& message) const {
+  throw Error(ErrorKind::kInvalidInput, file_ + ":" + std::to_string(line_of(path)) + ": " + message);
+}
+
+int YamlReader::line_of(std::string path) const {
+  while (!path.empty()) {
+    const auto it = lines_.find(path);
+    if (it != lines_.end()) return it->second;
+    const auto cut = path.find_last_of(".[ ");
+    if (cut == std::string::npos) break;
+    path.resize(cut);
+  }
+  return lines_.count("") ? lines_.at("") : 1;
+}
+
+void YamlReader::expect_mapping(const YAML::Node& node, const std::string& path,
+                                std::initializer_list<const char*> allowed) {
+  const std::string shown = path.empty() ? "the top level" : path;
+  if (!node.IsMap()) {
+    fail(node, shown, describe(node), "a mapping of keys (" + join({allowed.begin(), allowed.end()}) + ")");
+  }
+  record(path, node);
+  std::vector<std::string> seen;
+  for (const auto& entry : node) {
+    const YAML::Node& key = entry.first;
+    const std::string where = path.empty() ? "" : path + ".";
+    if (!key.IsScalar()) fail(key, shown, "a key that is " + describe(key), "plain key names");
+    const std::string name = key.Scalar();
+    if (std::find(seen.begin(), seen.end(), name) != seen.end()) {
+      fail(key, where + name, "a second '" + name + "' (first at line " +
+                                  std::to_string(lines_.at(where + name)) + ")",
+           "each key once (YAML parsers keep only one of duplicate keys)");
+    }
+    seen.push_back(name);
+    if (std::find_if(allowed.begin(), allowed.end(), [&](const char* a) { return name == a; }) ==
+        allowed.end()) {
+      std::string hint;
+      std::size_t best = 3;
+      for (const char* a : allowed) {
+        const std::size_t d = edit_distance(name, a);
+        if (d < best) {
+          best = d;
+          hint = std::string(" (did you mean '") + a + "'?)";
+        }
+      }
+      fail(key, where + name, "an unknown key" + hint,
+           "one of " + join({allowed.begin(), allowed.end()}) + " in " + shown);
+    }
+    record(where + name, key);
+  }
+}
+
+YAML::Node YamlReader::child(const YAML::Node& map, const char* key) {
+  for (const auto& entry : map) {
+    if (entry.first.Scalar() == key) return entry.second;
+  }
+  return YAML::Node(YAML::NodeType::Undefined);
+}
+
+bool YamlReader::has(const YAML::Node& map, const char* key) { return child(map, key).IsDefined(); }
+
+std::string YamlReader::scalar_text(const YAML::Node& node, const std::string& path,
+                                    const char* what) {
+  if (!node.IsDefined()) fail(node, path, "nothing (the key is missing)", what);
+  if (!node.IsScalar()) fail(node, path, describe(node), what);
+  if (node.Tag() != "?") {
+    fail(node, path, "'" + node.Scalar() + "' (" +
+                         (node.Tag() == "!" ? std::string("quoted, so a string") : "tagged " + node.Tag()) + ")",
+         what);
+  }
+  record(path, node);
+  return node.Scalar();
+}
+
+double YamlReader::number(const YAML::Node& node, const std::string& path) {
+  const std::string text = scalar_text(node, path, kDecimalExpected);
+  std::string why;
+  const std::optional<double> value = parse_decimal(text, &why);
+  if (!value) fail(node, path, "'" + text + "'" + why, kDecimalExpected);
+  return *value;
+}
+
+int YamlReader::integer(const YAML::Node& node, const std::string& path) {
+  const char* what = "a whole number such as 6";
+  const std::string text = scalar_text(node, path, what);
+  static const std::regex whole(R"([-+]?(0|[1-9][0-9]*))");
+  if (!std::regex_match(text, whole)) {
+    const bool octal = std::regex_match(text, std::regex(R"([-+]?0[0-9]+)"));
+    fail(node, path, "'" + text + "'" + (octal ? " (a leading zero: YAML 1.1 reads it as octal)" : ""),
+         what);
+  }
+  const char* begin = text.c_str() + (text[0] == '+' ? 1 : 0);
+  long long value = 0;
+  const auto result = std::from_chars(begin, text.c_str() + text.size(), value);
+  if (result.ec != std::errc() || value < INT_MIN || value > INT_MAX) {
+    fail(node, path, "'" + text + "' (too large)", what);
+  }
+  return static_cast<int>(value);
+}
+
+std::string YamlReader::string(const YAML::Node& node, const std::string& path) {
+  const char* what = "a text";
+  if (!node.IsDefined()) fail(node, path, "nothing (the key is missing)", what);
+  if (!node.IsScalar()) fail(node, path, describe(node), what);
+  record(path, node);
+  return node.Scalar();
+}
+
+void YamlReader::expect_sequence(const YAML::Node& node, const std::string& path) {
+  if (!node.IsDefined()) fail(node, path, "nothing (the key is missing)", "a list");
+  if (!node.IsSequence()) fail(node, path, describe(node), "a list");
+  record(path, node);
+  for (std::size_t i = 0; i < node.size(); ++i) record(path + "[" + std::to_string(i) + "]", node[i]);
+}
+
+std::vector<double> YamlReader::number_list(const YAML::Node& node, const std::string& path) {
+  expect_sequence(node, path);
+  std::vector<double> values;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    values.push_back(number(node[i], path + "[" + std::to_string(i) + "]"));
+  }
+  return values;
+}
+
+}  // namespace mpctune::cli

@@ -1,0 +1,72 @@
+// Strict reading of YAML nodes for the config: yaml-cpp 0.7 takes the first of duplicate
+// keys, reads 010 as 8 and yes/on as true, accepts .nan and reports 0-based lines, so every
+// value goes through here (style.md, "Pitfalls"). Every error is an mpctune::Error of kind
+// kInvalidInput whose message starts with "file:line: key.path: ".
+#pragma once
+
+#include <initializer_list>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+namespace mpctune::cli {
+
+class YamlReader {
+ public:
+  explicit YamlReader(std::string file) : file_(std::move(file)) {}
+
+  /// Parses exactly one YAML document from `text` (errors: syntax, empty, several documents).
+  YAML::Node parse(const std::string& text);
+
+  /// `node` must be a mapping whose keys are unique plain strings from `allowed`; an unknown
+  /// key gets a did-you-mean. Records the line of every key.
+  void expect_mapping(const YAML::Node& node, const std::string& path,
+                      std::initializer_list<const char*> allowed);
+
+  /// Child `key` of a mapping already checked by expect_mapping (an invalid node if absent).
+  static YAML::Node child(const YAML::Node& map, const char* key);
+  static bool has(const YAML::Node& map, const char* key);
+
+  /// A plain decimal number: no leading zeros (octal), no hex, no .nan/.inf, finite.
+  double number(const YAML::Node& node, const std::string& path);
+  /// A plain decimal integer within int range.
+  int integer(const YAML::Node& node, const std::string& path);
+  /// A plain or quoted string scalar.
+  std::string string(const YAML::Node& node, const std::string& path);
+  /// A list of numbers (records the line of every element as path[i]).
+  std::vector<double> number_list(const YAML::Node& node, const std::string& path);
+  /// A sequence node (records the line of every element).
+  void expect_sequence(const YAML::Node& node, const std::string& path);
+
+  /// [[noreturn]] error at `node`'s line: "file:line: path: got value; expected expected".
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& path, const std::string& value,
+                         const std::string& expected) const;
+  /// Error at a recorded line of `path` (or its nearest recorded parent) with a full message.
+  [[noreturn]] void fail_at(const std::string& path, const std::string& message) const;
+
+  /// 1-based line of a recorded key path, or its nearest recorded parent; 0 if none.
+  int line_of(std::string path) const;
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string scalar_text(const YAML::Node& node, const std::string& path, const char* what);
+  void record(const std::string& path, const YAML::Node& node);
+
+  std::string file_;
+  std::map<std::string, int> lines_;
+};
+
+/// What a number field expects, in messages.
+inline constexpr const char* kDecimalExpected = "a finite decimal number such as 0.5 or 1e-3";
+
+/// Strict decimal: [-+]digits[.digits][e[-+]digits] without leading zeros, finite.
+/// On failure returns nullopt and sets *why to a parenthesized reason (or "").
+std::optional<double> parse_decimal(const std::string& text, std::string* why);
+
+/// How a value reads in a message: the scalar itself, or "a list" / "a mapping" / "nothing".
+std::string describe(const YAML::Node& node);
+
+}  // namespace mpctune::cli

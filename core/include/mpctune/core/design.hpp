@@ -1,0 +1,60 @@
+// The design chain of design.md §1 as two pure functions: inputs -> Ackermann gain, and
+// (design, horizons, weights) -> MPC gain with its closed loop. docs/theory.md.
+#pragma once
+
+#include <optional>
+#include <variant>
+
+#include <Eigen/Dense>
+
+#include "mpctune/core/ackermann.hpp"
+#include "mpctune/core/mpc.hpp"
+#include "mpctune/core/plant.hpp"
+#include "mpctune/core/poles.hpp"
+
+namespace mpctune {
+
+struct DesignInputs {
+  ContinuousPlant plant;
+  double sample_time_s = 0.0;
+  /// A transient requirement, or all n + 1 closed-loop poles given directly (z-plane).
+  std::variant<TransientSpec, Poles> spec;
+  /// With a TransientSpec: the n - 1 extra poles, or std::nullopt for the "plant" policy.
+  std::optional<Poles> extra_poles;
+};
+
+struct Design {
+  DiscretePlant discrete;
+  IncrementalModel model;
+  std::optional<SecondOrder> second_order;  ///< set when the spec was a TransientSpec
+  Poles requested_poles;                    ///< the n + 1 poles asked of At - Bt K
+  AckermannResult ackermann;
+};
+
+/// Discretizes, builds the incremental model, derives the poles and places them.
+/// Throws Error(kInvalidInput) for bad inputs, Error(kInfeasible) for an uncontrollable model.
+Design design(const DesignInputs& inputs);
+
+/// A relative gain residual ||Kx - K||_inf / max(1, ||K||_inf) at or below this is an exact
+/// match (design.md §2, "Weight recovery").
+inline constexpr double kExactGainTolerance = 1e-9;
+
+/// The MPC of given horizons and weights, compared with a design.
+struct MpcCheck {
+  int prediction_horizon = 0;
+  int control_horizon = 0;
+  Eigen::VectorXd q;         ///< Np diagonal entries of Q
+  Eigen::VectorXd r;         ///< Nc diagonal entries of R
+  MpcGain gain;
+  Poles closed_loop_poles;   ///< eig(At - Bt Kx), sorted
+  double gain_residual = 0;  ///< ||Kx - K_ackermann||_inf
+  double pole_distance = 0;  ///< max distance of closed_loop_poles from the requested poles
+  /// gain_residual <= kExactGainTolerance * max(1, ||K||_inf)
+  bool exact() const;
+  double ackermann_scale = 1;  ///< max(1, ||K_ackermann||_inf)
+};
+
+MpcCheck check_mpc(const Design& d, int prediction_horizon, int control_horizon,
+                   const Eigen::VectorXd& q, const Eigen::VectorXd& r);
+
+}  // namespace mpctune
