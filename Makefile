@@ -1,0 +1,42 @@
+# The two set-up commands of the README. Each installs the Debian packages it is missing.
+#   make demo   build (Release) and run the design on the paper's 1->3 upshift
+#   make test   build with warnings as errors and run the whole suite through ctest
+#   make test-sanitize   the same suite under address and undefined-behaviour sanitizers
+
+PACKAGES := cmake ninja-build g++ pkg-config libeigen3-dev libyaml-cpp-dev libcli11-dev \
+            libgtest-dev libgmock-dev nlohmann-json3-dev
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+DEMO_OUT := build/default/demo
+
+.PHONY: all deps demo test test-sanitize clean
+all: demo
+
+deps:
+	@missing=$$(for p in $(PACKAGES); do \
+	  dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; \
+	done); \
+	if [ -n "$$missing" ]; then \
+	  echo "make: installing missing Debian packages:" $$missing; \
+	  $(SUDO) apt-get update && \
+	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends $$missing; \
+	fi
+
+demo: deps
+	cmake --preset default
+	cmake --build --preset default
+	mkdir -p $(DEMO_OUT)
+	./build/default/cli/mpctune design examples/hdct_1to3_upshift.yaml --json $(DEMO_OUT)/hdct_1to3_upshift.json
+	@echo "JSON report: $(DEMO_OUT)/hdct_1to3_upshift.json"
+
+test: deps
+	cmake --preset ci
+	cmake --build --preset ci
+	ctest --preset ci
+
+test-sanitize: deps
+	cmake --preset sanitize
+	cmake --build --preset sanitize
+	ctest --preset sanitize
+
+clean:
+	rm -rf build
