@@ -125,6 +125,7 @@ void run_poles_command(const Options& o, Report& report) {
 void emit(const Options& o, const Report& report) {
   if (o.json != "-") std::cout << to_text(report) << std::flush;
   if (!o.json.empty()) write_output(o.json, to_json(report).dump(2) + "\n");
+  if (!report.failure.empty()) std::cerr << "mpctune: fail: " << report.failure << "\n";
 }
 
 int run(int argc, char** argv) {

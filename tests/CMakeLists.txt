@@ -1,1 +1,21 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_executable(mpctune_core_tests
+  unit/ackermann_test.cpp
+  unit/mpc_test.cpp
+  unit/octave_reference_test.cpp
+  unit/paper_test.cpp
+  unit/plant_test.cpp
+  unit/poles_test.cpp)
+target_include_directories(mpctune_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mpctune_core_tests PRIVATE mpctune::core GTest::gtest_main)
+gtest_discover_tests(mpctune_core_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(mpctune_cli_tests cli/cli_test.cpp)
+target_link_libraries(mpctune_cli_tests PRIVATE GTest::gtest_main)
+target_compile_definitions(mpctune_cli_tests PRIVATE
+  MPCTUNE_EXE="$<TARGET_FILE:mpctune_cli>"
+  MPCTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(mpctune_cli_tests mpctune_cli)
+gtest_discover_tests(mpctune_cli_tests DISCOVERY_TIMEOUT 60)

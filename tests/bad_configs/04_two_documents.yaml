@@ -1,0 +1,13 @@
+# expect: exit=2 message="holds 2 YAML documents; expected exactly one"
+# Two YAML documents separated by '---'; a config is exactly one.
+name: bad_config
+plant:
+  inertia: 0.0192
+  damping: 0.0011
+  sample_time_s: 0.01
+spec:
+  overshoot: 0.15
+  settling_time_s: 0.4
+  settling_band: 0.02
+---
+name: second_config

@@ -1,0 +1,2 @@
+# expect: exit=2 message="the file holds no configuration"
+# The file holds nothing but these comments.

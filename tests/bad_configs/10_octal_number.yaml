@@ -1,0 +1,14 @@
+# expect: exit=2 message="mpc.prediction_horizon: got '010' (a leading zero"
+# mpc.prediction_horizon 010 has a leading zero, which YAML 1.1 reads as octal 8.
+name: bad_config
+plant:
+  inertia: 0.0192
+  damping: 0.0011
+  sample_time_s: 0.01
+spec:
+  overshoot: 0.15
+  settling_time_s: 0.4
+  settling_band: 0.02
+mpc:
+  prediction_horizon: 010
+  control_horizon: 1

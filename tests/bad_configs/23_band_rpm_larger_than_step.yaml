@@ -1,0 +1,15 @@
+# expect: exit=2 message="spec.settling_band_rpm: got 2000; expected a band in (0, "
+# spec.settling_band_rpm 2000 is larger than the shift's speed step (about 1923 rpm).
+name: bad_config
+plant:
+  inertia: 0.0192
+  damping: 0.0011
+  sample_time_s: 0.01
+shift:
+  motor_speed_rpm: 3058
+  from_ratio: 27.806
+  to_ratio: 10.318
+spec:
+  overshoot: 0.15
+  settling_time_s: 0.4
+  settling_band_rpm: 2000

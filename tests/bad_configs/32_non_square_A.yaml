@@ -1,0 +1,14 @@
+# expect: exit=2 message="plant.A[1]: got a row of 1 numbers; expected 2 numbers"
+# plant.A has a short second row, so it is not square.
+name: bad_config
+plant:
+  A:
+    - [-1.0, 0.0]
+    - [1.0]
+  B: [1.0, 0.0]
+  C: [0.0, 1.0]
+  sample_time_s: 0.01
+spec:
+  overshoot: 0.15
+  settling_time_s: 0.4
+  settling_band: 0.02

@@ -1,0 +1,10 @@
+# expect: exit=2 message="name: got nothing (the key is missing)"
+# The required key name is missing.
+plant:
+  inertia: 0.0192
+  damping: 0.0011
+  sample_time_s: 0.01
+spec:
+  overshoot: 0.15
+  settling_time_s: 0.4
+  settling_band: 0.02

@@ -1,0 +1,186 @@
+// The mpctune executable as a user runs it: exit codes (design.md §4), reports, JSON and the
+// corpus of bad configs in tests/bad_configs/ (each file's first line says what it expects).
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const fs::path kSource = MPCTUNE_SOURCE_DIR;
+
+fs::path scratch_dir() {
+  const fs::path dir = fs::temp_directory_path() /
+                       ("mpctune_cli_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+/// Runs mpctune with `args` (a shell-quoted string) from the source folder.
+RunResult mpctune(const std::string& args) {
+  static const fs::path dir = scratch_dir();
+  const fs::path out = dir / "stdout", err = dir / "stderr";
+  const std::string command = "cd '" + kSource.string() + "' && '" MPCTUNE_EXE "' " + args +
+                              " >'" + out.string() + "' 2>'" + err.string() + "'";
+  const int status = std::system(command.c_str());
+  RunResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+TEST(Cli, DesignOfThePaperExample) {
+  const RunResult r = mpctune("design examples/hdct_1to3_upshift.yaml");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("poles        0.902395 ± 0.137397i"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("verdict      pass"), std::string::npos) << r.out;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+}
+
+TEST(Cli, JsonHasTheKeysOfTheDesign) {
+  const RunResult r = mpctune("design examples/hdct_1to3_upshift.yaml --json -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* key : {"\"tool\"", "\"version\"", "\"name\": \"hdct_sync\"", "\"exit_code\": 0",
+                          "\"verdict\": \"pass\"", "\"sample_time_s\": 0.01", "\"Ad\"", "\"Bd\"",
+                          "\"Ed\"", "\"Cd\"", "\"zeta\"", "\"omega_n\"", "\"poles\"", "\"Kx\"",
+                          "\"Ky\"", "\"weights\": null", "\"mpc\": null"}) {
+    EXPECT_NE(r.out.find(key), std::string::npos) << key << "\n" << r.out;
+  }
+  EXPECT_EQ(r.out.find("mpctune 0.1.0 design"), std::string::npos) << "text report mixed into JSON";
+}
+
+TEST(Cli, JsonFileIsWrittenAndDeterministic) {
+  const fs::path dir = scratch_dir();
+  const RunResult a = mpctune("design examples/hdct_1to3_upshift.yaml --json '" + (dir / "a.json").string() + "'");
+  const RunResult b = mpctune("design examples/hdct_1to3_upshift.yaml --json '" + (dir / "b.json").string() + "'");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_EQ(slurp(dir / "a.json"), slurp(dir / "b.json"));
+  EXPECT_EQ(a.out, b.out);
+}
+
+TEST(Cli, VerifyTable2ReportsTheTruthWithExit5) {
+  const RunResult r = mpctune("verify examples/paper_table2.yaml --json -");
+  EXPECT_EQ(r.exit_code, 5) << r.err;
+  EXPECT_NE(r.out.find("\"verdict\": \"fail\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"exit_code\": 5"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"closed_loop_poles\""), std::string::npos) << r.out;
+}
+
+// The pass path of verify: the same weights against a tolerance they meet (0.0184 < 0.02).
+TEST(Cli, VerifyPassesWithinAWiderTolerance) {
+  const fs::path config = scratch_dir() / "table2_wide.yaml";
+  std::string text = slurp(kSource / "examples/paper_table2.yaml");
+  text = std::regex_replace(text, std::regex("pole_tolerance: 1.0e-3"), "pole_tolerance: 0.02");
+  std::ofstream(config) << text;
+  const RunResult r = mpctune("verify '" + config.string() + "'");
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("verdict      pass"), std::string::npos) << r.out;
+}
+
+TEST(Cli, VerifyNeedsWeights) {
+  const RunResult r = mpctune("verify examples/hdct_1to3_upshift.yaml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("weights"), std::string::npos) << r.err;
+}
+
+TEST(Cli, PolesCommand) {
+  const RunResult r = mpctune("poles --overshoot 0.15 --settling-time 0.4 --sample-time 0.01 --json -");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"settling_rule\": \"envelope\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"plant\": null"), std::string::npos) << r.out;
+  const RunResult classic = mpctune("poles --overshoot 0 --settling-time 0.4 --sample-time 0.01 --rule classic");
+  EXPECT_EQ(classic.exit_code, 0) << classic.err;
+  EXPECT_NE(classic.out.find("zeta 1,"), std::string::npos) << classic.out;
+}
+
+TEST(Cli, PolesCommandRejectsBadNumbers) {
+  for (const char* args : {"--overshoot 1.5 --settling-time 0.4 --sample-time 0.01",
+                           "--overshoot 0.1 --settling-time nan --sample-time 0.01",
+                           "--overshoot 0.1 --settling-time 0.4 --sample-time 0",
+                           "--overshoot 0.1 --settling-time 0.4 --sample-time 0.01 --rule fast",
+                           "--overshoot 0x1 --settling-time 0.4 --sample-time 0.01",
+                           "--overshoot 0.1 --settling-time 0.4"}) {
+    const RunResult r = mpctune(std::string("poles ") + args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
+    EXPECT_FALSE(r.err.empty()) << args;
+  }
+}
+
+TEST(Cli, UsageErrorsExit2AndHelpExits0) {
+  EXPECT_EQ(mpctune("").exit_code, 2);
+  EXPECT_EQ(mpctune("frobnicate x.yaml").exit_code, 2);
+  EXPECT_EQ(mpctune("design").exit_code, 2);
+  EXPECT_EQ(mpctune("design does/not/exist.yaml").exit_code, 2);
+  EXPECT_EQ(mpctune("--help").exit_code, 0);
+  const RunResult v = mpctune("--version");
+  EXPECT_EQ(v.exit_code, 0);
+  EXPECT_NE(v.out.find("0.1.0"), std::string::npos) << v.out;
+}
+
+TEST(Cli, UnwritableJsonExits6) {
+  const RunResult r = mpctune("design examples/hdct_1to3_upshift.yaml --json /nonexistent/dir/out.json");
+  EXPECT_EQ(r.exit_code, 6) << r.err;
+  EXPECT_NE(r.err.find("/nonexistent/dir/out.json"), std::string::npos) << r.err;
+}
+
+TEST(Cli, BadInputWritesNoJson) {
+  const fs::path dir = scratch_dir();
+  const fs::path json = dir / "bad.json";
+  fs::remove(json);
+  const RunResult r = mpctune("design tests/bad_configs/" +
+                        fs::directory_iterator(kSource / "tests/bad_configs")->path().filename().string() +
+                        " --json '" + json.string() + "'");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_FALSE(fs::exists(json));
+}
+
+// Every file in tests/bad_configs starts with  # expect: exit=N message="fragment".
+TEST(Cli, BadConfigCorpus) {
+  const std::regex expect_line(R"(# expect: exit=([0-9]+) message="(.*)\")");
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(kSource / "tests/bad_configs")) {
+    if (entry.path().extension() != ".yaml") continue;
+    std::ifstream in(entry.path());
+    std::string first;
+    std::getline(in, first);
+    std::smatch m;
+    ASSERT_TRUE(std::regex_match(first, m, expect_line)) << entry.path() << ": first line " << first;
+    const std::string name = entry.path().filename().string();
+    const RunResult r = mpctune("design tests/bad_configs/" + name);
+    EXPECT_EQ(r.exit_code, std::stoi(m[1])) << name << "\n" << r.err;
+    EXPECT_NE(r.err.find(m[2].str()), std::string::npos)
+        << name << ": stderr lacks \"" << m[2] << "\"\n" << r.err;
+    if (r.exit_code == 2) {  // invalid input: located, and no report
+      EXPECT_NE(r.err.find(name + ":"), std::string::npos) << name << ": no file:line\n" << r.err;
+      EXPECT_TRUE(r.out.empty()) << name << ": printed a report for bad input\n" << r.out;
+    }
+    ++files;
+  }
+  EXPECT_GE(files, 25);
+}
+
+}  // namespace
