@@ -12,6 +12,7 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_subdirectory(core)
+add_subdirectory(tuner)
 add_subdirectory(cli)
 
 if(PROJECT_IS_TOP_LEVEL)

@@ -4,7 +4,7 @@
 #   make test-sanitize   the same suite under address and undefined-behaviour sanitizers
 
 PACKAGES := cmake ninja-build g++ pkg-config libeigen3-dev libyaml-cpp-dev libcli11-dev \
-            libgtest-dev libgmock-dev nlohmann-json3-dev
+            libgtest-dev libgmock-dev nlohmann-json3-dev coinor-libipopt-dev libnlopt-dev
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 DEMO_OUT := build/default/demo
 

@@ -1,7 +1,7 @@
 #include "config.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <regex>
 
 #include "mpctune/core/error.hpp"
 
@@ -172,6 +172,12 @@ void read_weights(YamlReader& r, const Node& node, Config& c) {
   }
 }
 
+bool is_c_identifier(const std::string& s) {
+  auto letter = [](char ch) { return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || ch == '_'; };
+  if (s.empty() || !letter(s[0])) return false;
+  return std::all_of(s.begin(), s.end(), [&](char ch) { return letter(ch) || (ch >= '0' && ch <= '9'); });
+}
+
 }  // namespace
 
 Config parse_config(const std::string& text, YamlReader& r) {
@@ -180,8 +186,7 @@ Config parse_config(const std::string& text, YamlReader& r) {
   Config c;
   const Node name = YamlReader::child(root, "name");
   c.name = r.string(name, "name");
-  static const std::regex identifier("[A-Za-z_][A-Za-z0-9_]*");
-  if (!std::regex_match(c.name, identifier) || c.name.size() > 31) {
+  if (!is_c_identifier(c.name) || c.name.size() > 31) {
     r.fail(name, "name", "'" + c.name + "'",
            "a C identifier of at most 31 characters (letters, digits, _; not starting with a digit)");
   }

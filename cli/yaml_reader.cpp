@@ -5,7 +5,6 @@
 #include <charconv>
 #include <climits>
 #include <cmath>
-#include <regex>
 
 #include "mpctune/core/error.hpp"
 
@@ -35,14 +34,56 @@ std::string join(const std::vector<std::string>& words) {
   return out;
 }
 
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+/// Length of the run of digits starting at text[i].
+std::size_t digits_at(const std::string& text, std::size_t i) {
+  std::size_t k = i;
+  while (k < text.size() && is_digit(text[k])) ++k;
+  return k - i;
+}
+
+/// [-+]? (digits (. digits?)? | . digits) ([eE] [-+]? digits)?
+bool is_decimal(const std::string& text) {
+  std::size_t i = (!text.empty() && (text[0] == '-' || text[0] == '+')) ? 1 : 0;
+  const std::size_t whole = digits_at(text, i);
+  i += whole;
+  std::size_t fraction = 0;
+  if (i < text.size() && text[i] == '.') {
+    fraction = digits_at(text, i + 1);
+    i += 1 + fraction;
+  }
+  if (whole == 0 && fraction == 0) return false;
+  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    if (i < text.size() && (text[i] == '-' || text[i] == '+')) ++i;
+    const std::size_t exponent = digits_at(text, i);
+    if (exponent == 0) return false;
+    i += exponent;
+  }
+  return i == text.size();
+}
+
+/// [-+]? digits
+bool is_whole(const std::string& text) {
+  const std::size_t i = (!text.empty() && (text[0] == '-' || text[0] == '+')) ? 1 : 0;
+  const std::size_t n = digits_at(text, i);
+  return n > 0 && i + n == text.size();
+}
+
+/// A leading zero followed by more digits, as in 010 (octal in YAML 1.1).
+bool has_leading_zero(const std::string& text) {
+  const std::size_t i = (!text.empty() && (text[0] == '-' || text[0] == '+')) ? 1 : 0;
+  return text.size() > i + 1 && text[i] == '0' && is_digit(text[i + 1]);
+}
+
 }  // namespace
 
 std::optional<double> parse_decimal(const std::string& text, std::string* why) {
-  static const std::regex decimal(R"([-+]?([0-9]+(\.[0-9]*)?|\.[0-9]+)([eE][-+]?[0-9]+)?)");
   std::string lower = text;
   std::transform(lower.begin(), lower.end(), lower.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (!std::regex_match(text, decimal)) {
+  if (!is_decimal(text)) {
     if (lower.find("nan") != std::string::npos || lower.find("inf") != std::string::npos) {
       *why = " (not finite)";
     } else if (lower.find("0x") != std::string::npos || lower.find("0o") != std::string::npos) {
@@ -52,9 +93,7 @@ std::optional<double> parse_decimal(const std::string& text, std::string* why) {
     }
     return std::nullopt;
   }
-  const std::size_t digits = text.find_first_not_of("+-");
-  if (text.size() > digits + 1 && text[digits] == '0' &&
-      std::isdigit(static_cast<unsigned char>(text[digits + 1]))) {
+  if (has_leading_zero(text)) {
     *why = " (a leading zero: YAML 1.1 reads it as octal)";
     return std::nullopt;
   }
@@ -193,9 +232,8 @@ double YamlReader::number(const YAML::Node& node, const std::string& path) {
 int YamlReader::integer(const YAML::Node& node, const std::string& path) {
   const char* what = "a whole number such as 6";
   const std::string text = scalar_text(node, path, what);
-  static const std::regex whole(R"([-+]?(0|[1-9][0-9]*))");
-  if (!std::regex_match(text, whole)) {
-    const bool octal = std::regex_match(text, std::regex(R"([-+]?0[0-9]+)"));
+  if (!is_whole(text) || has_leading_zero(text)) {
+    const bool octal = is_whole(text);
     fail(node, path, "'" + text + "'" + (octal ? " (a leading zero: YAML 1.1 reads it as octal)" : ""),
          what);
   }

@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 
@@ -94,7 +93,9 @@ TEST(Cli, VerifyTable2ReportsTheTruthWithExit5) {
 TEST(Cli, VerifyPassesWithinAWiderTolerance) {
   const fs::path config = scratch_dir() / "table2_wide.yaml";
   std::string text = slurp(kSource / "examples/paper_table2.yaml");
-  text = std::regex_replace(text, std::regex("pole_tolerance: 1.0e-3"), "pole_tolerance: 0.02");
+  const std::string tight = "pole_tolerance: 1.0e-3";
+  ASSERT_NE(text.find(tight), std::string::npos);
+  text.replace(text.find(tight), tight.size(), "pole_tolerance: 0.02");
   std::ofstream(config) << text;
   const RunResult r = mpctune("verify '" + config.string() + "'");
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
@@ -160,20 +161,23 @@ TEST(Cli, BadInputWritesNoJson) {
 
 // Every file in tests/bad_configs starts with  # expect: exit=N message="fragment".
 TEST(Cli, BadConfigCorpus) {
-  const std::regex expect_line(R"(# expect: exit=([0-9]+) message="(.*)\")");
+  const std::string prefix = "# expect: exit=", middle = " message=\"";
   int files = 0;
   for (const auto& entry : fs::directory_iterator(kSource / "tests/bad_configs")) {
     if (entry.path().extension() != ".yaml") continue;
     std::ifstream in(entry.path());
     std::string first;
     std::getline(in, first);
-    std::smatch m;
-    ASSERT_TRUE(std::regex_match(first, m, expect_line)) << entry.path() << ": first line " << first;
+    const std::size_t at = first.find(middle);
+    ASSERT_TRUE(first.rfind(prefix, 0) == 0 && at != std::string::npos && first.back() == '"')
+        << entry.path() << ": first line " << first;
+    const int expected_exit = std::stoi(first.substr(prefix.size(), at - prefix.size()));
+    const std::string fragment = first.substr(at + middle.size(), first.size() - at - middle.size() - 1);
     const std::string name = entry.path().filename().string();
     const RunResult r = mpctune("design tests/bad_configs/" + name);
-    EXPECT_EQ(r.exit_code, std::stoi(m[1])) << name << "\n" << r.err;
-    EXPECT_NE(r.err.find(m[2].str()), std::string::npos)
-        << name << ": stderr lacks \"" << m[2] << "\"\n" << r.err;
+    EXPECT_EQ(r.exit_code, expected_exit) << name << "\n" << r.err;
+    EXPECT_NE(r.err.find(fragment), std::string::npos)
+        << name << ": stderr lacks \"" << fragment << "\"\n" << r.err;
     if (r.exit_code == 2) {  // invalid input: located, and no report
       EXPECT_NE(r.err.find(name + ":"), std::string::npos) << name << ": no file:line\n" << r.err;
       EXPECT_TRUE(r.out.empty()) << name << ": printed a report for bad input\n" << r.out;

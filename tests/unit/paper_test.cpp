@@ -57,7 +57,7 @@ TEST(Paper, SampleTimeInferredAsTenMilliseconds) {
 }
 
 // At T = 10 ms no rule reproduces the printed poles to their four digits (that would be a
-// distance below 1e-4); damped_envelope comes closest. Distances measured: envelope 0.0066,
+// distance below 1e-4); damped_envelope comes closest. Distances measured: envelope 0.0080,
 // damped_envelope 0.0012, classic (2 % rule) 0.0074.
 TEST(Paper, NoSettlingRuleReproducesThePrintedPolesExactly) {
   double distance[3];

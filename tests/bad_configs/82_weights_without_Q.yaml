@@ -1,0 +1,13 @@
+# expect: exit=2 message="weights.Q: got nothing (the key is missing)"
+# weights gives R but not Q.
+name: bad_config
+plant:
+  inertia: 0.0192
+  damping: 0.0011
+  sample_time_s: 0.01
+spec:
+  poles: [[0.8971, 0.1434], [0.8971, -0.1434]]
+mpc:
+  prediction_horizon: 6
+weights:
+  R: 8.7829

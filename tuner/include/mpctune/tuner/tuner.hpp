@@ -1,0 +1,71 @@
+// Weight recovery (eq. 15-17, design.md §2 "Weight recovery", docs/theory.md §9): diagonal
+// Q and R whose unconstrained MPC gain equals the Ackermann gain, for given horizons.
+// The solvers (Ipopt, NLopt) stay behind this header.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "mpctune/core/design.hpp"
+
+namespace mpctune {
+
+enum class TunerBackend { kIpopt, kNlopt };
+enum class TunerObjective {
+  kBalanced,  ///< analytic centre max sum log q_i of the exact matches (unique)
+  kResidual,  ///< the paper's relaxation (eq. 17): any minimizer of sum |f_j|
+};
+
+const char* to_string(TunerBackend backend);
+const char* to_string(TunerObjective objective);
+std::optional<TunerBackend> tuner_backend_from_string(const std::string& text);
+std::optional<TunerObjective> tuner_objective_from_string(const std::string& text);
+
+/// Largest prediction horizon the search for the smallest feasible one tries.
+inline constexpr int kMaxHorizonSearch = 200;
+
+struct TunerOptions {
+  TunerBackend backend = TunerBackend::kIpopt;
+  TunerObjective objective = TunerObjective::kBalanced;
+  double r = 1.0;             ///< normalization: R = r I (the tuner searches Q only); > 0
+  int max_iterations = 3000;  ///< per solve: Ipopt iterations / NLopt evaluations; >= 1
+  bool search_horizon = true; ///< when unreachable, search the smallest Np that reaches K
+};
+
+enum class TunerStatus {
+  kExact,           ///< the forward check passed: ||Kx(Q,R) - K||_inf <= 1e-9 max(1, ||K||_inf)
+  kUnreachable,     ///< the solver converged, but no weights give K at this Np (exit 3)
+  kIterationLimit,  ///< the solver stopped at its iteration/evaluation limit (exit 4)
+  kNumericalFailure,///< NaN/Inf or a numerical breakdown in the solver (exit 4)
+  kSolverFailure,   ///< any other solver failure (exit 4)
+};
+const char* to_string(TunerStatus status);
+
+struct TunerResult {
+  TunerStatus status = TunerStatus::kSolverFailure;
+  std::string message;        ///< one sentence on the outcome, with the numbers
+  std::string backend;        ///< "ipopt" | "nlopt"
+  std::string solver_status;  ///< the solver's own word on its last solve
+  int iterations = 0;         ///< summed over the solves of this run
+  int solves = 0;             ///< how many solver runs it took (feasibility, centre, faces)
+  /// Weights and what they give, always filled (for kUnreachable: the nearest match found).
+  MpcCheck check;
+  bool objective_balanced = false;  ///< the run asked for the analytic centre
+  bool centred = false;  ///< balanced and the centre solve converged (so the weights are unique)
+  std::vector<int> forced_zero;  ///< 0-based indices of q that every exact match sets to 0
+  /// When not exact: the smallest Np (same Nc) at which K is reachable, if one exists up to
+  /// kMaxHorizonSearch. Searched only when search_horizon is set and the result is unreachable,
+  /// always with Ipopt and the balanced problem (the most reliable exactness test).
+  std::optional<int> min_prediction_horizon;
+  bool horizon_searched = false;
+};
+
+/// Finds Q (Np entries) and R (Nc entries) for the design's Ackermann gain.
+/// Throws Error(kInvalidInput) for invalid horizons or options; solver outcomes are results.
+TunerResult tune_weights(const Design& design, int prediction_horizon, int control_horizon,
+                         const TunerOptions& options);
+
+}  // namespace mpctune
