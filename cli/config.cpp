@@ -172,10 +172,23 @@ void read_weights(YamlReader& r, const Node& node, Config& c) {
   }
 }
 
+/// A C identifier that is safe as a prefix: letters, digits and _, starting with a letter
+/// (a leading _ is reserved in C), and no C or C++ keyword.
 bool is_c_identifier(const std::string& s) {
-  auto letter = [](char ch) { return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || ch == '_'; };
+  static const char* const kKeywords[] = {
+      "auto", "break", "case", "char", "const", "continue", "default", "do", "double", "else",
+      "enum", "extern", "float", "for", "goto", "if", "inline", "int", "long", "register",
+      "restrict", "return", "short", "signed", "sizeof", "static", "struct", "switch",
+      "typedef", "union", "unsigned", "void", "volatile", "while", "bool", "class", "delete",
+      "new", "namespace", "operator", "private", "protected", "public", "template", "this",
+      "throw", "try", "catch", "typename", "virtual", "using", "friend", "true", "false"};
+  auto letter = [](char ch) { return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z'); };
   if (s.empty() || !letter(s[0])) return false;
-  return std::all_of(s.begin(), s.end(), [&](char ch) { return letter(ch) || (ch >= '0' && ch <= '9'); });
+  for (const char* k : kKeywords) {
+    if (s == k) return false;
+  }
+  return std::all_of(s.begin(), s.end(),
+                     [&](char ch) { return letter(ch) || ch == '_' || (ch >= '0' && ch <= '9'); });
 }
 
 }  // namespace
@@ -188,7 +201,8 @@ Config parse_config(const std::string& text, YamlReader& r) {
   c.name = r.string(name, "name");
   if (!is_c_identifier(c.name) || c.name.size() > 31) {
     r.fail(name, "name", "'" + c.name + "'",
-           "a C identifier of at most 31 characters (letters, digits, _; not starting with a digit)");
+           "a C identifier of at most 31 characters (letters, digits and _, starting with a "
+           "letter; not a C or C++ keyword)");
   }
   read_plant(r, YamlReader::child(root, "plant"), c);
   if (YamlReader::has(root, "shift")) read_shift(r, YamlReader::child(root, "shift"), c);

@@ -48,7 +48,8 @@ std::string matrix_text(const Eigen::MatrixXd& m) {
   return out + "]";
 }
 
-std::string poles_text(const Poles& poles) {
+std::string poles_text(const Poles& unsorted) {
+  const Poles poles = sorted(unsorted);  // conjugates side by side, + first
   std::string out;
   for (std::size_t i = 0; i < poles.size(); ++i) {
     const Pole& p = poles[i];

@@ -247,7 +247,7 @@ int YamlReader::integer(const YAML::Node& node, const std::string& path) {
 }
 
 std::string YamlReader::string(const YAML::Node& node, const std::string& path) {
-  const char* what = "a text";
+  const char* what = "a string";
   if (!node.IsDefined()) fail(node, path, "nothing (the key is missing)", what);
   if (!node.IsScalar()) fail(node, path, describe(node), what);
   record(path, node);

@@ -11,7 +11,7 @@ namespace mpctune {
 AckermannResult ackermann(const IncrementalModel& model, const Poles& poles) {
   const Eigen::Index m = model.At.rows();
   if (static_cast<Eigen::Index>(poles.size()) != m) {
-    throw_invalid("spec.poles", std::to_string(poles.size()) + " poles",
+    throw_invalid("spec.poles", std::to_string(poles.size()) + (poles.size() == 1 ? " pole" : " poles"),
                   std::to_string(m) + " poles (plant order + 1, the size of the incremental model)");
   }
   validate_poles(poles, "spec.poles");

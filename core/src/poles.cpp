@@ -95,8 +95,23 @@ double settling_band_from_rpm(double band_rpm, double step_rpm) {
 }
 
 std::array<Pole, 2> dominant_poles(const SecondOrder& so, double sample_time_s) {
+  if (!std::isfinite(sample_time_s) || sample_time_s <= 0.0) {
+    throw_invalid("plant.sample_time_s", format_number(sample_time_s), "a finite time > 0 [s]");
+  }
+  const double angle = so.omega_d * sample_time_s;
+  if (!(angle < kPi)) {
+    throw_infeasible("spec.settling_time_s: the spec needs omega_d = " + format_number(so.omega_d) +
+                     " rad/s, and omega_d T = " + format_number(angle) + " is not below pi at T = " +
+                     format_number(sample_time_s) + " s, so its poles would alias; expected a "
+                     "longer settling time or a shorter sample time");
+  }
   const Pole s(-so.sigma, so.omega_d);
   const Pole z = std::exp(s * sample_time_s);
+  if (!(std::abs(z) < 1.0)) {
+    throw_invalid("spec.settling_time_s", "a decay sigma T = " + format_number(so.sigma * sample_time_s) +
+                  " per sample", "a settling time short enough that the poles lie inside the unit "
+                  "circle at T = " + format_number(sample_time_s) + " s (they round to |z| = 1)");
+  }
   return {z, std::conj(z)};
 }
 
@@ -137,7 +152,8 @@ Poles desired_poles(const DiscretePlant& plant, const std::array<Pole, 2>& domin
   Poles result{dominant[0], dominant[1]};
   if (extra_poles) {
     if (static_cast<int>(extra_poles->size()) != n - 1) {
-      throw_invalid("spec.extra_poles", std::to_string(extra_poles->size()) + " poles",
+      throw_invalid("spec.extra_poles", std::to_string(extra_poles->size()) +
+                    (extra_poles->size() == 1 ? " pole" : " poles"),
                     std::to_string(n - 1) + " poles (plant order " + std::to_string(n) +
                         " minus 1; the dominant pair takes the other two)");
     }

@@ -1,4 +1,4 @@
-# expect: exit=2 message="spec.extra_poles: got 1 poles; expected 0 poles"
+# expect: exit=2 message="spec.extra_poles: got 1 pole; expected 0 poles"
 # A shaft (order 1) has no room for extra poles: the dominant pair already fills the incremental model.
 name: bad_config
 plant:

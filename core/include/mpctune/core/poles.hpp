@@ -54,7 +54,9 @@ SecondOrder second_order_from_spec(const TransientSpec& spec);
 double settling_band_from_rpm(double band_rpm, double step_rpm);
 
 /// z = exp((-sigma +- j omega_d) T), the positive imaginary part first (a double real pole
-/// when zeta = 1).
+/// when zeta = 1). Throws Error(kInfeasible) naming spec.settling_time_s when omega_d T >= pi
+/// (the sampled poles would alias: the spec is too fast for T), and Error(kInvalidInput) when
+/// the poles round to the unit circle (a spec far too slow for T).
 std::array<Pole, 2> dominant_poles(const SecondOrder& so, double sample_time_s);
 
 /// All n + 1 closed-loop poles for the incremental model of `plant`: the dominant pair, then
