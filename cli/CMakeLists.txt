@@ -12,4 +12,4 @@ add_executable(mpctune_cli
   yaml_reader.cpp)
 set_target_properties(mpctune_cli PROPERTIES OUTPUT_NAME mpctune)
 target_include_directories(mpctune_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mpctune_cli PRIVATE mpctune::core yaml-cpp CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(mpctune_cli PRIVATE mpctune::tuner yaml-cpp CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -155,6 +155,32 @@ void read_mpc(YamlReader& r, const Node& node, Config& c) {
   }
 }
 
+void read_tuner(YamlReader& r, const Node& node, Config& c) {
+  r.expect_mapping(node, "tuner", {"backend", "objective", "r", "max_iterations"});
+  if (YamlReader::has(node, "backend")) {
+    const Node b = YamlReader::child(node, "backend");
+    const std::string text = r.string(b, "tuner.backend");
+    const auto backend = tuner_backend_from_string(text);
+    if (!backend) r.fail(b, "tuner.backend", "'" + text + "'", "nlopt or ipopt");
+    c.tuner.backend = *backend;
+  }
+  if (YamlReader::has(node, "objective")) {
+    const Node o = YamlReader::child(node, "objective");
+    const std::string text = r.string(o, "tuner.objective");
+    const auto objective = tuner_objective_from_string(text);
+    if (!objective) r.fail(o, "tuner.objective", "'" + text + "'", "balanced or residual");
+    c.tuner.objective = *objective;
+  }
+  if (YamlReader::has(node, "r")) c.tuner.r = positive(r, node, "r", "tuner.r", "");
+  if (YamlReader::has(node, "max_iterations")) {
+    const Node m = YamlReader::child(node, "max_iterations");
+    c.tuner.max_iterations = r.integer(m, "tuner.max_iterations");
+    if (c.tuner.max_iterations < 1) {
+      r.fail(m, "tuner.max_iterations", std::to_string(c.tuner.max_iterations), "an integer >= 1");
+    }
+  }
+}
+
 void read_weights(YamlReader& r, const Node& node, Config& c) {
   r.expect_mapping(node, "weights", {"Q", "R"});
   if (!c.prediction_horizon) {
@@ -195,7 +221,7 @@ bool is_c_identifier(const std::string& s) {
 
 Config parse_config(const std::string& text, YamlReader& r) {
   const Node root = r.parse(text);
-  r.expect_mapping(root, "", {"name", "plant", "spec", "mpc", "weights", "verify", "shift"});
+  r.expect_mapping(root, "", {"name", "plant", "spec", "mpc", "tuner", "weights", "verify", "shift"});
   Config c;
   const Node name = YamlReader::child(root, "name");
   c.name = r.string(name, "name");
@@ -208,6 +234,7 @@ Config parse_config(const std::string& text, YamlReader& r) {
   if (YamlReader::has(root, "shift")) read_shift(r, YamlReader::child(root, "shift"), c);
   read_spec(r, YamlReader::child(root, "spec"), c);
   if (YamlReader::has(root, "mpc")) read_mpc(r, YamlReader::child(root, "mpc"), c);
+  if (YamlReader::has(root, "tuner")) read_tuner(r, YamlReader::child(root, "tuner"), c);
   if (YamlReader::has(root, "weights")) read_weights(r, YamlReader::child(root, "weights"), c);
   if (YamlReader::has(root, "verify")) {
     const Node v = YamlReader::child(root, "verify");

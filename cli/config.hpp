@@ -9,6 +9,7 @@
 #include "mpctune/core/design.hpp"
 #include "mpctune/core/error.hpp"
 #include "mpctune/core/shift.hpp"
+#include "mpctune/tuner/tuner.hpp"
 #include "yaml_reader.hpp"
 
 namespace mpctune::cli {
@@ -30,6 +31,7 @@ struct Config {
   std::optional<Eigen::VectorXd> weights_q;  ///< Np entries
   std::optional<Eigen::VectorXd> weights_r;  ///< Nc entries (a scalar R is r I)
   double pole_tolerance = 1.0e-3;
+  TunerOptions tuner;  ///< the tuner: section (defaults: nlopt, balanced, r = 1)
 };
 
 /// Reads `text` as the config in `file` (the name used in messages). Throws Error of kind

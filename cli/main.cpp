@@ -61,6 +61,10 @@ void run_config_command(const Options& o, Report& report) {
       reader.fail_at("weights", "weights: got nothing (the key is missing); expected weights.Q "
                                 "and weights.R (and mpc:) for verify to check");
     }
+    if (report.command == "tune" && !c.prediction_horizon) {
+      reader.fail_at("mpc", "mpc: got nothing (the key is missing); expected "
+                            "mpc.prediction_horizon (and control_horizon) for tune");
+    }
     try {
       report.design = design(c.design);
     } catch (const Error& e) {
@@ -74,12 +78,26 @@ void run_config_command(const Options& o, Report& report) {
     if (c.prediction_horizon) {
       make_prediction(report.design->model, *c.prediction_horizon, c.control_horizon);
     }
-    if (c.weights_q) {
+    if (report.command == "tune") {
+      report.tuning = tune_weights(*report.design, *c.prediction_horizon, c.control_horizon, c.tuner);
+      report.mpc = report.tuning->check;
+    } else if (c.weights_q) {
       report.mpc = check_mpc(*report.design, *c.prediction_horizon, c.control_horizon,
                              *c.weights_q, *c.weights_r);
     }
   } catch (const Error& e) {
     throw locate(e, reader);
+  }
+  if (report.tuning && report.tuning->status != TunerStatus::kExact) {
+    report.exit_code = report.tuning->status == TunerStatus::kUnreachable ? kInfeasible : kSolverFailure;
+    report.failure = report.tuning->message;
+    return;
+  }
+  if (report.command == "tune" && !(report.mpc->pole_distance <= report.config->pole_tolerance)) {
+    report.exit_code = kVerificationFailed;
+    report.failure = "the tuned MPC's closed-loop poles miss the requested poles by " +
+                     fmt(report.mpc->pole_distance, 3) + " (verify.pole_tolerance " +
+                     fmt(report.config->pole_tolerance, 3) + ")";
   }
   if (report.command == "verify" && !(report.mpc->pole_distance <= report.config->pole_tolerance)) {
     report.exit_code = kVerificationFailed;
@@ -138,6 +156,7 @@ int run(int argc, char** argv) {
     sub->add_option("--json", o.json, "also write the report as JSON to FILE (- for stdout)");
   };
   add_common(app.add_subcommand("design", "plant, discrete plant, poles and Ackermann gain"), true);
+  add_common(app.add_subcommand("tune", "design, then the weights Q and R that reproduce the gain"), true);
   add_common(app.add_subcommand("verify", "MPC gain of the config's weights vs the spec's poles"), true);
   CLI::App* poles = app.add_subcommand("poles", "discrete poles of a transient spec (no config)");
   poles->add_option("--overshoot", o.overshoot, "maximum overshoot, a fraction in [0, 1)")->required();

@@ -152,6 +152,23 @@ Json to_json(const Report& r) {
     j["weights"] = {{"status", "given"}, {"Q", vector_json(m.q)}, {"R", vector_json(m.r)},
                     {"residual", m.gain_residual}, {"exact", m.exact()},
                     {"min_prediction_horizon", nullptr}};
+    if (r.tuning) {
+      const TunerResult& t = *r.tuning;
+      Json forced = Json::array();
+      for (int i : t.forced_zero) forced.push_back(i + 1);
+      j["weights"]["status"] = to_string(t.status);
+      j["weights"]["min_prediction_horizon"] =
+          t.min_prediction_horizon ? Json(*t.min_prediction_horizon) : Json(nullptr);
+      j["weights"]["horizon_searched"] = t.horizon_searched;
+      j["weights"]["backend"] = t.backend;
+      j["weights"]["objective"] = t.objective_balanced ? "balanced" : "residual";
+      j["weights"]["centred"] = t.centred;
+      j["weights"]["forced_zero"] = forced;
+      j["weights"]["solver_status"] = t.solver_status;
+      j["weights"]["iterations"] = t.iterations;
+      j["weights"]["solves"] = t.solves;
+      j["weights"]["message"] = t.message;
+    }
     j["mpc"] = {{"prediction_horizon", m.prediction_horizon},
                 {"control_horizon", m.control_horizon},
                 {"Kx", vector_json(m.gain.Kx)}, {"Ky", m.gain.Ky},
@@ -213,6 +230,17 @@ std::string to_text(const Report& r) {
     line(out, "ackermann", "K = " + vector_text(a.K, 9) + ", Ky = " + fmt(a.Ky, 9));
     line(out, "", "controllability condition " + fmt(a.controllability_condition, 3) +
                       ", eig(At - Bt K) within " + fmt(a.placement_error, 2) + " of the request");
+  }
+  if (r.tuning) {
+    const TunerResult& t = *r.tuning;
+    std::string forced;
+    for (int i : t.forced_zero) forced += (forced.empty() ? "" : ", ") + std::string("q") + std::to_string(i + 1);
+    line(out, "tuner", t.backend + ", " + (t.objective_balanced ? "balanced" : "residual") + ": " +
+                           to_string(t.status) + " after " + std::to_string(t.iterations) +
+                           " iterations in " + std::to_string(t.solves) + (t.solves == 1 ? " solve (" : " solves (") +
+                           t.solver_status + ")");
+    if (!forced.empty()) line(out, "", "zero in every exact match: " + forced);
+    line(out, "", t.message);
   }
   if (r.mpc) {
     const MpcCheck& m = *r.mpc;

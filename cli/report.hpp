@@ -8,11 +8,12 @@
 
 #include "config.hpp"
 #include "mpctune/core/design.hpp"
+#include "mpctune/tuner/tuner.hpp"
 
 namespace mpctune::cli {
 
 struct Report {
-  std::string command;                 ///< design | verify | poles
+  std::string command;                 ///< design | tune | verify | poles
   std::string config_file;             ///< as given on the command line ("" for poles)
   std::optional<Config> config;
   std::optional<TransientSpec> spec;   ///< the transient spec used (poles command, or config)
@@ -20,7 +21,8 @@ struct Report {
   Poles poles;                         ///< requested closed-loop poles (all n + 1 with a plant)
   std::optional<double> sample_time_s;
   std::optional<Design> design;
-  std::optional<MpcCheck> mpc;
+  std::optional<MpcCheck> mpc;         ///< verify: the config's weights; tune: the tuner's
+  std::optional<TunerResult> tuning;   ///< tune only
   int exit_code = 0;
   std::string failure;                 ///< why the verdict is "fail" (empty on pass)
 };

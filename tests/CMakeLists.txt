@@ -12,6 +12,12 @@ target_include_directories(mpctune_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(mpctune_core_tests PRIVATE mpctune::core GTest::gtest_main)
 gtest_discover_tests(mpctune_core_tests DISCOVERY_TIMEOUT 60)
 
+add_executable(mpctune_tuner_tests unit/tuner_test.cpp)
+target_include_directories(mpctune_tuner_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${PROJECT_SOURCE_DIR}/tuner/src)
+target_link_libraries(mpctune_tuner_tests PRIVATE mpctune::tuner GTest::gtest_main)
+gtest_discover_tests(mpctune_tuner_tests DISCOVERY_TIMEOUT 60)
+
 add_executable(mpctune_cli_tests cli/cli_test.cpp)
 target_link_libraries(mpctune_cli_tests PRIVATE GTest::gtest_main)
 target_compile_definitions(mpctune_cli_tests PRIVATE

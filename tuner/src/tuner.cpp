@@ -68,6 +68,17 @@ class MatchingMap {
     }
   }
 
+  /// Linear maps only: the least-squares solution of M_P q_P = b over the entries P (others
+  /// zero), the one point of a face with no more entries than equations.
+  Eigen::VectorXd solve_on(const std::vector<int>& free) const {
+    Eigen::MatrixXd MP(M_.rows(), static_cast<Eigen::Index>(free.size()));
+    for (std::size_t k = 0; k < free.size(); ++k) MP.col(static_cast<Eigen::Index>(k)) = M_.col(free[k]);
+    const Eigen::VectorXd qP = MP.colPivHouseholderQr().solve(b_);
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(size());
+    for (std::size_t k = 0; k < free.size(); ++k) q(free[k]) = qP(static_cast<Eigen::Index>(k));
+    return q;
+  }
+
   /// A positive starting point that keeps the gain modest: q_i = r / (Np s_i^2).
   Eigen::VectorXd start() const {
     Eigen::VectorXd q(size());
@@ -223,7 +234,14 @@ Centre analytic_centre(const MatchingMap& map, const TunerOptions& o, Account ac
   std::vector<int> free(static_cast<std::size_t>(map.size()));
   for (int i = 0; i < map.size(); ++i) free[static_cast<std::size_t>(i)] = i;
   c.q = map.start();
-  for (int round = 0; round < 3 && !free.empty(); ++round) {
+  // Each round fixes at least one more entry at zero, so this ends within Np rounds.
+  while (!free.empty()) {
+    if (map.linear() && static_cast<int>(free.size()) <= map.equations()) {
+      // A face with no more free entries than equations is a single point: no centre to seek.
+      c.q = map.solve_on(free);
+      c.outcome = c.q.minCoeff() >= 0.0 ? Outcome::kConverged : Outcome::kFailed;
+      break;
+    }
     const Solution s = run(balanced_problem(map, free, c.q), o);
     account(s);
     c.outcome = s.outcome;

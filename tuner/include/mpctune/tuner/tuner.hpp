@@ -28,7 +28,9 @@ std::optional<TunerObjective> tuner_objective_from_string(const std::string& tex
 inline constexpr int kMaxHorizonSearch = 200;
 
 struct TunerOptions {
-  TunerBackend backend = TunerBackend::kIpopt;
+  /// NLopt by default: on the paper's case it is about 100 times faster than Debian's Ipopt
+  /// 3.11, whose MUMPS set-up dominates small problems (docs/performance.md).
+  TunerBackend backend = TunerBackend::kNlopt;
   TunerObjective objective = TunerObjective::kBalanced;
   double r = 1.0;             ///< normalization: R = r I (the tuner searches Q only); > 0
   int max_iterations = 3000;  ///< per solve: Ipopt iterations / NLopt evaluations; >= 1
