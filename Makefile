@@ -1,5 +1,5 @@
 # The two set-up commands of the README. Each installs the Debian packages it is missing.
-#   make demo   build (Release) and run the design on the paper's 1->3 upshift
+#   make demo   build (Release) and tune the paper's 1->3 upshift: design, weights, check
 #   make test   build with warnings as errors and run the whole suite through ctest
 #   make test-sanitize   the same suite under address and undefined-behaviour sanitizers
 
@@ -25,7 +25,7 @@ demo: deps
 	cmake --preset default
 	cmake --build --preset default
 	mkdir -p $(DEMO_OUT)
-	./build/default/cli/mpctune design examples/hdct_1to3_upshift.yaml --json $(DEMO_OUT)/hdct_1to3_upshift.json
+	./build/default/cli/mpctune tune examples/hdct_1to3_upshift.yaml --json $(DEMO_OUT)/hdct_1to3_upshift.json
 	@echo "JSON report: $(DEMO_OUT)/hdct_1to3_upshift.json"
 
 test: deps

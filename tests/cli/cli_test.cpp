@@ -89,17 +89,65 @@ TEST(Cli, VerifyTable2ReportsTheTruthWithExit5) {
   EXPECT_NE(r.out.find("\"closed_loop_poles\""), std::string::npos) << r.out;
 }
 
+/// A copy of an example with `from` replaced by `to` (which must occur), in the scratch folder.
+fs::path variant(const char* example, const std::string& from, const std::string& to,
+                 const std::string& name) {
+  std::string text = slurp(kSource / "examples" / example);
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  const fs::path path = scratch_dir() / name;
+  std::ofstream(path) << text;
+  return path;
+}
+
 // The pass path of verify: the same weights against a tolerance they meet (0.0184 < 0.02).
 TEST(Cli, VerifyPassesWithinAWiderTolerance) {
-  const fs::path config = scratch_dir() / "table2_wide.yaml";
-  std::string text = slurp(kSource / "examples/paper_table2.yaml");
-  const std::string tight = "pole_tolerance: 1.0e-3";
-  ASSERT_NE(text.find(tight), std::string::npos);
-  text.replace(text.find(tight), tight.size(), "pole_tolerance: 0.02");
-  std::ofstream(config) << text;
+  const fs::path config = variant("paper_table2.yaml", "pole_tolerance: 1.0e-3", "pole_tolerance: 0.02", "wide.yaml");
   const RunResult r = mpctune("verify '" + config.string() + "'");
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("verdict      pass"), std::string::npos) << r.out;
+}
+
+TEST(Cli, TuneThePaperExample) {
+  const RunResult r = mpctune("tune examples/hdct_1to3_upshift.yaml --json -");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  for (const char* key : {"\"status\": \"exact\"", "\"backend\": \"nlopt\"", "\"centred\": true",
+                          "\"min_prediction_horizon\": null", "\"prediction_horizon\": 6",
+                          "\"verdict\": \"pass\""}) {
+    EXPECT_NE(r.out.find(key), std::string::npos) << key << "\n" << r.out;
+  }
+}
+
+TEST(Cli, TuneWithIpopt) {
+  const fs::path config = variant("hdct_1to3_upshift.yaml", "mpc:", "tuner: {backend: ipopt}\nmpc:", "ipopt.yaml");
+  const RunResult r = mpctune("tune '" + config.string() + "'");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("tuner        ipopt, balanced: exact"), std::string::npos) << r.out;
+}
+
+// At Np = 5 the paper's poles are out of reach: exit 3, and the smallest horizon is named.
+TEST(Cli, TuneBelowTheSmallestHorizonExits3) {
+  const fs::path config = variant("paper_table2.yaml", "prediction_horizon: 6", "prediction_horizon: 5", "np5.yaml");
+  const RunResult r = mpctune("tune '" + config.string() + "' --json -");
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.out.find("\"min_prediction_horizon\": 6"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"status\": \"unreachable\""), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("smallest prediction horizon that reaches it is 6"), std::string::npos) << r.err;
+}
+
+TEST(Cli, TuneSolverStoppedExits4) {
+  const fs::path config = variant("hdct_1to3_upshift.yaml", "mpc:", "tuner: {max_iterations: 1}\nmpc:", "limit.yaml");
+  const RunResult r = mpctune("tune '" + config.string() + "' --json -");
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_NE(r.out.find("\"status\": \"iteration_limit\""), std::string::npos) << r.out;
+}
+
+TEST(Cli, TuneNeedsHorizons) {
+  const fs::path config = variant("hdct_1to3_upshift.yaml", "mpc:\n  prediction_horizon: 6\n  control_horizon: 1\n", "", "nompc.yaml");
+  const RunResult r = mpctune("tune '" + config.string() + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("mpc"), std::string::npos) << r.err;
 }
 
 TEST(Cli, VerifyNeedsWeights) {
