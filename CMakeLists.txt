@@ -15,7 +15,12 @@ add_subdirectory(core)
 add_subdirectory(tuner)
 add_subdirectory(cli)
 
+option(MPCTUNE_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ON)
+
 if(PROJECT_IS_TOP_LEVEL)
+  if(MPCTUNE_BUILD_BENCHMARKS)
+    add_subdirectory(bench)
+  endif()
   include(CTest)
   if(BUILD_TESTING)
     add_subdirectory(tests)

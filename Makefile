@@ -2,13 +2,15 @@
 #   make demo   build (Release) and tune the paper's 1->3 upshift: design, weights, check
 #   make test   build with warnings as errors and run the whole suite through ctest
 #   make test-sanitize   the same suite under address and undefined-behaviour sanitizers
+#   make bench  tuning latency, beside GNU Octave and scipy (docs/performance.md)
 
 PACKAGES := cmake ninja-build g++ pkg-config libeigen3-dev libyaml-cpp-dev libcli11-dev \
-            libgtest-dev libgmock-dev nlohmann-json3-dev coinor-libipopt-dev libnlopt-dev
+            libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev coinor-libipopt-dev \
+            libnlopt-dev
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 DEMO_OUT := build/default/demo
 
-.PHONY: all deps demo test test-sanitize clean
+.PHONY: all deps demo test test-sanitize bench clean
 all: demo
 
 deps:
@@ -37,6 +39,12 @@ test-sanitize: deps
 	cmake --preset sanitize
 	cmake --build --preset sanitize
 	ctest --preset sanitize
+
+bench: deps
+	cmake --preset default
+	cmake --build --preset default --target mpctune_bench mpctune_cli
+	./build/default/bench/mpctune_bench
+	bench/baselines.sh build/default/cli/mpctune
 
 clean:
 	rm -rf build

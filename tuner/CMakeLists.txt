@@ -1,6 +1,16 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(NLopt CONFIG REQUIRED)
+include(GNUInstallDirs)
+
+# Ipopt lives in a module of its own, loaded on first use: linking it (with MUMPS, BLAS and
+# their start-up) into every mpctune process would cost about 10 ms per run.
+add_library(mpctune_ipopt MODULE src/ipopt_module.cpp)
+target_include_directories(mpctune_ipopt PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(mpctune_ipopt PRIVATE Eigen3::Eigen PkgConfig::IPOPT)
+set_target_properties(mpctune_ipopt PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib
+  CXX_VISIBILITY_PRESET hidden)
 
 add_library(mpctune_tuner
   src/ipopt_backend.cpp
@@ -10,4 +20,9 @@ add_library(mpctune::tuner ALIAS mpctune_tuner)
 target_include_directories(mpctune_tuner
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(mpctune_tuner PUBLIC mpctune::core PRIVATE PkgConfig::IPOPT NLopt::nlopt)
+target_link_libraries(mpctune_tuner PUBLIC mpctune::core PRIVATE NLopt::nlopt ${CMAKE_DL_LIBS})
+target_compile_definitions(mpctune_tuner PRIVATE
+  MPCTUNE_IPOPT_MODULE_NAME="$<TARGET_FILE_NAME:mpctune_ipopt>"
+  MPCTUNE_IPOPT_MODULE_BUILD_DIR="${CMAKE_BINARY_DIR}/lib"
+  MPCTUNE_IPOPT_MODULE_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/mpctune")
+add_dependencies(mpctune_tuner mpctune_ipopt)

@@ -96,7 +96,7 @@ Solution solve_nlopt(const Problem& problem, const Settings& settings) {
   }
   nlopt_set_maxeval(opt, settings.max_iterations);
   nlopt_set_xtol_rel(opt, settings.tolerance);
-  nlopt_set_ftol_rel(opt, settings.tolerance * 1e-3);
+  nlopt_set_ftol_rel(opt, settings.tolerance * 1e-1);
   std::vector<double> x(problem.x0.data(), problem.x0.data() + n);
   double f = 0.0;
   const nlopt_result result = nlopt_optimize(opt, x.data(), &f);
