@@ -60,6 +60,23 @@ TEST(Tuner, PaperPolesAtNp6BothBackendsAgreeOnTheCentre) {
   }
 }
 
+// The same centre computed independently by GNU Octave (c2d, acker, sqp, then Newton on the
+// dual): tests/reference/generate_centre_reference.m. Ipopt lands on it to 1e-12, NLopt's
+// SLSQP to 1e-6 (it stops with a KKT residual near 3e-8).
+#include "reference/octave_centre.inc"
+
+TEST(Tuner, CentreAgreesWithOctave) {
+  const Design d = paper_design();
+  for (TunerBackend b : kBackends) {
+    const TunerResult t = tune_weights(d, 6, 1, options(b));
+    ASSERT_EQ(t.status, TunerStatus::kExact);
+    for (Eigen::Index i = 0; i < 6; ++i) {
+      EXPECT_NEAR(t.check.q(i) / kOctaveCentreQ[i], 1.0, b == TunerBackend::kIpopt ? 1e-12 : 1e-6)
+          << to_string(b) << " q" << i + 1;
+    }
+  }
+}
+
 // Table 2 divided by its R is the centre but for q3, which is ten times larger: the printed
 // 0.110 reads as a slip for 0.0110 (docs/theory.md §8). With q3 = 0.0110 the table's weights
 // give poles within 2e-4 of the printed ones.
