@@ -32,7 +32,7 @@ install-missing:
 
 demo: deps
 	cmake --preset default
-	cmake --build --preset default
+	cmake --build --preset default --target mpctune_cli
 	mkdir -p $(DEMO_OUT)
 	./build/default/cli/mpctune tune examples/hdct_1to3_upshift.yaml --json $(DEMO_OUT)/hdct_1to3_upshift.json
 	@echo "JSON report: $(DEMO_OUT)/hdct_1to3_upshift.json"

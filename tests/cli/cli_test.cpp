@@ -37,11 +37,12 @@ fs::path scratch_dir() {
   return dir;
 }
 
-/// Runs mpctune with `args` (a shell-quoted string) from the source folder.
-RunResult mpctune(const std::string& args) {
+/// Runs mpctune with `args` (a shell-quoted string) from the source folder, with `env`
+/// (e.g. "LC_ALL=de_DE.UTF-8") added to its environment.
+RunResult mpctune(const std::string& args, const std::string& env = "") {
   static const fs::path dir = scratch_dir();
   const fs::path out = dir / "stdout", err = dir / "stderr";
-  const std::string command = "cd '" + kSource.string() + "' && '" MPCTUNE_EXE "' " + args +
+  const std::string command = "cd '" + kSource.string() + "' && env " + env + " '" MPCTUNE_EXE "' " + args +
                               " >'" + out.string() + "' 2>'" + err.string() + "'";
   const int status = std::system(command.c_str());
   RunResult r;
@@ -57,6 +58,19 @@ TEST(Cli, DesignOfThePaperExample) {
   EXPECT_NE(r.out.find("poles        0.902395 ± 0.137397i"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("verdict      pass"), std::string::npos) << r.out;
   EXPECT_TRUE(r.err.empty()) << r.err;
+}
+
+// The README shows the demo's report; it must be what the command prints.
+TEST(Cli, ReadmeShowsTheRealOutput) {
+  const std::string readme = slurp(kSource / "README.md");
+  const std::string prompt = "$ mpctune tune examples/hdct_1to3_upshift.yaml\n";
+  const std::size_t begin = readme.find(prompt);
+  ASSERT_NE(begin, std::string::npos);
+  const std::size_t end = readme.find("```", begin);
+  const std::string shown = readme.substr(begin + prompt.size(), end - begin - prompt.size());
+  const RunResult r = mpctune("tune examples/hdct_1to3_upshift.yaml");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(shown, r.out);
 }
 
 TEST(Cli, JsonHasTheKeysOfTheDesign) {
@@ -79,6 +93,14 @@ TEST(Cli, JsonFileIsWrittenAndDeterministic) {
   ASSERT_EQ(b.exit_code, 0) << b.err;
   EXPECT_EQ(slurp(dir / "a.json"), slurp(dir / "b.json"));
   EXPECT_EQ(a.out, b.out);
+}
+
+// mpctune never reads the locale: a German locale (decimal comma) changes no byte.
+TEST(Cli, OutputDoesNotDependOnTheLocale) {
+  const RunResult plain = mpctune("tune examples/hdct_1to3_upshift.yaml --json -");
+  const RunResult german = mpctune("tune examples/hdct_1to3_upshift.yaml --json -", "LC_ALL=de_DE.UTF-8 LANG=de_DE.UTF-8");
+  ASSERT_EQ(plain.exit_code, 0);
+  EXPECT_EQ(plain.out, german.out);
 }
 
 TEST(Cli, VerifyTable2ReportsTheTruthWithExit5) {

@@ -1,0 +1,97 @@
+#!/usr/bin/env bash
+# Writes docs/user_guide.md from real runs: bash docs/user_guide.sh build/ci/cli/mpctune
+set -euo pipefail
+cd "$(dirname "$0")/.."
+D=$(realpath "${1:-build/ci/cli/mpctune}")
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+sed 's/prediction_horizon: 6/prediction_horizon: 5/' examples/paper_table2.yaml > "$tmp/paper_np5.yaml"
+{
+cat <<'EOF'
+# User guide
+
+A walk through the four commands on the bundled examples. Every block below is real output of
+the commands shown, run from the repository root (regenerate: `bash docs/user_guide.sh`).
+
+## 1. Poles from a requirement
+
+Start from what the shift must do. The 1→3 upshift of the paper falls from 3058 rpm to
+1134.7 rpm (a 1923 rpm step); it must not overshoot by more than 15 % and must be within 50 rpm
+(2.6 % of the step) after 0.4 s. At a 10 ms sample time:
+
+```
+$ mpctune poles --overshoot 0.15 --settling-time 0.4 --sample-time 0.01 --band 0.026
+EOF
+"$D" poles --overshoot 0.15 --settling-time 0.4 --sample-time 0.01 --band 0.026
+cat <<'EOF'
+```
+
+`--rule damped_envelope` or `--rule classic` use the other settling rules (docs/theory.md §4).
+
+## 2. Design and tune from a config
+
+`examples/hdct_1to3_upshift.yaml` holds the same requirement with the shaft and the shift.
+`mpctune design` stops at the Ackermann gain; `mpctune tune` goes on to the weights:
+
+```
+$ mpctune tune examples/hdct_1to3_upshift.yaml
+EOF
+"$D" tune examples/hdct_1to3_upshift.yaml
+cat <<'EOF'
+```
+
+Read it from the top: the discrete plant, the poles the spec asks for, the gain that places
+them, the weights the tuner found, and the check: the MPC with those weights has exactly the
+requested poles, and its gain equals the Ackermann gain (`exact`). Exit code 0.
+
+## 3. When the horizon is too short
+
+The same poles at a prediction horizon of 5 steps cannot be produced by any diagonal weights.
+mpctune says so, shows the nearest match, and names the smallest horizon that works (here with
+the paper's printed poles: `examples/paper_table2.yaml` with `prediction_horizon: 5`). The
+first lines of the report, the same as for the design, are left out:
+
+```
+$ mpctune tune paper_np5.yaml
+EOF
+(cd "$tmp" && { "$D" tune paper_np5.yaml 2>&1 || true; } | sed -n '/^tuner/,$p'; echo "\$ echo \$?"; "$D" tune paper_np5.yaml >/dev/null 2>&1 || echo $?)
+cat <<'EOF'
+```
+
+The failure also goes to standard error, so scripts see it without parsing the report.
+
+## 4. Checking weights you already have
+
+`mpctune verify` takes the weights in the config and checks them. The paper's Table 2 (the
+report from the `mpc` line on):
+
+```
+$ mpctune verify examples/paper_table2.yaml
+EOF
+{ "$D" verify examples/paper_table2.yaml 2>&1 || true; } | sed -n '/^mpc  /,$p'
+cat <<'EOF'
+```
+
+Exit code 5: the printed weights miss the printed poles by 0.018. docs/theory.md §9 explains
+why (a misprinted third weight).
+
+## 5. JSON for scripts
+
+`--json FILE` writes the whole report as one JSON object (`--json -` to standard output,
+which then carries only the JSON). The keys are those of design.md §4: `tool.version`,
+`name`, `exit_code`, `verdict`, `plant.Ad` …, `spec.poles`, `ackermann.Kx`, `weights.Q`,
+`weights.min_prediction_horizon`, `mpc.closed_loop_poles`. Complex numbers are `[re, im]`
+pairs, matrices lists of rows. For example:
+
+```
+$ mpctune tune examples/hdct_1to3_upshift.yaml --json - | python3 -c 'import json,sys; w=json.load(sys.stdin)["weights"]; print(w["status"], w["Q"])'
+EOF
+"$D" tune examples/hdct_1to3_upshift.yaml --json - | python3 -c 'import json,sys; w=json.load(sys.stdin)["weights"]; print(w["status"], w["Q"])'
+cat <<'EOF'
+```
+
+The same input gives the same bytes, in any locale. A report file is written atomically (a
+temporary file in the same folder, then a rename), and nothing is written when the input is
+invalid (exit 2).
+EOF
+} > docs/user_guide.md
