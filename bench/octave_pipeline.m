@@ -3,18 +3,10 @@
 % Usage: octave --no-gui --quiet bench/octave_pipeline.m [runs]   (prints q and us per run)
 1;
 pkg load control
+addpath(fullfile(fileparts(mfilename('fullpath')), '..', 'tests', 'reference'));
 function [q, resid] = pipeline()
-  J = 0.0192; b = 0.0011; T = 0.01; p = [0.8971+0.1434i, 0.8971-0.1434i]; Np = 6; r = 1;
-  sys = c2d(ss(-b/J, 1/J, 1, 0), T, 'zoh');
-  Ad = sys.a; Bd = sys.b;
-  At = [Ad 0; Ad 1]; Bt = [Bd; Bd]; Ct = [0 1];
-  K = acker(At, Bt, p);
-  Sx = zeros(Np, 2); s = zeros(Np, 1);
-  for i = 1:Np
-    Sx(i, :) = Ct * At^i;
-    s(i) = Ct * At^(i-1) * Bt;
-  end
-  M = (s .* (Sx - s * K))';      % M q = r K' (eq. 15 times the denominator)
+  Np = 6; r = 1;
+  [M, K, s, Sx] = paper_matching(Np, r);   % c2d, acker, the matching equations
   beq = r * K';
   q0 = r ./ (Np * s.^2);
   q = sqp(q0, @(q) -sum(log(q)), @(q) M * q - beq, [], 1e-12 * ones(Np, 1), [], 3000, 1e-12);

@@ -21,6 +21,17 @@ double positive(YamlReader& r, const Node& map, const char* key, const std::stri
   return v;
 }
 
+/// A named choice: `parse` maps the text to a value or nullopt; `expected` lists the names.
+template <typename Parse>
+auto choice(YamlReader& r, const Node& map, const char* key, const std::string& path, Parse parse,
+            const char* expected) {
+  const Node node = YamlReader::child(map, key);
+  const std::string text = r.string(node, path);
+  const auto value = parse(text);
+  if (!value) r.fail(node, path, "'" + text + "'", expected);
+  return *value;
+}
+
 Poles read_poles(YamlReader& r, const Node& node, const std::string& path) {
   r.expect_sequence(node, path);
   Poles poles;
@@ -135,11 +146,8 @@ void read_spec(YamlReader& r, const Node& node, Config& c) {
     spec.settling_band = settling_band_from_rpm(band_rpm, step_rpm(*c.shift));
   }
   if (YamlReader::has(node, "settling_rule")) {
-    const Node rule = YamlReader::child(node, "settling_rule");
-    const std::string text = r.string(rule, "spec.settling_rule");
-    const auto parsed = settling_rule_from_string(text);
-    if (!parsed) r.fail(rule, "spec.settling_rule", "'" + text + "'", "envelope, damped_envelope or classic");
-    spec.rule = *parsed;
+    spec.rule = choice(r, node, "settling_rule", "spec.settling_rule", settling_rule_from_string,
+                       "envelope, damped_envelope or classic");
   }
   if (YamlReader::has(node, "extra_poles")) {
     c.design.extra_poles = read_poles(r, YamlReader::child(node, "extra_poles"), "spec.extra_poles");
@@ -158,18 +166,11 @@ void read_mpc(YamlReader& r, const Node& node, Config& c) {
 void read_tuner(YamlReader& r, const Node& node, Config& c) {
   r.expect_mapping(node, "tuner", {"backend", "objective", "r", "max_iterations"});
   if (YamlReader::has(node, "backend")) {
-    const Node b = YamlReader::child(node, "backend");
-    const std::string text = r.string(b, "tuner.backend");
-    const auto backend = tuner_backend_from_string(text);
-    if (!backend) r.fail(b, "tuner.backend", "'" + text + "'", "nlopt or ipopt");
-    c.tuner.backend = *backend;
+    c.tuner.backend = choice(r, node, "backend", "tuner.backend", tuner_backend_from_string, "nlopt or ipopt");
   }
   if (YamlReader::has(node, "objective")) {
-    const Node o = YamlReader::child(node, "objective");
-    const std::string text = r.string(o, "tuner.objective");
-    const auto objective = tuner_objective_from_string(text);
-    if (!objective) r.fail(o, "tuner.objective", "'" + text + "'", "balanced or residual");
-    c.tuner.objective = *objective;
+    c.tuner.objective = choice(r, node, "objective", "tuner.objective", tuner_objective_from_string,
+                               "balanced or residual");
   }
   if (YamlReader::has(node, "r")) c.tuner.r = positive(r, node, "r", "tuner.r", "");
   if (YamlReader::has(node, "max_iterations")) {

@@ -6,16 +6,9 @@
 % Regenerate from the repository root:
 %   octave --no-gui --quiet tests/reference/generate_centre_reference.m
 pkg load control
-J = 0.0192; b = 0.0011; T = 0.01; p = [0.8971+0.1434i, 0.8971-0.1434i]; Np = 6; r = 1;
-sys = c2d(ss(-b/J, 1/J, 1, 0), T, 'zoh');
-At = [sys.a 0; sys.a 1]; Bt = [sys.b; sys.b]; Ct = [0 1];
-K = acker(At, Bt, p);
-Sx = zeros(Np, 2); s = zeros(Np, 1);
-for i = 1:Np
-  Sx(i, :) = Ct * At^i;
-  s(i) = Ct * At^(i-1) * Bt;
-end
-M = (s .* (Sx - s * K))';
+addpath(fileparts(mfilename('fullpath')));
+Np = 6; r = 1;
+[M, K, s] = paper_matching(Np, r);
 [q, obj, info] = sqp(r ./ (Np * s.^2), @(q) -sum(log(q)), @(q) M * q - r * K', [], ...
                      1e-12 * ones(Np, 1), [], 3000, 1e-12);
 if info ~= 101 && !(info == 104 && max(abs(M * q - r * K.')) < 1e-14)
