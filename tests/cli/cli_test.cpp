@@ -141,6 +141,14 @@ TEST(Cli, TuneThePaperExample) {
   }
 }
 
+// A third-order model given as A, B, C, E: all four poles placed and the weights exact.
+TEST(Cli, TuneTheThirdOrderExample) {
+  const RunResult r = mpctune("tune examples/two_inertia_upshift.yaml --json -");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"order\": 3"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"status\": \"exact\""), std::string::npos) << r.out;
+}
+
 TEST(Cli, TuneWithIpopt) {
   const fs::path config = variant("hdct_1to3_upshift.yaml", "mpc:", "tuner: {backend: ipopt}\nmpc:", "ipopt.yaml");
   const RunResult r = mpctune("tune '" + config.string() + "'");
