@@ -2,10 +2,12 @@ add_library(mpctune_core
   src/ackermann.cpp
   src/design.cpp
   src/error.cpp
+  src/metrics.cpp
   src/mpc.cpp
   src/plant.cpp
   src/poles.cpp
-  src/shift.cpp)
+  src/shift.cpp
+  src/simulation.cpp)
 add_library(mpctune::core ALIAS mpctune_core)
 target_include_directories(mpctune_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

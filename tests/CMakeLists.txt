@@ -7,7 +7,8 @@ add_executable(mpctune_core_tests
   unit/octave_reference_test.cpp
   unit/paper_test.cpp
   unit/plant_test.cpp
-  unit/poles_test.cpp)
+  unit/poles_test.cpp
+  unit/simulation_test.cpp)
 target_include_directories(mpctune_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mpctune_core_tests PRIVATE mpctune::core GTest::gtest_main)
 gtest_discover_tests(mpctune_core_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,87 @@
+// Closed-loop simulation (design.md §2 "Closed-loop simulation", docs/theory.md §10): the
+// continuous plant integrated with fixed-step RK4, the torque held over each sample, and the
+// controller at the sample rate: the incremental MPC of eq. 12, optionally with the
+// disturbance observer of eq. 18, or a discrete PI baseline.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "mpctune/core/mpc.hpp"
+#include "mpctune/core/plant.hpp"
+
+namespace mpctune {
+
+struct Sine {
+  double amplitude = 0.0;     ///< [N m]
+  double frequency_hz = 0.0;  ///< [Hz]
+  double phase_rad = 0.0;     ///< [rad]
+};
+
+/// d(t) = constant + sum a sin(2 pi f t + phase) [N m], evaluated in continuous time.
+struct Disturbance {
+  double constant = 0.0;
+  std::vector<Sine> sines;
+  double at(double t_s) const;
+  /// eq. 22: d(t) = 2 sin(20 pi t + 1) + 1.5 cos(4 pi t) + 2.1866.
+  static Disturbance paper();
+};
+
+/// A discrete PI on the output error e = w - y: u_k = kp e_k + ki T sum_(j <= k) e_j.
+struct PiGains {
+  double kp = 0.0;  ///< [N m per output unit]
+  double ki = 0.0;  ///< [N m per output unit and second]
+};
+
+/// One closed-loop run.
+struct Scenario {
+  std::string name;
+  Disturbance disturbance;
+  bool observer = false;                  ///< add the disturbance observer (MPC only)
+  std::optional<double> torque_limit_Nm;  ///< |applied torque| <= limit, with anti-windup
+  double inertia_scale = 1.0;             ///< true J = scale * J (shaft plants only)
+  double damping_scale = 1.0;             ///< true b = scale * b (shaft plants only)
+  double noise_std = 0.0;                 ///< measurement noise on y, standard deviation
+  std::uint32_t noise_seed = 1;           ///< the noise is the same for the same seed
+  std::optional<PiGains> pi;              ///< the PI baseline instead of the MPC
+};
+
+/// What all scenarios of one design share.
+struct ClosedLoopSetup {
+  ContinuousPlant plant;   ///< the design model
+  std::optional<double> inertia_kgm2, damping_Nms;  ///< set for a shaft (enables mismatch)
+  DiscretePlant discrete;  ///< the design model, discretized
+  MpcGain gain;
+  std::optional<Eigen::RowVectorXd> observer_gain;  ///< L (1 x n), required by observer runs
+  double initial_output = 0.0;  ///< y at t = 0 (omega_0 for a shift) [output units]
+  double target_output = 1.0;   ///< w (omega_T for a shift)
+  double duration_s = 2.0;
+  int substeps = 20;            ///< RK4 steps per sample
+};
+
+/// Samples k = 0 .. round(duration / T) at t = kT.
+struct Trace {
+  std::vector<double> t_s;
+  std::vector<double> output;    ///< true plant output y (before measurement noise)
+  std::vector<double> target;    ///< w
+  std::vector<double> torque_Nm; ///< applied torque over [kT, (k+1)T)
+  std::vector<double> disturbance_Nm;  ///< d(kT)
+  std::vector<double> estimate_Nm;     ///< observer estimate d_hat_k (0 without an observer)
+};
+
+/// Runs one scenario. Throws Error(kInvalidInput) naming the scenario's field for a mismatch
+/// on a non-shaft plant, an observer run without a gain, observer with PI, a non-positive
+/// torque limit, scale, duration or substeps.
+Trace simulate(const ClosedLoopSetup& setup, const Scenario& scenario);
+
+/// The observer gain for a pole p of the error recursion (eq. 19): L = (1 - p) E_d^+.
+Eigen::RowVectorXd observer_gain_from_pole(const DiscretePlant& plant, double pole);
+
+/// |1 - L E_d| (eq. 21): the observer error contracts when it is below 1.
+double observer_contraction(const DiscretePlant& plant, const Eigen::RowVectorXd& L);
+
+}  // namespace mpctune

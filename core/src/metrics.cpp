@@ -1,0 +1,51 @@
+#include "mpctune/core/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "mpctune/core/error.hpp"
+
+namespace mpctune {
+namespace {
+
+/// T * the first index from which every later sample is within `tolerance` of w.
+std::optional<double> time_to_stay_within(const Trace& tr, double tolerance) {
+  std::optional<double> since;
+  for (std::size_t k = tr.output.size(); k-- > 0;) {
+    if (std::abs(tr.output[k] - tr.target[k]) > tolerance) break;
+    since = tr.t_s[k];
+  }
+  return since;
+}
+
+}  // namespace
+
+StepMetrics step_metrics(const Trace& tr, double initial_output, double band,
+                         std::optional<double> sync_tolerance) {
+  if (tr.output.empty()) throw_invalid("trace", "no samples", "a simulated trace");
+  if (!(band > 0.0 && band < 1.0)) throw_invalid("spec.settling_band", format_number(band), "a fraction in (0, 1)");
+  const double target = tr.target.back();
+  const double step = target - initial_output;
+  if (step == 0.0) throw_invalid("step", "initial = target = " + format_number(target), "a non-zero step");
+  const double sign = step > 0.0 ? 1.0 : -1.0;
+  StepMetrics m;
+  double peak = 0.0;
+  std::optional<double> t10, t90;
+  const double T = tr.t_s.size() > 1 ? tr.t_s[1] - tr.t_s[0] : 0.0;
+  for (std::size_t k = 0; k < tr.output.size(); ++k) {
+    const double y = tr.output[k];
+    peak = std::max(peak, sign * (y - target));
+    m.peak_torque_Nm = std::max(m.peak_torque_Nm, std::abs(tr.torque_Nm[k]));
+    m.iae += std::abs(tr.target[k] - y) * T;
+    const double progress = (y - initial_output) / step;
+    if (!t10 && progress >= 0.1) t10 = tr.t_s[k];
+    if (!t90 && progress >= 0.9) t90 = tr.t_s[k];
+  }
+  m.overshoot = peak / std::abs(step);
+  m.settling_time_s = time_to_stay_within(tr, band * std::abs(step));
+  if (t10 && t90) m.rise_time_s = *t90 - *t10;
+  if (sync_tolerance) m.sync_time_s = time_to_stay_within(tr, *sync_tolerance);
+  return m;
+}
+
+}  // namespace mpctune

@@ -1,0 +1,178 @@
+#include "mpctune/core/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "mpctune/core/error.hpp"
+
+namespace mpctune {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// Standard normal numbers from mt19937 by Box-Muller: mt19937 is fully specified, so the
+/// noise is the same on every standard library (std::normal_distribution is not).
+class Gaussian {
+ public:
+  explicit Gaussian(std::uint32_t seed) : state_(seed) {}
+  double next() {
+    const double u1 = (static_cast<double>(state_()) + 1.0) / 4294967297.0;  // (0, 1)
+    const double u2 = static_cast<double>(state_()) / 4294967296.0;          // [0, 1)
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
+  }
+
+ private:
+  std::mt19937 state_;
+};
+
+void require(bool ok, const std::string& field, const std::string& value, const std::string& expected) {
+  if (!ok) throw_invalid(field, value, expected);
+}
+
+/// The plant the scenario runs: the design model, or the shaft with scaled J and b.
+ContinuousPlant true_plant(const ClosedLoopSetup& s, const Scenario& sc, const std::string& where) {
+  require(std::isfinite(sc.inertia_scale) && sc.inertia_scale > 0.0, where + ".inertia_scale",
+          format_number(sc.inertia_scale), "a factor > 0");
+  require(std::isfinite(sc.damping_scale) && sc.damping_scale >= 0.0, where + ".damping_scale",
+          format_number(sc.damping_scale), "a factor >= 0");
+  if (sc.inertia_scale == 1.0 && sc.damping_scale == 1.0) return s.plant;
+  require(s.inertia_kgm2.has_value(), where + ".inertia_scale",
+          "a mismatch on a model given as A, B, C, E", "a shaft plant (inertia, damping)");
+  return make_shaft(*s.inertia_kgm2 * sc.inertia_scale, *s.damping_Nms * sc.damping_scale);
+}
+
+}  // namespace
+
+double Disturbance::at(double t_s) const {
+  double d = constant;
+  for (const Sine& s : sines) d += s.amplitude * std::sin(2.0 * kPi * s.frequency_hz * t_s + s.phase_rad);
+  return d;
+}
+
+Disturbance Disturbance::paper() {
+  Disturbance d;
+  d.constant = 2.1866;
+  d.sines = {{2.0, 10.0, 1.0}, {1.5, 2.0, kPi / 2.0}};  // 1.5 cos(4 pi t) = 1.5 sin(4 pi t + pi/2)
+  return d;
+}
+
+Eigen::RowVectorXd observer_gain_from_pole(const DiscretePlant& plant, double pole) {
+  const double e2 = plant.Ed.squaredNorm();
+  if (!(e2 > 0.0)) throw_invalid("observer.pole", format_number(pole), "a plant whose E_d is not zero");
+  return (1.0 - pole) * plant.Ed.transpose() / e2;
+}
+
+double observer_contraction(const DiscretePlant& plant, const Eigen::RowVectorXd& L) {
+  return std::abs(1.0 - L.dot(plant.Ed));
+}
+
+Trace simulate(const ClosedLoopSetup& s, const Scenario& sc) {
+  const std::string where = "simulation.scenarios." + sc.name;
+  const double T = s.discrete.sample_time_s;
+  require(std::isfinite(s.duration_s) && s.duration_s >= T, "simulation.duration_s",
+          format_number(s.duration_s), "a duration of at least one sample time [s]");
+  require(s.substeps >= 1 && s.substeps <= 10000, "simulation.substeps", std::to_string(s.substeps),
+          "an integer in [1, 10000]");
+  if (sc.torque_limit_Nm) {
+    require(std::isfinite(*sc.torque_limit_Nm) && *sc.torque_limit_Nm > 0.0, where + ".torque_limit_Nm",
+            format_number(*sc.torque_limit_Nm), "a limit > 0 [N m]");
+  }
+  require(std::isfinite(sc.noise_std) && sc.noise_std >= 0.0, where + ".noise_std",
+          format_number(sc.noise_std), "a standard deviation >= 0");
+  require(!(sc.observer && sc.pi), where + ".observer", "true with a PI controller",
+          "the observer with the MPC only");
+  require(!sc.observer || s.observer_gain.has_value(), where + ".observer", "true",
+          "an observer: section (gain or pole) for the observer to run");
+  if (sc.pi) {
+    require(std::isfinite(sc.pi->kp) && std::isfinite(sc.pi->ki), where + ".controller.pi",
+            "kp " + format_number(sc.pi->kp) + ", ki " + format_number(sc.pi->ki), "finite gains");
+  }
+  const ContinuousPlant plant = true_plant(s, sc, where);
+  const Eigen::Index n = plant.A.rows();
+
+  // Start in steady state at the initial output: [A B; C 0] [x; u] = [0; y0].
+  Eigen::MatrixXd steady = Eigen::MatrixXd::Zero(n + 1, n + 1);
+  steady.topLeftCorner(n, n) = plant.A;
+  steady.topRightCorner(n, 1) = plant.B;
+  steady.bottomLeftCorner(1, n) = plant.C;
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n + 1);
+  rhs(n) = s.initial_output;
+  Eigen::VectorXd x = steady.colPivHouseholderQr().solve(rhs).head(n);
+
+  const Eigen::VectorXd C_pinv = s.plant.C.transpose() / s.plant.C.squaredNorm();
+  const double bd2 = s.discrete.Bd.squaredNorm();
+  const double compensation = bd2 > 0.0 ? s.discrete.Bd.dot(s.discrete.Ed) / bd2 : 0.0;  // B_d^+ E_d
+  const int samples = static_cast<int>(std::lround(s.duration_s / T));
+  const double w = s.target_output;
+  const double h = T / s.substeps;
+  Gaussian noise(sc.noise_seed);
+
+  Trace tr;
+  Eigen::VectorXd x_meas_prev;
+  double u = 0.0;         // the incremental law's own output, u_(k-1) = 0 at the start
+  double integral = 0.0;  // PI
+  double z = 0.0;         // observer state
+  for (int k = 0; k <= samples; ++k) {
+    const double t = k * T;
+    const double y = plant.C.dot(x);
+    const double y_meas = y + (sc.noise_std > 0.0 ? sc.noise_std * noise.next() : 0.0);
+    const Eigen::VectorXd x_meas = x + C_pinv * (y_meas - y);
+    if (k == 0) {
+      x_meas_prev = x_meas;  // x_(-1) = x_0
+      if (s.observer_gain) z = s.observer_gain->dot(x_meas);  // z_0 = L x_0
+    }
+    double applied = 0.0, d_hat = 0.0;
+    if (sc.pi) {
+      const double e = w - y_meas;
+      const double candidate = integral + e * T;
+      applied = sc.pi->kp * e + sc.pi->ki * candidate;
+      if (sc.torque_limit_Nm && std::abs(applied) > *sc.torque_limit_Nm) {
+        applied = std::clamp(applied, -*sc.torque_limit_Nm, *sc.torque_limit_Nm);  // hold the integral
+      } else {
+        integral = candidate;
+      }
+    } else {
+      Eigen::VectorXd xt(n + 1);
+      xt << x_meas - x_meas_prev, y_meas;
+      u += s.gain.Ky * w - s.gain.Kx.dot(xt);  // eq. 12
+      if (sc.observer) d_hat = s.observer_gain->dot(x_meas) - z;
+      applied = u - compensation * d_hat;
+      if (sc.torque_limit_Nm && std::abs(applied) > *sc.torque_limit_Nm) {
+        applied = std::clamp(applied, -*sc.torque_limit_Nm, *sc.torque_limit_Nm);
+        u = applied + compensation * d_hat;  // anti-windup: the integrator follows the clip
+      }
+      if (sc.observer) {  // eq. 18, with the applied torque as its u_k
+        z += s.observer_gain->dot(s.discrete.Ad * x_meas + s.discrete.Bd * applied +
+                                  s.discrete.Ed * d_hat) -
+             s.observer_gain->dot(x_meas);
+      }
+    }
+    tr.t_s.push_back(t);
+    tr.output.push_back(y);
+    tr.target.push_back(w);
+    tr.torque_Nm.push_back(applied);
+    tr.disturbance_Nm.push_back(sc.disturbance.at(t));
+    tr.estimate_Nm.push_back(d_hat);
+    x_meas_prev = x_meas;
+    if (k == samples) break;
+    // RK4 over [t, t + T] with the torque held and d(t) in continuous time.
+    auto f = [&](double tau, const Eigen::VectorXd& state) {
+      return (plant.A * state + plant.B * applied + plant.E * sc.disturbance.at(tau)).eval();
+    };
+    for (int j = 0; j < s.substeps; ++j) {
+      const double tau = t + j * h;
+      const Eigen::VectorXd k1 = f(tau, x);
+      const Eigen::VectorXd k2 = f(tau + h / 2, x + h / 2 * k1);
+      const Eigen::VectorXd k3 = f(tau + h / 2, x + h / 2 * k2);
+      const Eigen::VectorXd k4 = f(tau + h, x + h * k3);
+      x += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+    }
+    if (!x.allFinite()) {
+      throw_infeasible("scenario " + sc.name + ": the closed loop diverged at t = " + format_number(t) + " s");
+    }
+  }
+  return tr;
+}
+
+}  // namespace mpctune
