@@ -1,6 +1,7 @@
 #include "config.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include "mpctune/core/error.hpp"
@@ -30,6 +31,122 @@ auto choice(YamlReader& r, const Node& map, const char* key, const std::string& 
   const auto value = parse(text);
   if (!value) r.fail(node, path, "'" + text + "'", expected);
   return *value;
+}
+
+double non_negative(YamlReader& r, const Node& map, const char* key, const std::string& path) {
+  const double v = r.number(YamlReader::child(map, key), path);
+  if (!(v >= 0.0)) r.fail(YamlReader::child(map, key), path, format_number(v), "a value >= 0");
+  return v;
+}
+
+/// An observer gain L: a number (first-order plants) or a list of n numbers.
+Eigen::RowVectorXd read_gain(YamlReader& r, const Node& g, const std::string& path) {
+  const std::vector<double> values = g.IsSequence() ? r.number_list(g, path) : std::vector<double>{r.number(g, path)};
+  return Eigen::Map<const Eigen::RowVectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+}
+
+void read_observer(YamlReader& r, const Node& node, Config& c) {
+  r.expect_mapping(node, "observer", {"gain", "pole"});
+  const bool gain = YamlReader::has(node, "gain"), pole = YamlReader::has(node, "pole");
+  if (gain == pole) {
+    r.fail(node, "observer", gain ? "both gain and pole" : "neither gain nor pole",
+           "observer.gain (L) or observer.pole (the pole of the error recursion, eq. 19)");
+  }
+  if (pole) {
+    c.observer_pole = r.number(YamlReader::child(node, "pole"), "observer.pole");
+    return;
+  }
+  c.observer_gain = read_gain(r, YamlReader::child(node, "gain"), "observer.gain");
+}
+
+Disturbance read_disturbance(YamlReader& r, const Node& node, const std::string& path) {
+  if (node.IsScalar()) {
+    const std::string text = r.string(node, path);
+    if (text == "paper") return Disturbance::paper();
+    if (text == "none") return Disturbance{};
+    r.fail(node, path, "'" + text + "'", "paper, none, or a mapping with constant and sines");
+  }
+  r.expect_mapping(node, path, {"constant", "sines"});
+  Disturbance d;
+  if (YamlReader::has(node, "constant")) d.constant = r.number(YamlReader::child(node, "constant"), path + ".constant");
+  if (YamlReader::has(node, "sines")) {
+    const Node list = YamlReader::child(node, "sines");
+    r.expect_sequence(list, path + ".sines");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string at = index_path(path + ".sines", i);
+      r.expect_mapping(list[i], at, {"amplitude", "frequency_hz", "phase_rad"});
+      Sine sine;
+      sine.amplitude = r.number(YamlReader::child(list[i], "amplitude"), at + ".amplitude");
+      sine.frequency_hz = r.number(YamlReader::child(list[i], "frequency_hz"), at + ".frequency_hz");
+      if (YamlReader::has(list[i], "phase_rad")) sine.phase_rad = r.number(YamlReader::child(list[i], "phase_rad"), at + ".phase_rad");
+      d.sines.push_back(sine);
+    }
+  }
+  return d;
+}
+
+Scenario read_scenario(YamlReader& r, const Node& node, const std::string& at) {
+  r.expect_mapping(node, at, {"name", "disturbance", "observer", "observer_gain", "torque_limit_Nm", "inertia_scale",
+                              "damping_scale", "noise_std", "noise_seed", "controller"});
+  Scenario s;
+  const Node name = YamlReader::child(node, "name");
+  s.name = r.string(name, at + ".name");
+  const bool plain = !s.name.empty() && std::all_of(s.name.begin(), s.name.end(), [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
+  });
+  if (!plain) r.fail(name, at + ".name", "'" + s.name + "'", "letters, digits, _ and - only (it names CSV rows)");
+  const std::string p = "simulation.scenarios." + s.name;
+  if (YamlReader::has(node, "disturbance")) s.disturbance = read_disturbance(r, YamlReader::child(node, "disturbance"), p + ".disturbance");
+  if (YamlReader::has(node, "observer")) s.observer = r.boolean(YamlReader::child(node, "observer"), p + ".observer");
+  if (YamlReader::has(node, "observer_gain")) {
+    s.observer_gain = read_gain(r, YamlReader::child(node, "observer_gain"), p + ".observer_gain");
+    s.observer = true;
+  }
+  if (YamlReader::has(node, "torque_limit_Nm")) s.torque_limit_Nm = positive(r, node, "torque_limit_Nm", p + ".torque_limit_Nm", " [N m]");
+  if (YamlReader::has(node, "inertia_scale")) s.inertia_scale = positive(r, node, "inertia_scale", p + ".inertia_scale", "");
+  if (YamlReader::has(node, "damping_scale")) s.damping_scale = non_negative(r, node, "damping_scale", p + ".damping_scale");
+  if (YamlReader::has(node, "noise_std")) s.noise_std = non_negative(r, node, "noise_std", p + ".noise_std");
+  if (YamlReader::has(node, "noise_seed")) {
+    const int seed = r.integer(YamlReader::child(node, "noise_seed"), p + ".noise_seed");
+    if (seed < 0) r.fail(YamlReader::child(node, "noise_seed"), p + ".noise_seed", std::to_string(seed), "an integer >= 0");
+    s.noise_seed = static_cast<std::uint32_t>(seed);
+  }
+  if (YamlReader::has(node, "controller")) {
+    const Node ctrl = YamlReader::child(node, "controller");
+    if (ctrl.IsScalar()) {
+      const std::string text = r.string(ctrl, p + ".controller");
+      if (text != "mpc") r.fail(ctrl, p + ".controller", "'" + text + "'", "mpc, or {pi: {kp: ..., ki: ...}}");
+    } else {
+      r.expect_mapping(ctrl, p + ".controller", {"pi"});
+      const Node pi = YamlReader::child(ctrl, "pi");
+      r.expect_mapping(pi, p + ".controller.pi", {"kp", "ki"});
+      s.pi = PiGains{r.number(YamlReader::child(pi, "kp"), p + ".controller.pi.kp"),
+                     r.number(YamlReader::child(pi, "ki"), p + ".controller.pi.ki")};
+    }
+  }
+  return s;
+}
+
+void read_simulation(YamlReader& r, const Node& node, Config& c) {
+  r.expect_mapping(node, "simulation", {"duration_s", "substeps", "scenarios"});
+  if (YamlReader::has(node, "duration_s")) c.duration_s = positive(r, node, "duration_s", "simulation.duration_s", " [s]");
+  if (YamlReader::has(node, "substeps")) {
+    const Node n = YamlReader::child(node, "substeps");
+    c.substeps = r.integer(n, "simulation.substeps");
+    if (c.substeps < 1 || c.substeps > 10000) r.fail(n, "simulation.substeps", std::to_string(c.substeps), "an integer in [1, 10000]");
+  }
+  if (YamlReader::has(node, "scenarios")) {
+    const Node list = YamlReader::child(node, "scenarios");
+    r.expect_sequence(list, "simulation.scenarios");
+    if (list.size() == 0) r.fail(list, "simulation.scenarios", "an empty list", "at least one scenario");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      Scenario s = read_scenario(r, list[i], index_path("simulation.scenarios", i));
+      for (const Scenario& other : c.scenarios) {
+        if (other.name == s.name) r.fail(list[i], index_path("simulation.scenarios", i) + ".name", "'" + s.name + "' again", "unique scenario names");
+      }
+      c.scenarios.push_back(s);
+    }
+  }
 }
 
 Poles read_poles(YamlReader& r, const Node& node, const std::string& path) {
@@ -222,7 +339,8 @@ bool is_c_identifier(const std::string& s) {
 
 Config parse_config(const std::string& text, YamlReader& r) {
   const Node root = r.parse(text);
-  r.expect_mapping(root, "", {"name", "plant", "spec", "mpc", "tuner", "weights", "verify", "shift"});
+  r.expect_mapping(root, "", {"name", "plant", "spec", "mpc", "tuner", "weights", "verify", "shift",
+                              "observer", "step", "simulation"});
   Config c;
   const Node name = YamlReader::child(root, "name");
   c.name = r.string(name, "name");
@@ -239,12 +357,57 @@ Config parse_config(const std::string& text, YamlReader& r) {
   if (YamlReader::has(root, "weights")) read_weights(r, YamlReader::child(root, "weights"), c);
   if (YamlReader::has(root, "verify")) {
     const Node v = YamlReader::child(root, "verify");
-    r.expect_mapping(v, "verify", {"pole_tolerance"});
+    r.expect_mapping(v, "verify", {"pole_tolerance", "overshoot_tolerance", "settling_tolerance_s"});
     if (YamlReader::has(v, "pole_tolerance")) {
       c.pole_tolerance = positive(r, v, "pole_tolerance", "verify.pole_tolerance", "");
     }
+    if (YamlReader::has(v, "overshoot_tolerance")) {
+      c.overshoot_tolerance = non_negative(r, v, "overshoot_tolerance", "verify.overshoot_tolerance");
+    }
+    if (YamlReader::has(v, "settling_tolerance_s")) {
+      c.settling_tolerance_s = non_negative(r, v, "settling_tolerance_s", "verify.settling_tolerance_s");
+    }
   }
+  if (YamlReader::has(root, "observer")) read_observer(r, YamlReader::child(root, "observer"), c);
+  if (YamlReader::has(root, "step")) {
+    const Node st = YamlReader::child(root, "step");
+    r.expect_mapping(st, "step", {"initial", "target"});
+    if (c.shift) r.fail_at("step", "step: got it together with shift:; expected one of the two (a shift sets the step)");
+    c.step_initial = YamlReader::has(st, "initial") ? r.number(YamlReader::child(st, "initial"), "step.initial") : 0.0;
+    c.step_target = YamlReader::has(st, "target") ? r.number(YamlReader::child(st, "target"), "step.target") : 1.0;
+    if (*c.step_initial == *c.step_target) {
+      r.fail(YamlReader::child(st, "target"), "step.target", format_number(*c.step_target),
+             "a target different from step.initial");
+    }
+  }
+  if (YamlReader::has(root, "simulation")) read_simulation(r, YamlReader::child(root, "simulation"), c);
   return c;
+}
+
+std::vector<Scenario> scenarios_to_run(const Config& c) {
+  std::vector<Scenario> list = c.scenarios;
+  if (list.empty()) {
+    Scenario nominal, disturbed, compensated;
+    nominal.name = "nominal";
+    disturbed.name = "disturbed";
+    disturbed.disturbance = Disturbance::paper();
+    list = {nominal, disturbed};
+    if (c.observer_gain || c.observer_pole) {
+      compensated.name = "compensated";
+      compensated.disturbance = Disturbance::paper();
+      compensated.observer = true;
+      list.push_back(compensated);
+    }
+  }
+  const auto nominal = std::find_if(list.begin(), list.end(), [](const Scenario& s) { return s.name == "nominal"; });
+  if (nominal == list.end()) {
+    Scenario s;
+    s.name = "nominal";
+    list.insert(list.begin(), s);
+  } else {
+    std::rotate(list.begin(), nominal, nominal + 1);
+  }
+  return list;
 }
 
 Error locate(const Error& error, const YamlReader& reader) {

@@ -9,6 +9,7 @@
 #include "mpctune/core/design.hpp"
 #include "mpctune/core/error.hpp"
 #include "mpctune/core/shift.hpp"
+#include "mpctune/core/simulation.hpp"
 #include "mpctune/tuner/tuner.hpp"
 #include "yaml_reader.hpp"
 
@@ -32,7 +33,20 @@ struct Config {
   std::optional<Eigen::VectorXd> weights_r;  ///< Nc entries (a scalar R is r I)
   double pole_tolerance = 1.0e-3;
   TunerOptions tuner;  ///< the tuner: section (defaults: nlopt, balanced, r = 1)
+  double overshoot_tolerance = 0.005;          ///< verify.overshoot_tolerance
+  std::optional<double> settling_tolerance_s;  ///< verify.settling_tolerance_s (default: T)
+  std::optional<Eigen::RowVectorXd> observer_gain;  ///< observer.gain (n entries)
+  std::optional<double> observer_pole;              ///< observer.pole
+  std::optional<double> step_initial, step_target;  ///< step: (models without a shift)
+  double duration_s = 2.0;                          ///< simulation.duration_s
+  int substeps = 20;                                ///< simulation.substeps
+  std::vector<Scenario> scenarios;                  ///< simulation.scenarios (see defaults)
 };
+
+/// The scenarios to run: the configured ones, or nominal, the paper's disturbance, and (with
+/// an observer section) the paper's disturbance with the observer. A scenario named "nominal"
+/// always comes first; it decides the verdict.
+std::vector<Scenario> scenarios_to_run(const Config& config);
 
 /// Reads `text` as the config in `file` (the name used in messages). Throws Error of kind
 /// kInvalidInput with "file:line: key: got ...; expected ..." for any problem.

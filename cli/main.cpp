@@ -8,6 +8,7 @@
 #include "config.hpp"
 #include "mpctune/core/error.hpp"
 #include "output.hpp"
+#include "plot.hpp"
 #include "report.hpp"
 #include "version.hpp"
 
@@ -27,6 +28,8 @@ enum ExitCode : int {
 struct Options {
   std::string config;
   std::string json;  // "" = none, "-" = stdout
+  std::string csv;   // sim
+  std::string plot;  // sim: .svg or .png
   // poles
   std::string overshoot, settling_time, sample_time, band = "0.02", rule = "envelope";
 };
@@ -48,7 +51,7 @@ std::string read_config_file(const std::string& path) {
   return text;
 }
 
-/// design and verify: config -> design -> (MPC) -> verdict.
+/// design, tune, verify and sim: config -> design -> (weights, MPC) -> closed loop -> verdict.
 void run_config_command(const Options& o, Report& report) {
   report.config_file = o.config;
   YamlReader reader(o.config);
@@ -60,6 +63,9 @@ void run_config_command(const Options& o, Report& report) {
     if (report.command == "verify" && !c.weights_q) {
       reader.fail_at("weights", "weights: got nothing (the key is missing); expected weights.Q "
                                 "and weights.R (and mpc:) for verify to check");
+    }
+    if (report.command == "sim" && c.weights_q && !c.prediction_horizon) {
+      reader.fail_at("weights", "weights: got weights without mpc:; expected mpc.prediction_horizon");
     }
     if (report.command == "tune" && !c.prediction_horizon) {
       reader.fail_at("mpc", "mpc: got nothing (the key is missing); expected "
@@ -75,6 +81,7 @@ void run_config_command(const Options& o, Report& report) {
     }
     report.second_order = report.design->second_order;
     report.poles = report.design->requested_poles;
+    validate_closed_loop(c, *report.design);
     if (c.prediction_horizon) {
       make_prediction(report.design->model, *c.prediction_horizon, c.control_horizon);
     }
@@ -93,17 +100,29 @@ void run_config_command(const Options& o, Report& report) {
     report.failure = report.tuning->message;
     return;
   }
-  if (report.command == "tune" && !(report.mpc->pole_distance <= report.config->pole_tolerance)) {
-    report.exit_code = kVerificationFailed;
-    report.failure = "the tuned MPC's closed-loop poles miss the requested poles by " +
-                     fmt(report.mpc->pole_distance, 3) + " (verify.pole_tolerance " +
-                     fmt(report.config->pole_tolerance, 3) + ")";
-  }
-  if (report.command == "verify" && !(report.mpc->pole_distance <= report.config->pole_tolerance)) {
+  if (report.command == "design") return;
+  const bool judged = report.command != "sim";  // sim runs the scenarios alone, no verdict
+  if (judged && report.mpc && !(report.mpc->pole_distance <= report.config->pole_tolerance)) {
     report.exit_code = kVerificationFailed;
     report.failure = "the MPC's closed-loop poles miss the requested poles by " +
                      fmt(report.mpc->pole_distance, 3) + " (verify.pole_tolerance " +
                      fmt(report.config->pole_tolerance, 3) + ")";
+  }
+  // The closed loop: the MPC's gain, or for sim without weights the Ackermann gain (which an
+  // exact MPC reproduces).
+  const MpcGain gain = report.mpc ? report.mpc->gain
+                                  : MpcGain{report.design->ackermann.K, report.design->ackermann.Ky};
+  try {
+    report.closed_loop = run_closed_loop(*report.config, *report.design, gain);
+  } catch (const Error& e) {
+    if (e.kind() != ErrorKind::kInfeasible) throw locate(e, reader);
+    report.exit_code = kVerificationFailed;
+    report.failure = e.what();
+    return;
+  }
+  if (judged && report.failure.empty() && !report.closed_loop->failure.empty()) {
+    report.exit_code = kVerificationFailed;
+    report.failure = report.closed_loop->failure;
   }
 }
 
@@ -143,6 +162,8 @@ void run_poles_command(const Options& o, Report& report) {
 void emit(const Options& o, const Report& report) {
   if (o.json != "-") std::cout << to_text(report) << std::flush;
   if (!o.json.empty()) write_output(o.json, to_json(report).dump(2) + "\n");
+  if (!o.csv.empty() && report.closed_loop) write_output(o.csv, to_csv(*report.closed_loop));
+  if (!o.plot.empty() && report.closed_loop) write_plot(o.plot, *report.closed_loop);
   if (!report.failure.empty()) std::cerr << "mpctune: fail: " << report.failure << "\n";
 }
 
@@ -157,6 +178,10 @@ int run(int argc, char** argv) {
   };
   add_common(app.add_subcommand("design", "plant, discrete plant, poles and Ackermann gain"), true);
   add_common(app.add_subcommand("tune", "design, then the weights Q and R that reproduce the gain"), true);
+  CLI::App* sim = app.add_subcommand("sim", "closed-loop scenarios with the config's weights (or the Ackermann gain)");
+  add_common(sim, true);
+  sim->add_option("--csv", o.csv, "write the traces as CSV to FILE (- for stdout)");
+  sim->add_option("--plot", o.plot, "draw the traces to FILE.svg or FILE.png");
   add_common(app.add_subcommand("verify", "MPC gain of the config's weights vs the spec's poles"), true);
   CLI::App* poles = app.add_subcommand("poles", "discrete poles of a transient spec (no config)");
   poles->add_option("--overshoot", o.overshoot, "maximum overshoot, a fraction in [0, 1)")->required();

@@ -72,16 +72,6 @@ void line(std::string& out, const char* label, const std::string& text) {
 
 }  // namespace
 
-std::string fmt(double value, int digits) {
-  if (std::isnan(value)) return "nan";
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  if (value == 0.0) value = 0.0;  // no "-0"
-  std::array<char, 64> buffer{};
-  const auto r = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value,
-                               std::chars_format::general, digits);
-  return std::string(buffer.data(), r.ptr);
-}
-
 Json to_json(const Report& r) {
   Json j;
   j["tool"] = {{"name", "mpctune"}, {"version", MPCTUNE_VERSION}};
@@ -177,6 +167,25 @@ Json to_json(const Report& r) {
                 {"pole_tolerance", r.config ? Json(r.config->pole_tolerance) : Json(nullptr)}};
   }
   j["simulation"] = nullptr;
+  if (r.closed_loop) {
+    const ClosedLoopReport& cl = *r.closed_loop;
+    Json scenarios = Json::array();
+    for (const ScenarioResult& s : cl.scenarios) {
+      const StepMetrics& m = s.metrics;
+      scenarios.push_back({{"name", s.scenario.name}, {"overshoot", m.overshoot},
+                           {"settling_time_s", optional_json(m.settling_time_s)},
+                           {"rise_time_s", optional_json(m.rise_time_s)},
+                           {"peak_torque_Nm", m.peak_torque_Nm}, {"iae", m.iae},
+                           {"sync_time_s", optional_json(m.sync_time_s)},
+                           {"ripple", m.ripple},
+                           {"eq20_bound_Nm", optional_json(s.eq20_bound_Nm)},
+                           {"pass", s.meets_spec}});
+    }
+    j["simulation"] = {{"units", cl.units},
+                       {"observer_gain", cl.observer_gain ? vector_json(*cl.observer_gain) : Json(nullptr)},
+                       {"observer_contraction", optional_json(cl.observer_contraction)},
+                       {"scenarios", scenarios}};
+  }
   return j;
 }
 
@@ -253,6 +262,27 @@ std::string to_text(const Report& r) {
                            fmt(r.config ? r.config->pole_tolerance : 0.0, 3) + ")");
     line(out, "", "gain residual ||Kx - K||_inf = " + fmt(m.gain_residual, 3) +
                       (m.exact() ? " (an exact match)" : " (not an exact match)"));
+  }
+  if (r.closed_loop) {
+    const ClosedLoopReport& cl = *r.closed_loop;
+    if (cl.observer_gain) {
+      line(out, "observer", "L = " + vector_text(*cl.observer_gain) + ", |1 - L Ed| = " +
+                                fmt(*cl.observer_contraction, 4) + " (stable below 1, eq. 21)");
+    }
+    const std::string speed = cl.units == "rpm" ? " rpm s" : " s";
+    const char* label = "simulation";
+    for (const ScenarioResult& s : cl.scenarios) {
+      const StepMetrics& m = s.metrics;
+      std::string text = s.scenario.name + ": overshoot " + fmt(m.overshoot, 4) + ", settling " +
+                         (m.settling_time_s ? fmt(*m.settling_time_s, 4) + " s" : std::string("never")) +
+                         ", rise " + (m.rise_time_s ? fmt(*m.rise_time_s, 3) + " s" : std::string("never")) +
+                         ", peak " + fmt(m.peak_torque_Nm, 4) + " N m, IAE " + fmt(m.iae, 4) + speed;
+      if (m.sync_time_s) text += ", in sync from " + fmt(*m.sync_time_s, 4) + " s";
+      text += ", ripple " + fmt(m.ripple, 3) + (cl.units == "rpm" ? " rpm" : "");
+      if (s.eq20_bound_Nm) text += ", eq. 20 bound " + fmt(*s.eq20_bound_Nm, 3) + " N m";
+      line(out, label, text);
+      label = "";
+    }
   }
   out += "\n";
   line(out, "verdict", r.failure.empty() ? "pass" : "fail (exit " + std::to_string(r.exit_code) +

@@ -6,14 +6,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "closed_loop.hpp"
 #include "config.hpp"
+#include "format.hpp"
 #include "mpctune/core/design.hpp"
 #include "mpctune/tuner/tuner.hpp"
 
 namespace mpctune::cli {
 
 struct Report {
-  std::string command;                 ///< design | tune | verify | poles
+  std::string command;                 ///< design | tune | verify | sim | poles
   std::string config_file;             ///< as given on the command line ("" for poles)
   std::optional<Config> config;
   std::optional<TransientSpec> spec;   ///< the transient spec used (poles command, or config)
@@ -23,14 +25,12 @@ struct Report {
   std::optional<Design> design;
   std::optional<MpcCheck> mpc;         ///< verify: the config's weights; tune: the tuner's
   std::optional<TunerResult> tuning;   ///< tune only
+  std::optional<ClosedLoopReport> closed_loop;  ///< tune, verify and sim
   int exit_code = 0;
   std::string failure;                 ///< why the verdict is "fail" (empty on pass)
 };
 
 nlohmann::ordered_json to_json(const Report& report);
 std::string to_text(const Report& report);
-
-/// Human-readable number: `digits` significant digits, locale-free (std::to_chars).
-std::string fmt(double value, int digits = 6);
 
 }  // namespace mpctune::cli

@@ -186,7 +186,10 @@ void YamlReader::expect_mapping(const YAML::Node& node, const std::string& path,
       std::string hint;
       std::size_t best = 3;
       for (const char* a : allowed) {
-        const std::size_t d = edit_distance(name, a);
+        const std::string candidate = a;
+        // A prefix counts as close whatever its length (torque_limit for torque_limit_Nm).
+        const bool prefix = name.size() >= 3 && (candidate.rfind(name, 0) == 0 || name.rfind(candidate, 0) == 0);
+        const std::size_t d = prefix ? 1 : edit_distance(name, candidate);
         if (d < best) {
           best = d;
           hint = std::string(" (did you mean '") + a + "'?)";
@@ -244,6 +247,14 @@ int YamlReader::integer(const YAML::Node& node, const std::string& path) {
     fail(node, path, "'" + text + "' (too large)", what);
   }
   return static_cast<int>(value);
+}
+
+bool YamlReader::boolean(const YAML::Node& node, const std::string& path) {
+  const char* what = "true or false";
+  const std::string text = scalar_text(node, path, what);
+  if (text == "true") return true;
+  if (text == "false") return false;
+  fail(node, path, "'" + text + "'", what);
 }
 
 std::string YamlReader::string(const YAML::Node& node, const std::string& path) {

@@ -34,6 +34,8 @@ class YamlReader {
   double number(const YAML::Node& node, const std::string& path);
   /// A plain decimal integer within int range.
   int integer(const YAML::Node& node, const std::string& path);
+  /// true or false, plain (not yes/no/on/off, which YAML 1.1 also reads as booleans).
+  bool boolean(const YAML::Node& node, const std::string& path);
   /// A plain or quoted string scalar.
   std::string string(const YAML::Node& node, const std::string& path);
   /// A list of numbers (records the line of every element as path[i]).

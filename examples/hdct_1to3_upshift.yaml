@@ -19,3 +19,11 @@ spec:
 mpc:
   prediction_horizon: 6
   control_horizon: 1
+observer:
+  gain: 2.0                # L; eq. 21 needs 0 < L < 2/E_d = 3.84
+simulation:
+  duration_s: 2.0
+  scenarios:
+    - {name: nominal}                                        # Fig. 4
+    - {name: disturbed, disturbance: paper}                  # eq. 22, MPC alone
+    - {name: compensated, disturbance: paper, observer: true}  # Fig. 5, L = 2

@@ -42,6 +42,14 @@ StepMetrics step_metrics(const Trace& tr, double initial_output, double band,
     if (!t90 && progress >= 0.9) t90 = tr.t_s[k];
   }
   m.overshoot = peak / std::abs(step);
+  const double half = tr.t_s.back() / 2;
+  double lo = HUGE_VAL, hi = -HUGE_VAL;
+  for (std::size_t k = 0; k < tr.output.size(); ++k) {
+    if (tr.t_s[k] < half) continue;
+    lo = std::min(lo, tr.output[k]);
+    hi = std::max(hi, tr.output[k]);
+  }
+  m.ripple = hi - lo;
   m.settling_time_s = time_to_stay_within(tr, band * std::abs(step));
   if (t10 && t90) m.rise_time_s = *t90 - *t10;
   if (sync_tolerance) m.sync_time_s = time_to_stay_within(tr, *sync_tolerance);

@@ -67,7 +67,24 @@ double observer_contraction(const DiscretePlant& plant, const Eigen::RowVectorXd
   return std::abs(1.0 - L.dot(plant.Ed));
 }
 
-Trace simulate(const ClosedLoopSetup& s, const Scenario& sc) {
+void validate_observer_gain(const DiscretePlant& plant, const Eigen::RowVectorXd& L,
+                            const std::string& field) {
+  if (L.size() != plant.order() || !L.allFinite()) {
+    throw_invalid(field, std::to_string(L.size()) + " finite entries",
+                  std::to_string(plant.order()) + " finite entries (the plant order)");
+  }
+  const double c = observer_contraction(plant, L);
+  if (!(c < 1.0)) {
+    std::string range;
+    if (plant.order() == 1) {
+      range = " (for this plant 0 < L < 2 / E_d = " + format_number(2.0 / plant.Ed(0)) + ")";
+    }
+    throw_invalid(field, "L E_d = " + format_number(L.dot(plant.Ed)) + ", so |1 - L E_d| = " + format_number(c),
+                  "|1 - L E_d| < 1, the stable range of eq. 21" + range);
+  }
+}
+
+void validate(const ClosedLoopSetup& s, const Scenario& sc) {
   const std::string where = "simulation.scenarios." + sc.name;
   const double T = s.discrete.sample_time_s;
   require(std::isfinite(s.duration_s) && s.duration_s >= T, "simulation.duration_s",
@@ -82,12 +99,23 @@ Trace simulate(const ClosedLoopSetup& s, const Scenario& sc) {
           format_number(sc.noise_std), "a standard deviation >= 0");
   require(!(sc.observer && sc.pi), where + ".observer", "true with a PI controller",
           "the observer with the MPC only");
-  require(!sc.observer || s.observer_gain.has_value(), where + ".observer", "true",
-          "an observer: section (gain or pole) for the observer to run");
+  require(!sc.observer || sc.observer_gain || s.observer_gain, where + ".observer", "true",
+          "an observer: section (gain or pole) or the scenario's observer_gain");
+  if (sc.observer) validate_observer_gain(s.discrete, sc.observer_gain ? *sc.observer_gain : *s.observer_gain, where + ".observer_gain");
   if (sc.pi) {
     require(std::isfinite(sc.pi->kp) && std::isfinite(sc.pi->ki), where + ".controller.pi",
             "kp " + format_number(sc.pi->kp) + ", ki " + format_number(sc.pi->ki), "finite gains");
   }
+  true_plant(s, sc, where);
+}
+
+Trace simulate(const ClosedLoopSetup& s, const Scenario& sc) {
+  validate(s, sc);
+  const std::string where = "simulation.scenarios." + sc.name;
+  const double T = s.discrete.sample_time_s;
+  const Eigen::RowVectorXd L = sc.observer_gain ? *sc.observer_gain
+                               : s.observer_gain ? *s.observer_gain
+                                                 : Eigen::RowVectorXd::Zero(s.plant.order());
   const ContinuousPlant plant = true_plant(s, sc, where);
   const Eigen::Index n = plant.A.rows();
 
@@ -120,7 +148,7 @@ Trace simulate(const ClosedLoopSetup& s, const Scenario& sc) {
     const Eigen::VectorXd x_meas = x + C_pinv * (y_meas - y);
     if (k == 0) {
       x_meas_prev = x_meas;  // x_(-1) = x_0
-      if (s.observer_gain) z = s.observer_gain->dot(x_meas);  // z_0 = L x_0
+      z = L.dot(x_meas);  // z_0 = L x_0
     }
     double applied = 0.0, d_hat = 0.0;
     if (sc.pi) {
@@ -136,16 +164,15 @@ Trace simulate(const ClosedLoopSetup& s, const Scenario& sc) {
       Eigen::VectorXd xt(n + 1);
       xt << x_meas - x_meas_prev, y_meas;
       u += s.gain.Ky * w - s.gain.Kx.dot(xt);  // eq. 12
-      if (sc.observer) d_hat = s.observer_gain->dot(x_meas) - z;
+      if (sc.observer) d_hat = L.dot(x_meas) - z;
       applied = u - compensation * d_hat;
       if (sc.torque_limit_Nm && std::abs(applied) > *sc.torque_limit_Nm) {
         applied = std::clamp(applied, -*sc.torque_limit_Nm, *sc.torque_limit_Nm);
         u = applied + compensation * d_hat;  // anti-windup: the integrator follows the clip
       }
       if (sc.observer) {  // eq. 18, with the applied torque as its u_k
-        z += s.observer_gain->dot(s.discrete.Ad * x_meas + s.discrete.Bd * applied +
-                                  s.discrete.Ed * d_hat) -
-             s.observer_gain->dot(x_meas);
+        z += L.dot(s.discrete.Ad * x_meas + s.discrete.Bd * applied + s.discrete.Ed * d_hat) -
+             L.dot(x_meas);
       }
     }
     tr.t_s.push_back(t);

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdio>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -147,6 +148,51 @@ TEST(Cli, TuneTheThirdOrderExample) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("\"order\": 3"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"status\": \"exact\""), std::string::npos) << r.out;
+}
+
+// Without extra poles the torsional mode keeps its light damping: the weights are exact, but
+// the simulated shift misses the spec, so tune exits 5 and says why.
+TEST(Cli, TuneExits5WhenTheSimulationMissesTheSpec) {
+  const fs::path config = variant("two_inertia_upshift.yaml", "  extra_poles: [[0.76, 0.52], [0.76, -0.52]]   # the torsional mode, damped\n", "", "ringing.yaml");
+  const RunResult r = mpctune("tune '" + config.string() + "' --json -");
+  EXPECT_EQ(r.exit_code, 5) << r.err;
+  EXPECT_NE(r.out.find("\"status\": \"exact\""), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("the nominal closed loop misses the spec"), std::string::npos) << r.err;
+}
+
+// The motor's torque limit in the nominal run makes the spec unreachable: exit 5.
+TEST(Cli, TuneExits5UnderATorqueLimit) {
+  const fs::path config = variant("hdct_1to3_upshift.yaml", "{name: nominal}", "{name: nominal, torque_limit_Nm: 15}", "limited.yaml");
+  const RunResult r = mpctune("tune '" + config.string() + "'");
+  EXPECT_EQ(r.exit_code, 5) << r.err;
+  EXPECT_NE(r.err.find("settling time 0.43 s"), std::string::npos) << r.err;
+}
+
+TEST(Cli, SimWritesCsvAndPlots) {
+  const fs::path dir = scratch_dir();
+  for (const char* ext : {"svg", "png"}) {
+    const fs::path plot = dir / (std::string("sim.") + ext), csv = dir / "sim.csv";
+    fs::remove(plot);
+    const RunResult r = mpctune("sim examples/hdct_1to3_upshift.yaml --csv '" + csv.string() +
+                                "' --plot '" + plot.string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(r.err.empty()) << r.err;  // PLplot says nothing
+    ASSERT_TRUE(fs::exists(plot));
+    EXPECT_GT(fs::file_size(plot), 20000u) << ext;
+    const std::string text = slurp(csv);
+    EXPECT_EQ(text.rfind("scenario,t_s,speed_rpm,target_rpm,torque_Nm,disturbance_Nm,estimate_Nm\n", 0), 0u);
+    EXPECT_NE(text.find("\ncompensated,2,"), std::string::npos);  // the last sample of the last run
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1 + 3 * 201);
+  }
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << "left behind: " << entry.path();
+  }
+}
+
+TEST(Cli, SimRejectsAPlotOfUnknownType) {
+  const RunResult r = mpctune("sim examples/hdct_1to3_upshift.yaml --plot out.gif");
+  EXPECT_EQ(r.exit_code, 6) << r.err;
+  EXPECT_NE(r.err.find(".svg or .png"), std::string::npos) << r.err;
 }
 
 TEST(Cli, TuneWithIpopt) {

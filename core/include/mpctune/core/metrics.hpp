@@ -14,6 +14,7 @@ struct StepMetrics {
   double peak_torque_Nm = 0.0;            ///< max |u|
   double iae = 0.0;                       ///< sum |w - y_k| T
   std::optional<double> sync_time_s;      ///< first k after which |y - w| <= sync tolerance
+  double ripple = 0.0;                    ///< max y - min y over the second half of the run
 };
 
 /// band: a fraction of the step in (0, 1); sync_tolerance in output units (> 0) or nullopt.

@@ -42,6 +42,7 @@ struct Scenario {
   std::string name;
   Disturbance disturbance;
   bool observer = false;                  ///< add the disturbance observer (MPC only)
+  std::optional<Eigen::RowVectorXd> observer_gain;  ///< this run's L instead of the setup's
   std::optional<double> torque_limit_Nm;  ///< |applied torque| <= limit, with anti-windup
   double inertia_scale = 1.0;             ///< true J = scale * J (shaft plants only)
   double damping_scale = 1.0;             ///< true b = scale * b (shaft plants only)
@@ -73,6 +74,10 @@ struct Trace {
   std::vector<double> estimate_Nm;     ///< observer estimate d_hat_k (0 without an observer)
 };
 
+/// The checks simulate() makes before running, on their own: every command validates the
+/// scenarios of a config this way, whether or not it simulates.
+void validate(const ClosedLoopSetup& setup, const Scenario& scenario);
+
 /// Runs one scenario. Throws Error(kInvalidInput) naming the scenario's field for a mismatch
 /// on a non-shaft plant, an observer run without a gain, observer with PI, a non-positive
 /// torque limit, scale, duration or substeps.
@@ -83,5 +88,10 @@ Eigen::RowVectorXd observer_gain_from_pole(const DiscretePlant& plant, double po
 
 /// |1 - L E_d| (eq. 21): the observer error contracts when it is below 1.
 double observer_contraction(const DiscretePlant& plant, const Eigen::RowVectorXd& L);
+
+/// Throws Error(kInvalidInput) naming `field` unless L has n finite entries and
+/// |1 - L E_d| < 1 (eq. 21; for the shaft 0 < L < 2 / E_d).
+void validate_observer_gain(const DiscretePlant& plant, const Eigen::RowVectorXd& L,
+                            const std::string& field);
 
 }  // namespace mpctune

@@ -1,0 +1,120 @@
+#include "closed_loop.hpp"
+
+#include <cmath>
+
+#include "format.hpp"
+#include "mpctune/core/error.hpp"
+#include "mpctune/core/shift.hpp"
+
+namespace mpctune::cli {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kRadPerSecPerRpm = 2.0 * kPi / 60.0;
+
+std::optional<Eigen::RowVectorXd> observer_gain(const Config& c, const DiscretePlant& plant) {
+  if (c.observer_pole) {
+    if (!(std::abs(*c.observer_pole) < 1.0)) {
+      throw_invalid("observer.pole", format_number(*c.observer_pole), "a pole in (-1, 1) (eq. 19 contracts)");
+    }
+    const Eigen::RowVectorXd L = observer_gain_from_pole(plant, *c.observer_pole);
+    validate_observer_gain(plant, L, "observer.pole");
+    return L;
+  }
+  if (c.observer_gain) {
+    validate_observer_gain(plant, *c.observer_gain, "observer.gain");
+    return *c.observer_gain;
+  }
+  return std::nullopt;
+}
+
+ClosedLoopSetup make_setup(const Config& c, const Design& d, const MpcGain& gain) {
+  ClosedLoopSetup setup;
+  setup.plant = c.design.plant;
+  if (c.shaft) {
+    setup.inertia_kgm2 = c.inertia;
+    setup.damping_Nms = c.damping;
+  }
+  setup.discrete = d.discrete;
+  setup.gain = gain;
+  setup.observer_gain = observer_gain(c, d.discrete);
+  setup.duration_s = c.duration_s;
+  setup.substeps = c.substeps;
+  if (c.shift) {
+    setup.initial_output = c.shift->motor_speed_rpm * kRadPerSecPerRpm;
+    setup.target_output = target_speed_rpm(*c.shift) * kRadPerSecPerRpm;
+  } else {
+    setup.initial_output = c.step_initial.value_or(0.0);
+    setup.target_output = c.step_target.value_or(1.0);
+  }
+  return setup;
+}
+
+}  // namespace
+
+void validate_closed_loop(const Config& c, const Design& d) {
+  const ClosedLoopSetup setup = make_setup(c, d, {d.ackermann.K, d.ackermann.Ky});
+  for (const Scenario& scenario : scenarios_to_run(c)) validate(setup, scenario);
+}
+
+ClosedLoopReport run_closed_loop(const Config& c, const Design& d, const MpcGain& gain) {
+  ClosedLoopReport report;
+  const ClosedLoopSetup setup = make_setup(c, d, gain);
+  report.observer_gain = setup.observer_gain;
+  if (setup.observer_gain) report.observer_contraction = observer_contraction(d.discrete, *setup.observer_gain);
+  const double scale = c.shift ? 1.0 / kRadPerSecPerRpm : 1.0;  // display units per output unit
+  report.units = c.shift ? "rpm" : "output";
+  const auto* spec = std::get_if<TransientSpec>(&c.design.spec);
+  const double band = spec ? spec->settling_band : 0.02;
+  const double T = d.discrete.sample_time_s;
+  const double settling_tolerance = c.settling_tolerance_s.value_or(T);
+  report.band = band * std::abs(setup.target_output - setup.initial_output) * scale;
+
+  for (const Scenario& scenario : scenarios_to_run(c)) {
+    ScenarioResult r;
+    r.scenario = scenario;
+    r.trace = simulate(setup, scenario);
+    for (double& y : r.trace.output) y *= scale;
+    for (double& w : r.trace.target) w *= scale;
+    r.metrics = step_metrics(r.trace, setup.initial_output * scale, band, c.sync_tolerance_rpm);
+    if (spec) {
+      r.meets_spec = r.metrics.overshoot <= spec->overshoot + c.overshoot_tolerance &&
+                     r.metrics.settling_time_s &&
+                     *r.metrics.settling_time_s <= spec->settling_time_s + settling_tolerance;
+    }
+    if (scenario.observer) {
+      double eps = 0.0;
+      for (std::size_t k = 1; k < r.trace.disturbance_Nm.size(); ++k) {
+        eps = std::max(eps, std::abs(r.trace.disturbance_Nm[k] - r.trace.disturbance_Nm[k - 1]));
+      }
+      const Eigen::RowVectorXd& L = scenario.observer_gain ? *scenario.observer_gain : *setup.observer_gain;
+      r.eq20_bound_Nm = eps / L.dot(d.discrete.Ed);
+    }
+    report.scenarios.push_back(r);
+  }
+  const ScenarioResult& nominal = report.scenarios.front();
+  if (spec && !nominal.meets_spec) {
+    const StepMetrics& m = nominal.metrics;
+    report.failure = "the nominal closed loop misses the spec: overshoot " + fmt(m.overshoot, 4) +
+                     " (allowed " + fmt(spec->overshoot + c.overshoot_tolerance, 4) + "), settling time " +
+                     (m.settling_time_s ? fmt(*m.settling_time_s, 4) + " s" : std::string("never")) +
+                     " (allowed " + fmt(spec->settling_time_s + settling_tolerance, 4) + " s)";
+  }
+  return report;
+}
+
+std::string to_csv(const ClosedLoopReport& report) {
+  // One header for every plant; without a shift, speed and target are in the output's units.
+  std::string out = "scenario,t_s,speed_rpm,target_rpm,torque_Nm,disturbance_Nm,estimate_Nm\n";
+  for (const ScenarioResult& r : report.scenarios) {
+    const Trace& t = r.trace;
+    for (std::size_t k = 0; k < t.t_s.size(); ++k) {
+      out += r.scenario.name + "," + format_number(t.t_s[k]) + "," + format_number(t.output[k]) + "," +
+             format_number(t.target[k]) + "," + format_number(t.torque_Nm[k]) + "," +
+             format_number(t.disturbance_Nm[k]) + "," + format_number(t.estimate_Nm[k]) + "\n";
+    }
+  }
+  return out;
+}
+
+}  // namespace mpctune::cli

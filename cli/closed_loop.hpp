@@ -1,0 +1,43 @@
+// The closed-loop part of tune, verify and sim: the configured scenarios simulated with a
+// gain, their step metrics and the verdict on the nominal one (design.md §2, §4).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "config.hpp"
+#include "mpctune/core/design.hpp"
+#include "mpctune/core/metrics.hpp"
+#include "mpctune/core/simulation.hpp"
+
+namespace mpctune::cli {
+
+struct ScenarioResult {
+  Scenario scenario;
+  Trace trace;          ///< speeds in rpm with a shift, else in the output's own units
+  StepMetrics metrics;  ///< on `trace`: IAE in rpm s with a shift
+  bool meets_spec = true;                ///< overshoot and settling within the spec's tolerances
+  std::optional<double> eq20_bound_Nm;   ///< observer runs: max |Delta d| / (L E_d)
+};
+
+struct ClosedLoopReport {
+  std::vector<ScenarioResult> scenarios;  ///< the nominal one first
+  std::optional<Eigen::RowVectorXd> observer_gain;
+  std::optional<double> observer_contraction;  ///< |1 - L E_d|
+  std::string units;                           ///< "rpm" with a shift, else "output"
+  double band = 0.0;                           ///< the settling band, in those units
+  std::string failure;  ///< why the nominal run misses the spec ("" when it meets it)
+};
+
+/// The checks of the observer and every scenario, without simulating (for every command).
+void validate_closed_loop(const Config& config, const Design& design);
+
+/// Simulates every scenario of the config with `gain` and judges the nominal one against the
+/// transient spec (when the spec is one). Throws Error for invalid scenario or observer input.
+ClosedLoopReport run_closed_loop(const Config& config, const Design& design, const MpcGain& gain);
+
+/// The long-format CSV of design.md §5.
+std::string to_csv(const ClosedLoopReport& report);
+
+}  // namespace mpctune::cli
