@@ -6,7 +6,7 @@
 
 PACKAGES := cmake ninja-build g++ pkg-config libeigen3-dev libyaml-cpp-dev libcli11-dev \
             libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev coinor-libipopt-dev \
-            libnlopt-dev
+            libnlopt-dev libplplot-dev plplot-driver-cairo
 BENCH_PACKAGES := octave octave-control python3-scipy hyperfine
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 DEMO_OUT := build/default/demo
@@ -34,8 +34,10 @@ demo: deps
 	cmake --preset default
 	cmake --build --preset default --target mpctune_cli
 	mkdir -p $(DEMO_OUT)
-	./build/default/cli/mpctune tune examples/hdct_1to3_upshift.yaml --json $(DEMO_OUT)/hdct_1to3_upshift.json
-	@echo "JSON report: $(DEMO_OUT)/hdct_1to3_upshift.json"
+	./build/default/cli/mpctune tune examples/hdct_1to3_upshift.yaml \
+	  --json $(DEMO_OUT)/hdct_1to3_upshift.json --csv $(DEMO_OUT)/hdct_1to3_upshift.csv \
+	  --plot $(DEMO_OUT)/hdct_1to3_upshift.png
+	@echo "wrote $(DEMO_OUT)/hdct_1to3_upshift.json, .csv and .png"
 
 test: deps
 	cmake --preset ci

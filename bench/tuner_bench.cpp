@@ -1,6 +1,7 @@
 // Tuning latency (docs/performance.md). Not part of the test suite: run `make bench`.
 #include <benchmark/benchmark.h>
 
+#include "mpctune/core/simulation.hpp"
 #include "mpctune/tuner/tuner.hpp"
 
 namespace {
@@ -50,6 +51,38 @@ BENCHMARK_CAPTURE(BM_Tune, nlopt, TunerBackend::kNlopt)
     ->Args({50, 1})->Args({200, 1})->Args({10, 3})->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Tune, ipopt, TunerBackend::kIpopt)
     ->Args({50, 1})->Args({200, 1})->Args({10, 3})->Unit(benchmark::kMicrosecond);
+
+// Simulation throughput: the paper's scenario set (nominal, disturbed, with the observer),
+// 2 s at T = 10 ms with 20 RK4 substeps; items = simulated samples.
+void BM_PaperScenarios(benchmark::State& state) {
+  const Design d = design(paper_inputs());
+  ClosedLoopSetup s;
+  s.plant = make_shaft(0.0192, 0.0011);
+  s.inertia_kgm2 = 0.0192;
+  s.damping_Nms = 0.0011;
+  s.discrete = d.discrete;
+  s.gain = {d.ackermann.K, d.ackermann.Ky};
+  s.observer_gain = Eigen::RowVectorXd::Constant(1, 2.0);
+  s.initial_output = 3058.0 * 2.0 * 3.14159265358979323846 / 60.0;
+  s.target_output = s.initial_output * 10.318 / 27.806;
+  Scenario nominal, disturbed, compensated;
+  nominal.name = "nominal";
+  disturbed.name = "disturbed";
+  disturbed.disturbance = Disturbance::paper();
+  compensated = disturbed;
+  compensated.name = "compensated";
+  compensated.observer = true;
+  std::int64_t samples = 0;
+  for (auto _ : state) {
+    for (const Scenario* sc : {&nominal, &disturbed, &compensated}) {
+      const Trace t = simulate(s, *sc);
+      samples += static_cast<std::int64_t>(t.t_s.size());
+      benchmark::DoNotOptimize(t.output.data());
+    }
+  }
+  state.SetItemsProcessed(samples);
+}
+BENCHMARK(BM_PaperScenarios)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -16,5 +16,18 @@ add_executable(mpctune_cli
   yaml_reader.cpp)
 set_target_properties(mpctune_cli PROPERTIES OUTPUT_NAME mpctune)
 target_include_directories(mpctune_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mpctune_cli PRIVATE mpctune::tuner yaml-cpp CLI11::CLI11 nlohmann_json::nlohmann_json
-                      PkgConfig::PLPLOT)
+target_link_libraries(mpctune_cli PRIVATE mpctune::tuner yaml-cpp CLI11::CLI11 nlohmann_json::nlohmann_json)
+include(GNUInstallDirs)
+target_compile_definitions(mpctune_cli PRIVATE
+  MPCTUNE_PLOT_MODULE_NAME="$<TARGET_FILE_NAME:mpctune_plot>"
+  MPCTUNE_MODULE_BUILD_DIR="${CMAKE_BINARY_DIR}/lib"
+  MPCTUNE_MODULE_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/mpctune")
+
+# PLplot lives in a module of its own, loaded when a figure is asked for (plot.cpp).
+add_library(mpctune_plot MODULE plot_module.cpp)
+target_include_directories(mpctune_plot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mpctune_plot PRIVATE mpctune::tuner yaml-cpp PkgConfig::PLPLOT)
+set_target_properties(mpctune_plot PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib
+  CXX_VISIBILITY_PRESET hidden)
+add_dependencies(mpctune_cli mpctune_plot)

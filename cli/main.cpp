@@ -177,12 +177,19 @@ int run(int argc, char** argv) {
     sub->add_option("--json", o.json, "also write the report as JSON to FILE (- for stdout)");
   };
   add_common(app.add_subcommand("design", "plant, discrete plant, poles and Ackermann gain"), true);
-  add_common(app.add_subcommand("tune", "design, then the weights Q and R that reproduce the gain"), true);
+  auto add_outputs = [&](CLI::App* sub) {
+    sub->add_option("--csv", o.csv, "write the simulated traces as CSV to FILE (- for stdout)");
+    sub->add_option("--plot", o.plot, "draw the simulated traces to FILE.svg or FILE.png");
+  };
+  CLI::App* tune = app.add_subcommand("tune", "design, weights Q and R that reproduce the gain, closed-loop check");
+  add_common(tune, true);
+  add_outputs(tune);
   CLI::App* sim = app.add_subcommand("sim", "closed-loop scenarios with the config's weights (or the Ackermann gain)");
   add_common(sim, true);
-  sim->add_option("--csv", o.csv, "write the traces as CSV to FILE (- for stdout)");
-  sim->add_option("--plot", o.plot, "draw the traces to FILE.svg or FILE.png");
-  add_common(app.add_subcommand("verify", "MPC gain of the config's weights vs the spec's poles"), true);
+  add_outputs(sim);
+  CLI::App* verify = app.add_subcommand("verify", "the config's weights: MPC gain, poles and closed loop");
+  add_common(verify, true);
+  add_outputs(verify);
   CLI::App* poles = app.add_subcommand("poles", "discrete poles of a transient spec (no config)");
   poles->add_option("--overshoot", o.overshoot, "maximum overshoot, a fraction in [0, 1)")->required();
   poles->add_option("--settling-time", o.settling_time, "settling time [s]")->required();

@@ -14,3 +14,4 @@ target_include_directories(mpctune_core PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(mpctune_core PUBLIC Eigen3::Eigen)
 target_compile_features(mpctune_core PUBLIC cxx_std_17)
+set_target_properties(mpctune_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

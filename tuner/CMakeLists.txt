@@ -20,9 +20,10 @@ add_library(mpctune::tuner ALIAS mpctune_tuner)
 target_include_directories(mpctune_tuner
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(mpctune_tuner PUBLIC mpctune::core PRIVATE NLopt::nlopt ${CMAKE_DL_LIBS})
+target_link_libraries(mpctune_tuner PUBLIC mpctune::core ${CMAKE_DL_LIBS} PRIVATE NLopt::nlopt)
 target_compile_definitions(mpctune_tuner PRIVATE
   MPCTUNE_IPOPT_MODULE_NAME="$<TARGET_FILE_NAME:mpctune_ipopt>"
-  MPCTUNE_IPOPT_MODULE_BUILD_DIR="${CMAKE_BINARY_DIR}/lib"
-  MPCTUNE_IPOPT_MODULE_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/mpctune")
+  MPCTUNE_MODULE_BUILD_DIR="${CMAKE_BINARY_DIR}/lib"
+  MPCTUNE_MODULE_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/mpctune")
 add_dependencies(mpctune_tuner mpctune_ipopt)
+set_target_properties(mpctune_tuner PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -137,6 +137,11 @@ Trace simulate(const ClosedLoopSetup& s, const Scenario& sc) {
   Gaussian noise(sc.noise_seed);
 
   Trace tr;
+  const auto reserve = static_cast<std::size_t>(samples) + 1;
+  for (auto* v : {&tr.t_s, &tr.output, &tr.target, &tr.torque_Nm, &tr.disturbance_Nm, &tr.estimate_Nm}) {
+    v->reserve(reserve);
+  }
+  Eigen::VectorXd k1(n), k2(n), k3(n), k4(n), stage(n);
   Eigen::VectorXd x_meas_prev;
   double u = 0.0;         // the incremental law's own output, u_(k-1) = 0 at the start
   double integral = 0.0;  // PI
@@ -183,17 +188,26 @@ Trace simulate(const ClosedLoopSetup& s, const Scenario& sc) {
     tr.estimate_Nm.push_back(d_hat);
     x_meas_prev = x_meas;
     if (k == samples) break;
-    // RK4 over [t, t + T] with the torque held and d(t) in continuous time.
-    auto f = [&](double tau, const Eigen::VectorXd& state) {
-      return (plant.A * state + plant.B * applied + plant.E * sc.disturbance.at(tau)).eval();
+    // RK4 over [t, t + T] with the torque held and d(t) in continuous time, in buffers
+    // allocated once (this loop is most of a tune run's time).
+    auto f = [&](double d, const Eigen::VectorXd& state, Eigen::VectorXd& out) {
+      out.noalias() = plant.A * state;
+      out += plant.B * applied + plant.E * d;
     };
+    double d_start = sc.disturbance.at(t);  // each substep's end is the next one's start
     for (int j = 0; j < s.substeps; ++j) {
       const double tau = t + j * h;
-      const Eigen::VectorXd k1 = f(tau, x);
-      const Eigen::VectorXd k2 = f(tau + h / 2, x + h / 2 * k1);
-      const Eigen::VectorXd k3 = f(tau + h / 2, x + h / 2 * k2);
-      const Eigen::VectorXd k4 = f(tau + h, x + h * k3);
-      x += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+      const double d_mid = sc.disturbance.at(tau + h / 2);
+      const double d_end = sc.disturbance.at(tau + h);
+      f(d_start, x, k1);
+      stage = x + (h / 2) * k1;
+      f(d_mid, stage, k2);
+      stage = x + (h / 2) * k2;
+      f(d_mid, stage, k3);
+      stage = x + h * k3;
+      f(d_end, stage, k4);
+      x += (h / 6) * (k1 + 2 * k2 + 2 * k3 + k4);
+      d_start = d_end;
     }
     if (!x.allFinite()) {
       throw_infeasible("scenario " + sc.name + ": the closed loop diverged at t = " + format_number(t) + " s");
