@@ -160,7 +160,8 @@ void run_poles_command(const Options& o, Report& report) {
 }
 
 void emit(const Options& o, const Report& report) {
-  if (o.json != "-") std::cout << to_text(report) << std::flush;
+  // Standard output carries either the readable report or one machine-readable stream.
+  if (o.json != "-" && o.csv != "-") std::cout << to_text(report) << std::flush;
   if (!o.json.empty()) write_output(o.json, to_json(report).dump(2) + "\n");
   if (!o.csv.empty() && report.closed_loop) write_output(o.csv, to_csv(*report.closed_loop));
   if (!o.plot.empty() && report.closed_loop) write_plot(o.plot, *report.closed_loop);

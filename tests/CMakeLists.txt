@@ -19,8 +19,9 @@ target_include_directories(mpctune_tuner_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(mpctune_tuner_tests PRIVATE mpctune::tuner GTest::gtest_main)
 gtest_discover_tests(mpctune_tuner_tests DISCOVERY_TIMEOUT 60)
 
+find_package(nlohmann_json 3 CONFIG REQUIRED)
 add_executable(mpctune_cli_tests cli/cli_test.cpp)
-target_link_libraries(mpctune_cli_tests PRIVATE GTest::gtest_main)
+target_link_libraries(mpctune_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(mpctune_cli_tests PRIVATE
   MPCTUNE_EXE="$<TARGET_FILE:mpctune_cli>"
   MPCTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

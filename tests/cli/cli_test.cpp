@@ -1,6 +1,7 @@
 // The mpctune executable as a user runs it: exit codes (design.md §4), reports, JSON and the
 // corpus of bad configs in tests/bad_configs/ (each file's first line says what it expects).
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
 
@@ -187,6 +188,54 @@ TEST(Cli, SimWritesCsvAndPlots) {
   for (const auto& entry : fs::directory_iterator(dir)) {
     EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << "left behind: " << entry.path();
   }
+}
+
+nlohmann::json scenario(const nlohmann::json& report, const std::string& name) {
+  for (const auto& s : report["simulation"]["scenarios"]) {
+    if (s["name"] == name) return s;
+  }
+  ADD_FAILURE() << "no scenario " << name;
+  return {};
+}
+
+// Fig. 5: with the paper's disturbance the observer cuts the ripple after settling, more at
+// L = 2 than at L = 0.5, and brings the shift into the 50 rpm window soon after 0.4 s.
+TEST(Cli, ObserverSuppressesTheRipple) {
+  const RunResult r = mpctune("sim examples/paper_fig5.yaml --json -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const double plain = scenario(j, "disturbed")["ripple"], low = scenario(j, "observer_L0_5")["ripple"],
+               high = scenario(j, "observer_L2")["ripple"];
+  EXPECT_GT(plain, 100.0);  // wider than the +-50 rpm window
+  EXPECT_LT(low, 0.7 * plain);
+  EXPECT_LT(high, 0.5 * low);
+  EXPECT_LT(scenario(j, "observer_L2")["sync_time_s"].get<double>(), 0.5);
+  EXPECT_EQ(j["simulation"]["scenarios"][0]["name"], "nominal");
+}
+
+// Fig. 8: both PI baselines synchronize far later than the MPC with the observer.
+TEST(Cli, PiBaselinesAreSlower) {
+  const RunResult r = mpctune("sim examples/paper_fig8.yaml --json -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const double mpc = scenario(j, "mpc_observer")["sync_time_s"];
+  for (const char* pi : {"pi_1", "pi_2"}) {
+    const auto s = scenario(j, pi);
+    EXPECT_TRUE(s["sync_time_s"].is_null() || s["sync_time_s"].get<double>() > mpc + 1.0) << pi;
+  }
+}
+
+// Mismatch and noise run from the config, and the same seed gives the same bytes.
+TEST(Cli, MismatchAndNoiseScenarios) {
+  const fs::path config = variant("hdct_1to3_upshift.yaml", "    - {name: nominal}",
+                                  "    - {name: nominal}\n    - {name: heavy, inertia_scale: 1.3, damping_scale: 2}\n"
+                                  "    - {name: noisy, noise_std: 2.0, noise_seed: 3}", "robust.yaml");
+  const RunResult a = mpctune("sim '" + config.string() + "' --csv -");
+  const RunResult b = mpctune("sim '" + config.string() + "' --csv -");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_NE(a.out.find("\nheavy,"), std::string::npos);
+  EXPECT_NE(a.out.find("\nnoisy,"), std::string::npos);
+  EXPECT_EQ(a.out, b.out);
 }
 
 TEST(Cli, SimRejectsAPlotOfUnknownType) {
