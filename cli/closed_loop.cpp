@@ -77,7 +77,9 @@ ClosedLoopReport run_closed_loop(const Config& c, const Design& d, const MpcGain
     for (double& y : r.trace.output) y *= scale;
     for (double& w : r.trace.target) w *= scale;
     r.metrics = step_metrics(r.trace, setup.initial_output * scale, band, c.sync_tolerance_rpm);
-    if (spec) {
+    if (r.trace.diverged_at_s) {
+      r.meets_spec = false;
+    } else if (spec) {
       r.meets_spec = r.metrics.overshoot <= spec->overshoot + c.overshoot_tolerance &&
                      r.metrics.settling_time_s &&
                      *r.metrics.settling_time_s <= spec->settling_time_s + settling_tolerance;
@@ -93,7 +95,9 @@ ClosedLoopReport run_closed_loop(const Config& c, const Design& d, const MpcGain
     report.scenarios.push_back(r);
   }
   const ScenarioResult& nominal = report.scenarios.front();
-  if (spec && !nominal.meets_spec) {
+  if (nominal.trace.diverged_at_s) {
+    report.failure = "the nominal closed loop diverged at t = " + fmt(*nominal.trace.diverged_at_s, 4) + " s";
+  } else if (spec && !nominal.meets_spec) {
     const StepMetrics& m = nominal.metrics;
     report.failure = "the nominal closed loop misses the spec: overshoot " + fmt(m.overshoot, 4) +
                      " (allowed " + fmt(spec->overshoot + c.overshoot_tolerance, 4) + "), settling time " +

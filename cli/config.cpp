@@ -96,9 +96,15 @@ Scenario read_scenario(YamlReader& r, const Node& node, const std::string& at) {
   });
   if (!plain) r.fail(name, at + ".name", "'" + s.name + "'", "letters, digits, _ and - only (it names CSV rows)");
   const std::string p = "simulation.scenarios." + s.name;
+  r.expect_mapping(node, p, {"name", "disturbance", "observer", "observer_gain", "torque_limit_Nm",
+                             "inertia_scale", "damping_scale", "noise_std", "noise_seed", "controller"});
   if (YamlReader::has(node, "disturbance")) s.disturbance = read_disturbance(r, YamlReader::child(node, "disturbance"), p + ".disturbance");
   if (YamlReader::has(node, "observer")) s.observer = r.boolean(YamlReader::child(node, "observer"), p + ".observer");
   if (YamlReader::has(node, "observer_gain")) {
+    if (YamlReader::has(node, "observer") && !s.observer) {
+      r.fail_at(p + ".observer", p + ".observer: got false together with observer_gain; expected "
+                "true, or no observer_gain (a gain means the observer runs)");
+    }
     s.observer_gain = read_gain(r, YamlReader::child(node, "observer_gain"), p + ".observer_gain");
     s.observer = true;
   }
@@ -220,6 +226,10 @@ void read_shift(YamlReader& r, const Node& node, Config& c) {
   s.from_ratio = r.number(YamlReader::child(node, "from_ratio"), "shift.from_ratio");
   s.to_ratio = r.number(YamlReader::child(node, "to_ratio"), "shift.to_ratio");
   validate(s);
+  if (s.from_ratio == s.to_ratio) {
+    r.fail(YamlReader::child(node, "to_ratio"), "shift.to_ratio", format_number(s.to_ratio),
+           "a ratio different from shift.from_ratio (the shift must change the motor speed)");
+  }
   if (YamlReader::has(node, "sync_tolerance_rpm")) {
     c.sync_tolerance_rpm = positive(r, node, "sync_tolerance_rpm", "shift.sync_tolerance_rpm", " [rpm]");
   }

@@ -1,6 +1,7 @@
 // mpctune command line: one options struct per command, one exit path (design.md §4).
 #include <CLI/CLI.hpp>
 
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -115,10 +116,7 @@ void run_config_command(const Options& o, Report& report) {
   try {
     report.closed_loop = run_closed_loop(*report.config, *report.design, gain);
   } catch (const Error& e) {
-    if (e.kind() != ErrorKind::kInfeasible) throw locate(e, reader);
-    report.exit_code = kVerificationFailed;
-    report.failure = e.what();
-    return;
+    throw locate(e, reader);
   }
   if (judged && report.failure.empty() && !report.closed_loop->failure.empty()) {
     report.exit_code = kVerificationFailed;
@@ -154,17 +152,49 @@ void run_poles_command(const Options& o, Report& report) {
   }
   report.spec = spec;
   report.sample_time_s = T;
-  report.second_order = second_order_from_spec(spec);
-  const auto pair = dominant_poles(*report.second_order, T);
-  report.poles = {pair[0], pair[1]};
+  try {
+    report.second_order = second_order_from_spec(spec);
+    const auto pair = dominant_poles(*report.second_order, T);
+    report.poles = {pair[0], pair[1]};
+  } catch (const Error& e) {
+    // core names the config keys; here they are command-line options.
+    std::string message = e.what();
+    for (const auto& [key, option] : {std::pair{"spec.overshoot", "--overshoot"},
+                                      {"spec.settling_time_s", "--settling-time"},
+                                      {"spec.settling_band", "--band"}, {"spec.settling_rule", "--rule"},
+                                      {"plant.sample_time_s", "--sample-time"}}) {
+      if (message.rfind(key, 0) == 0 && message.compare(0, std::strlen(key) + 1, std::string(key) + ":") == 0) {
+        message.replace(0, std::strlen(key), option);
+      }
+    }
+    throw Error(e.kind(), message);
+  }
+}
+
+/// Usage checks on the output options, before any work: one stream on standard output, and a
+/// figure type we can draw.
+void check_outputs(const Options& o) {
+  const int on_stdout = (o.json == "-") + (o.csv == "-");
+  if (on_stdout > 1) {
+    throw Error(ErrorKind::kInvalidInput, "--json - and --csv -: got both on standard output; "
+                                          "expected at most one of them to be -");
+  }
+  if (!o.plot.empty()) {
+    const auto dot = o.plot.rfind('.');
+    const std::string ext = dot == std::string::npos ? "" : o.plot.substr(dot + 1);
+    if (ext != "svg" && ext != "png") {
+      throw Error(ErrorKind::kInvalidInput, "--plot: got '" + o.plot + "'; expected a file name ending in .svg or .png");
+    }
+  }
 }
 
 void emit(const Options& o, const Report& report) {
   // Standard output carries either the readable report or one machine-readable stream.
   if (o.json != "-" && o.csv != "-") std::cout << to_text(report) << std::flush;
-  if (!o.json.empty()) write_output(o.json, to_json(report).dump(2) + "\n");
-  if (!o.csv.empty() && report.closed_loop) write_output(o.csv, to_csv(*report.closed_loop));
+  // The JSON report goes last, so that it never claims a success a later write failed.
   if (!o.plot.empty() && report.closed_loop) write_plot(o.plot, *report.closed_loop);
+  if (!o.csv.empty() && report.closed_loop) write_output(o.csv, to_csv(*report.closed_loop));
+  if (!o.json.empty()) write_output(o.json, to_json(report).dump(2) + "\n");
   if (!report.failure.empty()) std::cerr << "mpctune: fail: " << report.failure << "\n";
 }
 
@@ -209,6 +239,7 @@ int run(int argc, char** argv) {
   Report report;
   report.command = app.get_subcommands().front()->get_name();
   try {
+    check_outputs(o);
     if (report.command == "poles") {
       run_poles_command(o, report);
     } else {

@@ -4,7 +4,9 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 
 #include "mpctune/tuner/module.hpp"
 #include "output.hpp"
@@ -30,6 +32,12 @@ void write_plot(const std::string& path, const ClosedLoopReport& report) {
       "mpctune_draw_plot", &error));
   if (draw == nullptr) throw WriteError("cannot write " + path + ": the plotter could not be loaded: " + error);
   const std::string temp = path + ".tmp" + std::to_string(::getpid()) + "." + ext;
+  // PLplot ends the process when it cannot open its file, so make sure it can.
+  if (std::FILE* probe = std::fopen(temp.c_str(), "wb")) {
+    std::fclose(probe);
+  } else {
+    throw WriteError("cannot write " + path + ": cannot create " + temp + ": " + std::strerror(errno));
+  }
   draw(temp, ext == "svg" ? "svg" : "pngcairo", report);
   if (std::rename(temp.c_str(), path.c_str()) != 0) {
     std::remove(temp.c_str());

@@ -179,6 +179,7 @@ Json to_json(const Report& r) {
                            {"sync_time_s", optional_json(m.sync_time_s)},
                            {"ripple", m.ripple},
                            {"eq20_bound_Nm", optional_json(s.eq20_bound_Nm)},
+                           {"diverged_at_s", optional_json(s.trace.diverged_at_s)},
                            {"pass", s.meets_spec}});
     }
     j["simulation"] = {{"units", cl.units},
@@ -280,6 +281,7 @@ std::string to_text(const Report& r) {
       if (m.sync_time_s) text += ", in sync from " + fmt(*m.sync_time_s, 4) + " s";
       text += ", ripple " + fmt(m.ripple, 3) + (cl.units == "rpm" ? " rpm" : "");
       if (s.eq20_bound_Nm) text += ", eq. 20 bound " + fmt(*s.eq20_bound_Nm, 3) + " N m";
+      if (s.trace.diverged_at_s) text += "; DIVERGED at " + fmt(*s.trace.diverged_at_s, 4) + " s";
       line(out, label, text);
       label = "";
     }

@@ -69,6 +69,10 @@ MpcGain mpc_gain(const Prediction& prediction, const Eigen::VectorXd& q, const E
   MpcGain g;
   g.Kx = first * SuTQ * prediction.Sx;
   g.Ky = (first * SuTQ * Eigen::VectorXd::Ones(np))(0);
+  if (llt.info() != Eigen::Success || !g.Kx.allFinite() || !std::isfinite(g.Ky)) {
+    throw_invalid("weights", "Q and R whose gain is not finite (H = Su^T Q Su + R is not "
+                  "numerically positive definite)", "weights within a few orders of magnitude of each other");
+  }
   return g;
 }
 

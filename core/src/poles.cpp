@@ -163,6 +163,10 @@ Poles desired_poles(const DiscretePlant& plant, const std::array<Pole, 2>& domin
   }
   if (n == 1) return result;
   Poles open = eigenvalues(plant.Ad);
+  // A repeated real eigenvalue comes back as a pair split by about sqrt(eps): call it real.
+  for (Pole& p : open) {
+    if (std::abs(p.imag()) <= 1e-6 * std::max(1.0, std::abs(p))) p = Pole(p.real(), 0.0);
+  }
   const auto slowest = std::max_element(open.begin(), open.end(), [](const Pole& a, const Pole& b) {
     return std::abs(a) < std::abs(b);
   });
@@ -216,6 +220,7 @@ double max_pole_distance(const Poles& a, const Poles& b) {
         best_distance = std::abs(p - b[j]);
       }
     }
+    if (best == b.size()) return std::numeric_limits<double>::infinity();  // NaN poles
     used[best] = true;
     worst = std::max(worst, best_distance);
   }

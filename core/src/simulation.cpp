@@ -37,7 +37,7 @@ ContinuousPlant true_plant(const ClosedLoopSetup& s, const Scenario& sc, const s
   require(std::isfinite(sc.damping_scale) && sc.damping_scale >= 0.0, where + ".damping_scale",
           format_number(sc.damping_scale), "a factor >= 0");
   if (sc.inertia_scale == 1.0 && sc.damping_scale == 1.0) return s.plant;
-  require(s.inertia_kgm2.has_value(), where + ".inertia_scale",
+  require(s.inertia_kgm2.has_value(), where + (sc.inertia_scale != 1.0 ? ".inertia_scale" : ".damping_scale"),
           "a mismatch on a model given as A, B, C, E", "a shaft plant (inertia, damping)");
   return make_shaft(*s.inertia_kgm2 * sc.inertia_scale, *s.damping_Nms * sc.damping_scale);
 }
@@ -87,8 +87,9 @@ void validate_observer_gain(const DiscretePlant& plant, const Eigen::RowVectorXd
 void validate(const ClosedLoopSetup& s, const Scenario& sc) {
   const std::string where = "simulation.scenarios." + sc.name;
   const double T = s.discrete.sample_time_s;
-  require(std::isfinite(s.duration_s) && s.duration_s >= T, "simulation.duration_s",
-          format_number(s.duration_s), "a duration of at least one sample time [s]");
+  require(std::isfinite(s.duration_s) && s.duration_s >= T && s.duration_s / T <= kMaxSimulationSamples,
+          "simulation.duration_s", format_number(s.duration_s),
+          "a duration from one sample time to " + std::to_string(kMaxSimulationSamples) + " samples [s]");
   require(s.substeps >= 1 && s.substeps <= 10000, "simulation.substeps", std::to_string(s.substeps),
           "an integer in [1, 10000]");
   if (sc.torque_limit_Nm) {
@@ -210,7 +211,8 @@ Trace simulate(const ClosedLoopSetup& s, const Scenario& sc) {
       d_start = d_end;
     }
     if (!x.allFinite()) {
-      throw_infeasible("scenario " + sc.name + ": the closed loop diverged at t = " + format_number(t) + " s");
+      tr.diverged_at_s = t + T;
+      break;
     }
   }
   return tr;

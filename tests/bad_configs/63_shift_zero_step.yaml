@@ -1,4 +1,4 @@
-# expect: exit=2 message="spec.settling_band_rpm: got a shift whose step is 0 rpm"
+# expect: exit=2 message="shift.to_ratio: got 10.318; expected a ratio different from shift.from_ratio"
 # from_ratio equals to_ratio, so the shift has no speed step to take settling_band_rpm as a fraction of.
 name: bad_config
 plant:

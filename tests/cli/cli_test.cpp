@@ -238,10 +238,39 @@ TEST(Cli, MismatchAndNoiseScenarios) {
   EXPECT_EQ(a.out, b.out);
 }
 
-TEST(Cli, SimRejectsAPlotOfUnknownType) {
-  const RunResult r = mpctune("sim examples/hdct_1to3_upshift.yaml --plot out.gif");
+// Output options are checked before any work, so a bad one leaves nothing behind.
+TEST(Cli, BadOutputOptionsAreUsageErrors) {
+  const fs::path json = scratch_dir() / "early.json";
+  fs::remove(json);
+  const RunResult gif = mpctune("sim examples/hdct_1to3_upshift.yaml --json '" + json.string() + "' --plot out.gif");
+  EXPECT_EQ(gif.exit_code, 2) << gif.err;
+  EXPECT_NE(gif.err.find(".svg or .png"), std::string::npos) << gif.err;
+  const RunResult both = mpctune("sim examples/hdct_1to3_upshift.yaml --json - --csv -");
+  EXPECT_EQ(both.exit_code, 2) << both.err;
+  EXPECT_FALSE(fs::exists(json));
+}
+
+// A figure that cannot be written: exit 6, and neither the JSON nor a temporary file is left.
+TEST(Cli, UnwritablePlotExits6AndWritesNoReport) {
+  const fs::path json = scratch_dir() / "late.json";
+  fs::remove(json);
+  const RunResult r = mpctune("sim examples/hdct_1to3_upshift.yaml --json '" + json.string() +
+                              "' --plot /nonexistent/dir/figure.svg");
   EXPECT_EQ(r.exit_code, 6) << r.err;
-  EXPECT_NE(r.err.find(".svg or .png"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("PLPLOT"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(json));
+}
+
+// A scenario that diverges is a result: the others are still reported, and sim exits 0.
+TEST(Cli, DivergingScenarioIsReportedNotFatal) {
+  const fs::path config = variant("hdct_1to3_upshift.yaml", "    - {name: nominal}",
+                                  "    - {name: nominal}\n    - {name: hot, controller: {pi: {kp: 100, ki: 0}}}", "hot.yaml");
+  const RunResult r = mpctune("sim '" + config.string() + "' --json -");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(scenario(j, "hot")["diverged_at_s"].is_number());
+  EXPECT_TRUE(scenario(j, "nominal")["diverged_at_s"].is_null());
+  EXPECT_FALSE(scenario(j, "hot")["pass"].get<bool>());
 }
 
 TEST(Cli, TuneWithIpopt) {
@@ -321,15 +350,21 @@ TEST(Cli, UnwritableJsonExits6) {
   EXPECT_NE(r.err.find("/nonexistent/dir/out.json"), std::string::npos) << r.err;
 }
 
-TEST(Cli, BadInputWritesNoJson) {
-  const fs::path dir = scratch_dir();
-  const fs::path json = dir / "bad.json";
-  fs::remove(json);
-  const RunResult r = mpctune("design tests/bad_configs/" +
-                        fs::directory_iterator(kSource / "tests/bad_configs")->path().filename().string() +
-                        " --json '" + json.string() + "'");
-  EXPECT_NE(r.exit_code, 0);
-  EXPECT_FALSE(fs::exists(json));
+// Invalid input writes nothing, whatever the command and whatever outputs were asked for.
+TEST(Cli, BadInputWritesNothing) {
+  const fs::path dir = scratch_dir() / "bad_outputs";
+  fs::create_directories(dir);
+  for (const char* command : {"design", "tune", "verify", "sim"}) {
+    const RunResult r = mpctune(std::string(command) + " tests/bad_configs/95_observer_gain_unstable.yaml --json '" +
+                                (dir / "r.json").string() + "' --csv '" + (dir / "r.csv").string() +
+                                "' --plot '" + (dir / "r.png").string() + "'");
+    if (std::string(command) == "design") continue;  // design takes --json only: a usage error
+    EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.err;
+  }
+  const RunResult design = mpctune("design tests/bad_configs/95_observer_gain_unstable.yaml --json '" +
+                                   (dir / "r.json").string() + "'");
+  EXPECT_EQ(design.exit_code, 2) << design.err;
+  EXPECT_TRUE(fs::is_empty(dir));
 }
 
 // Every file in tests/bad_configs starts with  # expect: exit=N message="fragment".

@@ -160,3 +160,26 @@ TEST(PoleDistance, PairsGreedily) {
 
 }  // namespace
 }  // namespace mpctune
+
+namespace mpctune {
+namespace {
+
+// A plant with a repeated real eigenvalue: the eigen-solver splits it by about sqrt(eps) into
+// a "complex" pair; the plant policy must still read it as real.
+TEST(DesiredPoles, RepeatedRealPlantPoleIsReal) {
+  ContinuousPlant p;
+  p.A.resize(2, 2);
+  p.A << -3.0, 2.0, -2.0, -7.0;  // (s + 5)^2
+  p.B = Eigen::Vector2d(0.0, 1.0);
+  p.E = p.B;
+  p.C = Eigen::RowVector2d(1.0, 0.0);
+  const DiscretePlant d = discretize(p, 0.01);
+  const std::array<Pole, 2> dom{Pole(0.9, 0.1), Pole(0.9, -0.1)};
+  const Poles poles = desired_poles(d, dom, std::nullopt);
+  ASSERT_EQ(poles.size(), 3u);
+  EXPECT_EQ(poles[2].imag(), 0.0);
+  EXPECT_NEAR(poles[2].real(), std::exp(-5.0 * 0.01), 1e-6);
+}
+
+}  // namespace
+}  // namespace mpctune

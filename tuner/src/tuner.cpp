@@ -79,6 +79,36 @@ class MatchingMap {
     return q;
   }
 
+  /// Linear maps only. True when every q >= 0 with M q = b has q_j = 0 for all j in `drop`,
+  /// proved by a Farkas certificate y: y^T M_j = 0 for j in `keep`, y^T b = 0 and y^T M_j > 0
+  /// for j in `drop` (then 0 = y^T b = sum_j (y^T M_j) q_j forces those q_j to zero).
+  bool zero_in_every_match(const std::vector<int>& keep, const std::vector<int>& drop) const {
+    const auto m = M_.rows();
+    Eigen::MatrixXd A(static_cast<Eigen::Index>(keep.size()) + 1, m);
+    for (std::size_t k = 0; k < keep.size(); ++k) A.row(static_cast<Eigen::Index>(k)) = M_.col(keep[k]).transpose();
+    A.row(A.rows() - 1) = b_.transpose();
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullV);
+    const Eigen::VectorXd& sv = svd.singularValues();
+    Eigen::Index rank = 0;
+    while (rank < sv.size() && sv(rank) > 1e-10 * std::max(1.0, sv(0))) ++rank;
+    if (rank >= m) return false;
+    const Eigen::MatrixXd null = svd.matrixV().rightCols(m - rank);
+    Eigen::MatrixXd MZ(m, static_cast<Eigen::Index>(drop.size()));
+    for (std::size_t k = 0; k < drop.size(); ++k) MZ.col(static_cast<Eigen::Index>(k)) = M_.col(drop[k]);
+    std::vector<Eigen::VectorXd> candidates;
+    for (Eigen::Index k = 0; k < null.cols(); ++k) {
+      candidates.push_back(null.col(k));
+      candidates.push_back(-null.col(k));
+    }
+    const Eigen::MatrixXd G = MZ.transpose() * null;  // y = null c with G c = 1, least squares
+    candidates.push_back(null * G.colPivHouseholderQr().solve(Eigen::VectorXd::Ones(G.rows())));
+    for (const Eigen::VectorXd& y : candidates) {
+      const Eigen::VectorXd v = MZ.transpose() * y;
+      if (v.minCoeff() > 1e-9 * std::max(1e-300, v.cwiseAbs().maxCoeff())) return true;
+    }
+    return false;
+  }
+
   /// A positive starting point that keeps the gain modest: q_i = r / (Np s_i^2).
   Eigen::VectorXd start() const {
     Eigen::VectorXd q(size());
@@ -226,8 +256,9 @@ struct Centre {
   std::vector<int> forced_zero;
 };
 
-/// The analytic centre with the face rule: entries pressed against the floor are zero in every
-/// exact match, so they are fixed at zero and the centre is solved again over the others.
+/// The analytic centre with the face rule (N_c = 1): entries that the solve presses against
+/// the floor and that a Farkas certificate proves zero in every exact match are fixed at zero,
+/// and the centre is solved again over the others.
 template <typename Account>
 Centre analytic_centre(const MatchingMap& map, const TunerOptions& o, Account account) {
   Centre c;
@@ -247,13 +278,22 @@ Centre analytic_centre(const MatchingMap& map, const TunerOptions& o, Account ac
     c.outcome = s.outcome;
     c.q.setZero();
     for (std::size_t k = 0; k < free.size(); ++k) c.q(free[k]) = s.x(static_cast<Eigen::Index>(k));
-    std::vector<int> positive;
+    if (!map.linear()) break;  // the face rule needs the convex N_c = 1 problem
+    // Entries the solve pushes towards the floor are candidates (a log barrier approaches a
+    // face slowly, so the cut is generous); they are dropped only when a Farkas certificate
+    // proves them zero in every exact match, whatever the solver's status.
     const double top = c.q.maxCoeff();
-    for (int i : free) {
-      (c.q(i) > 1e-7 * top ? positive : c.forced_zero).push_back(i);
+    bool dropped = false;
+    for (const double cut : {1e-3, 1e-5, 1e-7}) {
+      std::vector<int> keep, drop;
+      for (int i : free) (c.q(i) > cut * top ? keep : drop).push_back(i);
+      if (drop.empty() || keep.empty() || !map.zero_in_every_match(keep, drop)) continue;
+      c.forced_zero.insert(c.forced_zero.end(), drop.begin(), drop.end());
+      free = keep;
+      dropped = true;
+      break;
     }
-    if (positive.size() == free.size()) break;
-    free = positive;
+    if (!dropped) break;
   }
   std::sort(c.forced_zero.begin(), c.forced_zero.end());
   return c;

@@ -72,13 +72,19 @@ struct Trace {
   std::vector<double> torque_Nm; ///< applied torque over [kT, (k+1)T)
   std::vector<double> disturbance_Nm;  ///< d(kT)
   std::vector<double> estimate_Nm;     ///< observer estimate d_hat_k (0 without an observer)
+  /// Set when the state stopped being finite; the trace ends at the last finite sample.
+  std::optional<double> diverged_at_s;
 };
+
+/// Most samples one run may have (duration_s / T).
+inline constexpr int kMaxSimulationSamples = 1000000;
 
 /// The checks simulate() makes before running, on their own: every command validates the
 /// scenarios of a config this way, whether or not it simulates.
 void validate(const ClosedLoopSetup& setup, const Scenario& scenario);
 
-/// Runs one scenario. Throws Error(kInvalidInput) naming the scenario's field for a mismatch
+/// Runs one scenario; a run whose state leaves the finite numbers ends there and says when
+/// (Trace::diverged_at_s): a result, not an error. Throws Error(kInvalidInput) naming the scenario's field for a mismatch
 /// on a non-shaft plant, an observer run without a gain, observer with PI, a non-positive
 /// torque limit, scale, duration or substeps.
 Trace simulate(const ClosedLoopSetup& setup, const Scenario& scenario);
