@@ -81,7 +81,7 @@ ClosedLoopReport run_closed_loop(const Config& c, const Design& d, const MpcGain
       r.meets_spec = false;
     } else if (spec) {
       r.meets_spec = r.metrics.overshoot <= spec->overshoot + c.overshoot_tolerance &&
-                     r.metrics.settling_time_s &&
+                     r.metrics.settling_time_s.has_value() &&
                      *r.metrics.settling_time_s <= spec->settling_time_s + settling_tolerance;
     }
     if (scenario.observer) {
@@ -97,12 +97,12 @@ ClosedLoopReport run_closed_loop(const Config& c, const Design& d, const MpcGain
   const ScenarioResult& nominal = report.scenarios.front();
   if (nominal.trace.diverged_at_s) {
     report.failure = "the nominal closed loop diverged at t = " + fmt(*nominal.trace.diverged_at_s, 4) + " s";
-  } else if (spec && !nominal.meets_spec) {
+  } else if (spec && !*nominal.meets_spec) {
     const StepMetrics& m = nominal.metrics;
-    report.failure = "the nominal closed loop misses the spec: overshoot " + fmt(m.overshoot, 4) +
-                     " (allowed " + fmt(spec->overshoot + c.overshoot_tolerance, 4) + "), settling time " +
-                     (m.settling_time_s ? fmt(*m.settling_time_s, 4) + " s" : std::string("never")) +
-                     " (allowed " + fmt(spec->settling_time_s + settling_tolerance, 4) + " s)";
+    report.failure = "the nominal closed loop misses the spec: overshoot " + fmt(m.overshoot) +
+                     " (allowed " + fmt(spec->overshoot + c.overshoot_tolerance) + "), settling time " +
+                     (m.settling_time_s ? fmt(*m.settling_time_s) + " s" : std::string("never")) +
+                     " (allowed " + fmt(spec->settling_time_s + settling_tolerance) + " s)";
   }
   return report;
 }

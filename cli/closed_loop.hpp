@@ -17,7 +17,9 @@ struct ScenarioResult {
   Scenario scenario;
   Trace trace;          ///< speeds in rpm with a shift, else in the output's own units
   StepMetrics metrics;  ///< on `trace`: IAE in rpm s with a shift
-  bool meets_spec = true;                ///< overshoot and settling within the spec's tolerances
+  /// Overshoot and settling within the spec's tolerances; false for a diverged run; unset when
+  /// the spec is given as poles (nothing to judge against).
+  std::optional<bool> meets_spec;
   std::optional<double> eq20_bound_Nm;   ///< observer runs: max |Delta d| / (L E_d)
 };
 

@@ -322,7 +322,7 @@ void read_weights(YamlReader& r, const Node& node, Config& c) {
     const std::vector<double> rv = r.number_list(rn, "weights.R");
     c.weights_r = Eigen::Map<const Eigen::VectorXd>(rv.data(), static_cast<Eigen::Index>(rv.size()));
   } else {
-    c.weights_r = Eigen::VectorXd::Constant(c.control_horizon, r.number(rn, "weights.R"));
+    c.weights_r = Eigen::VectorXd::Constant(c.control_horizon, positive(r, node, "R", "weights.R", " (R = r I)"));
   }
 }
 
@@ -330,12 +330,20 @@ void read_weights(YamlReader& r, const Node& node, Config& c) {
 /// (a leading _ is reserved in C), and no C or C++ keyword.
 bool is_c_identifier(const std::string& s) {
   static const char* const kKeywords[] = {
+      // C (C89 to C11)
       "auto", "break", "case", "char", "const", "continue", "default", "do", "double", "else",
       "enum", "extern", "float", "for", "goto", "if", "inline", "int", "long", "register",
       "restrict", "return", "short", "signed", "sizeof", "static", "struct", "switch",
-      "typedef", "union", "unsigned", "void", "volatile", "while", "bool", "class", "delete",
-      "new", "namespace", "operator", "private", "protected", "public", "template", "this",
-      "throw", "try", "catch", "typename", "virtual", "using", "friend", "true", "false"};
+      "typedef", "union", "unsigned", "void", "volatile", "while",
+      // C++ (to C++20), with the alternative tokens
+      "alignas", "alignof", "and", "and_eq", "asm", "bitand", "bitor", "bool", "catch", "char8_t",
+      "char16_t", "char32_t", "class", "co_await", "co_return", "co_yield", "compl", "concept",
+      "const_cast", "consteval", "constexpr", "constinit", "decltype", "delete", "dynamic_cast",
+      "explicit", "export", "false", "friend", "mutable", "namespace", "new", "noexcept", "not",
+      "not_eq", "nullptr", "operator", "or", "or_eq", "private", "protected", "public",
+      "reinterpret_cast", "requires", "static_assert", "static_cast", "template", "this",
+      "thread_local", "throw", "true", "try", "typeid", "typename", "using", "virtual",
+      "wchar_t", "xor", "xor_eq"};
   auto letter = [](char ch) { return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z'); };
   if (s.empty() || !letter(s[0])) return false;
   for (const char* k : kKeywords) {

@@ -180,7 +180,7 @@ Json to_json(const Report& r) {
                            {"ripple", m.ripple},
                            {"eq20_bound_Nm", optional_json(s.eq20_bound_Nm)},
                            {"diverged_at_s", optional_json(s.trace.diverged_at_s)},
-                           {"pass", s.meets_spec}});
+                           {"pass", optional_json(s.meets_spec)}});
     }
     j["simulation"] = {{"units", cl.units},
                        {"observer_gain", cl.observer_gain ? vector_json(*cl.observer_gain) : Json(nullptr)},

@@ -110,5 +110,7 @@ no weights claimed good):
 * The paper's shift with the motor torque limited to 15 N m in the nominal run: the
   anti-windup keeps the overshoot at 6 %, but the speed needs 0.43 s to settle
   (Cli.TuneExits5UnderATorqueLimit).
+* design.md §5's own example config (band 2 % of the step instead of 50 rpm, Ipopt) with its
+  `header:` key removed: settled after 0.42 s where 0.41 s is allowed, exit 5.
 EOF
 } > docs/validation.md
