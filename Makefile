@@ -3,15 +3,16 @@
 #   make test   build with warnings as errors and run the whole suite through ctest
 #   make test-sanitize   the same suite under address and undefined-behaviour sanitizers
 #   make bench  tuning latency, beside GNU Octave and scipy (docs/performance.md)
+#   make golden rewrite the golden gain headers in tests/golden/ from the examples
 
 PACKAGES := cmake ninja-build g++ pkg-config libeigen3-dev libyaml-cpp-dev libcli11-dev \
             libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev coinor-libipopt-dev \
-            libnlopt-dev libplplot-dev plplot-driver-cairo
+            libnlopt-dev libplplot-dev plplot-driver-cairo clang
 BENCH_PACKAGES := octave octave-control python3-scipy hyperfine
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 DEMO_OUT := build/default/demo
 
-.PHONY: all deps bench-deps install-missing demo test test-sanitize bench clean
+.PHONY: all deps bench-deps install-missing demo test test-sanitize bench golden clean
 all: demo
 
 deps:
@@ -36,8 +37,8 @@ demo: deps
 	mkdir -p $(DEMO_OUT)
 	./build/default/cli/mpctune tune examples/hdct_1to3_upshift.yaml \
 	  --json $(DEMO_OUT)/hdct_1to3_upshift.json --csv $(DEMO_OUT)/hdct_1to3_upshift.csv \
-	  --plot $(DEMO_OUT)/hdct_1to3_upshift.png
-	@echo "wrote $(DEMO_OUT)/hdct_1to3_upshift.json, .csv and .png"
+	  --plot $(DEMO_OUT)/hdct_1to3_upshift.png --header $(DEMO_OUT)/hdct_sync_gains.h
+	@echo "wrote $(DEMO_OUT)/hdct_sync_gains.h and hdct_1to3_upshift.json, .csv, .png"
 
 test: deps
 	cmake --preset ci
@@ -54,6 +55,14 @@ bench: bench-deps
 	cmake --build --preset default --target mpctune_bench mpctune_cli
 	./build/default/bench/mpctune_bench
 	bench/baselines.sh build/default/cli/mpctune
+
+# Rewrites tests/golden/*.h from the examples, after a deliberate change to the header.
+golden: deps
+	cmake --preset ci
+	cmake --build --preset ci --target mpctune_cli
+	for f in examples/*.yaml; do \
+	  ./build/ci/cli/mpctune tune $$f --header tests/golden/$$(basename $$f .yaml).h > /dev/null || exit 1; \
+	done
 
 clean:
 	rm -rf build

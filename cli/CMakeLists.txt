@@ -10,6 +10,7 @@ add_executable(mpctune_cli
   main.cpp
   closed_loop.cpp
   config.cpp
+  header.cpp
   output.cpp
   plot.cpp
   report.cpp

@@ -358,7 +358,7 @@ bool is_c_identifier(const std::string& s) {
 Config parse_config(const std::string& text, YamlReader& r) {
   const Node root = r.parse(text);
   r.expect_mapping(root, "", {"name", "plant", "spec", "mpc", "tuner", "weights", "verify", "shift",
-                              "observer", "step", "simulation"});
+                              "observer", "step", "simulation", "header"});
   Config c;
   const Node name = YamlReader::child(root, "name");
   c.name = r.string(name, "name");
@@ -399,6 +399,19 @@ Config parse_config(const std::string& text, YamlReader& r) {
     }
   }
   if (YamlReader::has(root, "simulation")) read_simulation(r, YamlReader::child(root, "simulation"), c);
+  if (YamlReader::has(root, "header")) {
+    const Node h = YamlReader::child(root, "header");
+    r.expect_mapping(h, "header", {"scalar"});
+    if (YamlReader::has(h, "scalar")) {
+      c.header_float = choice(r, h, "scalar", "header.scalar",
+                              [](const std::string& t) -> std::optional<bool> {
+                                if (t == "float") return true;
+                                if (t == "double") return false;
+                                return std::nullopt;
+                              },
+                              "float or double");
+    }
+  }
   return c;
 }
 

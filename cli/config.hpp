@@ -41,6 +41,7 @@ struct Config {
   double duration_s = 2.0;                          ///< simulation.duration_s
   int substeps = 20;                                ///< simulation.substeps
   std::vector<Scenario> scenarios;                  ///< simulation.scenarios (see defaults)
+  bool header_float = true;                         ///< header.scalar: float (default) or double
 };
 
 /// The scenarios to run: the configured ones, or nominal, the paper's disturbance, and (with

@@ -2,11 +2,13 @@
 #include <CLI/CLI.hpp>
 
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 
 #include "config.hpp"
+#include "header.hpp"
 #include "mpctune/core/error.hpp"
 #include "output.hpp"
 #include "plot.hpp"
@@ -31,6 +33,7 @@ struct Options {
   std::string json;  // "" = none, "-" = stdout
   std::string csv;   // sim
   std::string plot;  // sim: .svg or .png
+  std::string header;  // tune: the C gain header
   // poles
   std::string overshoot, settling_time, sample_time, band = "0.02", rule = "envelope";
 };
@@ -122,6 +125,32 @@ void run_config_command(const Options& o, Report& report) {
     report.exit_code = kVerificationFailed;
     report.failure = report.closed_loop->failure;
   }
+  if (o.header.empty() || !report.failure.empty()) return;  // a header only when all passed
+  try {
+    const Config& c = *report.config;
+    if (c.header_float) {  // the ECU runs float gains: check them, not just the doubles
+      const Eigen::RowVectorXd kx = report.mpc->gain.Kx.cast<float>().cast<double>();
+      const MpcGain rounded{kx, static_cast<double>(static_cast<float>(report.mpc->gain.Ky))};
+      Report::FloatCheck check;
+      check.pole_distance = max_pole_distance(report.design->requested_poles,
+                                              closed_loop_poles(report.design->model, kx));
+      check.closed_loop = run_closed_loop(c, *report.design, rounded);
+      report.float_check = check;
+      if (!(check.pole_distance <= c.pole_tolerance) || !check.closed_loop.failure.empty()) {
+        report.exit_code = kVerificationFailed;
+        report.failure = "with the gains rounded to float: " +
+                         (check.closed_loop.failure.empty()
+                              ? "the poles move " + fmt(check.pole_distance, 3) + " from the request"
+                              : check.closed_loop.failure);
+        return;
+      }
+    }
+    report.header_text = render_header({c, std::filesystem::path(o.config).filename().string(),
+                                        read_config_file(o.config), *report.design, *report.mpc,
+                                        *report.closed_loop});
+  } catch (const Error& e) {
+    throw locate(e, reader);
+  }
 }
 
 double option_number(const std::string& text, const char* option) {
@@ -192,6 +221,7 @@ void emit(const Options& o, const Report& report) {
   // Standard output carries either the readable report or one machine-readable stream.
   if (o.json != "-" && o.csv != "-") std::cout << to_text(report) << std::flush;
   // The JSON report goes last, so that it never claims a success a later write failed.
+  if (!report.header_text.empty()) write_output(o.header, report.header_text);
   if (!o.plot.empty() && report.closed_loop) write_plot(o.plot, *report.closed_loop);
   if (!o.csv.empty() && report.closed_loop) write_output(o.csv, to_csv(*report.closed_loop));
   if (!o.json.empty()) write_output(o.json, to_json(report).dump(2) + "\n");
@@ -215,6 +245,7 @@ int run(int argc, char** argv) {
   CLI::App* tune = app.add_subcommand("tune", "design, weights Q and R that reproduce the gain, closed-loop check");
   add_common(tune, true);
   add_outputs(tune);
+  tune->add_option("--header", o.header, "write the C gain header to FILE when everything passed");
   CLI::App* sim = app.add_subcommand("sim", "closed-loop scenarios with the config's weights (or the Ackermann gain)");
   add_common(sim, true);
   add_outputs(sim);

@@ -166,6 +166,21 @@ Json to_json(const Report& r) {
                 {"pole_distance", m.pole_distance},
                 {"pole_tolerance", r.config ? Json(r.config->pole_tolerance) : Json(nullptr)}};
   }
+  j["header"] = nullptr;
+  if (!r.header_text.empty() || r.float_check) {
+    Json h;
+    h["scalar"] = r.config && r.config->header_float ? "float" : "double";
+    h["written"] = !r.header_text.empty();
+    h["float_check"] = nullptr;
+    if (r.float_check) {
+      const ScenarioResult& nominal = r.float_check->closed_loop.scenarios.front();
+      h["float_check"] = {{"pole_distance", r.float_check->pole_distance},
+                          {"nominal_overshoot", nominal.metrics.overshoot},
+                          {"nominal_settling_time_s", optional_json(nominal.metrics.settling_time_s)},
+                          {"pass", r.float_check->closed_loop.failure.empty()}};
+    }
+    j["header"] = h;
+  }
   j["simulation"] = nullptr;
   if (r.closed_loop) {
     const ClosedLoopReport& cl = *r.closed_loop;
@@ -285,6 +300,15 @@ std::string to_text(const Report& r) {
       line(out, label, text);
       label = "";
     }
+  }
+  if (r.float_check) {
+    const ScenarioResult& nominal = r.float_check->closed_loop.scenarios.front();
+    const ScenarioResult& exact = r.closed_loop->scenarios.front();
+    line(out, "float gains", "poles within " + fmt(r.float_check->pole_distance, 3) +
+                                 " of the request; nominal overshoot " + fmt(nominal.metrics.overshoot, 6) +
+                                 " (double: " + fmt(exact.metrics.overshoot, 6) + "), settling " +
+                                 (nominal.metrics.settling_time_s ? fmt(*nominal.metrics.settling_time_s, 4) + " s"
+                                                                  : std::string("never")));
   }
   out += "\n";
   line(out, "verdict", r.failure.empty() ? "pass" : "fail (exit " + std::to_string(r.exit_code) +

@@ -26,6 +26,13 @@ struct Report {
   std::optional<MpcCheck> mpc;         ///< verify: the config's weights; tune: the tuner's
   std::optional<TunerResult> tuning;   ///< tune only
   std::optional<ClosedLoopReport> closed_loop;  ///< tune, verify and sim
+  /// tune --header with header.scalar: float: the closed loop again with the gains rounded.
+  struct FloatCheck {
+    double pole_distance = 0.0;  ///< of eig(At - Bt float(Kx)) from the requested poles
+    ClosedLoopReport closed_loop;
+  };
+  std::optional<FloatCheck> float_check;
+  std::string header_text;  ///< tune --header: what is written when the verdict is pass
   int exit_code = 0;
   std::string failure;                 ///< why the verdict is "fail" (empty on pass)
 };

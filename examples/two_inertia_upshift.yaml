@@ -30,3 +30,5 @@ mpc:
   control_horizon: 1
 tuner:
   backend: ipopt
+header:
+  scalar: double           # this ECU computes in double

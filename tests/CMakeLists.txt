@@ -27,3 +27,11 @@ target_compile_definitions(mpctune_cli_tests PRIVATE
   MPCTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(mpctune_cli_tests mpctune_cli)
 gtest_discover_tests(mpctune_cli_tests DISCOVERY_TIMEOUT 60)
+
+# The generated headers as C89/C99/C11/C++17 under strict warnings, with gcc and clang.
+file(GLOB golden_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/golden/*.h)
+foreach(header IN LISTS golden_headers)
+  get_filename_component(name ${header} NAME_WE)
+  add_test(NAME codegen.compile_matrix.${name}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/codegen/compile_matrix.sh ${header})
+endforeach()

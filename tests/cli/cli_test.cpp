@@ -367,6 +367,52 @@ TEST(Cli, BadInputWritesNothing) {
   EXPECT_TRUE(fs::is_empty(dir));
 }
 
+// The header of every example equals its golden copy byte for byte (regenerate: make golden).
+TEST(Header, GoldenCopies) {
+  int compared = 0;
+  for (const auto& entry : fs::directory_iterator(kSource / "examples")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const std::string name = entry.path().stem().string();
+    const fs::path out = scratch_dir() / (name + ".h");
+    const RunResult r = mpctune("tune examples/" + name + ".yaml --header '" + out.string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << name << "\n" << r.err;
+    EXPECT_EQ(slurp(out), slurp(kSource / "tests/golden" / (name + ".h")))
+        << name << ": the header differs from tests/golden/" << name << ".h (make golden regenerates)";
+    ++compared;
+  }
+  EXPECT_EQ(compared, 5);
+}
+
+// Two runs give the same bytes, also in a German locale.
+TEST(Header, Deterministic) {
+  const fs::path a = scratch_dir() / "a.h", b = scratch_dir() / "b.h";
+  ASSERT_EQ(mpctune("tune examples/hdct_1to3_upshift.yaml --header '" + a.string() + "'").exit_code, 0);
+  ASSERT_EQ(mpctune("tune examples/hdct_1to3_upshift.yaml --header '" + b.string() + "'",
+                    "LC_ALL=de_DE.UTF-8 LANG=de_DE.UTF-8").exit_code, 0);
+  EXPECT_EQ(slurp(a), slurp(b));
+  EXPECT_EQ(slurp(a).find(','), slurp(a).find(", "));  // no decimal commas: every comma separates
+}
+
+// A failed run never writes a header and never touches an existing one.
+TEST(Header, FailureSafety) {
+  const fs::path dir = scratch_dir() / "headers";
+  fs::create_directories(dir);
+  const fs::path header = dir / "gains.h";
+  std::ofstream(header) << "/* the header an ECU build has now */\n";
+  const std::string before = slurp(header);
+  const fs::path limited = variant("hdct_1to3_upshift.yaml", "{name: nominal}", "{name: nominal, torque_limit_Nm: 15}", "fail5.yaml");
+  for (const std::string& args : {"'tests/bad_configs/95_observer_gain_unstable.yaml'",  // exit 2
+                                   "'" + limited.string() + "'",                          // exit 5
+                                   std::string("examples/hdct_1to3_upshift.yaml --bogus")}) {  // usage
+    const RunResult r = mpctune("tune " + args + " --header '" + header.string() + "'");
+    EXPECT_NE(r.exit_code, 0) << args;
+    EXPECT_EQ(slurp(header), before) << args;
+  }
+  const RunResult unwritable = mpctune("tune examples/hdct_1to3_upshift.yaml --header /nonexistent/dir/gains.h");
+  EXPECT_EQ(unwritable.exit_code, 6) << unwritable.err;
+  for (const auto& entry : fs::directory_iterator(dir)) EXPECT_EQ(entry.path(), header) << "left behind";
+}
+
 // Every file in tests/bad_configs starts with  # expect: exit=N message="fragment".
 TEST(Cli, BadConfigCorpus) {
   const std::string prefix = "# expect: exit=", middle = " message=\"";
