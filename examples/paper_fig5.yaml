@@ -27,3 +27,5 @@ simulation:
     - {name: disturbed, disturbance: paper}
     - {name: observer_L0_5, disturbance: paper, observer_gain: 0.5}
     - {name: observer_L2, disturbance: paper, observer_gain: 2.0}
+header:
+  scalar: double           # the software-in-the-loop test runs this one in double

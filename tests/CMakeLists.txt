@@ -35,3 +35,15 @@ foreach(header IN LISTS golden_headers)
   add_test(NAME codegen.compile_matrix.${name}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/codegen/compile_matrix.sh ${header})
 endforeach()
+
+# Software in the loop: the reference C runtime against the C++ simulation, float and double.
+foreach(scalar float double)
+  add_executable(mpctune_sil_${scalar} codegen/sil_test.cpp ${PROJECT_SOURCE_DIR}/examples/ecu/mpctune_runtime.c)
+  target_include_directories(mpctune_sil_${scalar} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                             ${PROJECT_SOURCE_DIR}/examples/ecu)
+  target_link_libraries(mpctune_sil_${scalar} PRIVATE mpctune::core GTest::gtest_main)
+  if(scalar STREQUAL "double")
+    target_compile_definitions(mpctune_sil_${scalar} PRIVATE MPCTUNE_RT_DOUBLE)
+  endif()
+  gtest_discover_tests(mpctune_sil_${scalar} TEST_PREFIX "${scalar}." DISCOVERY_TIMEOUT 60)
+endforeach()

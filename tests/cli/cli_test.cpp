@@ -401,7 +401,7 @@ TEST(Header, FailureSafety) {
   std::ofstream(header) << "/* the header an ECU build has now */\n";
   const std::string before = slurp(header);
   const fs::path limited = variant("hdct_1to3_upshift.yaml", "{name: nominal}", "{name: nominal, torque_limit_Nm: 15}", "fail5.yaml");
-  for (const std::string& args : {"'tests/bad_configs/95_observer_gain_unstable.yaml'",  // exit 2
+  for (const std::string& args : {std::string("'tests/bad_configs/95_observer_gain_unstable.yaml'"),  // exit 2
                                    "'" + limited.string() + "'",                          // exit 5
                                    std::string("examples/hdct_1to3_upshift.yaml --bogus")}) {  // usage
     const RunResult r = mpctune("tune " + args + " --header '" + header.string() + "'");
