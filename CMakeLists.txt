@@ -18,6 +18,19 @@ add_subdirectory(core)
 add_subdirectory(tuner)
 add_subdirectory(cli)
 
+# Installed package: the mpctune program with its modules, the reference runtime's sources,
+# and a CMake package config with mpctune_add_gain_header() (docs/header.md).
+include(GNUInstallDirs)
+install(TARGETS mpctune_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS mpctune_ipopt mpctune_plot LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/mpctune)
+install(FILES examples/ecu/mpctune_runtime.h examples/ecu/mpctune_runtime.c
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/mpctune/runtime)
+include(CMakePackageConfigHelpers)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/mpctuneConfigVersion.cmake
+                                 COMPATIBILITY SameMajorVersion)
+install(FILES cmake/mpctuneConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/mpctuneConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mpctune)
+
 option(MPCTUNE_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ON)
 
 if(PROJECT_IS_TOP_LEVEL)

@@ -27,8 +27,9 @@ void write_plot(const std::string& path, const ClosedLoopReport& report) {
   static std::string error;
   static const auto draw = reinterpret_cast<DrawFn>(load_module_symbol(
       MPCTUNE_PLOT_MODULE_NAME,
-      {folder_of(reinterpret_cast<const void*>(&write_plot)), MPCTUNE_MODULE_BUILD_DIR,
-       MPCTUNE_MODULE_INSTALL_DIR},
+      {folder_of(reinterpret_cast<const void*>(&write_plot)),
+       folder_of(reinterpret_cast<const void*>(&write_plot)) + "/../lib/mpctune",  // installed
+       MPCTUNE_MODULE_BUILD_DIR, MPCTUNE_MODULE_INSTALL_DIR},
       "mpctune_draw_plot", &error));
   if (draw == nullptr) throw WriteError("cannot write " + path + ": the plotter could not be loaded: " + error);
   const std::string temp = path + ".tmp" + std::to_string(::getpid()) + "." + ext;

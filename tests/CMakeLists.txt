@@ -47,3 +47,7 @@ foreach(scalar float double)
   endif()
   gtest_discover_tests(mpctune_sil_${scalar} TEST_PREFIX "${scalar}." DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# examples/ecu as a stand-alone CMake project against the installed package.
+add_test(NAME codegen.cmake_consumer
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/codegen/consumer.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})

@@ -17,8 +17,9 @@ Module load() {
   Module m;
   m.solve = reinterpret_cast<SolveFn>(load_module_symbol(
       MPCTUNE_IPOPT_MODULE_NAME,
-      {folder_of(reinterpret_cast<const void*>(&solve_ipopt)), MPCTUNE_MODULE_BUILD_DIR,
-       MPCTUNE_MODULE_INSTALL_DIR},
+      {folder_of(reinterpret_cast<const void*>(&solve_ipopt)),
+       folder_of(reinterpret_cast<const void*>(&solve_ipopt)) + "/../lib/mpctune",  // installed
+       MPCTUNE_MODULE_BUILD_DIR, MPCTUNE_MODULE_INSTALL_DIR},
       "mpctune_ipopt_solve", &m.error));
   return m;
 }

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Installs this build to a temporary prefix, builds examples/ecu against it as a stand-alone
+# CMake project (which generates its header at build time), runs it, then edits the config
+# and checks that the next build regenerates the header.
+# Usage: consumer.sh BUILD_DIR SOURCE_DIR
+set -euo pipefail
+build=$(realpath "$1"); source=$(realpath "$2")
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cmake --install "$build" --prefix "$work/prefix" > /dev/null
+cp "$source/examples/hdct_1to3_upshift.yaml" "$work/shift.yaml"
+cmake -S "$source/examples/ecu" -B "$work/ecu" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" \
+      -DSHIFT_CONFIG="$work/shift.yaml" > /dev/null
+cmake --build "$work/ecu" > "$work/build1.log" || { cat "$work/build1.log"; exit 1; }
+header="$work/ecu/gains/hdct_sync_gains.h"
+test -f "$header" || { echo "no header generated"; cat "$work/build1.log"; exit 1; }
+"$work/ecu/ecu_demo"
+before=$(sed -n 's/^#define HDCT_SYNC_KX //p' "$header")
+sed -i 's/overshoot: 0.15/overshoot: 0.2/' "$work/shift.yaml"
+cmake --build "$work/ecu" > "$work/build2.log" || { cat "$work/build2.log"; exit 1; }
+grep -q "mpctune: gain header" "$work/build2.log" || { echo "the header was not regenerated"; exit 1; }
+after=$(sed -n 's/^#define HDCT_SYNC_KX //p' "$header")
+[ "$before" != "$after" ] || { echo "the gains did not change with the config"; exit 1; }
+"$work/ecu/ecu_demo"
+echo "consumer built, header regenerated after the config changed: KX $before -> $after"
