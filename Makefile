@@ -55,6 +55,7 @@ bench: bench-deps
 	cmake --build --preset default --target mpctune_bench mpctune_cli
 	./build/default/bench/mpctune_bench
 	bench/baselines.sh build/default/cli/mpctune
+	bench/runtime_callgrind.sh
 
 # Rewrites tests/golden/*.h from the examples, after a deliberate change to the header.
 golden: deps

@@ -30,11 +30,12 @@ typedef struct {
 } mpctune_params;
 
 typedef struct {
-  mpctune_real x_prev[MPCTUNE_RT_MAX_N]; /* the previous measured state */
-  mpctune_real u;                        /* the incremental law's output u_(k-1) */
-  mpctune_real applied_prev;             /* the torque applied over the last sample */
-  mpctune_real estimate;                 /* the disturbance estimate d_hat_k */
-  int steps;                             /* steps since mpctune_start */
+  mpctune_real x_prev[MPCTUNE_RT_MAX_N];     /* the previous measured state */
+  mpctune_real u;                            /* the incremental law's output u_(k-1) */
+  mpctune_real estimate;                     /* the disturbance estimate d_hat_k */
+  mpctune_real predicted[MPCTUNE_RT_MAX_N];  /* the observer's predicted x_(k+1) - x_k */
+  mpctune_real compensation;                 /* B_d^+ E_d, computed by mpctune_start */
+  mpctune_real a_minus_1;                    /* A_d - 1 for a first-order plant (start) */
 } mpctune_state;
 
 /* Starts (or restarts) a controller from the measured state x (n entries) and the torque the
