@@ -31,8 +31,8 @@ enum ExitCode : int {
 struct Options {
   std::string config;
   std::string json;  // "" = none, "-" = stdout
-  std::string csv;   // sim
-  std::string plot;  // sim: .svg or .png
+  std::string csv;   // tune, verify, sim: the traces
+  std::string plot;  // tune, verify, sim: .svg or .png
   std::string header;  // tune: the C gain header
   // poles
   std::string overshoot, settling_time, sample_time, band = "0.02", rule = "envelope";
