@@ -26,9 +26,13 @@ install(TARGETS mpctune_ipopt mpctune_plot LIBRARY DESTINATION ${CMAKE_INSTALL_L
 install(FILES examples/ecu/mpctune_runtime.h examples/ecu/mpctune_runtime.c
         DESTINATION ${CMAKE_INSTALL_DATADIR}/mpctune/runtime)
 include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/mpctuneConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/mpctuneConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mpctune
+  PATH_VARS CMAKE_INSTALL_BINDIR CMAKE_INSTALL_DATADIR)
+# A host program and C sources: usable by any target architecture (a 32-bit ECU, say).
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/mpctuneConfigVersion.cmake
-                                 COMPATIBILITY SameMajorVersion)
-install(FILES cmake/mpctuneConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/mpctuneConfigVersion.cmake
+                                 COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mpctuneConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/mpctuneConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mpctune)
 
 option(MPCTUNE_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ON)

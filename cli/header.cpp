@@ -62,14 +62,28 @@ std::string upper(const std::string& s) {
   return out;
 }
 
-std::string replace_all(std::string text, const std::map<std::string, std::string>& values) {
-  for (const auto& [key, value] : values) {
-    const std::string token = "@" + key + "@";
-    for (std::size_t at = text.find(token); at != std::string::npos; at = text.find(token, at + value.size())) {
-      text.replace(at, token.size(), value);
+/// Fills every @KEY@ of `text` in one pass; inserted values are never scanned again, so a
+/// value holding "@...@" (a file name, say) stays as it is.
+std::string fill(const std::string& text, const std::map<std::string, std::string>& values) {
+  std::string out;
+  std::size_t at = 0;
+  while (at < text.size()) {
+    const std::size_t open = text.find('@', at);
+    const std::size_t close = open == std::string::npos ? open : text.find('@', open + 1);
+    if (close == std::string::npos) {
+      out += text.substr(at);
+      break;
     }
+    const auto value = values.find(text.substr(open + 1, close - open - 1));
+    if (value == values.end()) {  // not a key: keep the first '@' and go on from the second
+      out += text.substr(at, close - at);
+      at = close;
+      continue;
+    }
+    out += text.substr(at, open - at) + value->second;
+    at = close + 1;
   }
-  return text;
+  return out;
 }
 
 std::string initializer(const Eigen::MatrixXd& m, bool float_scalar) {
@@ -120,9 +134,11 @@ std::string c_literal(double value, bool float_scalar) {
   std::array<char, 64> buffer{};
   std::to_chars_result r{};
   if (float_scalar) {
-    if (std::abs(value) > static_cast<double>(FLT_MAX)) {
+    const double magnitude = std::abs(value);
+    if (magnitude > static_cast<double>(FLT_MAX) || (magnitude != 0.0 && magnitude < static_cast<double>(FLT_MIN))) {
       throw_invalid("header.scalar", "float with a value of " + format_number(value),
-                    "values a float can hold (|x| <= 3.4e38), or header.scalar: double");
+                    "values a float holds without overflow or underflow (0, or 1.2e-38 <= |x| <= "
+                    "3.4e38), or header.scalar: double");
     }
     r = std::to_chars(buffer.data(), buffer.data() + buffer.size(), static_cast<float>(value),
                       std::chars_format::general, 9);
@@ -167,7 +183,7 @@ std::string render_header(const HeaderInputs& in) {
                fmt(*in.closed_loop.observer_contraction, 4) + " (eq. 21). */\n#define " + P +
                "_OBSERVER_GAIN " + initializer(*in.closed_loop.observer_gain, f) + "\n";
   }
-  return replace_all(kTemplate, {
+  return fill(kTemplate, {
       {"GUARD", P + "_GAINS_H"}, {"NAME", c.name}, {"VERSION", MPCTUNE_VERSION}, {"CONFIG", config_name},
       {"FINGERPRINT", fingerprint(in.config_text)}, {"PLANT", plant}, {"T", fmt(d.sample_time_s)},
       {"SPEC", spec}, {"POLES", poles_ascii(in.design.requested_poles)},

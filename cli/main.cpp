@@ -59,8 +59,10 @@ std::string read_config_file(const std::string& path) {
 void run_config_command(const Options& o, Report& report) {
   report.config_file = o.config;
   YamlReader reader(o.config);
+  std::string text;  // read once: parsed, and fingerprinted in the header
   try {
-    report.config = parse_config(read_config_file(o.config), reader);
+    text = read_config_file(o.config);
+    report.config = parse_config(text, reader);
     const Config& c = *report.config;
     report.sample_time_s = c.design.sample_time_s;
     if (const auto* spec = std::get_if<TransientSpec>(&c.design.spec)) report.spec = *spec;
@@ -145,9 +147,8 @@ void run_config_command(const Options& o, Report& report) {
         return;
       }
     }
-    report.header_text = render_header({c, std::filesystem::path(o.config).filename().string(),
-                                        read_config_file(o.config), *report.design, *report.mpc,
-                                        *report.closed_loop});
+    report.header_text = render_header({c, std::filesystem::path(o.config).filename().string(), text,
+                                        *report.design, *report.mpc, *report.closed_loop});
   } catch (const Error& e) {
     throw locate(e, reader);
   }
@@ -203,10 +204,10 @@ void run_poles_command(const Options& o, Report& report) {
 /// Usage checks on the output options, before any work: one stream on standard output, and a
 /// figure type we can draw.
 void check_outputs(const Options& o) {
-  const int on_stdout = (o.json == "-") + (o.csv == "-");
+  const int on_stdout = (o.json == "-") + (o.csv == "-") + (o.header == "-");
   if (on_stdout > 1) {
-    throw Error(ErrorKind::kInvalidInput, "--json - and --csv -: got both on standard output; "
-                                          "expected at most one of them to be -");
+    throw Error(ErrorKind::kInvalidInput, "--json, --csv, --header: got more than one of them as - "
+                                          "(standard output); expected at most one");
   }
   if (!o.plot.empty()) {
     const auto dot = o.plot.rfind('.');
@@ -219,7 +220,7 @@ void check_outputs(const Options& o) {
 
 void emit(const Options& o, const Report& report) {
   // Standard output carries either the readable report or one machine-readable stream.
-  if (o.json != "-" && o.csv != "-") std::cout << to_text(report) << std::flush;
+  if (o.json != "-" && o.csv != "-" && o.header != "-") std::cout << to_text(report) << std::flush;
   // The JSON report goes last, so that it never claims a success a later write failed.
   if (!report.header_text.empty()) write_output(o.header, report.header_text);
   if (!o.plot.empty() && report.closed_loop) write_plot(o.plot, *report.closed_loop);

@@ -16,9 +16,11 @@ static mpctune_real compensation(const mpctune_params* p) {
   return bb > 0 ? dot(p->bd, p->ed, p->n) / bb : 0;
 }
 
-void mpctune_start(const mpctune_params* p, mpctune_state* s, const mpctune_real* x,
-                   mpctune_real torque_Nm) {
+int mpctune_start(const mpctune_params* p, mpctune_state* s, const mpctune_real* x,
+                  mpctune_real torque_Nm) {
   int i;
+  s->n = 0;
+  if (p->n < 1 || p->n > MPCTUNE_RT_MAX_N) return -1;
   for (i = 0; i < p->n; ++i) {
     s->x_prev[i] = x[i];
     s->predicted[i] = 0; /* so that a first step at x finds no innovation: d_hat_0 = 0 */
@@ -27,6 +29,8 @@ void mpctune_start(const mpctune_params* p, mpctune_state* s, const mpctune_real
   s->estimate = 0; /* z_0 = L x_0, so d_hat_0 = 0 */
   s->compensation = compensation(p);
   s->a_minus_1 = p->ad[0] - 1;
+  s->n = p->n;
+  return 0;
 }
 
 /* The observer of eq. 18 in its estimate form. With d_hat_k = L x_k - z_k, eq. 18 gives
@@ -57,10 +61,11 @@ static mpctune_real step_first_order(const mpctune_params* p, mpctune_state* s, 
 
 mpctune_real mpctune_step(const mpctune_params* p, mpctune_state* s, mpctune_real w,
                           const mpctune_real* x, mpctune_real y) {
-  const int n = p->n;
+  const int n = s->n;  /* 0 unless mpctune_start accepted p */
   mpctune_real du, applied, d_hat = 0;
   int r, c;
   if (n == 1) return step_first_order(p, s, w, x[0], y);
+  if (n < 1) return 0;
   if (p->use_observer) {
     mpctune_real innovation = 0;
     for (r = 0; r < n; ++r) innovation += p->observer_gain[r] * ((x[r] - s->x_prev[r]) - s->predicted[r]);

@@ -14,8 +14,8 @@ typedef double mpctune_real;
 typedef float mpctune_real;
 #endif
 
-/* Largest plant order a controller may have (the header's P_N). */
-#define MPCTUNE_RT_MAX_N 8
+/* Largest plant order a controller may have (the header's P_N; mpctune designs up to 12). */
+#define MPCTUNE_RT_MAX_N 12
 
 typedef struct {
   int n;                                              /* P_N */
@@ -36,15 +36,18 @@ typedef struct {
   mpctune_real predicted[MPCTUNE_RT_MAX_N];  /* the observer's predicted x_(k+1) - x_k */
   mpctune_real compensation;                 /* B_d^+ E_d, computed by mpctune_start */
   mpctune_real a_minus_1;                    /* A_d - 1 for a first-order plant (start) */
+  int n;                                     /* the plant order, 0 when not started */
 } mpctune_state;
 
 /* Starts (or restarts) a controller from the measured state x (n entries) and the torque the
- * motor applies now, so that the first step continues from it (bumpless). */
-void mpctune_start(const mpctune_params* p, mpctune_state* s, const mpctune_real* x,
-                   mpctune_real torque_Nm);
+ * motor applies now, so that the first step continues from it (bumpless). Returns 0, or -1
+ * (and leaves *s unusable) when p->n is outside 1 .. MPCTUNE_RT_MAX_N. */
+int mpctune_start(const mpctune_params* p, mpctune_state* s, const mpctune_real* x,
+                  mpctune_real torque_Nm);
 
 /* One sample: target w, measured state x (n entries; x[0] = speed for the shaft), measured
- * output y. Returns the torque to apply until the next sample. */
+ * output y. Returns the torque to apply until the next sample (0 for a state that
+ * mpctune_start refused). */
 mpctune_real mpctune_step(const mpctune_params* p, mpctune_state* s, mpctune_real w,
                           const mpctune_real* x, mpctune_real y);
 

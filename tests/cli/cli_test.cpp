@@ -413,6 +413,41 @@ TEST(Header, FailureSafety) {
   for (const auto& entry : fs::directory_iterator(dir)) EXPECT_EQ(entry.path(), header) << "left behind";
 }
 
+// A config file name is data, not template: "@OBSERVER@.yaml" stays a name in the banner.
+TEST(Header, FileNameIsNotTemplate) {
+  const fs::path config = scratch_dir() / "@OBSERVER@.yaml";
+  fs::copy_file(kSource / "examples/hdct_1to3_upshift.yaml", config, fs::copy_options::overwrite_existing);
+  const fs::path header = scratch_dir() / "odd.h";
+  ASSERT_EQ(mpctune("tune '" + config.string() + "' --header '" + header.string() + "'").exit_code, 0);
+  const std::string text = slurp(header);
+  EXPECT_NE(text.find("config       @OBSERVER@.yaml (FNV-1a 64"), std::string::npos) << text;
+  EXPECT_EQ(text.find("#define HDCT_SYNC_OBSERVER_GAIN"), text.rfind("#define HDCT_SYNC_OBSERVER_GAIN"));
+  EXPECT_EQ(std::system(("bash '" + (kSource / "tests/codegen/compile_matrix.sh").string() + "' '" +
+                         header.string() + "' > /dev/null").c_str()), 0);
+}
+
+// A value a float cannot hold, too large or too small, is refused before anything is written.
+TEST(Header, FloatRangeIsChecked) {
+  const fs::path config = variant("two_inertia_upshift.yaml", "  E: [0.0, 20.0, 0.0]", "  E: [0.0, 1.0e-50, 0.0]", "tiny.yaml");
+  std::string text = slurp(config);
+  text.replace(text.find("scalar: double"), 14, "scalar: float");
+  std::ofstream(config) << text;
+  const fs::path header = scratch_dir() / "tiny.h";
+  fs::remove(header);
+  const RunResult r = mpctune("tune '" + config.string() + "' --header '" + header.string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("header.scalar"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(header));
+}
+
+TEST(Header, OneStreamOnStandardOutput) {
+  const RunResult r = mpctune("tune examples/hdct_1to3_upshift.yaml --header - --json -");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  const RunResult h = mpctune("tune examples/hdct_1to3_upshift.yaml --header -");
+  EXPECT_EQ(h.exit_code, 0);
+  EXPECT_EQ(h.out.rfind("/* HDCT_SYNC_GAINS_H", 0), 0u) << "the header alone on stdout";
+}
+
 // Every file in tests/bad_configs starts with  # expect: exit=N message="fragment".
 TEST(Cli, BadConfigCorpus) {
   const std::string prefix = "# expect: exit=", middle = " message=\"";

@@ -108,6 +108,16 @@ TEST(SoftwareInTheLoop, TorqueLimitWithAntiWindup) {
   expect_same_closed_loop(s, static_cast<mpctune_real>(15.0));
 }
 
+// A plant order the state cannot hold is refused, and a refused state never drives a torque.
+TEST(SoftwareInTheLoop, RefusesAnOrderBeyondTheState) {
+  mpctune_params p = params(true, 0);
+  p.n = MPCTUNE_RT_MAX_N + 1;
+  mpctune_state state;
+  const mpctune_real x[1] = {100};
+  EXPECT_EQ(mpctune_start(&p, &state, x, 0), -1);
+  EXPECT_EQ(static_cast<double>(mpctune_step(&p, &state, 100, x, 100)), 0.0);
+}
+
 // Bumpless start: started from a running motor, the first torque continues from it.
 TEST(SoftwareInTheLoop, BumplessStart) {
   const mpctune_params p = params(true, 0);
