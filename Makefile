@@ -1,7 +1,8 @@
 # The two set-up commands of the README. Each installs the Debian packages it is missing.
 #   make demo   build (Release) and tune the paper's 1->3 upshift: design, weights, check
-#   make test   build with warnings as errors and run the whole suite through ctest
-#   make test-sanitize   the same suite under address and undefined-behaviour sanitizers
+#   make test   build with warnings as errors and run the whole suite through ctest, then the
+#               same suite again under address and undefined-behaviour sanitizers
+#   make test-sanitize   only the sanitizer run
 #   make bench  tuning latency, beside GNU Octave and scipy (docs/performance.md)
 #   make golden rewrite the golden gain headers in tests/golden/ from the examples
 
@@ -44,6 +45,7 @@ test: deps
 	cmake --preset ci
 	cmake --build --preset ci
 	ctest --preset ci
+	$(MAKE) --no-print-directory test-sanitize
 
 test-sanitize: deps
 	cmake --preset sanitize
