@@ -6,6 +6,10 @@
 #include <cmath>
 #include <string>
 
+#include <Eigen/Dense>
+
+#include "mpctune/core/poles.hpp"
+
 namespace mpctune::cli {
 
 inline std::string fmt(double value, int digits = 6) {
@@ -16,6 +20,32 @@ inline std::string fmt(double value, int digits = 6) {
   const auto r = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value,
                                std::chars_format::general, digits);
   return std::string(buffer.data(), r.ptr);
+}
+
+/// "a, b, c" with `digits` significant digits each.
+inline std::string list_text(const Eigen::MatrixXd& v, int digits = 6) {
+  std::string out;
+  for (Eigen::Index i = 0; i < v.size(); ++i) out += (i ? ", " : "") + fmt(v.data()[i], digits);
+  return out;
+}
+
+/// Poles sorted, conjugate pairs shown once as "re <pair_sign> im i" (e.g. "±", or "+-" where
+/// the text must stay ASCII), lone complex poles with their own sign.
+inline std::string poles_text(const Poles& unsorted, const char* pair_sign = "±") {
+  const Poles poles = sorted(unsorted);  // conjugates side by side, + first
+  std::string out;
+  for (std::size_t i = 0; i < poles.size(); ++i) {
+    const Pole& p = poles[i];
+    if (p.imag() < 0.0 && i > 0 && poles[i - 1] == std::conj(p)) continue;  // shown with its pair
+    if (!out.empty()) out += ", ";
+    out += fmt(p.real());
+    if (p.imag() != 0.0) {
+      const bool pair = i + 1 < poles.size() && poles[i + 1] == std::conj(p);
+      out += (pair ? " " + std::string(pair_sign) + " " : std::string(p.imag() > 0 ? " + " : " - ")) +
+             fmt(std::abs(p.imag())) + "i";
+    }
+  }
+  return out;
 }
 
 }  // namespace mpctune::cli

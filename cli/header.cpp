@@ -96,23 +96,6 @@ std::string initializer(const Eigen::MatrixXd& m, bool float_scalar) {
   return out + " }";
 }
 
-std::string list(const Eigen::VectorXd& v) {
-  std::string out;
-  for (Eigen::Index i = 0; i < v.size(); ++i) out += (i ? ", " : "") + fmt(v(i));
-  return out;
-}
-
-std::string poles_ascii(const Poles& unsorted) {
-  std::string out;
-  const Poles poles = sorted(unsorted);
-  for (std::size_t i = 0; i < poles.size(); ++i) {
-    if (poles[i].imag() < 0.0) continue;  // shown with its conjugate
-    out += (out.empty() ? "" : ", ") + fmt(poles[i].real());
-    if (poles[i].imag() > 0.0) out += " +- " + fmt(poles[i].imag()) + "i";
-  }
-  return out;
-}
-
 }  // namespace
 
 std::string fingerprint(const std::string& text) {
@@ -186,9 +169,9 @@ std::string render_header(const HeaderInputs& in) {
   return fill(kTemplate, {
       {"GUARD", P + "_GAINS_H"}, {"NAME", c.name}, {"VERSION", MPCTUNE_VERSION}, {"CONFIG", config_name},
       {"FINGERPRINT", fingerprint(in.config_text)}, {"PLANT", plant}, {"T", fmt(d.sample_time_s)},
-      {"SPEC", spec}, {"POLES", poles_ascii(in.design.requested_poles)},
+      {"SPEC", spec}, {"POLES", poles_text(in.design.requested_poles, "+-")},
       {"NP", std::to_string(in.mpc.prediction_horizon)}, {"NC", std::to_string(in.mpc.control_horizon)},
-      {"QTEXT", list(in.mpc.q)}, {"RTEXT", list(in.mpc.r)}, {"RESIDUAL", fmt(in.mpc.gain_residual, 3)},
+      {"QTEXT", list_text(in.mpc.q)}, {"RTEXT", list_text(in.mpc.r)}, {"RESIDUAL", fmt(in.mpc.gain_residual, 3)},
       {"SIMULATED", simulated}, {"SCALAR", f ? "float (9 significant digits)" : "double (17 significant digits)"},
       {"P", P}, {"N", std::to_string(d.order())}, {"NX", std::to_string(d.order() + 1)},
       {"TLIT", c_literal(d.sample_time_s, f)}, {"KY", c_literal(in.mpc.gain.Ky, f)},

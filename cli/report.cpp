@@ -35,33 +35,13 @@ Json optional_json(const std::optional<T>& v) {
   return v ? Json(*v) : Json(nullptr);
 }
 
-std::string vector_text(const Eigen::MatrixXd& v, int digits = 6) {
-  std::string out = "[";
-  for (Eigen::Index i = 0; i < v.size(); ++i) out += (i ? ", " : "") + fmt(v.data()[i], digits);
-  return out + "]";
-}
+std::string vector_text(const Eigen::MatrixXd& v, int digits = 6) { return "[" + list_text(v, digits) + "]"; }
 
 std::string matrix_text(const Eigen::MatrixXd& m) {
   if (m.rows() == 1) return "[" + vector_text(m.row(0)) + "]";
   std::string out = "[";
   for (Eigen::Index i = 0; i < m.rows(); ++i) out += (i ? ", " : "") + vector_text(m.row(i));
   return out + "]";
-}
-
-std::string poles_text(const Poles& unsorted) {
-  const Poles poles = sorted(unsorted);  // conjugates side by side, + first
-  std::string out;
-  for (std::size_t i = 0; i < poles.size(); ++i) {
-    const Pole& p = poles[i];
-    if (p.imag() < 0.0 && i > 0 && poles[i - 1] == std::conj(p)) continue;  // shown with its pair
-    if (!out.empty()) out += ", ";
-    out += fmt(p.real());
-    if (p.imag() != 0.0) {
-      const bool pair = i + 1 < poles.size() && poles[i + 1] == std::conj(p);
-      out += std::string(pair ? " ± " : (p.imag() > 0 ? " + " : " - ")) + fmt(std::abs(p.imag())) + "i";
-    }
-  }
-  return out;
 }
 
 void line(std::string& out, const char* label, const std::string& text) {
