@@ -29,7 +29,7 @@ auto choice(YamlReader& r, const Node& map, const char* key, const std::string& 
   const Node node = YamlReader::child(map, key);
   const std::string text = r.string(node, path);
   const auto value = parse(text);
-  if (!value) r.fail(node, path, "'" + text + "'", expected);
+  if (!value) r.fail(node, path, quoted(text), expected);
   return *value;
 }
 
@@ -64,7 +64,7 @@ Disturbance read_disturbance(YamlReader& r, const Node& node, const std::string&
     const std::string text = r.string(node, path);
     if (text == "paper") return Disturbance::paper();
     if (text == "none") return Disturbance{};
-    r.fail(node, path, "'" + text + "'", "paper, none, or a mapping with constant and sines");
+    r.fail(node, path, quoted(text), "paper, none, or a mapping with constant and sines");
   }
   r.expect_mapping(node, path, {"constant", "sines"});
   Disturbance d;
@@ -94,7 +94,7 @@ Scenario read_scenario(YamlReader& r, const Node& node, const std::string& at) {
   const bool plain = !s.name.empty() && std::all_of(s.name.begin(), s.name.end(), [](char ch) {
     return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
   });
-  if (!plain) r.fail(name, at + ".name", "'" + s.name + "'", "letters, digits, _ and - only (it names CSV rows)");
+  if (!plain) r.fail(name, at + ".name", quoted(s.name), "letters, digits, _ and - only (it names CSV rows)");
   const std::string p = "simulation.scenarios." + s.name;
   r.expect_mapping(node, p, {"name", "disturbance", "observer", "observer_gain", "torque_limit_Nm",
                              "inertia_scale", "damping_scale", "noise_std", "noise_seed", "controller"});
@@ -121,7 +121,7 @@ Scenario read_scenario(YamlReader& r, const Node& node, const std::string& at) {
     const Node ctrl = YamlReader::child(node, "controller");
     if (ctrl.IsScalar()) {
       const std::string text = r.string(ctrl, p + ".controller");
-      if (text != "mpc") r.fail(ctrl, p + ".controller", "'" + text + "'", "mpc, or {pi: {kp: ..., ki: ...}}");
+      if (text != "mpc") r.fail(ctrl, p + ".controller", quoted(text), "mpc, or {pi: {kp: ..., ki: ...}}");
     } else {
       r.expect_mapping(ctrl, p + ".controller", {"pi"});
       const Node pi = YamlReader::child(ctrl, "pi");
@@ -148,7 +148,7 @@ void read_simulation(YamlReader& r, const Node& node, Config& c) {
     for (std::size_t i = 0; i < list.size(); ++i) {
       Scenario s = read_scenario(r, list[i], index_path("simulation.scenarios", i));
       for (const Scenario& other : c.scenarios) {
-        if (other.name == s.name) r.fail(list[i], index_path("simulation.scenarios", i) + ".name", "'" + s.name + "' again", "unique scenario names");
+        if (other.name == s.name) r.fail(list[i], index_path("simulation.scenarios", i) + ".name", quoted(s.name) + " again", "unique scenario names");
       }
       c.scenarios.push_back(s);
     }
@@ -363,7 +363,7 @@ Config parse_config(const std::string& text, YamlReader& r) {
   const Node name = YamlReader::child(root, "name");
   c.name = r.string(name, "name");
   if (!is_c_identifier(c.name) || c.name.size() > 31) {
-    r.fail(name, "name", "'" + c.name + "'",
+    r.fail(name, "name", quoted(c.name),
            "a C identifier of at most 31 characters (letters, digits and _, starting with a "
            "letter; not a C or C++ keyword)");
   }

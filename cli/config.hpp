@@ -15,9 +15,6 @@
 
 namespace mpctune::cli {
 
-/// Largest config file read, in bytes.
-inline constexpr std::size_t kMaxConfigBytes = 1 << 20;
-
 struct Config {
   std::string name;            ///< C identifier, at most 31 characters
   DesignInputs design;         ///< plant, sample time and spec, ready for mpctune::design

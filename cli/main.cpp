@@ -38,20 +38,14 @@ struct Options {
   std::string overshoot, settling_time, sample_time, band = "0.02", rule = "envelope";
 };
 
+/// Reads at most kMaxConfigBytes + 1 bytes: YamlReader::parse refuses a larger file.
 std::string read_config_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(ErrorKind::kInvalidInput, path + ": cannot open the config file");
-  std::string text;
-  std::array<char, 65536> chunk{};
-  while (in.read(chunk.data(), chunk.size()) || in.gcount() > 0) {
-    text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
-    if (text.size() > kMaxConfigBytes) {
-      throw Error(ErrorKind::kInvalidInput, path + ": the file is larger than " +
-                                                std::to_string(kMaxConfigBytes) +
-                                                " bytes; expected a config of a few kilobytes");
-    }
-  }
+  std::string text(kMaxConfigBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad()) throw Error(ErrorKind::kInvalidInput, path + ": cannot read the config file");
+  text.resize(static_cast<std::size_t>(in.gcount()));
   return text;
 }
 
@@ -158,7 +152,7 @@ double option_number(const std::string& text, const char* option) {
   std::string why;
   const auto value = parse_decimal(text, &why);
   if (!value) {
-    throw Error(ErrorKind::kInvalidInput, std::string(option) + ": got '" + text + "'" + why +
+    throw Error(ErrorKind::kInvalidInput, std::string(option) + ": got " + quoted(text) + why +
                                               "; expected " + kDecimalExpected);
   }
   return *value;

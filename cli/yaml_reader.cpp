@@ -77,6 +77,108 @@ bool has_leading_zero(const std::string& text) {
   return text.size() > i + 1 && text[i] == '0' && is_digit(text[i + 1]);
 }
 
+/// Rough lexer for what makes yaml-cpp slow or deep, run before it sees the text: an upper
+/// bound on the nesting depth (two levels per indentation step, two per leading "- ", "? " or
+/// ": " indicator, one per open flow bracket) and the number of anchors and aliases. Quoted
+/// text, comments and block scalars are skipped as YAML does, so the bound only over-counts.
+void check_limits(const std::string& text, const std::string& file) {
+  if (text.size() > kMaxConfigBytes) {
+    throw Error(ErrorKind::kInvalidInput, file + ": the file is larger than " + std::to_string(kMaxConfigBytes) +
+                                              " bytes; expected a config of a few kilobytes");
+  }
+  const auto fail = [&](int line_number, const std::string& what) {
+    throw Error(ErrorKind::kInvalidInput, file + ":" + std::to_string(line_number) + ": " + what);
+  };
+  std::vector<std::size_t> indents;  // open block indentations, increasing
+  int flow = 0;                      // open [ and {
+  char quote = 0;                    // ' or " while inside a quoted scalar
+  std::optional<std::size_t> block_scalar;  // indentation of the line that opened | or >
+  int block_depth = 0;  // of the last line read in block context, with its indicators
+  int aliases = 0;
+  std::size_t begin = 0;
+  for (int number = 1; begin <= text.size(); ++number) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    const std::string_view line(text.data() + begin, end - begin);
+    begin = end + 1;
+    std::size_t i = line.find_first_not_of(' ');
+    if (i == std::string_view::npos) continue;  // blank
+    if (block_scalar) {
+      if (i > *block_scalar) continue;  // content of a | or > scalar
+      block_scalar.reset();
+    }
+    if (quote == 0 && flow == 0) {
+      if (line[i] == '#') continue;
+      while (!indents.empty() && indents.back() > i) indents.pop_back();
+      if (indents.empty() || indents.back() < i) indents.push_back(i);
+      block_depth = 2 * static_cast<int>(indents.size());
+    }
+    const std::size_t indent = i;
+    std::optional<std::size_t> first_node;  // column of the first token that is not "- " or "? "
+    std::size_t last_token = i;             // column where the last token outside quotes began
+    std::size_t content_end = line.size();  // before a comment
+    bool token_start = true;  // at a place where a node, quote, anchor or alias may begin
+    for (; i < line.size(); ++i) {
+      const char ch = line[i];
+      if (quote == '\'') {
+        if (ch == '\'' && i + 1 < line.size() && line[i + 1] == '\'') {
+          ++i;
+        } else if (ch == '\'') {
+          quote = 0;
+        }
+        continue;
+      }
+      if (quote == '"') {
+        if (ch == '\\') {
+          ++i;
+        } else if (ch == '"') {
+          quote = 0;
+        }
+        continue;
+      }
+      if (ch == ' ' || ch == '\t') {
+        token_start = true;
+        continue;
+      }
+      if (ch == '#' && token_start) {  // a comment
+        content_end = i;
+        break;
+      }
+      const bool indicator_space = i + 1 == line.size() || line[i + 1] == ' ';
+      if (token_start) last_token = i;
+      if (token_start && !first_node && !((ch == '-' || ch == '?') && indicator_space)) first_node = i;
+      if (token_start && (ch == '-' || ch == '?' || ch == ':') && indicator_space) {
+        block_depth += 2;
+      } else if (token_start && (ch == '\'' || ch == '"')) {
+        quote = ch;
+      } else if ((ch == '[' || ch == '{') && (token_start || flow > 0)) {
+        ++flow;
+      } else if ((ch == ']' || ch == '}') && flow > 0) {
+        --flow;
+      } else if (token_start && (ch == '*' || ch == '&')) {
+        ++aliases;
+      }
+      token_start = ch == ',' || ch == '[' || ch == '{';
+      if (block_depth + flow > kMaxNestingDepth) {
+        fail(number, "the YAML nesting is deeper than " + std::to_string(kMaxNestingDepth) +
+                         " levels; expected a config a few levels deep (plant: A: [[...]])");
+      }
+      if (aliases > kMaxAnchorsAndAliases) {
+        fail(number, "the file uses more than " + std::to_string(kMaxAnchorsAndAliases) +
+                         " YAML anchors and aliases (& and *); expected a config that spells out its values");
+      }
+    }
+    // A block scalar header (|, >, |-, >+2, ...) ends the line: its content is every following
+    // line indented more than the node that holds it.
+    const std::string_view tail = line.substr(last_token, content_end - last_token);
+    const std::size_t tail_end = tail.find_last_not_of(" \t") + 1;
+    if (quote == 0 && flow == 0 && tail_end > 0 && (tail[0] == '|' || tail[0] == '>') &&
+        tail_end <= 3 && tail.substr(1, tail_end - 1).find_first_not_of("+-123456789") == std::string_view::npos) {
+      block_scalar = (first_node && *first_node != last_token) ? *first_node : indent;
+    }
+  }
+}
+
 }  // namespace
 
 std::optional<double> parse_decimal(const std::string& text, std::string* why) {
@@ -107,15 +209,21 @@ std::optional<double> parse_decimal(const std::string& text, std::string* why) {
   return value;
 }
 
+std::string quoted(const std::string& text) {
+  if (text.size() <= 40) return "'" + text + "'";
+  return "'" + text.substr(0, 32) + "...' (" + std::to_string(text.size()) + " characters)";
+}
+
 std::string describe(const YAML::Node& node) {
   if (!node.IsDefined()) return "nothing (the key is missing)";
   if (node.IsNull()) return "nothing (null)";
   if (node.IsSequence()) return "a list";
   if (node.IsMap()) return "a mapping";
-  return "'" + node.Scalar() + "'";
+  return quoted(node.Scalar());
 }
 
 YAML::Node YamlReader::parse(const std::string& text) {
+  check_limits(text, file_);
   std::vector<YAML::Node> documents;
   try {
     documents = YAML::LoadAll(text);
@@ -174,7 +282,7 @@ void YamlReader::expect_mapping(const YAML::Node& node, const std::string& path,
     const YAML::Node& key = entry.first;
     const std::string where = path.empty() ? "" : path + ".";
     if (!key.IsScalar()) fail(key, shown, "a key that is " + describe(key), "plain key names");
-    const std::string name = key.Scalar();
+    const std::string name = key.Scalar().size() <= 40 ? key.Scalar() : quoted(key.Scalar());
     if (std::find(seen.begin(), seen.end(), name) != seen.end()) {
       fail(key, where + name, "a second '" + name + "' (first at line " +
                                   std::to_string(lines_.at(where + name)) + ")",
@@ -216,7 +324,7 @@ std::string YamlReader::scalar_text(const YAML::Node& node, const std::string& p
   if (!node.IsDefined()) fail(node, path, "nothing (the key is missing)", what);
   if (!node.IsScalar()) fail(node, path, describe(node), what);
   if (node.Tag() != "?") {
-    fail(node, path, "'" + node.Scalar() + "' (" +
+    fail(node, path, quoted(node.Scalar()) + " (" +
                          (node.Tag() == "!" ? std::string("quoted, so a string") : "tagged " + node.Tag()) + ")",
          what);
   }
@@ -228,7 +336,7 @@ double YamlReader::number(const YAML::Node& node, const std::string& path) {
   const std::string text = scalar_text(node, path, kDecimalExpected);
   std::string why;
   const std::optional<double> value = parse_decimal(text, &why);
-  if (!value) fail(node, path, "'" + text + "'" + why, kDecimalExpected);
+  if (!value) fail(node, path, quoted(text) + why, kDecimalExpected);
   return *value;
 }
 
@@ -237,14 +345,14 @@ int YamlReader::integer(const YAML::Node& node, const std::string& path) {
   const std::string text = scalar_text(node, path, what);
   if (!is_whole(text) || has_leading_zero(text)) {
     const bool octal = is_whole(text);
-    fail(node, path, "'" + text + "'" + (octal ? " (a leading zero: YAML 1.1 reads it as octal)" : ""),
+    fail(node, path, quoted(text) + (octal ? " (a leading zero: YAML 1.1 reads it as octal)" : ""),
          what);
   }
   const char* begin = text.c_str() + (text[0] == '+' ? 1 : 0);
   long long value = 0;
   const auto result = std::from_chars(begin, text.c_str() + text.size(), value);
   if (result.ec != std::errc() || value < INT_MIN || value > INT_MAX) {
-    fail(node, path, "'" + text + "' (too large)", what);
+    fail(node, path, quoted(text) + " (too large)", what);
   }
   return static_cast<int>(value);
 }
@@ -254,7 +362,7 @@ bool YamlReader::boolean(const YAML::Node& node, const std::string& path) {
   const std::string text = scalar_text(node, path, what);
   if (text == "true") return true;
   if (text == "false") return false;
-  fail(node, path, "'" + text + "'", what);
+  fail(node, path, quoted(text), what);
 }
 
 std::string YamlReader::string(const YAML::Node& node, const std::string& path) {

@@ -61,12 +61,22 @@ class YamlReader {
   std::map<std::string, int> lines_;
 };
 
+/// Limits checked on the text before yaml-cpp parses it (docs/config.md): the size in bytes,
+/// an upper bound on the nesting depth, and the number of anchors and aliases.
+inline constexpr std::size_t kMaxConfigBytes = 1 << 20;
+inline constexpr int kMaxNestingDepth = 40;
+inline constexpr int kMaxAnchorsAndAliases = 64;
+
 /// What a number field expects, in messages.
 inline constexpr const char* kDecimalExpected = "a finite decimal number such as 0.5 or 1e-3";
 
 /// Strict decimal: [-+]digits[.digits][e[-+]digits] without leading zeros, finite.
 /// On failure returns nullopt and sets *why to a parenthesized reason (or "").
 std::optional<double> parse_decimal(const std::string& text, std::string* why);
+
+/// `text` in single quotes for a message; a text longer than 40 characters is cut to its first
+/// 32 and its length given, so that a huge scalar never turns into a huge message.
+std::string quoted(const std::string& text);
 
 /// How a value reads in a message: the scalar itself, or "a list" / "a mapping" / "nothing".
 std::string describe(const YAML::Node& node);

@@ -448,6 +448,32 @@ TEST(Header, OneStreamOnStandardOutput) {
   EXPECT_EQ(h.out.rfind("/* HDCT_SYNC_GAINS_H", 0), 0u) << "the header alone on stdout";
 }
 
+// Inputs too large to keep in tests/bad_configs: each is refused by the limits checked before
+// yaml-cpp parses (docs/config.md), with exit 2 and a short message.
+TEST(Cli, HugeInputsAreRefusedBeforeParsing) {
+  struct Case {
+    const char* file;
+    std::string text;
+    const char* message;
+  };
+  const std::vector<Case> cases = {
+      {"ten_megabytes.yaml", "name: x\n" + std::string(10 << 20, '#') + "\n", "larger than 1048576 bytes"},
+      {"flow_100k_deep.yaml", "name: x\nplant: " + std::string(100000, '[') + std::string(100000, ']') + "\n",
+       "nesting is deeper than 40 levels"},
+      {"long_scalar.yaml", "name: x\nplant:\n  inertia: 0.1\n  damping: 0.01\n  sample_time_s: " + std::string(900000, '1') + "\n",
+       "(900000 characters)"},
+  };
+  for (const Case& c : cases) {
+    const fs::path file = scratch_dir() / c.file;
+    std::ofstream(file, std::ios::binary) << c.text;
+    const RunResult r = mpctune("design '" + file.string() + "'");
+    EXPECT_EQ(r.exit_code, 2) << c.file << "\n" << r.err.substr(0, 400);
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.file << "\n" << r.err.substr(0, 400);
+    EXPECT_LT(r.err.size(), 400u) << c.file << ": the message echoes the input";
+    EXPECT_TRUE(r.out.empty()) << c.file;
+  }
+}
+
 // Every file in tests/bad_configs starts with  # expect: exit=N message="fragment".
 TEST(Cli, BadConfigCorpus) {
   const std::string prefix = "# expect: exit=", middle = " message=\"";
