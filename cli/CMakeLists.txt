@@ -8,6 +8,7 @@ configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.hpp @ONLY)
 
 add_executable(mpctune_cli
   main.cpp
+  pipeline.cpp
   closed_loop.cpp
   config.cpp
   header.cpp

@@ -14,6 +14,17 @@
 
 namespace mpctune::cli {
 
+/// Exit codes of design.md §4.
+enum ExitCode : int {
+  kSuccess = 0,
+  kInternal = 1,
+  kInvalidInput = 2,
+  kInfeasible = 3,
+  kSolverFailure = 4,
+  kVerificationFailed = 5,
+  kOutputFailed = 6,
+};
+
 struct Report {
   std::string command;                 ///< design | tune | verify | sim | poles
   std::string config_file;             ///< as given on the command line ("" for poles)
