@@ -36,10 +36,15 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mpctuneConfig.cmake ${CMAKE_CURRENT_BI
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mpctune)
 
 option(MPCTUNE_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ON)
+option(MPCTUNE_BUILD_FUZZERS "Build the libFuzzer harness in fuzz/ (clang; the fuzz preset)" OFF)
 
 if(PROJECT_IS_TOP_LEVEL)
   if(MPCTUNE_BUILD_BENCHMARKS)
     add_subdirectory(bench)
+  endif()
+  if(MPCTUNE_BUILD_FUZZERS)
+    enable_testing()
+    add_subdirectory(fuzz)
   endif()
   include(CTest)
   if(BUILD_TESTING)

@@ -6,21 +6,24 @@ pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.hpp @ONLY)
 
-add_executable(mpctune_cli
-  main.cpp
-  pipeline.cpp
+# Everything of the command line but main(): the program and the fuzz harness (fuzz/) link it.
+add_library(mpctune_app STATIC
   closed_loop.cpp
   config.cpp
   header.cpp
   output.cpp
+  pipeline.cpp
   plot.cpp
   report.cpp
   yaml_reader.cpp)
+target_include_directories(mpctune_app PUBLIC ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mpctune_app PUBLIC mpctune::tuner yaml-cpp nlohmann_json::nlohmann_json)
+
+add_executable(mpctune_cli main.cpp)
 set_target_properties(mpctune_cli PROPERTIES OUTPUT_NAME mpctune)
-target_include_directories(mpctune_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mpctune_cli PRIVATE mpctune::tuner yaml-cpp CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(mpctune_cli PRIVATE mpctune_app CLI11::CLI11)
 include(GNUInstallDirs)
-target_compile_definitions(mpctune_cli PRIVATE
+target_compile_definitions(mpctune_app PRIVATE
   MPCTUNE_PLOT_MODULE_NAME="$<TARGET_FILE_NAME:mpctune_plot>"
   MPCTUNE_MODULE_BUILD_DIR="${CMAKE_BINARY_DIR}/lib"
   MPCTUNE_MODULE_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/mpctune")

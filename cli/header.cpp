@@ -100,8 +100,8 @@ std::string initializer(const Eigen::MatrixXd& m, bool float_scalar) {
 
 std::string fingerprint(const std::string& text) {
   std::uint64_t h = 14695981039346656037ull;
-  for (unsigned char c : text) {
-    h ^= c;
+  for (const char c : text) {
+    h ^= static_cast<unsigned char>(c);
     h *= 1099511628211ull;
   }
   static const char* digits = "0123456789abcdef";

@@ -118,6 +118,7 @@ void check_limits(const std::string& text, const std::string& file) {
     std::size_t last_token = i;             // column where the last token outside quotes began
     std::size_t content_end = line.size();  // before a comment
     bool token_start = true;  // at a place where a node, quote, anchor or alias may begin
+    bool after_node = false;  // right after a quoted scalar or a [ ] or { } that ended
     for (; i < line.size(); ++i) {
       const char ch = line[i];
       if (quote == '\'') {
@@ -125,6 +126,7 @@ void check_limits(const std::string& text, const std::string& file) {
           ++i;
         } else if (ch == '\'') {
           quote = 0;
+          after_node = true;
         }
         continue;
       }
@@ -133,6 +135,7 @@ void check_limits(const std::string& text, const std::string& file) {
           ++i;
         } else if (ch == '"') {
           quote = 0;
+          after_node = true;
         }
         continue;
       }
@@ -144,6 +147,14 @@ void check_limits(const std::string& text, const std::string& file) {
         content_end = i;
         break;
       }
+      // yaml-cpp 0.7 loops forever, allocating, on a comma it reads as a flow entry outside
+      // any flow collection at the top of a document (",", "[1],", "\"x\","): refuse every
+      // comma outside [ ] and { } that starts a token; no config value needs one.
+      if (ch == ',' && flow == 0 && (token_start || after_node)) {
+        fail(number, "YAML syntax error: a ',' outside [ ] or { }; expected commas only between "
+                     "the items of a [ ] list or a { } mapping");
+      }
+      after_node = false;
       const bool indicator_space = i + 1 == line.size() || line[i + 1] == ' ';
       if (token_start) last_token = i;
       if (token_start && !first_node && !((ch == '-' || ch == '?') && indicator_space)) first_node = i;
@@ -155,6 +166,7 @@ void check_limits(const std::string& text, const std::string& file) {
         ++flow;
       } else if ((ch == ']' || ch == '}') && flow > 0) {
         --flow;
+        after_node = flow == 0;
       } else if (token_start && (ch == '*' || ch == '&')) {
         ++aliases;
       }
