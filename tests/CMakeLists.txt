@@ -36,6 +36,16 @@ foreach(header IN LISTS golden_headers)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/codegen/compile_matrix.sh ${header})
 endforeach()
 
+# cppcheck's MISRA C:2012 addon on the runtime and every golden header (docs/header.md), and
+# proof that the check fails: a golden header with an integer gain must be refused.
+add_test(NAME codegen.misra COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/codegen/misra_check.sh ${golden_headers})
+add_test(NAME codegen.misra_refuses_a_violation
+         COMMAND bash -c "dir=$(mktemp -d) && sed 's/^#define HDCT_SYNC_KY .*/#define HDCT_SYNC_KY 010/' \
+                 ${CMAKE_CURRENT_SOURCE_DIR}/golden/hdct_1to3_upshift.h > $dir/int_gain.h && \
+                 bash ${CMAKE_CURRENT_SOURCE_DIR}/codegen/misra_check.sh $dir/int_gain.h; rm -rf $dir")
+set_tests_properties(codegen.misra_refuses_a_violation PROPERTIES
+                     PASS_REGULAR_EXPRESSION "misra-c2012-[0-9.]+.*FAIL int_gain[.]h")
+
 # Software in the loop: the reference C runtime against the C++ simulation, float and double.
 foreach(scalar float double)
   add_executable(mpctune_sil_${scalar} codegen/sil_test.cpp ${PROJECT_SOURCE_DIR}/examples/ecu/mpctune_runtime.c)

@@ -10,8 +10,12 @@
 
 #ifdef MPCTUNE_RT_DOUBLE
 typedef double mpctune_real;
+#define MPCTUNE_RT_ZERO 0.0
+#define MPCTUNE_RT_ONE 1.0
 #else
 typedef float mpctune_real;
+#define MPCTUNE_RT_ZERO 0.0f
+#define MPCTUNE_RT_ONE 1.0f
 #endif
 
 /* Largest plant order a controller may have (the header's P_N; mpctune designs up to 12). */

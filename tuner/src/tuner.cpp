@@ -411,9 +411,13 @@ TunerResult tune_weights(const Design& design, int prediction_horizon, int contr
     // The search runs the centre problem on Ipopt whatever the backend: its interior point
     // stays fast on the long, ill-conditioned problems near kMaxHorizonSearch, where NLopt's
     // SLSQP takes seconds per solve (docs/performance.md).
+    // A probe only asks whether some iterate is exact, so it stops after kSearchIterations:
+    // a centre solve that does not converge (Nc > 1 at long horizons) would otherwise spend
+    // the full max_iterations on every probe, seconds each (a fuzz finding, docs/validation.md).
     TunerOptions probe = options;
     probe.backend = TunerBackend::kIpopt;
     probe.objective = TunerObjective::kBalanced;
+    probe.max_iterations = std::min(options.max_iterations, kSearchIterations);
     auto reaches = [&](int np) {
       return solve_at(design, np, control_horizon, probe).status == TunerStatus::kExact;
     };
