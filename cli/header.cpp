@@ -133,6 +133,14 @@ std::string c_literal(double value, bool float_scalar) {
   return float_scalar ? text + "f" : text;
 }
 
+void check_header_name(const std::string& name) {
+  if (name.size() > kMaxHeaderNameLength) {
+    throw_invalid("name", "'" + name + "' (" + std::to_string(name.size()) + " characters) for a header",
+                  "at most " + std::to_string(kMaxHeaderNameLength) + " characters, so that " +
+                      upper(name) + "_OBSERVER_GAIN and the other symbols stay within 31");
+  }
+}
+
 std::string render_header(const HeaderInputs& in) {
   const Config& c = in.config;
   std::string config_name = in.config_name;  // a file name may hold anything; a comment may not

@@ -19,6 +19,13 @@ struct HeaderInputs {
   const ClosedLoopReport& closed_loop;
 };
 
+/// Longest config name a header can carry: its longest symbol, NAME_OBSERVER_GAIN (and
+/// NAME_SAMPLE_TIME_S), then stays within the 31 significant characters C89 and MISRA C allow.
+inline constexpr std::size_t kMaxHeaderNameLength = 31 - sizeof("_OBSERVER_GAIN") + 1;
+
+/// Throws Error(kInvalidInput) naming `name` when it is longer than kMaxHeaderNameLength.
+void check_header_name(const std::string& name);
+
 /// FNV-1a 64 of `text` as 16 lower-case hex digits.
 std::string fingerprint(const std::string& text);
 

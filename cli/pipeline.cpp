@@ -14,6 +14,7 @@ void run_pipeline(const std::string& file, const std::string& text, bool want_he
   try {
     report.config = parse_config(text, reader);
     const Config& c = *report.config;
+    if (want_header) check_header_name(c.name);
     report.sample_time_s = c.design.sample_time_s;
     if (const auto* spec = std::get_if<TransientSpec>(&c.design.spec)) report.spec = *spec;
     if (report.command == "verify" && !c.weights_q) {

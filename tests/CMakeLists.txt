@@ -36,6 +36,12 @@ foreach(header IN LISTS golden_headers)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/codegen/compile_matrix.sh ${header})
 endforeach()
 
+# Our own rules for the emitted text (docs/header.md): literals, comments, names, sizes.
+add_executable(mpctune_header_text_tests codegen/header_text_test.cpp)
+target_link_libraries(mpctune_header_text_tests PRIVATE GTest::gtest_main)
+target_compile_definitions(mpctune_header_text_tests PRIVATE MPCTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(mpctune_header_text_tests DISCOVERY_TIMEOUT 60)
+
 # cppcheck's MISRA C:2012 addon on the runtime and every golden header (docs/header.md), and
 # proof that the check fails: a golden header with an integer gain must be refused.
 add_test(NAME codegen.misra COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/codegen/misra_check.sh ${golden_headers})

@@ -440,6 +440,20 @@ TEST(Header, FloatRangeIsChecked) {
   EXPECT_FALSE(fs::exists(header));
 }
 
+// A header's symbols stay within 31 characters: a name of 18 is refused for --header only.
+TEST(Header, NameShortEnoughForItsSymbols) {
+  const fs::path config = variant("hdct_1to3_upshift.yaml", "name: hdct_sync", "name: hdct_sync_1to3_upsh", "long_name.yaml");
+  const fs::path header = scratch_dir() / "long_name.h";
+  fs::remove(header);
+  const RunResult r = mpctune("tune '" + config.string() + "' --header '" + header.string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("long_name.yaml:4: name: got 'hdct_sync_1to3_upsh' (19 characters) for a header; expected at "
+                       "most 17 characters, so that HDCT_SYNC_1TO3_UPSH_OBSERVER_GAIN"),
+            std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(header));
+  EXPECT_EQ(mpctune("tune '" + config.string() + "'").exit_code, 0) << "without --header the name is fine";
+}
+
 TEST(Header, OneStreamOnStandardOutput) {
   const RunResult r = mpctune("tune examples/hdct_1to3_upshift.yaml --header - --json -");
   EXPECT_EQ(r.exit_code, 2) << r.err;
