@@ -290,11 +290,41 @@ TEST(Cli, TuneBelowTheSmallestHorizonExits3) {
   EXPECT_NE(r.err.find("smallest prediction horizon that reaches it is 6"), std::string::npos) << r.err;
 }
 
-TEST(Cli, TuneSolverStoppedExits4) {
-  const fs::path config = variant("hdct_1to3_upshift.yaml", "mpc:", "tuner: {max_iterations: 1}\nmpc:", "limit.yaml");
-  const RunResult r = mpctune("tune '" + config.string() + "' --json -");
-  EXPECT_EQ(r.exit_code, 4) << r.err;
-  EXPECT_NE(r.out.find("\"status\": \"iteration_limit\""), std::string::npos) << r.out;
+// Each solver outcome that is not an exact match, forced on both backends: its named status
+// in the JSON report, its exit code, and no header (design.md §4). NaN inside a solver and
+// NLopt's round-off stop are forced on the backends themselves (Backends.* in tuner_test).
+TEST(Cli, SolverFaultsAreNamedStatusesAndWriteNoHeader) {
+  struct Case {
+    const char* tuner;
+    const char* from;
+    const char* to;
+    int exit_code;
+    const char* status;
+    const char* solver_status;
+  };
+  const Case cases[] = {
+      {"{backend: ipopt, max_iterations: 1}", "", "", 4, "iteration_limit", "Maximum_Iterations_Exceeded"},
+      {"{backend: nlopt, max_iterations: 1}", "", "", 4, "iteration_limit", "NLOPT_MAXEVAL_REACHED"},
+      {"{backend: ipopt}", "prediction_horizon: 6", "prediction_horizon: 5", 3, "unreachable", ""},
+      {"{backend: nlopt}", "prediction_horizon: 6", "prediction_horizon: 5", 3, "unreachable", ""},
+  };
+  for (const Case& c : cases) {
+    fs::path config = variant("hdct_1to3_upshift.yaml", "mpc:", std::string("tuner: ") + c.tuner + "\nmpc:", "fault.yaml");
+    if (*c.from) {
+      std::string text = slurp(config);
+      text.replace(text.find(c.from), std::string(c.from).size(), c.to);
+      std::ofstream(config) << text;
+    }
+    const fs::path header = scratch_dir() / "fault.h";
+    fs::remove(header);
+    const RunResult r = mpctune("tune '" + config.string() + "' --json - --header '" + header.string() + "'");
+    const std::string what = std::string(c.tuner) + " " + c.to;
+    EXPECT_EQ(r.exit_code, c.exit_code) << what << "\n" << r.err;
+    EXPECT_NE(r.out.find(std::string("\"status\": \"") + c.status + "\""), std::string::npos) << what << "\n" << r.out;
+    EXPECT_NE(r.out.find(std::string("\"solver_status\": \"") + c.solver_status), std::string::npos) << what;
+    EXPECT_NE(r.err.find("mpctune: fail: "), std::string::npos) << what << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(header)) << what;
+  }
 }
 
 TEST(Cli, TuneNeedsHorizons) {

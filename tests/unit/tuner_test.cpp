@@ -209,6 +209,25 @@ TEST(Tuner, IterationLimitIsAStatusNotAnError) {
   }
 }
 
+// K depends on Q and R only through their ratio: any r gives the same weights times r.
+// (Before the tuner solved at r = 1 and scaled, r = 1e150 made Ipopt diverge and NLopt report
+// unreachable; found by probing tuner.r for issue 6.)
+TEST(Tuner, WeightScaleIsFree) {
+  const Design d = paper_design();
+  for (TunerBackend b : kBackends) {
+    const TunerResult unit = tune_weights(d, 6, 1, options(b));
+    for (double r : {1e-150, 1e-5, 1e5, 1e150}) {
+      TunerOptions o = options(b);
+      o.r = r;
+      const TunerResult t = tune_weights(d, 6, 1, o);
+      expect_reproduces(d, t, 6, 1);
+      EXPECT_LE((t.check.q / r - unit.check.q).lpNorm<Eigen::Infinity>(), 1e-12 * unit.check.q.lpNorm<Eigen::Infinity>())
+          << to_string(b) << " r = " << r;
+      EXPECT_EQ(t.check.r(0), r);
+    }
+  }
+}
+
 TEST(Tuner, InvalidOptionsNameTheField) {
   const Design d = paper_design();
   TunerOptions o;
@@ -244,6 +263,19 @@ TEST(Backends, NanObjectiveIsANumericalFailure) {
   EXPECT_EQ(tuner_detail::solve_nlopt(p, {}).outcome, tuner_detail::Outcome::kNumerical);
 }
 
+// A kink at the optimum (|x0| + |x1| with a one-sided sign as the gradient): NLopt's SLSQP cannot
+// get closer and stops with NLOPT_ROUNDOFF_LIMITED, a numerical failure, never a success.
+TEST(Backends, RoundoffIsANumericalFailure) {
+  tuner_detail::Problem p = quadratic([](double v) { return v; });
+  p.objective = [](const Eigen::VectorXd& x, Eigen::VectorXd* g) {
+    if (g) *g = x.unaryExpr([](double v) { return v > 0.0 ? 1.0 : -1.0; });
+    return x.lpNorm<1>();
+  };
+  const tuner_detail::Solution s = tuner_detail::solve_nlopt(p, {});
+  EXPECT_EQ(s.status, "NLOPT_ROUNDOFF_LIMITED");
+  EXPECT_EQ(s.outcome, tuner_detail::Outcome::kNumerical) << s.status;
+}
+
 TEST(Backends, WellPosedProblemConverges) {
   const auto same = [](double v) { return v; };
   const tuner_detail::Problem p = quadratic(same);
@@ -261,7 +293,8 @@ TEST(Backends, InfeasibleConstraintsAreReported) {
     if (jac) *jac = Eigen::MatrixXd::Ones(2, 2);
   };
   const tuner_detail::Solution ipopt = tuner_detail::solve_ipopt(p, {});
-  EXPECT_NE(ipopt.outcome, tuner_detail::Outcome::kConverged) << ipopt.status;
+  EXPECT_EQ(ipopt.outcome, tuner_detail::Outcome::kInfeasible) << ipopt.status;
+  EXPECT_EQ(ipopt.status, "Infeasible_Problem_Detected");
   const tuner_detail::Solution nlopt = tuner_detail::solve_nlopt(p, {});
   // SLSQP may claim success on an infeasible problem; the tuner never trusts that claim,
   // it checks the forward map. Here we only record that the point violates the constraints.

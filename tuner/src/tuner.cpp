@@ -302,7 +302,9 @@ Centre analytic_centre(const MatchingMap& map, const TunerOptions& o, Account ac
 /// One attempt at Np. Balanced: the centre, checked by the forward map. Otherwise, or when the
 /// centre is not an exact match, the relaxation decides (and gives the nearest match).
 TunerResult solve_at(const Design& d, int np, int nc, const TunerOptions& o) {
-  const MatchingMap map(d, np, nc, o.r);
+  // K depends on Q and R only through their ratio, so the solvers always see r = 1 and the
+  // weights are scaled by r afterwards: a tuner.r of 1e-150 or 1e150 is as easy as 1.
+  const MatchingMap map(d, np, nc, 1.0);
   TunerResult t;
   t.backend = to_string(o.backend);
   t.objective_balanced = o.objective == TunerObjective::kBalanced;
@@ -312,7 +314,7 @@ TunerResult solve_at(const Design& d, int np, int nc, const TunerOptions& o) {
     t.solver_status = s.status;
   };
   auto forward = [&](const Eigen::VectorXd& q) {
-    return check_mpc(d, np, nc, q.cwiseMax(0.0), map.r());
+    return check_mpc(d, np, nc, o.r * q.cwiseMax(0.0), o.r * map.r());
   };
   if (t.objective_balanced) {
     const Centre c = analytic_centre(map, o, account);
