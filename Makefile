@@ -1,8 +1,12 @@
 # The two set-up commands of the README. Each installs the Debian packages it is missing.
 #   make demo   build (Release) and tune the paper's 1->3 upshift: design, weights, check
 #   make test   build with warnings as errors and run the whole suite through ctest, then the
-#               same suite again under address and undefined-behaviour sanitizers
+#               same suite again under address and undefined-behaviour sanitizers, then replay
+#               the fuzz corpus through the libFuzzer harness (clang)
 #   make test-sanitize   only the sanitizer run
+#   make test-fuzz       only the fuzz corpus replay
+#   make fuzz   fuzz the config loader and the tune pipeline for FUZZ_SECONDS (default 600);
+#               new inputs go to build/fuzz/corpus, findings to build/fuzz/findings
 #   make bench  tuning latency, beside GNU Octave and scipy (docs/performance.md)
 #   make golden rewrite the golden gain headers in tests/golden/ from the examples
 
@@ -13,7 +17,10 @@ BENCH_PACKAGES := octave octave-control python3-scipy hyperfine
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 DEMO_OUT := build/default/demo
 
-.PHONY: all deps bench-deps install-missing demo test test-sanitize bench golden clean
+FUZZ_SECONDS ?= 600
+FUZZ_DIRS := ../../fuzz/regressions ../../examples ../../tests/bad_configs
+
+.PHONY: all deps bench-deps install-missing demo test test-sanitize test-fuzz fuzz bench golden clean
 all: demo
 
 deps:
@@ -46,11 +53,26 @@ test: deps
 	cmake --build --preset ci
 	ctest --preset ci
 	$(MAKE) --no-print-directory test-sanitize
+	$(MAKE) --no-print-directory test-fuzz
 
 test-sanitize: deps
 	cmake --preset sanitize
 	cmake --build --preset sanitize
 	ctest --preset sanitize
+
+test-fuzz: deps
+	cmake --preset fuzz
+	cmake --build --preset fuzz
+	ctest --preset fuzz
+
+# A slow unit is one input that runs longer than -timeout seconds; it counts as a finding.
+fuzz: deps
+	cmake --preset fuzz
+	cmake --build --preset fuzz
+	mkdir -p build/fuzz/corpus build/fuzz/findings
+	cd build/fuzz && ./fuzz/mpctune_fuzz_config -max_total_time=$(FUZZ_SECONDS) -timeout=30 \
+	  -rss_limit_mb=4096 -dict=../../fuzz/config.dict -artifact_prefix=findings/ \
+	  -print_final_stats=1 corpus $(FUZZ_DIRS)
 
 bench: bench-deps
 	cmake --preset default

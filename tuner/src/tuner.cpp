@@ -408,36 +408,35 @@ TunerResult tune_weights(const Design& design, int prediction_horizon, int contr
   if (t.status == TunerStatus::kUnreachable && options.search_horizon) {
     t.horizon_searched = true;
     // Reachable sets grow with Np (a zero weight on the new step keeps every old gain), so
-    // if the limit reaches the gain, step up 1, 2, 4, ... past Np until it is reached, then
-    // bisect the last step.
-    // The search runs the centre problem on Ipopt whatever the backend: its interior point
-    // stays fast on the long, ill-conditioned problems near kMaxHorizonSearch, where NLopt's
-    // SLSQP takes seconds per solve (docs/performance.md).
+    // step up 1, 2, 4, ... past Np until the gain is reached, then bisect the last step. A
+    // horizon that falls just short costs a few small probes; "none up to 200" costs about
+    // eight, the largest of them at 200.
+    // Each probe runs the centre problem on the backend that is fast at its size, whatever
+    // the configured one: NLopt up to kNloptProbeHorizon, Ipopt above, where NLopt's SLSQP
+    // takes seconds per solve and Ipopt's interior point hardly notices (docs/performance.md).
     // A probe only asks whether some iterate is exact, so it stops after kSearchIterations:
-    // a centre solve that does not converge (Nc > 1 at long horizons) would otherwise spend
-    // the full max_iterations on every probe, seconds each (a fuzz finding, docs/validation.md).
+    // a centre solve that does not converge (Nc > 1) would otherwise spend the full
+    // max_iterations on every probe, seconds each (a fuzz finding, docs/validation.md).
     TunerOptions probe = options;
-    probe.backend = TunerBackend::kIpopt;
     probe.objective = TunerObjective::kBalanced;
     probe.max_iterations = std::min(options.max_iterations, kSearchIterations);
     auto reaches = [&](int np) {
+      probe.backend = np <= kNloptProbeHorizon ? TunerBackend::kNlopt : TunerBackend::kIpopt;
       return solve_at(design, np, control_horizon, probe).status == TunerStatus::kExact;
     };
     int lo = prediction_horizon;  // unreachable
-    if (lo < kMaxHorizonSearch && reaches(kMaxHorizonSearch)) {
-      for (int step = 1;; step *= 2) {
-        const int hi = std::min(lo + step, kMaxHorizonSearch);
-        if (hi == kMaxHorizonSearch || reaches(hi)) {
-          int top = hi;
-          while (top - lo > 1) {
-            const int mid = lo + (top - lo) / 2;
-            (reaches(mid) ? top : lo) = mid;
-          }
-          t.min_prediction_horizon = top;
-          break;
+    for (int step = 1; lo < kMaxHorizonSearch; step *= 2) {
+      const int hi = std::min(lo + step, kMaxHorizonSearch);
+      if (reaches(hi)) {
+        int top = hi;
+        while (top - lo > 1) {
+          const int mid = lo + (top - lo) / 2;
+          (reaches(mid) ? top : lo) = mid;
         }
-        lo = hi;
+        t.min_prediction_horizon = top;
+        break;
       }
+      lo = hi;
     }
   }
   t.message = describe(t, prediction_horizon);

@@ -26,9 +26,11 @@ std::optional<TunerObjective> tuner_objective_from_string(const std::string& tex
 
 /// Largest prediction horizon the search for the smallest feasible one tries.
 inline constexpr int kMaxHorizonSearch = 200;
-/// Ipopt iterations per probe of that search (at most max_iterations): the paper's shaft needs
-/// about 11 per probe up to Np = 200; a probe stopped here with an exact iterate still counts.
+/// Iterations (or evaluations) per probe of that search, at most max_iterations: the paper's
+/// shaft needs about 11 per probe; a probe stopped here with an exact iterate still counts.
 inline constexpr int kSearchIterations = 200;
+/// Probes up to this horizon run on NLopt, longer ones on Ipopt (docs/performance.md).
+inline constexpr int kNloptProbeHorizon = 30;
 
 struct TunerOptions {
   /// NLopt by default: on the paper's case it is about 100 times faster than Debian's Ipopt
