@@ -5,6 +5,10 @@
 #include <charconv>
 #include <climits>
 #include <cmath>
+#include <sstream>
+
+#include <yaml-cpp/anchor.h>
+#include <yaml-cpp/eventhandler.h>
 
 #include "mpctune/core/error.hpp"
 
@@ -119,6 +123,7 @@ void check_limits(const std::string& text, const std::string& file) {
     std::size_t content_end = line.size();  // before a comment
     bool token_start = true;  // at a place where a node, quote, anchor or alias may begin
     bool after_node = false;  // right after a quoted scalar or a [ ] or { } that ended
+    bool in_property = false;  // inside an anchor, alias or tag, which a comma ends
     for (; i < line.size(); ++i) {
       const char ch = line[i];
       if (quote == '\'') {
@@ -148,9 +153,11 @@ void check_limits(const std::string& text, const std::string& file) {
         break;
       }
       // yaml-cpp 0.7 loops forever, allocating, on a comma it reads as a flow entry outside
-      // any flow collection at the top of a document (",", "[1],", "\"x\","): refuse every
-      // comma outside [ ] and { } that starts a token; no config value needs one.
-      if (ch == ',' && flow == 0 && (token_start || after_node)) {
+      // any flow collection at the top of a document (",", "[1],", "\"x\",", "!t,"): refuse
+      // every comma outside [ ] and { } that starts a token or ends a node, an anchor, an
+      // alias or a tag; no config value needs one. (parse() also stops at two documents.)
+      if (token_start) in_property = ch == '&' || ch == '*' || ch == '!';
+      if (ch == ',' && flow == 0 && (token_start || after_node || in_property)) {
         fail(number, "YAML syntax error: a ',' outside [ ] or { }; expected commas only between "
                      "the items of a [ ] list or a { } mapping");
       }
@@ -190,6 +197,20 @@ void check_limits(const std::string& text, const std::string& file) {
     }
   }
 }
+
+/// Records where each document starts and ignores everything else.
+struct DocumentStarts : YAML::EventHandler {
+  std::vector<YAML::Mark> marks;
+  void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
 
 }  // namespace
 
@@ -236,24 +257,32 @@ std::string describe(const YAML::Node& node) {
 
 YAML::Node YamlReader::parse(const std::string& text) {
   check_limits(text, file_);
-  std::vector<YAML::Node> documents;
+  YAML::Node root;
+  std::optional<YAML::Mark> second;  // where a second document starts, if there is one
   try {
-    documents = YAML::LoadAll(text);
+    root = YAML::Load(text);
+    // Count documents with a parser of our own, stopping at two: yaml-cpp 0.7's LoadAll can
+    // loop forever on a stray token between documents, returning empty ones without end.
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentStarts starts;
+    while (starts.marks.size() < 2 && parser.HandleNextDocument(starts)) {
+    }
+    if (starts.marks.size() > 1) second = starts.marks[1];
   } catch (const YAML::Exception& e) {
     throw Error(ErrorKind::kInvalidInput,
                 file_ + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
   }
-  if (documents.empty() || documents[0].IsNull()) {
+  if (!root.IsDefined() || root.IsNull()) {
     throw Error(ErrorKind::kInvalidInput, file_ + ":1: the file holds no configuration; "
                                           "expected a mapping with name, plant and spec");
   }
-  if (documents.size() > 1) {
+  if (second) {
     throw Error(ErrorKind::kInvalidInput,
-                file_ + ":" + std::to_string(line(documents[1])) + ": the file holds " +
-                    std::to_string(documents.size()) +
-                    " YAML documents; expected exactly one (remove the extra '---')");
+                file_ + ":" + std::to_string(second->line + 1) +
+                    ": the file holds a second YAML document here; expected exactly one (remove the extra '---')");
   }
-  return documents[0];
+  return root;
 }
 
 void YamlReader::record(const std::string& path, const YAML::Node& node) {

@@ -1,7 +1,7 @@
 // libFuzzer harness: the bytes are a config file, run as `mpctune tune CONFIG --header FILE`
 // runs it (cli/pipeline.hpp): loader, design, weight recovery, closed loop, header text.
 // Invalid input must end in mpctune::Error; any other exception, a sanitizer report, or a
-// header for a run that did not pass is a finding (docs/validation.md, "Fuzzing").
+// header for a run that did not pass is a finding (docs/fuzzing.md).
 #include <cmath>
 #include <cstdint>
 #include <cstdio>

@@ -67,3 +67,7 @@ endforeach()
 # examples/ecu as a stand-alone CMake project against the installed package.
 add_test(NAME codegen.cmake_consumer
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/codegen/consumer.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+
+# docs/bad_input.md is generated from tests/bad_configs: a fresh run must give the same page.
+add_test(NAME docs.bad_input_table
+         COMMAND bash -c "diff -u ${PROJECT_SOURCE_DIR}/docs/bad_input.md <(bash ${PROJECT_SOURCE_DIR}/docs/bad_input.sh $<TARGET_FILE:mpctune_cli>)")

@@ -1,4 +1,4 @@
-# expect: exit=2 message="holds 2 YAML documents; expected exactly one"
+# expect: exit=2 message="the file holds a second YAML document here; expected exactly one"
 # Two YAML documents separated by '---'; a config is exactly one.
 name: bad_config
 plant:

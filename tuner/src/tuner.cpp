@@ -416,7 +416,7 @@ TunerResult tune_weights(const Design& design, int prediction_horizon, int contr
     // takes seconds per solve and Ipopt's interior point hardly notices (docs/performance.md).
     // A probe only asks whether some iterate is exact, so it stops after kSearchIterations:
     // a centre solve that does not converge (Nc > 1) would otherwise spend the full
-    // max_iterations on every probe, seconds each (a fuzz finding, docs/validation.md).
+    // max_iterations on every probe, seconds each (a fuzz finding, docs/fuzzing.md).
     TunerOptions probe = options;
     probe.objective = TunerObjective::kBalanced;
     probe.max_iterations = std::min(options.max_iterations, kSearchIterations);
