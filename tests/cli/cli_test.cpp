@@ -518,6 +518,27 @@ TEST(Cli, HugeInputsAreRefusedBeforeParsing) {
   }
 }
 
+// The fuzz dictionary (fuzz/config.dict) names every key the config reader accepts: the keys
+// are read from the expect_mapping calls of cli/config.cpp.
+TEST(Fuzz, DictionaryHasEveryConfigKey) {
+  const std::string source = slurp(kSource / "cli/config.cpp");
+  const std::string dictionary = slurp(kSource / "fuzz/config.dict");
+  int keys = 0;
+  for (std::size_t at = source.find("expect_mapping("); at != std::string::npos;
+       at = source.find("expect_mapping(", at + 1)) {
+    const std::size_t open = source.find('{', at), close = source.find('}', open);
+    const std::string list = source.substr(open, close - open);
+    for (std::size_t q = list.find('"'); q != std::string::npos; q = list.find('"', q + 1)) {
+      const std::size_t end = list.find('"', q + 1);
+      const std::string key = list.substr(q + 1, end - q - 1);
+      EXPECT_NE(dictionary.find("=\"" + key + ":\""), std::string::npos) << key << " is missing from fuzz/config.dict";
+      ++keys;
+      q = end;
+    }
+  }
+  EXPECT_GE(keys, 60);
+}
+
 // Every file in tests/bad_configs starts with  # expect: exit=N message="fragment".
 TEST(Cli, BadConfigCorpus) {
   const std::string prefix = "# expect: exit=", middle = " message=\"";
