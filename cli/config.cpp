@@ -371,7 +371,14 @@ Config parse_config(const std::string& text, YamlReader& r) {
   if (YamlReader::has(root, "shift")) read_shift(r, YamlReader::child(root, "shift"), c);
   read_spec(r, YamlReader::child(root, "spec"), c);
   if (YamlReader::has(root, "mpc")) read_mpc(r, YamlReader::child(root, "mpc"), c);
-  if (YamlReader::has(root, "tuner")) read_tuner(r, YamlReader::child(root, "tuner"), c);
+  if (YamlReader::has(root, "tuner")) {
+    read_tuner(r, YamlReader::child(root, "tuner"), c);
+    try {
+      validate(c.tuner);
+    } catch (const Error& e) {
+      throw locate(e, r);
+    }
+  }
   if (YamlReader::has(root, "weights")) read_weights(r, YamlReader::child(root, "weights"), c);
   if (YamlReader::has(root, "verify")) {
     const Node v = YamlReader::child(root, "verify");

@@ -83,8 +83,10 @@ bool has_leading_zero(const std::string& text) {
 
 /// Rough lexer for what makes yaml-cpp slow or deep, run before it sees the text: an upper
 /// bound on the nesting depth (two levels per indentation step, two per leading "- ", "? " or
-/// ": " indicator, one per open flow bracket) and the number of anchors and aliases. Quoted
-/// text, comments and block scalars are skipped as YAML does, so the bound only over-counts.
+/// ": " indicator that opens a compact nesting, one per open flow bracket), the number of
+/// anchors and aliases, and of keys and list entries. Quoted text, comments and block scalars
+/// are skipped as YAML reads them, and where the lexer cannot tell it errs towards counting;
+/// yaml-cpp's own depth guard stays behind it.
 void check_limits(const std::string& text, const std::string& file) {
   if (text.size() > kMaxConfigBytes) {
     throw Error(ErrorKind::kInvalidInput, file + ": the file is larger than " + std::to_string(kMaxConfigBytes) +
@@ -99,6 +101,7 @@ void check_limits(const std::string& text, const std::string& file) {
   std::optional<std::size_t> block_scalar;  // indentation of the line that opened | or >
   int block_depth = 0;  // of the last line read in block context, with its indicators
   int aliases = 0;
+  int items = 0;  // keys and list entries
   std::size_t begin = 0;
   for (int number = 1; begin <= text.size(); ++number) {
     std::size_t end = text.find('\n', begin);
@@ -118,12 +121,14 @@ void check_limits(const std::string& text, const std::string& file) {
       block_depth = 2 * static_cast<int>(indents.size());
     }
     const std::size_t indent = i;
+    const bool block_line = quote == 0 && flow == 0;
     std::optional<std::size_t> first_node;  // column of the first token that is not "- " or "? "
     std::size_t last_token = i;             // column where the last token outside quotes began
     std::size_t content_end = line.size();  // before a comment
-    bool token_start = true;  // at a place where a node, quote, anchor or alias may begin
-    bool after_node = false;  // right after a quoted scalar or a [ ] or { } that ended
-    bool in_property = false;  // inside an anchor, alias or tag, which a comma ends
+    bool token_start = true;   // after white space: where a comment may begin
+    bool node_start = quote == 0;  // where a node, a quote, an anchor or an alias may begin
+    bool after_node = false;   // right after a quoted scalar or a [ ] or { } that ended
+    bool in_property = false;  // inside an anchor, alias or tag (from last_token), which a comma ends
     for (; i < line.size(); ++i) {
       const char ch = line[i];
       if (quote == '\'') {
@@ -146,6 +151,8 @@ void check_limits(const std::string& text, const std::string& file) {
       }
       if (ch == ' ' || ch == '\t') {
         token_start = true;
+        if (in_property && line[last_token] != '*') node_start = true;  // an anchor or tag precedes its node
+        in_property = false;
         continue;
       }
       if (ch == '#' && token_start) {  // a comment
@@ -154,29 +161,43 @@ void check_limits(const std::string& text, const std::string& file) {
       }
       // yaml-cpp 0.7 loops forever, allocating, on a comma it reads as a flow entry outside
       // any flow collection at the top of a document (",", "[1],", "\"x\",", "!t,"): refuse
-      // every comma outside [ ] and { } that starts a token or ends a node, an anchor, an
-      // alias or a tag; no config value needs one. (parse() also stops at two documents.)
-      if (token_start) in_property = ch == '&' || ch == '*' || ch == '!';
-      if (ch == ',' && flow == 0 && (token_start || after_node || in_property)) {
+      // every comma outside [ ] and { } where a node may start or that ends a node, an
+      // anchor, an alias or a tag; no config value needs one. (parse() also stops at two
+      // documents.)
+      if (node_start) in_property = ch == '&' || ch == '*' || ch == '!';
+      if (ch == ',' && flow == 0 && (node_start || after_node || in_property)) {
         fail(number, "YAML syntax error: a ',' outside [ ] or { }; expected commas only between "
                      "the items of a [ ] list or a { } mapping");
       }
+      const bool indicator_space = i + 1 == line.size() || line[i + 1] == ' ' || line[i + 1] == '\t';
+      const bool value_indicator = ch == ':' && (indicator_space || after_node || (flow > 0 && node_start));
+      const bool entry_indicator = (ch == '-' || ch == '?') && indicator_space && node_start && flow == 0;
       after_node = false;
-      const bool indicator_space = i + 1 == line.size() || line[i + 1] == ' ';
       if (token_start) last_token = i;
-      if (token_start && !first_node && !((ch == '-' || ch == '?') && indicator_space)) first_node = i;
-      if (token_start && (ch == '-' || ch == '?' || ch == ':') && indicator_space) {
-        block_depth += 2;
-      } else if (token_start && (ch == '\'' || ch == '"')) {
+      if (!first_node && !entry_indicator && !value_indicator) first_node = i;
+      bool next_node_start = false;
+      if (entry_indicator || value_indicator) {
+        if (flow == 0 && (entry_indicator || !first_node)) block_depth += 2;  // compact nesting
+        ++items;
+        next_node_start = true;
+      } else if (node_start && (ch == '\'' || ch == '"') &&
+                 (!block_line || first_node != i || line.find(ch, i + 1) != std::string_view::npos)) {
+        // A quote at the start of a block line opens a scalar only when it closes on that line
+        // (a quoted key); otherwise the line may continue a plain scalar, which may hold quotes.
         quote = ch;
-      } else if ((ch == '[' || ch == '{') && (token_start || flow > 0)) {
+      } else if ((ch == '[' || ch == '{') && (node_start || flow > 0)) {
         ++flow;
+        next_node_start = true;
       } else if ((ch == ']' || ch == '}') && flow > 0) {
         --flow;
-        after_node = flow == 0;
-      } else if (token_start && (ch == '*' || ch == '&')) {
+        after_node = true;
+      } else if (ch == ',' && flow > 0) {
+        ++items;
+        next_node_start = true;
+      } else if (node_start && (ch == '*' || ch == '&')) {
         ++aliases;
       }
+      node_start = next_node_start;
       token_start = ch == ',' || ch == '[' || ch == '{';
       if (block_depth + flow > kMaxNestingDepth) {
         fail(number, "the YAML nesting is deeper than " + std::to_string(kMaxNestingDepth) +
@@ -185,6 +206,10 @@ void check_limits(const std::string& text, const std::string& file) {
       if (aliases > kMaxAnchorsAndAliases) {
         fail(number, "the file uses more than " + std::to_string(kMaxAnchorsAndAliases) +
                          " YAML anchors and aliases (& and *); expected a config that spells out its values");
+      }
+      if (items > kMaxYamlItems) {
+        fail(number, "the file holds more than " + std::to_string(kMaxYamlItems) +
+                         " YAML items (keys and list entries); expected a config of a few hundred");
       }
     }
     // A block scalar header (|, >, |-, >+2, ...) ends the line: its content is every following

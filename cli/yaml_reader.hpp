@@ -62,10 +62,12 @@ class YamlReader {
 };
 
 /// Limits checked on the text before yaml-cpp parses it (docs/config.md): the size in bytes,
-/// an upper bound on the nesting depth, and the number of anchors and aliases.
+/// an upper bound on the nesting depth, the number of anchors and aliases, and the number of
+/// keys and list entries.
 inline constexpr std::size_t kMaxConfigBytes = 1 << 20;
 inline constexpr int kMaxNestingDepth = 40;
 inline constexpr int kMaxAnchorsAndAliases = 64;
+inline constexpr int kMaxYamlItems = 20000;
 
 /// What a number field expects, in messages.
 inline constexpr const char* kDecimalExpected = "a finite decimal number such as 0.5 or 1e-3";

@@ -321,10 +321,26 @@ TEST(Cli, SolverFaultsAreNamedStatusesAndWriteNoHeader) {
     const std::string what = std::string(c.tuner) + " " + c.to;
     EXPECT_EQ(r.exit_code, c.exit_code) << what << "\n" << r.err;
     EXPECT_NE(r.out.find(std::string("\"status\": \"") + c.status + "\""), std::string::npos) << what << "\n" << r.out;
-    EXPECT_NE(r.out.find(std::string("\"solver_status\": \"") + c.solver_status), std::string::npos) << what;
+    if (*c.solver_status) {
+      EXPECT_NE(r.out.find(std::string("\"solver_status\": \"") + c.solver_status + "\""), std::string::npos) << what;
+    } else {  // the solver's own word is always there
+      EXPECT_NE(r.out.find("\"solver_status\": \""), std::string::npos) << what;
+      EXPECT_EQ(r.out.find("\"solver_status\": \"\""), std::string::npos) << what;
+    }
     EXPECT_NE(r.err.find("mpctune: fail: "), std::string::npos) << what << "\n" << r.err;
     EXPECT_FALSE(fs::exists(header)) << what;
   }
+}
+
+// The third-order plant at Np = 2, Nc = 2: the search names 23, where Ipopt finds exact
+// weights; 22 is out of reach on both backends. (Probes on NLopt, tried for speed, named 31:
+// at Nc = 2 SLSQP misses exact matches that Ipopt finds; found in review.)
+TEST(Cli, HorizonSearchOnTheThirdOrderPlant) {
+  const fs::path config = variant("two_inertia_upshift.yaml", "prediction_horizon: 25\n  control_horizon: 1",
+                                  "prediction_horizon: 2\n  control_horizon: 2", "search.yaml");
+  const RunResult r = mpctune("tune '" + config.string() + "' --json -");
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.out.find("\"min_prediction_horizon\": 23"), std::string::npos) << r.err;
 }
 
 TEST(Cli, TuneNeedsHorizons) {
@@ -470,7 +486,8 @@ TEST(Header, FloatRangeIsChecked) {
   EXPECT_FALSE(fs::exists(header));
 }
 
-// A header's symbols stay within 31 characters: a name of 18 is refused for --header only.
+// A header's symbols stay within 31 characters: a name of 19 (more than 17) is refused, for
+// --header only.
 TEST(Header, NameShortEnoughForItsSymbols) {
   const fs::path config = variant("hdct_1to3_upshift.yaml", "name: hdct_sync", "name: hdct_sync_1to3_upsh", "long_name.yaml");
   const fs::path header = scratch_dir() / "long_name.h";
@@ -504,6 +521,8 @@ TEST(Cli, HugeInputsAreRefusedBeforeParsing) {
       {"ten_megabytes.yaml", "name: x\n" + std::string(10 << 20, '#') + "\n", "larger than 1048576 bytes"},
       {"flow_100k_deep.yaml", "name: x\nplant: " + std::string(100000, '[') + std::string(100000, ']') + "\n",
        "nesting is deeper than 40 levels"},
+      {"many_items.yaml", "name: [" + [] { std::string s; for (int i = 0; i < 524000; ++i) s += ":,"; return s; }() + "]\n",
+       "more than 20000 YAML items"},
       {"long_scalar.yaml", "name: x\nplant:\n  inertia: 0.1\n  damping: 0.01\n  sample_time_s: " + std::string(900000, '1') + "\n",
        "(900000 characters)"},
   };
@@ -537,6 +556,12 @@ TEST(Fuzz, DictionaryHasEveryConfigKey) {
     }
   }
   EXPECT_GE(keys, 60);
+}
+
+// Depth is counted as YAML nests, not per colon: JSON written with " : " separators passes.
+TEST(Cli, JsonStyleConfigIsAccepted) {
+  const RunResult r = mpctune("design tests/cli/json_style_config.yaml");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
 // Every file in tests/bad_configs starts with  # expect: exit=N message="fragment".

@@ -1,7 +1,9 @@
 // Our own check of the emitted header text (docs/header.md, "Checks"), beside cppcheck's MISRA
-// addon: no // comments, every literal of a float header carries f (and none of a double
-// header does), no identifier longer than 31 characters (C90's limit for external names), no
-// array of unstated size, and every initializer as long as its size macros say.
+// addon: no // comments; every literal of a float header carries f (and none of a double
+// header does); no identifier longer than 31 characters (the significant length C90 guarantees
+// for macro and internal names; MISRA C:2012 rules 5.1 to 5.5); no line over C90's 509
+// characters but the initializer macros; no array of unstated size; and every initializer as
+// long as its size macros say.
 #include <gtest/gtest.h>
 
 #include <cctype>
@@ -84,6 +86,18 @@ std::vector<std::string> header_problems(const std::string& text) {
       for (std::size_t k = i + 2; k < tokens.size() && tokens[k].line == t.line; ++k) value.push_back(tokens[k]);
     }
   }
+  // C90 guarantees 509 characters per logical line; only initializer macros may pass it
+  // (docs/header.md, "Checks": a deviation the macro form of design.md §6 forces).
+  std::istringstream lines(text);
+  int number = 0;
+  for (std::string line; std::getline(lines, line);) {
+    ++number;
+    const bool initializer = line.rfind("#define ", 0) == 0 && line.find(" { ") != std::string::npos;
+    if (line.size() > 509 && !initializer) {
+      problems.push_back("line " + std::to_string(number) + ": " + std::to_string(line.size()) +
+                         " characters, more than C90's 509");
+    }
+  }
   // The prefix is the name of the macro that ends in _KX.
   std::string prefix;
   for (const auto& [name, value] : macros) {
@@ -163,11 +177,12 @@ TEST(HeaderText, EachRuleCatchesItsViolation) {
       "#define X_KX { 1.0f, 2.0f }\n"
       "#define X_AD { 1.0f, 0.0f, 0.0f, 1 }\n"
       "#define X_A_VERY_LONG_NAME_FOR_A_SINGLE_GAIN 1.0f\n"
-      "extern const float x_q[];\n";
+      "extern const float x_q[];\n"
+      "/* " + std::string(520, 'x') + " */\n";
   const std::string found = join(header_problems(bad));
   for (const char* expected : {"line 4: a // comment", "X_KY: 0.5 lacks the f", "X_KX: 2 elements; its size macros give 3",
                                "X_AD: 1 is an integer literal", "X_A_VERY_LONG_NAME_FOR_A_SINGLE_GAIN is longer than 31",
-                               "line 12: an array without an explicit size"}) {
+                               "line 12: an array without an explicit size", "line 13: 526 characters, more than C90's 509"}) {
     EXPECT_NE(found.find(expected), std::string::npos) << "missing: " << expected << "\nfound:\n" << found;
   }
   std::string as_double = bad;

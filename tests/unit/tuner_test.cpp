@@ -135,6 +135,26 @@ TEST(Tuner, PolesNoHorizonReaches) {
 
 // Round trip: random weights -> MPC gain -> its poles -> Ackermann -> recovered weights whose
 // forward gain is that gain, for plants of order 1 to 3.
+// A fuzz finding (fuzz/regressions/horizon_search_nc2_slow_probes.yaml): a heavy shaft at
+// Np = 2, Nc = 2. The search names 6, which is minimal (5 is out of reach, 6 exact on both
+// backends), and each probe stops at kSearchIterations (the old search ran every probe to
+// max_iterations = 3000, 14 s in all).
+TEST(Tuner, HorizonSearchAtNc2IsMinimalAndBounded) {
+  const Design d = design_for_poles(make_shaft(5.0192, 0.0011), 0.01, {{0.8971, 0.1434}, {0.8971, -0.1434}});
+  const TunerResult t = tune_weights(d, 2, 2, options(TunerBackend::kNlopt));
+  ASSERT_EQ(t.status, TunerStatus::kUnreachable) << t.message;
+  ASSERT_TRUE(t.min_prediction_horizon.has_value()) << t.message;
+  EXPECT_EQ(*t.min_prediction_horizon, 6) << t.message;
+  EXPECT_GE(t.search_probes, 3);
+  EXPECT_LE(t.search_iterations, t.search_probes * kSearchIterations);
+  for (TunerBackend b : kBackends) {
+    TunerOptions o = options(b);
+    o.search_horizon = false;
+    EXPECT_NE(tune_weights(d, 5, 2, o).status, TunerStatus::kExact) << to_string(b);
+    expect_reproduces(d, tune_weights(d, 6, 2, o), 6, 2);
+  }
+}
+
 TEST(Tuner, RoundTripFromRandomWeights) {
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> weight(0.2, 2.0);

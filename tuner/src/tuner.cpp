@@ -333,6 +333,19 @@ TunerResult solve_at(const Design& d, int np, int nc, const TunerOptions& o) {
   return t;
 }
 
+/// A probe of the horizon search: does some weighting reach K at Np? The centre problem on
+/// Ipopt, with the relaxation after it, whatever the configured backend: NLopt's SLSQP takes
+/// seconds per solve at long horizons and, at Nc > 1, misses exact matches Ipopt finds.
+bool probe_reaches(const Design& d, int np, int nc, TunerOptions o, TunerResult& search) {
+  o.backend = TunerBackend::kIpopt;
+  o.objective = TunerObjective::kBalanced;
+  o.max_iterations = std::min(o.max_iterations, kSearchIterations);
+  const TunerResult probe = solve_at(d, np, nc, o);
+  ++search.search_probes;
+  search.search_iterations += probe.iterations;
+  return probe.status == TunerStatus::kExact;
+}
+
 std::string describe(const TunerResult& t, int np) {
   const std::string residual = "||Kx - K||_inf = " + format_number(t.check.gain_residual);
   switch (t.status) {
@@ -395,14 +408,19 @@ const char* to_string(TunerStatus status) {
   return "solver_failure";
 }
 
-TunerResult tune_weights(const Design& design, int prediction_horizon, int control_horizon,
-                         const TunerOptions& options) {
-  if (!std::isfinite(options.r) || options.r <= 0.0) {
-    throw_invalid("tuner.r", format_number(options.r), "a finite weight > 0");
+void validate(const TunerOptions& options) {
+  if (!(options.r >= 1e-150 && options.r <= 1e150)) {  // also refuses NaN
+    // Beyond this range R = r I or the weights r Q overflow or leave the normal doubles.
+    throw_invalid("tuner.r", format_number(options.r), "a weight from 1e-150 to 1e150");
   }
   if (options.max_iterations < 1) {
     throw_invalid("tuner.max_iterations", std::to_string(options.max_iterations), "an integer >= 1");
   }
+}
+
+TunerResult tune_weights(const Design& design, int prediction_horizon, int control_horizon,
+                         const TunerOptions& options) {
+  validate(options);
   make_prediction(design.model, prediction_horizon, control_horizon);  // validates the horizons
   TunerResult t = solve_at(design, prediction_horizon, control_horizon, options);
   if (t.status == TunerStatus::kUnreachable && options.search_horizon) {
@@ -410,20 +428,9 @@ TunerResult tune_weights(const Design& design, int prediction_horizon, int contr
     // Reachable sets grow with Np (a zero weight on the new step keeps every old gain), so
     // step up 1, 2, 4, ... past Np until the gain is reached, then bisect the last step. A
     // horizon that falls just short costs a few small probes; "none up to 200" costs about
-    // eight, the largest of them at 200.
-    // Each probe runs the centre problem on the backend that is fast at its size, whatever
-    // the configured one: NLopt up to kNloptProbeHorizon, Ipopt above, where NLopt's SLSQP
-    // takes seconds per solve and Ipopt's interior point hardly notices (docs/performance.md).
-    // A probe only asks whether some iterate is exact, so it stops after kSearchIterations:
-    // a centre solve that does not converge (Nc > 1) would otherwise spend the full
-    // max_iterations on every probe, seconds each (a fuzz finding, docs/fuzzing.md).
-    TunerOptions probe = options;
-    probe.objective = TunerObjective::kBalanced;
-    probe.max_iterations = std::min(options.max_iterations, kSearchIterations);
-    auto reaches = [&](int np) {
-      probe.backend = np <= kNloptProbeHorizon ? TunerBackend::kNlopt : TunerBackend::kIpopt;
-      return solve_at(design, np, control_horizon, probe).status == TunerStatus::kExact;
-    };
+    // eight, the largest of them at 200. (Fuzzing found the older search, 200 first and every
+    // probe to max_iterations, taking 14 s where this takes 0.9 s; docs/fuzzing.md.)
+    auto reaches = [&](int np) { return probe_reaches(design, np, control_horizon, options, t); };
     int lo = prediction_horizon;  // unreachable
     for (int step = 1; lo < kMaxHorizonSearch; step *= 2) {
       const int hi = std::min(lo + step, kMaxHorizonSearch);

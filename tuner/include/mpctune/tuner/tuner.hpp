@@ -26,12 +26,10 @@ std::optional<TunerObjective> tuner_objective_from_string(const std::string& tex
 
 /// Largest prediction horizon the search for the smallest feasible one tries.
 inline constexpr int kMaxHorizonSearch = 200;
-/// Iterations (or evaluations) per probe of that search, at most max_iterations: the paper's
-/// shaft needs about 11 per probe; a probe stopped here with an exact iterate still counts.
+/// Ipopt iterations per probe of that search (at most max_iterations): a probe only has to
+/// find an exact iterate, and the centre solve of a horizon out of reach at Nc > 1 does not
+/// converge, so without the cap every such probe costs the full max_iterations.
 inline constexpr int kSearchIterations = 200;
-/// Probes up to this horizon run on NLopt, longer ones on Ipopt (docs/performance.md).
-inline constexpr int kNloptProbeHorizon = 30;
-
 struct TunerOptions {
   /// NLopt by default: on the paper's case it is about 100 times faster than Debian's Ipopt
   /// 3.11, whose MUMPS set-up dominates small problems (docs/performance.md).
@@ -41,6 +39,10 @@ struct TunerOptions {
   int max_iterations = 3000;  ///< per solve: Ipopt iterations / NLopt evaluations; >= 1
   bool search_horizon = true; ///< when unreachable, search the smallest Np that reaches K
 };
+
+/// Throws Error(kInvalidInput) naming tuner.r (outside [1e-150, 1e150]) or
+/// tuner.max_iterations (< 1).
+void validate(const TunerOptions& options);
 
 enum class TunerStatus {
   kExact,           ///< the forward check passed: ||Kx(Q,R) - K||_inf <= 1e-9 max(1, ||K||_inf)
@@ -68,6 +70,8 @@ struct TunerResult {
   /// always with Ipopt and the balanced problem (the most reliable exactness test).
   std::optional<int> min_prediction_horizon;
   bool horizon_searched = false;
+  int search_probes = 0;      ///< horizons the search tried
+  int search_iterations = 0;  ///< Ipopt iterations over all of them
 };
 
 /// Finds Q (Np entries) and R (Nc entries) for the design's Ackermann gain.
