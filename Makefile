@@ -65,12 +65,13 @@ test-fuzz: deps
 	cmake --build --preset fuzz
 	ctest --preset fuzz
 
-# A slow unit is one input that runs longer than -timeout seconds; it counts as a finding.
+# An input that runs longer than -timeout seconds counts as a finding (Ipopt under the
+# sanitizers takes up to about 35 s on the slowest known input; docs/fuzzing.md).
 fuzz: deps
 	cmake --preset fuzz
 	cmake --build --preset fuzz
 	mkdir -p build/fuzz/corpus build/fuzz/findings
-	cd build/fuzz && ./fuzz/mpctune_fuzz_config -max_total_time=$(FUZZ_SECONDS) -timeout=30 \
+	cd build/fuzz && ./fuzz/mpctune_fuzz_config -max_total_time=$(FUZZ_SECONDS) -timeout=120 \
 	  -rss_limit_mb=4096 -dict=../../fuzz/config.dict -artifact_prefix=findings/ \
 	  -print_final_stats=1 corpus $(FUZZ_DIRS)
 
