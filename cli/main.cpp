@@ -17,7 +17,6 @@
 namespace mpctune::cli {
 namespace {
 
-
 struct Options {
   std::string config;
   std::string json;  // "" = none, "-" = stdout
