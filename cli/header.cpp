@@ -135,7 +135,7 @@ std::string c_literal(double value, bool float_scalar) {
 
 void check_header_name(const std::string& name) {
   if (name.size() > kMaxHeaderNameLength) {
-    throw_invalid("name", "'" + name + "' (" + std::to_string(name.size()) + " characters) for a header",
+    throw_invalid("name", quoted(name) + " (" + std::to_string(name.size()) + " characters) for a header",
                   "at most " + std::to_string(kMaxHeaderNameLength) + " characters, so that " +
                       upper(name) + "_OBSERVER_GAIN and the other symbols stay within 31");
   }

@@ -348,9 +348,9 @@ void YamlReader::expect_mapping(const YAML::Node& node, const std::string& path,
     const YAML::Node& key = entry.first;
     const std::string where = path.empty() ? "" : path + ".";
     if (!key.IsScalar()) fail(key, shown, "a key that is " + describe(key), "plain key names");
-    const std::string name = key.Scalar().size() <= 40 ? key.Scalar() : quoted(key.Scalar());
+    const std::string name = key.Scalar();
     if (std::find(seen.begin(), seen.end(), name) != seen.end()) {
-      fail(key, where + name, "a second '" + name + "' (first at line " +
+      fail(key, where + name, "a second " + quoted(name) + " (first at line " +
                                   std::to_string(lines_.at(where + name)) + ")",
            "each key once (YAML parsers keep only one of duplicate keys)");
     }
@@ -369,7 +369,8 @@ void YamlReader::expect_mapping(const YAML::Node& node, const std::string& path,
           hint = std::string(" (did you mean '") + a + "'?)";
         }
       }
-      fail(key, where + name, "an unknown key" + hint,
+      // A huge key is shown cut, like any value (quoted).
+      fail(key, where + (name.size() <= 40 ? name : quoted(name)), "an unknown key" + hint,
            "one of " + join({allowed.begin(), allowed.end()}) + " in " + shown);
     }
     record(where + name, key);
