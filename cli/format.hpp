@@ -8,19 +8,12 @@
 
 #include <Eigen/Dense>
 
+#include "mpctune/core/error.hpp"
 #include "mpctune/core/poles.hpp"
 
 namespace mpctune::cli {
 
-inline std::string fmt(double value, int digits = 6) {
-  if (std::isnan(value)) return "nan";
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  if (value == 0.0) value = 0.0;  // no "-0"
-  std::array<char, 64> buffer{};
-  const auto r = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value,
-                               std::chars_format::general, digits);
-  return std::string(buffer.data(), r.ptr);
-}
+inline std::string fmt(double value, int digits = 6) { return format_number(value, digits); }
 
 /// "a, b, c" with `digits` significant digits each.
 inline std::string list_text(const Eigen::MatrixXd& v, int digits = 6) {

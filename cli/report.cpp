@@ -37,6 +37,24 @@ Json optional_json(const std::optional<T>& v) {
 
 std::string vector_text(const Eigen::MatrixXd& v, int digits = 6) { return "[" + list_text(v, digits) + "]"; }
 
+/// How the weights were found: mpctune's own Newton method or simplex, and the backend's
+/// solves where it was asked.
+std::string tuner_summary(const TunerResult& t) {
+  std::string s = std::string(t.objective_balanced ? "balanced" : "residual") + ": " + to_string(t.status);
+  if (t.method == "newton") {
+    s += (t.centred ? ", the analytic centre" : ", an exact match") + std::string(" by mpctune's Newton method in ") +
+         std::to_string(t.newton_iterations) + (t.newton_iterations == 1 ? " step" : " steps");
+  } else if (t.method == "simplex") {
+    s += t.status == TunerStatus::kExact ? ", a basic exact match by mpctune's simplex"
+                                         : ", proven by mpctune's simplex (a Farkas certificate)";
+  }
+  if (t.solves > 0) {
+    s += "; " + t.backend + " " + std::to_string(t.iterations) + " iterations in " + std::to_string(t.solves) +
+         (t.solves == 1 ? " solve (" : " solves (") + t.solver_status + ")";
+  }
+  return s;
+}
+
 std::string matrix_text(const Eigen::MatrixXd& m) {
   if (m.rows() == 1) return "[" + vector_text(m.row(0)) + "]";
   std::string out = "[";
@@ -132,9 +150,16 @@ Json to_json(const Report& r) {
       j["weights"]["horizon_searched"] = t.horizon_searched;
       j["weights"]["backend"] = t.backend;
       j["weights"]["objective"] = t.objective_balanced ? "balanced" : "residual";
+      j["weights"]["method"] = t.method;
       j["weights"]["centred"] = t.centred;
+      j["weights"]["kkt"] = t.centred ? Json{{"primal", t.kkt_primal}, {"dual", t.kkt_dual}} : Json(nullptr);
+      j["weights"]["not_centred_reason"] = t.not_centred_reason.empty() ? Json(nullptr) : Json(t.not_centred_reason);
+      Json floor = Json::array();
+      for (int i : t.floor_zero) floor.push_back(i + 1);
+      j["weights"]["floor_zero"] = floor;
+      j["weights"]["newton_iterations"] = t.newton_iterations;
       j["weights"]["forced_zero"] = forced;
-      j["weights"]["solver_status"] = t.solver_status;
+      j["weights"]["solver_status"] = t.solver_status.empty() ? Json(nullptr) : Json(t.solver_status);
       j["weights"]["iterations"] = t.iterations;
       j["weights"]["solves"] = t.solves;
       j["weights"]["message"] = t.message;
@@ -240,11 +265,13 @@ std::string to_text(const Report& r) {
     const TunerResult& t = *r.tuning;
     std::string forced;
     for (int i : t.forced_zero) forced += (forced.empty() ? "" : ", ") + std::string("q") + std::to_string(i + 1);
-    line(out, "tuner", t.backend + ", " + (t.objective_balanced ? "balanced" : "residual") + ": " +
-                           to_string(t.status) + " after " + std::to_string(t.iterations) +
-                           " iterations in " + std::to_string(t.solves) + (t.solves == 1 ? " solve (" : " solves (") +
-                           t.solver_status + ")");
+    line(out, "tuner", tuner_summary(t));
     if (!forced.empty()) line(out, "", "zero in every exact match: " + forced);
+    std::string floor;
+    for (int i : t.floor_zero) floor += (floor.empty() ? "" : ", ") + std::string("q") + std::to_string(i + 1);
+    if (!floor.empty()) {
+      line(out, "", "below the floor of " + fmt(kWeightFloor, 2) + " times the largest weight, set to zero and solved again: " + floor);
+    }
     line(out, "", t.message);
   }
   if (r.mpc) {

@@ -15,11 +15,14 @@ void throw_infeasible(const std::string& message) {
   throw Error(ErrorKind::kInfeasible, message);
 }
 
-std::string format_number(double value) {
+std::string format_number(double value, int digits) {
   if (std::isnan(value)) return "nan";
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  std::array<char, 32> buffer{};
-  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  if (value == 0.0) value = 0.0;  // no "-0"
+  std::array<char, 64> buffer{};
+  const auto result = digits > 0 ? std::to_chars(buffer.data(), buffer.data() + buffer.size(), value,
+                                                 std::chars_format::general, digits)
+                                 : std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
   return std::string(buffer.data(), result.ptr);
 }
 

@@ -1,10 +1,14 @@
 #include "mpctune/tuner/tuner.hpp"
 
 #include <algorithm>
+#include <array>
+#include <charconv>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "backend.hpp"
+#include "centre.hpp"
 #include "mpctune/core/error.hpp"
 
 namespace mpctune {
@@ -66,6 +70,32 @@ class MatchingMap {
       const Eigen::VectorXd u = prediction_.Su.row(i).transpose();
       J->col(i) = h.dot(u) * (prediction_.Sx.row(i) - u.transpose() * X).transpose();
     }
+  }
+
+  /// Linear maps only: the scaled matching equations M q = b.
+  const Eigen::MatrixXd& M() const { return M_; }
+  const Eigen::VectorXd& b() const { return b_; }
+  /// The columns `free` of M.
+  Eigen::MatrixXd columns(const std::vector<int>& free) const {
+    Eigen::MatrixXd A(M_.rows(), static_cast<Eigen::Index>(free.size()));
+    for (std::size_t k = 0; k < free.size(); ++k) A.col(static_cast<Eigen::Index>(k)) = M_.col(free[k]);
+    return A;
+  }
+  /// The entries `free` of w, and back (zeros elsewhere).
+  static Eigen::VectorXd restrict(const Eigen::VectorXd& w, const std::vector<int>& free) {
+    Eigen::VectorXd x(static_cast<Eigen::Index>(free.size()));
+    for (std::size_t k = 0; k < free.size(); ++k) x(static_cast<Eigen::Index>(k)) = w(free[k]);
+    return x;
+  }
+  Eigen::VectorXd expand(const Eigen::VectorXd& x, const std::vector<int>& free) const {
+    Eigen::VectorXd w = Eigen::VectorXd::Zero(size());
+    for (std::size_t k = 0; k < free.size(); ++k) w(free[k]) = x(static_cast<Eigen::Index>(k));
+    return w;
+  }
+  std::vector<int> all_entries() const {
+    std::vector<int> all(static_cast<std::size_t>(size()));
+    for (int i = 0; i < size(); ++i) all[static_cast<std::size_t>(i)] = i;
+    return all;
   }
 
   /// Linear maps only: the least-squares solution of M_P q_P = b over the entries P (others
@@ -250,38 +280,86 @@ Problem relaxation_problem(const MatchingMap& map, TunerBackend backend) {
                                          : least_squares_problem(map, map.start());
 }
 
+/// Rounds to 8 significant digits: solver points that differ in their last bits (another BLAS,
+/// CPU or thread count) become the same number before the deterministic steps that follow.
+/// Decimal conversion is correctly rounded, so this is the same everywhere (unlike pow/log10,
+/// whose glibc variants are chosen by the CPU).
+double round_to_8_digits(double v) {
+  if (v == 0.0 || !std::isfinite(v)) return v;
+  std::array<char, 40> text{};
+  const auto end = std::to_chars(text.data(), text.data() + text.size(), v, std::chars_format::scientific, 7).ptr;
+  double out = v;
+  std::from_chars(text.data(), end, out);
+  return out;
+}
+
+/// The indices 0..n-1 whose entry of `q` is below kWeightFloor times the largest, and the rest.
+void split_at_floor(const Eigen::VectorXd& q, const std::vector<int>& free, std::vector<int>* keep,
+                    std::vector<int>* small) {
+  double top = 0.0;
+  for (int i : free) top = std::max(top, q(i));
+  for (int i : free) (q(i) < kWeightFloor * top ? small : keep)->push_back(i);
+}
+
+/// The analytic centre at N_c = 1 by mpctune's own Newton method (centre.hpp), face by face:
+/// entries that the iteration presses towards zero are dropped when a Farkas certificate
+/// proves them zero in every exact match (forced_zero); entries of a certified centre below
+/// the floor are dropped too, proven or not (floor_zero), and the centre solved again.
 struct Centre {
   Eigen::VectorXd q;
-  Outcome outcome = Outcome::kFailed;
-  std::vector<int> forced_zero;
+  bool certified = false;
+  tuner_detail::CentreKkt kkt;
+  std::vector<int> forced_zero, floor_zero;
+  int iterations = 0;
+  std::string reason;  ///< when not certified
 };
 
-/// The analytic centre with the face rule (N_c = 1): entries that the solve presses against
-/// the floor and that a Farkas certificate proves zero in every exact match are fixed at zero,
-/// and the centre is solved again over the others.
-template <typename Account>
-Centre analytic_centre(const MatchingMap& map, const TunerOptions& o, Account account) {
+Centre newton_centre_on_faces(const MatchingMap& map, int max_iterations) {
   Centre c;
-  std::vector<int> free(static_cast<std::size_t>(map.size()));
-  for (int i = 0; i < map.size(); ++i) free[static_cast<std::size_t>(i)] = i;
-  c.q = map.start();
-  // Each round fixes at least one more entry at zero, so this ends within Np rounds.
+  std::vector<int> free = map.all_entries();
+  c.q = Eigen::VectorXd::Zero(map.size());
+  const Eigen::VectorXd start = map.start();
+  // Each round drops at least one entry, so this ends within Np rounds.
   while (!free.empty()) {
-    if (map.linear() && static_cast<int>(free.size()) <= map.equations()) {
-      // A face with no more free entries than equations is a single point: no centre to seek.
+    if (static_cast<int>(free.size()) <= map.equations()) {
+      // A face with no more free entries than equations holds one point at most.
       c.q = map.solve_on(free);
-      c.outcome = c.q.minCoeff() >= 0.0 ? Outcome::kConverged : Outcome::kFailed;
+      // The multiplier condition says nothing on a single point: only A q = b, q > 0 count.
+      c.kkt = tuner_detail::centre_kkt(map.columns(free), map.b(), map.restrict(c.q, free));
+      c.kkt.dual = 0.0;
+      c.certified = c.kkt.passed();
+      if (!c.certified) c.reason = "the face left by the forced zeros holds no exact match";
       break;
     }
-    const Solution s = run(balanced_problem(map, free, c.q), o);
-    account(s);
-    c.outcome = s.outcome;
-    c.q.setZero();
-    for (std::size_t k = 0; k < free.size(); ++k) c.q(free[k]) = s.x(static_cast<Eigen::Index>(k));
-    if (!map.linear()) break;  // the face rule needs the convex N_c = 1 problem
-    // Entries the solve pushes towards the floor are candidates (a log barrier approaches a
-    // face slowly, so the cut is generous); they are dropped only when a Farkas certificate
-    // proves them zero in every exact match, whatever the solver's status.
+    const Eigen::MatrixXd A = map.columns(free);
+    const tuner_detail::CentreSolve s =
+        tuner_detail::newton_centre(A, map.b(), map.restrict(start, free), max_iterations - c.iterations);
+    c.iterations += s.iterations;
+    c.q = map.expand(s.q, free);
+    c.kkt = s.kkt;
+    if (s.kkt.passed()) {
+      std::vector<int> keep, small;
+      split_at_floor(c.q, free, &keep, &small);
+      if (small.empty()) {
+        c.certified = true;
+        break;
+      }
+      std::vector<int>& zeros = map.zero_in_every_match(keep, small) ? c.forced_zero : c.floor_zero;
+      zeros.insert(zeros.end(), small.begin(), small.end());
+      free = keep;
+      continue;
+    }
+    if (s.unbounded) {
+      c.reason = "the exact matches are unbounded (K is a convex combination of the v_i), so no "
+                 "centre exists";
+      break;
+    }
+    if (c.iterations >= max_iterations) {
+      c.reason = "Newton's method reached tuner.max_iterations";
+      break;
+    }
+    // Entries the iteration pushes towards zero are candidates (the barrier approaches a face
+    // slowly, so the cut is generous); they are dropped only with a Farkas certificate.
     const double top = c.q.maxCoeff();
     bool dropped = false;
     for (const double cut : {1e-3, 1e-5, 1e-7}) {
@@ -293,15 +371,56 @@ Centre analytic_centre(const MatchingMap& map, const TunerOptions& o, Account ac
       dropped = true;
       break;
     }
-    if (!dropped) break;
+    if (!dropped) {
+      c.reason = "Newton's method did not converge (KKT residuals " + format_number(s.kkt.primal) +
+                 ", " + format_number(s.kkt.dual) + ")";
+      break;
+    }
   }
   std::sort(c.forced_zero.begin(), c.forced_zero.end());
+  std::sort(c.floor_zero.begin(), c.floor_zero.end());
   return c;
 }
 
-/// One attempt at Np. Balanced: the centre, checked by the forward map. Otherwise, or when the
-/// centre is not an exact match, the relaxation decides (and gives the nearest match).
-TunerResult solve_at(const Design& d, int np, int nc, const TunerOptions& o) {
+/// Makes a solver's exact match reproducible: rounded to 8 digits, entries below the floor set
+/// to zero, then moved back onto the exact matches by minimum-norm Gauss-Newton steps over the
+/// remaining entries (one step when N_c = 1), all in fixed-order arithmetic. Returns the
+/// settled weights when they are still an exact match, otherwise nullopt.
+std::optional<Eigen::VectorXd> settle(const MatchingMap& map, const Eigen::VectorXd& q_solver,
+                                      const std::function<bool(const Eigen::VectorXd&)>& exact,
+                                      std::vector<int>* floor_zero) {
+  const std::vector<int> all = map.all_entries();
+  std::vector<int> keep, small;
+  Eigen::VectorXd q = q_solver.cwiseMax(0.0).unaryExpr(&round_to_8_digits);
+  split_at_floor(q, all, &keep, &small);
+  for (int i : small) q(i) = 0.0;
+  if (keep.empty()) return std::nullopt;
+  for (int step = 0; step < 8; ++step) {
+    Eigen::VectorXd F;
+    Eigen::MatrixXd J;
+    map.evaluate(q, &F, &J);
+    Eigen::MatrixXd JK(J.rows(), static_cast<Eigen::Index>(keep.size()));
+    for (std::size_t k = 0; k < keep.size(); ++k) JK.col(static_cast<Eigen::Index>(k)) = J.col(keep[k]);
+    Eigen::VectorXd z;
+    if (!tuner_detail::cholesky_solve(tuner_detail::weighted_gram(JK, Eigen::VectorXd::Ones(JK.cols())), F, &z)) break;
+    const Eigen::VectorXd dq = tuner_detail::transpose_times(JK, z);
+    for (std::size_t k = 0; k < keep.size(); ++k) q(keep[k]) -= dq(static_cast<Eigen::Index>(k));
+    if (map.linear() || dq.lpNorm<Eigen::Infinity>() <= 1e-15 * q.maxCoeff()) break;
+  }
+  if (q.minCoeff() < 0.0) return std::nullopt;
+  std::vector<int> keep2, small2;
+  split_at_floor(q, all, &keep2, &small2);
+  if (!small2.empty() && small2.size() != small.size()) return std::nullopt;
+  if (!exact(q)) return std::nullopt;
+  *floor_zero = small;
+  return q;
+}
+
+/// One attempt at Np. N_c = 1: reachability by mpctune's simplex (a certificate when the gain
+/// is out of reach), then, for `balanced`, the centre by its Newton method; the backend is
+/// asked only where these give no answer, and for the paper's relaxation (`residual`) and
+/// N_c > 1. `nearest`: when unreachable, also find the nearest match (for the report).
+TunerResult solve_at(const Design& d, int np, int nc, const TunerOptions& o, bool nearest) {
   // K depends on Q and R only through their ratio, so the solvers always see r = 1 and the
   // weights are scaled by r afterwards: a tuner.r of 1e-150 or 1e150 is as easy as 1.
   const MatchingMap map(d, np, nc, 1.0);
@@ -316,32 +435,89 @@ TunerResult solve_at(const Design& d, int np, int nc, const TunerOptions& o) {
   auto forward = [&](const Eigen::VectorXd& q) {
     return check_mpc(d, np, nc, o.r * q.cwiseMax(0.0), o.r * map.r());
   };
-  if (t.objective_balanced) {
-    const Centre c = analytic_centre(map, o, account);
-    t.check = forward(c.q);
-    if (t.check.exact()) {
-      t.status = TunerStatus::kExact;
-      t.centred = c.outcome == Outcome::kConverged;
+  auto exact = [&](const Eigen::VectorXd& q) { return forward(q).exact(); };
+  if (map.linear()) {
+    const tuner_detail::Feasibility f = tuner_detail::find_feasible(map.M(), map.b(), 50 * map.size());
+    if (!f.feasible && f.certified) {
+      t.status = TunerStatus::kUnreachable;
+      t.unreachable_weight_bound = f.weight_bound;
+      t.method = "simplex";
+      if (nearest) t.check = forward(run(relaxation_problem(map, o.backend), o).x.head(map.size()));
+      return t;
+    }
+    if (f.feasible && t.objective_balanced) {
+      const Centre c = newton_centre_on_faces(map, std::min(o.max_iterations, 500));
+      t.newton_iterations = c.iterations;
       t.forced_zero = c.forced_zero;
+      t.floor_zero = c.floor_zero;
+      const bool centre_exact = exact(c.q);
+      if (c.certified && centre_exact) {
+        t.status = TunerStatus::kExact;
+        t.method = "newton";
+        t.centred = true;
+        t.kkt_primal = c.kkt.primal;
+        t.kkt_dual = c.kkt.dual;
+        t.check = forward(c.q);
+        return t;
+      }
+      t.not_centred_reason = c.certified ? "the centre's gain missed the forward check" : c.reason;
+      if (c.iterations < o.max_iterations && (centre_exact || exact(f.q))) {
+        // An exact match all the same, found by mpctune's own code (so reproducible): the last
+        // Newton iterate if it is exact, else the simplex's basic solution.
+        t.status = TunerStatus::kExact;
+        t.method = centre_exact ? "newton" : "simplex";
+        t.check = forward(centre_exact ? c.q : f.q);
+        if (!centre_exact) t.forced_zero.clear(), t.floor_zero.clear();
+        return t;
+      }
+      t.forced_zero.clear();
+      t.floor_zero.clear();
+    }
+  }
+  // The backend: the paper's relaxation, or N_c > 1 (the centre problem on the backend first).
+  t.method = t.backend;
+  if (t.objective_balanced && !map.linear()) {
+    const Solution s = run(balanced_problem(map, map.all_entries(), map.start()), o);
+    account(s);
+    if (auto q = settle(map, s.x, exact, &t.floor_zero)) {
+      t.status = TunerStatus::kExact;
+      t.check = forward(*q);
+      t.not_centred_reason = "at N_c > 1 the problem is not convex: the weights are a local "
+                             "centre found by " + t.backend + ", rounded and projected back onto the exact matches";
       return t;
     }
   }
   const Solution relaxed = run(relaxation_problem(map, o.backend), o);
   account(relaxed);
   t.check = forward(relaxed.x.head(map.size()));
-  t.status = t.check.exact() ? TunerStatus::kExact : failure_status(relaxed.outcome);
+  if (auto q = settle(map, relaxed.x.head(map.size()), exact, &t.floor_zero)) {
+    t.status = TunerStatus::kExact;
+    t.check = forward(*q);
+    if (t.objective_balanced && t.not_centred_reason.empty()) {
+      t.not_centred_reason = "the centre solve gave no exact match; these are the relaxation's weights";
+    }
+    return t;
+  }
+  t.floor_zero.clear();
+  t.status = t.check.exact() ? TunerStatus::kSolverFailure : failure_status(relaxed.outcome);
+  if (t.check.exact()) t.not_centred_reason = "the exact weights could not be made reproducible";
   return t;
 }
 
-/// A probe of the horizon search: does some weighting reach K at Np? The centre problem on
-/// Ipopt, with the relaxation after it, whatever the configured backend: NLopt's SLSQP takes
-/// seconds per solve at long horizons and, at Nc > 1, misses exact matches Ipopt finds.
+/// A probe of the horizon search: does some weighting reach K at Np? At N_c = 1 mpctune's
+/// simplex decides; at N_c > 1 the centre problem on Ipopt, with the relaxation after it,
+/// whatever the configured backend: NLopt's SLSQP takes seconds per solve at long horizons
+/// and misses exact matches Ipopt finds.
 bool probe_reaches(const Design& d, int np, int nc, TunerOptions o, TunerResult& search) {
+  ++search.search_probes;
+  if (nc == 1) {
+    const MatchingMap map(d, np, nc, 1.0);
+    return tuner_detail::find_feasible(map.M(), map.b(), 50 * map.size()).feasible;
+  }
   o.backend = TunerBackend::kIpopt;
   o.objective = TunerObjective::kBalanced;
   o.max_iterations = std::min(o.max_iterations, kSearchIterations);
-  const TunerResult probe = solve_at(d, np, nc, o);
-  ++search.search_probes;
+  const TunerResult probe = solve_at(d, np, nc, o, false);
   search.search_iterations += probe.iterations;
   return probe.status == TunerStatus::kExact;
 }
@@ -349,16 +525,29 @@ bool probe_reaches(const Design& d, int np, int nc, TunerOptions o, TunerResult&
 std::string describe(const TunerResult& t, int np) {
   const std::string residual = "||Kx - K||_inf = " + format_number(t.check.gain_residual);
   switch (t.status) {
-    case TunerStatus::kExact:
-      return "the weights reproduce the Ackermann gain at Np = " + std::to_string(np) + " (" +
-             residual + ", checked by the forward map)" +
-             (t.objective_balanced && !t.centred
-                  ? "; the analytic-centre solve ended with " + t.solver_status +
-                        ", so these exact weights may not be the centre"
-                  : "");
+    case TunerStatus::kExact: {
+      std::string m = "the weights reproduce the Ackermann gain at Np = " + std::to_string(np) + " (" +
+                      residual + ", checked by the forward map on the values as emitted)";
+      if (t.centred) {
+        m += "; they are the analytic centre, certified by mpctune's own KKT check (residuals " +
+             format_number(t.kkt_primal, 2) + ", " + format_number(t.kkt_dual, 2) + ")";
+      } else if (t.objective_balanced) {
+        m += "; they are not a certified centre: " + t.not_centred_reason;
+      }
+      if (!t.solver_status.empty() && t.method == t.backend) {
+        m += "; " + t.backend + " ended with " + t.solver_status +
+             ", and the forward check, not that status, makes them exact";
+      }
+      return m;
+    }
     case TunerStatus::kUnreachable: {
-      std::string m = "no diagonal weights reproduce the Ackermann gain at Np = " +
-                      std::to_string(np) + "; the nearest match found leaves " + residual;
+      std::string m = "no diagonal weights reproduce the Ackermann gain at Np = " + std::to_string(np);
+      if (t.unreachable_weight_bound > 0.0) {
+        m += " (a Farkas certificate rules out every match with weights up to " +
+             (std::isinf(t.unreachable_weight_bound) ? std::string("any size")
+                                                      : format_number(t.unreachable_weight_bound, 2) + " R") + ")";
+      }
+      m += "; the nearest match found leaves " + residual;
       if (t.horizon_searched) {
         m += t.min_prediction_horizon
                  ? "; the smallest prediction horizon that reaches it is " +
@@ -371,7 +560,8 @@ std::string describe(const TunerResult& t, int np) {
     default:
       return t.backend + " stopped with " + t.solver_status + " after " +
              std::to_string(t.iterations) + " iterations; " + residual +
-             " is not an exact match, so no weights are claimed";
+             (t.check.exact() ? " is an exact match, but " + t.not_centred_reason
+                              : " is not an exact match") + ", so no weights are claimed";
   }
 }
 
@@ -422,7 +612,7 @@ TunerResult tune_weights(const Design& design, int prediction_horizon, int contr
                          const TunerOptions& options) {
   validate(options);
   make_prediction(design.model, prediction_horizon, control_horizon);  // validates the horizons
-  TunerResult t = solve_at(design, prediction_horizon, control_horizon, options);
+  TunerResult t = solve_at(design, prediction_horizon, control_horizon, options, true);
   if (t.status == TunerStatus::kUnreachable && options.search_horizon) {
     t.horizon_searched = true;
     // Reachable sets grow with Np (a zero weight on the new step keeps every old gain), so

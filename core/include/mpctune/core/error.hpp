@@ -30,7 +30,8 @@ class Error : public std::runtime_error {
 /// Throws Error(kInfeasible, message).
 [[noreturn]] void throw_infeasible(const std::string& message);
 
-/// Shortest decimal text that reads back to the same double (std::to_chars; locale-free).
-std::string format_number(double value);
+/// Shortest decimal text that reads back to the same double, or with digits > 0 that many
+/// significant digits (std::to_chars; locale-free; no "-0").
+std::string format_number(double value, int digits = 0);
 
 }  // namespace mpctune

@@ -53,25 +53,42 @@ enum class TunerStatus {
 };
 const char* to_string(TunerStatus status);
 
+/// Weights below this fraction of the largest are never emitted: each such weight is either
+/// proven zero in every exact match, or set to zero and the problem solved again on that face.
+inline constexpr double kWeightFloor = 1e-9;
+
 struct TunerResult {
   TunerStatus status = TunerStatus::kSolverFailure;
   std::string message;        ///< one sentence on the outcome, with the numbers
-  std::string backend;        ///< "ipopt" | "nlopt"
-  std::string solver_status;  ///< the solver's own word on its last solve
-  int iterations = 0;         ///< summed over the solves of this run
-  int solves = 0;             ///< how many solver runs it took (feasibility, centre, faces)
+  /// How the weights were found: "newton" (mpctune's own analytic-centre solve, N_c = 1),
+  /// "simplex" (its phase-I simplex, a basic exact match), "ipopt" or "nlopt".
+  std::string method;
+  std::string backend;        ///< the configured backend, "ipopt" | "nlopt"
+  std::string solver_status;  ///< the backend's own word on its last solve; "" when it was not used
+  int iterations = 0;         ///< backend iterations (Ipopt) or evaluations (NLopt), summed
+  int solves = 0;             ///< how many backend runs it took
+  int newton_iterations = 0;  ///< steps of mpctune's Newton method, summed over its faces
   /// Weights and what they give, always filled (for kUnreachable: the nearest match found).
+  /// These are the values emitted: no entry lies in (0, kWeightFloor max q).
   MpcCheck check;
   bool objective_balanced = false;  ///< the run asked for the analytic centre
-  bool centred = false;  ///< balanced and the centre solve converged (so the weights are unique)
-  std::vector<int> forced_zero;  ///< 0-based indices of q that every exact match sets to 0
+  /// The weights are the analytic centre (on the face of forced and floor zeros), and
+  /// mpctune's own KKT check on them passed (N_c = 1 only; never on a solver's word).
+  bool centred = false;
+  double kkt_primal = 0.0;  ///< with centred: the relative residual of the matching equations
+  double kkt_dual = 0.0;    ///< with centred: max |q_i (A^T y)_i - 1|
+  std::string not_centred_reason;   ///< balanced but not centred: why, in words
+  std::vector<int> forced_zero;  ///< 0-based indices of q that every exact match sets to 0 (proven)
+  std::vector<int> floor_zero;   ///< 0-based indices set to 0 by the floor rule (not proven)
+  /// kUnreachable at N_c = 1 with a Farkas certificate: no exact match with sum q below this
+  /// (relative to R) exists; 0 when unreachability rests on a solver's relaxation.
+  double unreachable_weight_bound = 0.0;
   /// When not exact: the smallest Np (same Nc) at which K is reachable, if one exists up to
-  /// kMaxHorizonSearch. Searched only when search_horizon is set and the result is unreachable,
-  /// always with Ipopt and the balanced problem (the most reliable exactness test).
+  /// kMaxHorizonSearch. Searched only when search_horizon is set and the result is unreachable.
   std::optional<int> min_prediction_horizon;
   bool horizon_searched = false;
   int search_probes = 0;      ///< horizons the search tried
-  int search_iterations = 0;  ///< Ipopt iterations over all of them
+  int search_iterations = 0;  ///< backend iterations over all of them (0 at N_c = 1)
 };
 
 /// Finds Q (Np entries) and R (Nc entries) for the design's Ackermann gain.

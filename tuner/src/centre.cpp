@@ -1,0 +1,263 @@
+#include "centre.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace mpctune::tuner_detail {
+
+using Index = Eigen::Index;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// A x, one row at a time, in index order.
+Eigen::VectorXd times(const Eigen::MatrixXd& A, const Eigen::VectorXd& x) {
+  Eigen::VectorXd out(A.rows());
+  for (Index i = 0; i < A.rows(); ++i) {
+    double sum = 0.0;
+    for (Index k = 0; k < A.cols(); ++k) sum += A(i, k) * x(k);
+    out(i) = sum;
+  }
+  return out;
+}
+
+/// A^T y, one column at a time, in index order.
+Eigen::VectorXd transpose_times(const Eigen::MatrixXd& A, const Eigen::VectorXd& y) {
+  Eigen::VectorXd out(A.cols());
+  for (Index k = 0; k < A.cols(); ++k) {
+    double sum = 0.0;
+    for (Index i = 0; i < A.rows(); ++i) sum += A(i, k) * y(i);
+    out(k) = sum;
+  }
+  return out;
+}
+
+/// A diag(w) A^T.
+Eigen::MatrixXd weighted_gram(const Eigen::MatrixXd& A, const Eigen::VectorXd& w) {
+  const Index m = A.rows();
+  Eigen::MatrixXd S(m, m);
+  for (Index i = 0; i < m; ++i) {
+    for (Index j = 0; j <= i; ++j) {
+      double sum = 0.0;
+      for (Index k = 0; k < A.cols(); ++k) sum += A(i, k) * w(k) * A(j, k);
+      S(i, j) = sum;
+      S(j, i) = sum;
+    }
+  }
+  return S;
+}
+
+/// Solves S x = rhs for a symmetric positive definite S (Cholesky); false when S is not
+/// numerically positive definite.
+bool cholesky_solve(Eigen::MatrixXd S, Eigen::VectorXd rhs, Eigen::VectorXd* x) {
+  const Index m = S.rows();
+  for (Index j = 0; j < m; ++j) {
+    double d = S(j, j);
+    for (Index k = 0; k < j; ++k) d -= S(j, k) * S(j, k);
+    if (!(d > 0.0) || !std::isfinite(d)) return false;
+    const double l = std::sqrt(d);
+    S(j, j) = l;
+    for (Index i = j + 1; i < m; ++i) {
+      double v = S(i, j);
+      for (Index k = 0; k < j; ++k) v -= S(i, k) * S(j, k);
+      S(i, j) = v / l;
+    }
+  }
+  for (Index i = 0; i < m; ++i) {  // L z = rhs
+    double v = rhs(i);
+    for (Index k = 0; k < i; ++k) v -= S(i, k) * rhs(k);
+    rhs(i) = v / S(i, i);
+  }
+  for (Index i = m - 1; i >= 0; --i) {  // L^T x = z
+    double v = rhs(i);
+    for (Index k = i + 1; k < m; ++k) v -= S(k, i) * rhs(k);
+    rhs(i) = v / S(i, i);
+  }
+  *x = rhs;
+  return true;
+}
+
+namespace {
+
+/// max_j |(A q - b)_j| / (|b_j| + sum_k |A_jk q_k|): the primal residual relative to the size
+/// of the terms that make up each row, so that it is 1e-16-small at an exact solution
+/// whatever the scale of q.
+double relative_primal(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& q) {
+  double worst = 0.0;
+  for (Index j = 0; j < A.rows(); ++j) {
+    double sum = -b(j), size = std::abs(b(j));
+    for (Index k = 0; k < A.cols(); ++k) {
+      sum += A(j, k) * q(k);
+      size += std::abs(A(j, k) * q(k));
+    }
+    worst = std::max(worst, size > 0.0 ? std::abs(sum) / size : 0.0);
+  }
+  return worst;
+}
+
+}  // namespace
+
+bool CentreKkt::passed() const {
+  return positive && primal <= kCentreKktTolerance && dual <= kCentreKktTolerance;
+}
+
+CentreKkt centre_kkt(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& q) {
+  CentreKkt k;
+  k.positive = q.size() > 0;
+  for (Index i = 0; i < q.size(); ++i) k.positive = k.positive && q(i) > 0.0 && std::isfinite(q(i));
+  if (!k.positive) {
+    k.primal = k.dual = kInf;
+    return k;
+  }
+  k.primal = relative_primal(A, b, q);
+  // The multiplier that best fits 1/q_i = (A^T y)_i, weighted by q_i: A Q^2 A^T y = A q.
+  Eigen::VectorXd y;
+  if (!cholesky_solve(weighted_gram(A, q.cwiseProduct(q)), times(A, q), &y)) {
+    k.dual = kInf;
+    return k;
+  }
+  const Eigen::VectorXd Aty = transpose_times(A, y);
+  for (Index i = 0; i < q.size(); ++i) k.dual = std::max(k.dual, std::abs(q(i) * Aty(i) - 1.0));
+  return k;
+}
+
+CentreSolve newton_centre(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
+                          const Eigen::VectorXd& q0, int max_iterations) {
+  // Primal-dual Newton on the centre's optimality conditions
+  //   A q = b,  A^T y - s = 0,  q_i s_i = 1,  q, s > 0
+  // from q = q0, s = 1/q0, y = 0. Each step eliminates to (A D A^T) dy = ..., D = diag(q/s),
+  // and goes at most 0.99 of the way to the boundary of q, s > 0.
+  const Index p = A.cols();
+  CentreSolve s;
+  s.q = q0;
+  Eigen::VectorXd z = q0.cwiseInverse();  // the slack s = A^T y at the centre
+  s.y = Eigen::VectorXd::Zero(A.rows());
+  const double start_scale = q0.maxCoeff();
+  for (s.iterations = 0; s.iterations < max_iterations;) {
+    const Eigen::VectorXd F1 = times(A, s.q) - b;
+    const Eigen::VectorXd F2 = transpose_times(A, s.y) - z;
+    Eigen::VectorXd D(p), u(p);  // u = -S^-1 F3 - D F2
+    double centrality = 0.0;
+    for (Index i = 0; i < p; ++i) {
+      const double F3 = s.q(i) * z(i) - 1.0;
+      centrality = std::max(centrality, std::abs(F3));
+      D(i) = s.q(i) / z(i);
+      u(i) = -F3 / z(i) - D(i) * F2(i);
+    }
+    // A D A^T dy = F1 - A S^-1 F3 - A D F2 = F1 + A u.
+    Eigen::VectorXd dy;
+    if (!cholesky_solve(weighted_gram(A, D), F1 + times(A, u), &dy)) break;
+    const Eigen::VectorXd Atdy = transpose_times(A, dy);
+    Eigen::VectorXd dq(p), dz(p);
+    double step = 1.0;
+    for (Index i = 0; i < p; ++i) {
+      dz(i) = Atdy(i) + F2(i);
+      dq(i) = u(i) - D(i) * Atdy(i);
+      if (dq(i) < 0.0) step = std::min(step, -0.99 * s.q(i) / dq(i));
+      if (dz(i) < 0.0) step = std::min(step, -0.99 * z(i) / dz(i));
+    }
+    ++s.iterations;
+    if (!std::isfinite(step) || !dy.allFinite()) break;
+    double change = 0.0;
+    for (Index i = 0; i < p; ++i) {
+      change = std::max(change, std::abs(step * dq(i)) / s.q(i));
+      s.q(i) += step * dq(i);
+      z(i) += step * dz(i);
+    }
+    for (Index k = 0; k < s.y.size(); ++k) s.y(k) += step * dy(k);
+    if (s.q.maxCoeff() > 1e15 * start_scale) {
+      s.unbounded = true;
+      break;
+    }
+    // Quadratic convergence ends at round-off: stop once a full step moves q by less than a
+    // few units in the last place.
+    if (step == 1.0 && change <= 1e-15 && centrality <= 1e-12) {
+      s.converged = true;
+      break;
+    }
+  }
+  s.kkt = centre_kkt(A, b, s.q);
+  return s;
+}
+
+Feasibility find_feasible(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, int max_pivots) {
+  const Index m = A.rows(), p = A.cols(), rhs = p + m;
+  constexpr double kPivot = 1e-11;  // smallest pivot and reduced cost taken as nonzero
+  // Phase I tableau [D A | I | D b] with D = diag(sign b), the artificials basic.
+  Eigen::MatrixXd T = Eigen::MatrixXd::Zero(m, p + m + 1);
+  std::vector<double> sign(static_cast<std::size_t>(m));
+  std::vector<Index> basis(static_cast<std::size_t>(m));
+  for (Index i = 0; i < m; ++i) {
+    const double s = b(i) < 0.0 ? -1.0 : 1.0;
+    sign[static_cast<std::size_t>(i)] = s;
+    for (Index k = 0; k < p; ++k) T(i, k) = s * A(i, k);
+    T(i, p + i) = 1.0;
+    T(i, rhs) = s * b(i);
+    basis[static_cast<std::size_t>(i)] = p + i;
+  }
+  auto cost = [p](Index j) { return j >= p ? 1.0 : 0.0; };
+  for (int pivot = 0; pivot < max_pivots; ++pivot) {
+    // Bland's rule: the first column with a negative reduced cost enters ...
+    Index enter = -1;
+    for (Index j = 0; j < p + m && enter < 0; ++j) {
+      double reduced = cost(j);
+      for (Index i = 0; i < m; ++i) reduced -= cost(basis[static_cast<std::size_t>(i)]) * T(i, j);
+      if (reduced < -kPivot) enter = j;
+    }
+    if (enter < 0) break;
+    // ... and of the rows with the least ratio, the one whose basic column comes first leaves.
+    Index leave = -1;
+    double best = kInf;
+    for (Index i = 0; i < m; ++i) {
+      if (T(i, enter) <= kPivot) continue;
+      const double ratio = T(i, rhs) / T(i, enter);
+      if (leave < 0 || ratio < best ||
+          (ratio == best && basis[static_cast<std::size_t>(i)] < basis[static_cast<std::size_t>(leave)])) {
+        leave = i;
+        best = ratio;
+      }
+    }
+    if (leave < 0) break;  // unbounded direction: impossible in phase I (the cost is >= 0)
+    const double pv = T(leave, enter);
+    for (Index k = 0; k <= rhs; ++k) T(leave, k) /= pv;
+    for (Index i = 0; i < m; ++i) {
+      if (i == leave || T(i, enter) == 0.0) continue;
+      const double f = T(i, enter);
+      for (Index k = 0; k <= rhs; ++k) T(i, k) -= f * T(leave, k);
+    }
+    basis[static_cast<std::size_t>(leave)] = enter;
+  }
+  Feasibility f;
+  f.q = Eigen::VectorXd::Zero(p);
+  double infeasibility = 0.0;
+  for (Index i = 0; i < m; ++i) {
+    const Index j = basis[static_cast<std::size_t>(i)];
+    if (j < p) f.q(j) = std::max(0.0, T(i, rhs));
+    else infeasibility += T(i, rhs);
+  }
+  if (infeasibility <= 1e-12 && relative_primal(A, b, f.q) <= kCentreKktTolerance) {
+    f.feasible = true;
+    return f;
+  }
+  // The phase-I multipliers pi = c_B B^-1 (B^-1 is the artificial block of the tableau) give
+  // the certificate y = -D pi: A^T y >= 0 and b^T y = -infeasibility < 0 at the optimum.
+  f.y.resize(m);
+  for (Index k = 0; k < m; ++k) {
+    double pi = 0.0;
+    for (Index i = 0; i < m; ++i) pi += cost(basis[static_cast<std::size_t>(i)]) * T(i, p + k);
+    f.y(k) = -sign[static_cast<std::size_t>(k)] * pi;
+  }
+  const Eigen::VectorXd Aty = transpose_times(A, f.y);
+  double bty = 0.0, y1 = 0.0;
+  for (Index k = 0; k < m; ++k) {
+    bty += b(k) * f.y(k);
+    y1 += std::abs(f.y(k));
+  }
+  const double eps = std::max(0.0, -Aty.minCoeff());
+  f.weight_bound = bty < 0.0 ? (eps > 0.0 ? -bty / eps : kInf) : 0.0;
+  // Robust too against the 1e-8 row-relative slack of a gain that counts as exact.
+  f.certified = f.weight_bound >= kCertifiedWeightBound && -bty >= 1e-8 * y1;
+  return f;
+}
+
+}  // namespace mpctune::tuner_detail

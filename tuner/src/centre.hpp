@@ -1,0 +1,70 @@
+// Private to mpctune_tuner: the analytic centre of the exact matches at N_c = 1 and the
+// linear-programming facts around it, computed by mpctune itself (docs/theory.md §9).
+//
+// Everything here is plain loops over Eigen storage: no BLAS, no Eigen product kernels (whose
+// blocking follows the CPU's cache sizes), a fixed order of operations. The same inputs give
+// the same bits on every machine, whatever BLAS, CPU or thread count the process has.
+#pragma once
+
+#include <Eigen/Dense>
+
+namespace mpctune::tuner_detail {
+
+// Fixed-order linear algebra (the loops run in index order).
+Eigen::VectorXd times(const Eigen::MatrixXd& A, const Eigen::VectorXd& x);            ///< A x
+Eigen::VectorXd transpose_times(const Eigen::MatrixXd& A, const Eigen::VectorXd& y);  ///< A^T y
+Eigen::MatrixXd weighted_gram(const Eigen::MatrixXd& A, const Eigen::VectorXd& w);    ///< A diag(w) A^T
+/// Solves S x = rhs for a symmetric positive definite S by Cholesky; false when S is not
+/// numerically positive definite.
+bool cholesky_solve(Eigen::MatrixXd S, Eigen::VectorXd rhs, Eigen::VectorXd* x);
+
+/// The project's own check of the first-order (KKT) conditions of
+///   max sum_i log q_i  s.t.  A q = b,  q > 0,
+/// which are: A q = b, q > 0, and 1/q_i = (A^T y)_i for some multiplier y.
+struct CentreKkt {
+  double primal = 0.0;  ///< max_j |(A q - b)_j| (the rows of A and b are scaled to unit size)
+  double dual = 0.0;    ///< max_i |q_i (A^T y)_i - 1|, y the least-squares multiplier
+  bool positive = false;
+  /// Both residuals at or below kCentreKktTolerance and every q_i > 0.
+  bool passed() const;
+};
+
+/// The KKT residuals that certify a centre (both are relative: see CentreKkt).
+inline constexpr double kCentreKktTolerance = 1e-10;
+
+struct CentreSolve {
+  bool converged = false;  ///< the Newton iteration met its stopping rule; see kkt for the proof
+  bool unbounded = false;  ///< the weights grew without bound: no centre exists
+  Eigen::VectorXd q;       ///< the last iterate (size of the columns of A), > 0
+  Eigen::VectorXd y;       ///< its multiplier
+  CentreKkt kkt;           ///< checked on q after the iteration, whatever it reported
+  int iterations = 0;
+};
+
+/// Newton's method with an infeasible start (equality-constrained analytic centring) from q0 > 0.
+/// A is m x p with m <= p. Each step solves the m x m system A diag(q^2) A^T by Cholesky:
+/// O(p m^2) per step.
+CentreSolve newton_centre(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
+                          const Eigen::VectorXd& q0, int max_iterations);
+
+/// The KKT residuals of q for the centre problem (the multiplier is solved for).
+CentreKkt centre_kkt(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& q);
+
+/// A point of {q >= 0 : A q = b}, or a proof that there is none, by the simplex method
+/// (phase I, Bland's rule) in plain loops.
+struct Feasibility {
+  bool feasible = false;
+  Eigen::VectorXd q;  ///< feasible: a basic solution (at most m entries nonzero)
+  /// Infeasible: a Farkas certificate y with b^T y < 0 and A^T y >= -eps (componentwise),
+  /// checked after the solve. Then every q >= 0 with A q = b has sum q >= -b^T y / eps:
+  /// `weight_bound` (infinite when A^T y >= 0 holds exactly).
+  Eigen::VectorXd y;
+  double weight_bound = 0.0;
+  /// Infeasible, and the certificate rules out every match with sum q < kCertifiedWeightBound.
+  bool certified = false;
+};
+/// Weights (relative to R) beyond this are not a design: a certificate up to it is a proof.
+inline constexpr double kCertifiedWeightBound = 1e12;
+Feasibility find_feasible(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, int max_pivots);
+
+}  // namespace mpctune::tuner_detail
