@@ -273,11 +273,25 @@ TEST(Cli, DivergingScenarioIsReportedNotFatal) {
   EXPECT_FALSE(scenario(j, "hot")["pass"].get<bool>());
 }
 
-TEST(Cli, TuneWithIpopt) {
-  const fs::path config = variant("hdct_1to3_upshift.yaml", "mpc:", "tuner: {backend: ipopt}\nmpc:", "ipopt.yaml");
-  const RunResult r = mpctune("tune '" + config.string() + "'");
-  EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("tuner        ipopt, balanced: exact"), std::string::npos) << r.out;
+// At N_c = 1 the centre is mpctune's own computation: the backend does not change a bit of
+// it, and the report says how it was found and that the project's KKT check passed.
+TEST(Cli, TuneWithIpoptGivesTheSameCentre) {
+  const fs::path ipopt = variant("hdct_1to3_upshift.yaml", "mpc:", "tuner: {backend: ipopt}\nmpc:", "ipopt.yaml");
+  const fs::path nlopt = variant("hdct_1to3_upshift.yaml", "mpc:", "tuner: {backend: nlopt}\nmpc:", "nlopt.yaml");
+  const RunResult a = mpctune("tune '" + ipopt.string() + "' --json -");
+  const RunResult b = mpctune("tune '" + nlopt.string() + "' --json -");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
+  EXPECT_EQ(ja["weights"]["Q"], jb["weights"]["Q"]);
+  EXPECT_EQ(ja["mpc"]["Kx"], jb["mpc"]["Kx"]);
+  EXPECT_EQ(ja["weights"]["method"], "newton");
+  EXPECT_TRUE(ja["weights"]["centred"].get<bool>());
+  EXPECT_TRUE(ja["weights"]["solver_status"].is_null()) << "no backend solve was needed";
+  const RunResult text = mpctune("tune '" + ipopt.string() + "'");
+  EXPECT_NE(text.out.find("tuner        balanced: exact, the analytic centre by mpctune's Newton method"),
+            std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("certified by mpctune's own KKT check"), std::string::npos) << text.out;
 }
 
 // At Np = 5 the paper's poles are out of reach: exit 3, and the smallest horizon is named.

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "backend.hpp"  // tuner/src: the backends, to force their failures
+#include "centre.hpp"
 #include "mpctune/core/error.hpp"
 #include "test_util.hpp"
 
@@ -75,6 +76,78 @@ TEST(Tuner, CentreAgreesWithOctave) {
           << to_string(b) << " q" << i + 1;
     }
   }
+}
+
+// Three shaft cases against an independent centre in 50-digit arithmetic
+// (tests/reference/shaft_centre_reference.py, written separately from this code). Case A is
+// the one where NLopt stopped with NLOPT_FAILURE and emitted weights of 9.1e-12: now both
+// backends give the centre, bit for bit the same, with the project's KKT check passed.
+#include "reference/shaft_centre.inc"
+
+Design shaft_spec_design(double J, double b, double T, double overshoot, double ts, double band) {
+  DesignInputs in;
+  in.plant = make_shaft(J, b);
+  in.sample_time_s = T;
+  TransientSpec spec;
+  spec.overshoot = overshoot;
+  spec.settling_time_s = ts;
+  spec.settling_band = band;
+  in.spec = spec;
+  return design(in);
+}
+
+void expect_reference_centre(const Design& d, int np, const double* K, const double* q) {
+  EXPECT_NEAR(d.ackermann.K(0) / K[0], 1.0, 1e-13);
+  EXPECT_NEAR(d.ackermann.K(1) / K[1], 1.0, 1e-13);
+  const TunerResult ipopt = tune_weights(d, np, 1, options(TunerBackend::kIpopt));
+  const TunerResult nlopt = tune_weights(d, np, 1, options(TunerBackend::kNlopt));
+  for (const TunerResult* t : {&ipopt, &nlopt}) {
+    expect_reproduces(d, *t, np, 1);
+    EXPECT_TRUE(t->centred) << t->message;
+    EXPECT_LE(t->kkt_primal, tuner_detail::kCentreKktTolerance);
+    EXPECT_LE(t->kkt_dual, tuner_detail::kCentreKktTolerance);
+    for (int i = 0; i < np; ++i) EXPECT_NEAR(t->check.q(i) / q[i], 1.0, 1e-12) << "q" << i + 1;
+  }
+  for (int i = 0; i < np; ++i) {
+    EXPECT_EQ(ipopt.check.q(i), nlopt.check.q(i)) << "q" << i + 1 << ": the backends differ";
+  }
+}
+
+TEST(Tuner, ShaftCentresEqualAnIndependentReference) {
+  const double band_50rpm = 50.0 / (3058.0 - 3058.0 * 10.318 / 27.806);
+  expect_reference_centre(shaft_spec_design(0.05, 0.004, 0.005, 0.08, 0.25, 0.02), 11,
+                          kShaftCentreA_K, kShaftCentreA_Q);
+  expect_reference_centre(paper_design(), 6, kShaftCentreB_K, kShaftCentreB_Q);
+  expect_reference_centre(shaft_spec_design(0.0192, 0.0011, 0.01, 0.15, 0.4, band_50rpm), 6,
+                          kShaftCentreC_K, kShaftCentreC_Q);
+}
+
+// No emitted weight lies in (0, floor x largest); at N_c > 1 the same rule (the case:
+// the paper's shaft at Np = 20, Nc = 3 emitted 1.35e-28 and 7.9e-32).
+TEST(Tuner, NoWeightBelowTheFloor) {
+  const Design d = paper_design();
+  for (int nc : {1, 2, 3}) {
+    for (TunerBackend b : kBackends) {
+      const TunerResult t = tune_weights(d, 20, nc, options(b));
+      if (t.status != TunerStatus::kExact) continue;
+      const double top = t.check.q.maxCoeff();
+      for (Eigen::Index i = 0; i < t.check.q.size(); ++i) {
+        const double q = t.check.q(i);
+        EXPECT_TRUE(q == 0.0 || q >= kWeightFloor * top) << "Nc " << nc << " " << to_string(b) << " q" << i + 1 << " = " << q;
+      }
+      EXPECT_EQ(t.centred, nc == 1) << t.message;
+    }
+  }
+}
+
+// A Farkas certificate, checked by the project, proves a gain out of reach at N_c = 1.
+TEST(Tuner, UnreachableAtNc1IsCertified) {
+  const Design d = paper_design();
+  TunerOptions o = options(TunerBackend::kNlopt);
+  o.search_horizon = false;
+  const TunerResult t = tune_weights(d, 5, 1, o);
+  EXPECT_EQ(t.status, TunerStatus::kUnreachable);
+  EXPECT_GE(t.unreachable_weight_bound, tuner_detail::kCertifiedWeightBound) << t.message;
 }
 
 // Table 2 divided by its R is the centre but for q3, which is ten times larger: the printed

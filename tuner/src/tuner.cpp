@@ -442,7 +442,11 @@ TunerResult solve_at(const Design& d, int np, int nc, const TunerOptions& o, boo
       t.status = TunerStatus::kUnreachable;
       t.unreachable_weight_bound = f.weight_bound;
       t.method = "simplex";
-      if (nearest) t.check = forward(run(relaxation_problem(map, o.backend), o).x.head(map.size()));
+      if (nearest) {
+        const Solution relaxed = run(relaxation_problem(map, o.backend), o);
+        account(relaxed);
+        t.check = forward(relaxed.x.head(map.size()));
+      }
       return t;
     }
     if (f.feasible && t.objective_balanced) {
