@@ -1,18 +1,166 @@
 #include "output.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
-#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 
 namespace mpctune::cli {
 namespace {
 
-[[noreturn]] void fail(const std::string& path, const std::string& what, int error) {
-  throw WriteError("cannot write " + path + ": " + what + ": " + std::strerror(error));
+[[noreturn]] void fail(const std::string& shown, const std::string& what, int error) {
+  throw WriteError("cannot write " + shown + ": " + (what.empty() ? "" : what + ": ") + std::strerror(error));
+}
+
+/// Where a path leads, decided by lstat before anything is written.
+struct Target {
+  std::string path;      // the file to write: `path` with every symbolic link followed
+  std::string shown;     // for messages: the path as given, and what it leads to if that differs
+  bool through = false;  // exists and is not a regular file: write into it, never replace it
+  bool exists = false;   // a regular file: its mode is kept
+  mode_t mode = 0;
+};
+
+constexpr int kMaxLinks = 40;  // Linux's limit for a path lookup
+
+/// Follows the symbolic link `link` one step: what it names, relative to the link's folder.
+std::string read_link(const std::string& link, const std::string& shown, std::size_t size_hint) {
+  std::string name(std::max<std::size_t>(size_hint, 255) + 1, '\0');
+  const ssize_t n = ::readlink(link.c_str(), name.data(), name.size());
+  if (n < 0) fail(shown, "cannot read the link " + link, errno);
+  if (static_cast<std::size_t>(n) == name.size()) fail(shown, "cannot read the link " + link, ENAMETOOLONG);
+  name.resize(static_cast<std::size_t>(n));
+  const auto slash = link.rfind('/');
+  return (!name.empty() && name.front() == '/') || slash == std::string::npos ? name : link.substr(0, slash + 1) + name;
+}
+
+Target resolve_target(const std::string& path) {
+  Target t;
+  t.path = path;
+  t.shown = path;
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) != 0) {
+    if (errno == ENOENT) return t;  // a new file; a missing folder fails at its creation
+    fail(path, "", errno);
+  }
+  if (S_ISLNK(st.st_mode)) {
+    // What the kernel finds at the end: also through the links of /proc/self/fd that
+    // /dev/stdout leads to, which readlink answers with names such as "pipe:[1234]".
+    struct stat end {};
+    if (::stat(path.c_str(), &end) == 0) {
+      if (S_ISDIR(end.st_mode)) fail(path, "", EISDIR);
+      if (!S_ISREG(end.st_mode)) {
+        t.through = true;  // opened by the path as given
+        if (char* real = ::realpath(path.c_str(), nullptr)) {
+          t.shown = path + " (a link to " + real + ")";
+          std::free(real);
+        }
+        return t;
+      }
+    } else if (errno != ENOENT) {
+      fail(path, "", errno);
+    }
+    // A regular file or a dangling link: the name at the end of the chain is replaced or created.
+    for (int links = 0; S_ISLNK(st.st_mode); ++links) {
+      if (links == kMaxLinks) fail(path, "", ELOOP);
+      t.path = read_link(t.path, path, static_cast<std::size_t>(st.st_size));
+      t.shown = path + " (a link to " + t.path + ")";
+      if (::lstat(t.path.c_str(), &st) != 0) {
+        if (errno == ENOENT) return t;
+        fail(t.shown, "", errno);
+      }
+    }
+  }
+  if (S_ISDIR(st.st_mode)) fail(t.shown, "", EISDIR);
+  t.through = !S_ISREG(st.st_mode);
+  t.exists = !t.through;
+  t.mode = st.st_mode & 07777;
+  return t;
+}
+
+void write_all(int fd, const char* data, std::size_t size, const std::string& shown) {
+  std::size_t done = 0;
+  while (done < size) {
+    const ssize_t n = ::write(fd, data + done, size - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      fail(shown, "write failed", errno);
+    }
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+/// Opens the existing `target` for writing, without creating, truncating or replacing it, and
+/// writes `content` into it.
+void write_through(const Target& target, const std::string& content) {
+  const int fd = ::open(target.path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
+  if (fd < 0) fail(target.shown, "cannot open", errno);
+  try {
+    struct stat st {};
+    if (::fstat(fd, &st) != 0) fail(target.shown, "cannot inspect", errno);
+    // Replaced by a regular file since the lstat: writing into it would leave old bytes behind.
+    if (S_ISREG(st.st_mode)) throw WriteError("cannot write " + target.shown + ": it became a regular file meanwhile");
+    write_all(fd, content.data(), content.size(), target.shown);
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
+  if (::close(fd) != 0) fail(target.shown, "write failed", errno);
+}
+
+/// Creates `base` + ".tmp<pid>-<n>" + `suffix` (the first n free) for reading and writing, with
+/// the mode of the file it is to replace, or `mode` less the umask. Returns the descriptor.
+int create_temp(const std::string& base, const std::string& suffix, const Target& target, mode_t mode,
+                std::string* temp) {
+  static unsigned serial = 0;
+  for (int attempt = 0;; ++attempt) {
+    *temp = base + ".tmp" + std::to_string(::getpid()) + "-" + std::to_string(serial++) + suffix;
+    const int fd = ::open(temp->c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, mode);
+    if (fd < 0) {
+      if (errno == EEXIST && attempt < 100) continue;
+      const int error = errno;
+      const std::string name = *temp;
+      temp->clear();
+      fail(target.shown, "cannot create " + name, error);
+    }
+    if (target.exists && ::fchmod(fd, target.mode) != 0) {
+      const int error = errno;
+      ::close(fd);
+      ::unlink(temp->c_str());
+      const std::string name = *temp;
+      temp->clear();
+      fail(target.shown, "cannot set the mode of " + name, error);
+    }
+    return fd;
+  }
+}
+
+/// Flushes and closes `fd`, the temporary file `temp`, and renames it over the target. On
+/// failure the temporary file is removed and the target left as it was.
+void rename_over(int fd, const std::string& temp, const Target& target) {
+  const bool synced = ::fsync(fd) == 0;
+  const int sync_error = errno;
+  const bool closed = ::close(fd) == 0;
+  const int close_error = errno;
+  if (!synced || !closed) {
+    ::unlink(temp.c_str());
+    fail(target.shown, "cannot flush " + temp, synced ? close_error : sync_error);
+  }
+  if (::rename(temp.c_str(), target.path.c_str()) != 0) {
+    const int error = errno;
+    ::unlink(temp.c_str());
+    fail(target.shown, "cannot rename " + temp + " to it", error);
+  }
+}
+
+std::string temp_folder() {
+  const char* tmpdir = std::getenv("TMPDIR");
+  return tmpdir != nullptr && tmpdir[0] != '\0' ? tmpdir : "/tmp";
 }
 
 }  // namespace
@@ -23,34 +171,62 @@ void write_output(const std::string& path, const std::string& content) {
     if (!std::cout) throw WriteError("cannot write to standard output");
     return;
   }
-  const std::string temp = path + ".tmp" + std::to_string(::getpid());
-  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) fail(path, "cannot create " + temp, errno);
-  std::size_t done = 0;
-  while (done < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const int error = errno;
-      ::close(fd);
-      ::unlink(temp.c_str());
-      fail(path, "write failed", error);
+  const Target target = resolve_target(path);
+  if (target.through) {
+    write_through(target, content);
+    return;
+  }
+  std::string temp;
+  const int fd = create_temp(target.path, "", target, 0644, &temp);
+  try {
+    write_all(fd, content.data(), content.size(), target.shown);
+  } catch (...) {
+    ::close(fd);
+    ::unlink(temp.c_str());
+    throw;
+  }
+  rename_over(fd, temp, target);
+}
+
+StagedOutput::StagedOutput(const std::string& path, const std::string& suffix) {
+  const Target target = resolve_target(path);
+  target_ = target.path;
+  shown_ = target.shown;
+  through_ = target.through;
+  // A private copy when written through: no temporary file in /dev, say.
+  fd_ = through_ ? create_temp(temp_folder() + "/mpctune", suffix, target, 0600, &temp_)
+                 : create_temp(target.path, suffix, target, 0644, &temp_);
+}
+
+StagedOutput::~StagedOutput() {
+  if (fd_ >= 0) ::close(fd_);
+  if (!temp_.empty()) ::unlink(temp_.c_str());
+}
+
+void StagedOutput::commit() {
+  Target target;
+  target.path = target_;
+  target.shown = shown_;
+  target.through = through_;
+  if (through_) {
+    std::string content;
+    if (::lseek(fd_, 0, SEEK_SET) != 0) fail(target.shown, "cannot read back " + temp_, errno);
+    char buffer[1 << 16];
+    for (;;) {
+      const ssize_t n = ::read(fd_, buffer, sizeof buffer);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) fail(target.shown, "cannot read back " + temp_, errno);
+      if (n == 0) break;
+      content.append(buffer, static_cast<std::size_t>(n));
     }
-    done += static_cast<std::size_t>(n);
+    write_through(target, content);
+    return;  // the destructor removes the copy
   }
-  const bool synced = ::fsync(fd) == 0;
-  const int sync_error = errno;
-  const bool closed = ::close(fd) == 0;
-  if (!synced || !closed) {
-    const int close_error = errno;
-    ::unlink(temp.c_str());
-    fail(path, "cannot flush " + temp, synced ? close_error : sync_error);
-  }
-  if (::rename(temp.c_str(), path.c_str()) != 0) {
-    const int error = errno;
-    ::unlink(temp.c_str());
-    fail(path, "cannot rename " + temp + " to it", error);
-  }
+  const int fd = fd_;
+  fd_ = -1;
+  const std::string temp = temp_;
+  temp_.clear();  // rename_over removes it on failure
+  rename_over(fd, temp, target);
 }
 
 }  // namespace mpctune::cli

@@ -1,5 +1,5 @@
-// Writing results: atomically to a file (temp file in the same folder, then rename), or to
-// standard output for "-".
+// Writing results to a path, or to standard output for "-". What a path names decides how
+// (lstat first, see write_output); a write never replaces anything that is not a regular file.
 #pragma once
 
 #include <stdexcept>
@@ -13,8 +13,42 @@ class WriteError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Writes `content` to `path` atomically, or to stdout when path is "-".
-/// Throws WriteError naming the path and the system's reason.
+/// Writes `content` to `path`, or to stdout when path is "-":
+/// - a regular file or a missing path is replaced atomically: a temporary file in the same
+///   folder, fsync, rename over it; an existing file's mode is kept, a new file gets 0644 less
+///   the umask;
+/// - a symbolic link is followed (also a dangling one) and the file it names is written by
+///   these rules, so the link stays a link;
+/// - anything else that exists (a character device such as /dev/full, a FIFO) is written
+///   through: opened for writing, never created, truncated or replaced;
+/// - a directory is an error.
+/// Throws WriteError naming the path and the system's reason; no temporary file is left.
 void write_output(const std::string& path, const std::string& content);
+
+/// The same write for a writer that needs a file name of its own (PLplot): the constructor
+/// decides the target by write_output's rules and creates an empty temporary file, next to the
+/// resolved target when it is to be replaced, in $TMPDIR (or /tmp) when it is written through.
+/// The writer fills temp_path() in place; commit() then renames it over the target or copies
+/// its bytes through. Without a commit the destructor removes the temporary file.
+class StagedOutput {
+ public:
+  /// `suffix` ends the temporary file's name (".svg": writers that go by the extension).
+  /// Throws WriteError.
+  StagedOutput(const std::string& path, const std::string& suffix);
+  ~StagedOutput();
+  StagedOutput(const StagedOutput&) = delete;
+  StagedOutput& operator=(const StagedOutput&) = delete;
+
+  const std::string& temp_path() const { return temp_; }
+  /// Throws WriteError; the target is then left as it was.
+  void commit();
+
+ private:
+  std::string target_;  // the path with every link followed
+  std::string shown_;   // for messages
+  bool through_ = false;
+  std::string temp_;
+  int fd_ = -1;
+};
 
 }  // namespace mpctune::cli

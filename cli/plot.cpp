@@ -1,12 +1,9 @@
 // write_plot: picks the device, loads the plot module (plot_module.cpp) on first use, draws
-// into a temporary file in the same folder and renames it over the target.
+// into a temporary file and commits it to the target by write_output's rules (output.hpp).
 #include "plot.hpp"
 
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
+#include <algorithm>
+#include <fstream>
 
 #include "mpctune/tuner/module.hpp"
 #include "output.hpp"
@@ -15,6 +12,26 @@ namespace mpctune::cli {
 namespace {
 
 using DrawFn = void (*)(const std::string&, const char*, const ClosedLoopReport&);
+
+/// PLplot does not report a failed write (a full file system, say): a complete figure ends as
+/// its format does, a PNG with its IEND chunk, an SVG with its closing tag.
+bool is_complete(const std::string& file, const std::string& ext) {
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
+  const std::streamoff size = in.tellg();
+  if (size <= 0) return false;
+  std::string tail(static_cast<std::size_t>(std::min<std::streamoff>(size, 64)), '\0');
+  in.seekg(size - static_cast<std::streamoff>(tail.size()));
+  in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
+  if (!in) return false;
+  if (ext == "png") {
+    const std::string iend("\0\0\0\0IEND\xAE\x42\x60\x82", 12);
+    return tail.size() >= iend.size() && tail.compare(tail.size() - iend.size(), iend.size(), iend) == 0;
+  }
+  const std::string close = "</svg>";
+  const auto last = tail.find_last_not_of(" \t\r\n");
+  return last != std::string::npos && last + 1 >= close.size() &&
+         tail.compare(last + 1 - close.size(), close.size(), close) == 0;
+}
 
 }  // namespace
 
@@ -32,18 +49,14 @@ void write_plot(const std::string& path, const ClosedLoopReport& report) {
        MPCTUNE_MODULE_BUILD_DIR, MPCTUNE_MODULE_INSTALL_DIR},
       "mpctune_draw_plot", &error));
   if (draw == nullptr) throw WriteError("cannot write " + path + ": the plotter could not be loaded: " + error);
-  const std::string temp = path + ".tmp" + std::to_string(::getpid()) + "." + ext;
-  // PLplot ends the process when it cannot open its file, so make sure it can.
-  if (std::FILE* probe = std::fopen(temp.c_str(), "wb")) {
-    std::fclose(probe);
-  } else {
-    throw WriteError("cannot write " + path + ": cannot create " + temp + ": " + std::strerror(errno));
+  // Created here, so that PLplot, which ends the process when it cannot open its file, can.
+  StagedOutput out(path, "." + ext);
+  draw(out.temp_path(), ext == "svg" ? "svg" : "pngcairo", report);
+  if (!is_complete(out.temp_path(), ext)) {
+    throw WriteError("cannot write " + path + ": the figure in " + out.temp_path() +
+                     " came out incomplete (is the file system full?)");
   }
-  draw(temp, ext == "svg" ? "svg" : "pngcairo", report);
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    std::remove(temp.c_str());
-    throw WriteError("cannot write " + path + ": rename from " + temp + " failed");
-  }
+  out.commit();
 }
 
 }  // namespace mpctune::cli

@@ -28,6 +28,16 @@ target_compile_definitions(mpctune_cli_tests PRIVATE
 add_dependencies(mpctune_cli_tests mpctune_cli)
 gtest_discover_tests(mpctune_cli_tests DISCOVERY_TIMEOUT 60)
 
+# How outputs are written (cli/output.hpp): devices, FIFOs, links, a full file system, run as
+# the program. The full file system needs root to mount a tmpfs, and is skipped without.
+add_executable(mpctune_write_tests cli/write_test.cpp)
+target_link_libraries(mpctune_write_tests PRIVATE GTest::gtest_main)
+target_compile_definitions(mpctune_write_tests PRIVATE
+  MPCTUNE_EXE="$<TARGET_FILE:mpctune_cli>"
+  MPCTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(mpctune_write_tests mpctune_cli)
+gtest_discover_tests(mpctune_write_tests DISCOVERY_TIMEOUT 60)
+
 # The generated headers as C89/C99/C11/C++17 under strict warnings, with gcc and clang.
 file(GLOB golden_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/golden/*.h)
 foreach(header IN LISTS golden_headers)
