@@ -90,8 +90,30 @@ EOF
 cat <<'EOF'
 ```
 
-The same input gives the same bytes, in any locale. A report file is written atomically (a
-temporary file in the same folder, then a rename), and nothing is written when the input is
+The same input gives the same bytes, in any locale, and nothing is written when the input is
 invalid (exit 2).
+
+### How outputs are written
+
+Every output (`--json`, `--csv`, `--header`, `--plot`) looks at what its path names before it
+writes anything, and never replaces what is not a regular file:
+
+- A regular file, or nothing yet: written atomically. The content goes to a temporary file in
+  the same folder, is flushed to disk, and the temporary file is renamed over the path. A file
+  that is replaced keeps its permissions; a new file gets `rw-r--r--` (0644) less the umask.
+- A symbolic link: followed to the file it names, and that file is replaced as above, with the
+  temporary file in its folder, so the link stays a link. A dangling link creates the file it
+  names.
+- A device, a named pipe (FIFO) or a socket, such as `/dev/full` or `/dev/stdout`: opened and
+  written into, never created, truncated or replaced. A failed write exits 6 (`/dev/full` is
+  always full).
+- A directory: refused with exit 6, and left as it was.
+- `-`: standard output.
+
+When a write fails, on a full file system say, the command exits 6, the file that was there
+before is left as it was, and no temporary file is left behind. A figure is drawn into a
+temporary file first (next to the file it replaces, or in `$TMPDIR`, else `/tmp`, when it goes
+to a device or a pipe) and then renamed or copied there by the same rules; PLplot does not
+report a failed write, so a figure that does not end as an SVG or PNG must is such a failure.
 EOF
 } > docs/user_guide.md
