@@ -22,7 +22,7 @@ struct Target {
   std::string path;      // the file to write: `path` with every symbolic link followed
   std::string shown;     // for messages: the path as given, and what it leads to if that differs
   bool through = false;  // exists and is not a regular file: write into it, never replace it
-  bool exists = false;   // a regular file: its mode is kept
+  bool exists = false;   // a regular file: its permissions are kept
   mode_t mode = 0;
 };
 
@@ -79,7 +79,7 @@ Target resolve_target(const std::string& path) {
   if (S_ISDIR(st.st_mode)) fail(t.shown, "", EISDIR);
   t.through = !S_ISREG(st.st_mode);
   t.exists = !t.through;
-  t.mode = st.st_mode & 07777;
+  t.mode = st.st_mode & 0777;  // not set-user-ID and the like: the new file may have a new owner
   return t;
 }
 

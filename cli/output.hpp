@@ -15,8 +15,8 @@ class WriteError : public std::runtime_error {
 
 /// Writes `content` to `path`, or to stdout when path is "-":
 /// - a regular file or a missing path is replaced atomically: a temporary file in the same
-///   folder, fsync, rename over it; an existing file's mode is kept, a new file gets 0644 less
-///   the umask;
+///   folder, fsync, rename over it; an existing file keeps its permissions (rwx bits, not
+///   set-user-ID, set-group-ID or sticky), a new file gets 0644 less the umask;
 /// - a symbolic link is followed (also a dangling one) and the file it names is written by
 ///   these rules, so the link stays a link;
 /// - anything else that exists (a character device such as /dev/full, a FIFO) is written

@@ -185,7 +185,7 @@ TEST_F(Writes, DanglingLinkCreatesTheFileItNames) {
   EXPECT_EQ(names_in(dir_), (std::set<std::string>{"new.json", "report.json", "run"}));
 }
 
-// A regular file that is replaced keeps its mode.
+// A regular file that is replaced keeps its permissions.
 TEST_F(Writes, ReplacedFileKeepsItsMode) {
   const std::string expected = expected_json("design");
   const fs::path file = dir_ / "report.json";
@@ -195,6 +195,11 @@ TEST_F(Writes, ReplacedFileKeepsItsMode) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(slurp(file), expected);
   EXPECT_EQ(lstat_mode(file) & 07777, 0640u);
+  // The permissions only: a set-user-ID bit is not handed to a file that may have a new owner.
+  ASSERT_EQ(::chmod(file.c_str(), 04750), 0);
+  const RunResult again = mpctune("design " + kConfig + " --json " + quoted(file));
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(lstat_mode(file) & 07777, 0750u);
   EXPECT_EQ(names_in(dir_), (std::set<std::string>{"report.json", "run"}));
 }
 
