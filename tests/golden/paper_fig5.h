@@ -7,7 +7,7 @@
  * spec         overshoot 0.15, settling 0.4 s within 0.0259975 of the step (50 rpm), rule envelope
  * poles        0.902395 +- 0.137397i
  * mpc          Np = 6, Nc = 1, Q = diag(0.000688872, 0.000430163, 0.000381657, 0.000427534, 0.000674663, 0.0196787), R = diag(1)
- * residual     ||Kx - K_ackermann||_inf = 0
+ * residual     ||Kx - K_ackermann||_inf = 1.11e-16
  * simulated    nominal: overshoot 0.1505, settling 0.32 s, peak torque 36.53 N m
  *              disturbed: overshoot 0.169, settling 1.95 s, peak torque 39.97 N m
  *              observer_L0_5: overshoot 0.1637, settling 0.45 s, peak torque 40.76 N m
@@ -25,8 +25,8 @@
 
 /* Control law (eq. 12): du_k = KY w_k - KX [x_k - x_(k-1); y_k], u_k = u_(k-1) + du_k. */
 #define PAPER_FIG5_SAMPLE_TIME_S 0.01
-#define PAPER_FIG5_KY 0.054552790982884583
-#define PAPER_FIG5_KX { 0.31925775766126518, 0.054552790982884583 }
+#define PAPER_FIG5_KY 0.054552790982884597
+#define PAPER_FIG5_KX { 0.3192577576612653, 0.054552790982884597 }
 
 /* Discrete plant (eq. 5): x_(k+1) = AD x_k + BD u_k + ED d_k, y_k = CD x_k; AD row-major. */
 #define PAPER_FIG5_AD { 0.99942724741874966 }
@@ -35,7 +35,7 @@
 #define PAPER_FIG5_CD { 1.0 }
 
 /* The weights that give these gains. */
-#define PAPER_FIG5_Q { 0.00068887222915281824, 0.00043016268784199695, 0.00038165687056574912, 0.00042753352056372154, 0.00067466270603434408, 0.019678679308750734 }
+#define PAPER_FIG5_Q { 0.00068887222899988469, 0.0004301626876948029, 0.00038165687122737347, 0.00042753352076326851, 0.00067466270491179205, 0.019678679309296909 }
 #define PAPER_FIG5_R { 1.0 }
 
 /* Disturbance observer (eq. 18): d_k = L x_k - z_k; |1 - L ED| = 0.04137 (eq. 21). */

@@ -7,7 +7,7 @@
  * spec         overshoot 0.15, settling 0.4 s within 0.0259975 of the step (50 rpm), rule envelope
  * poles        0.902395 +- 0.137397i
  * mpc          Np = 6, Nc = 1, Q = diag(0.000688872, 0.000430163, 0.000381657, 0.000427534, 0.000674663, 0.0196787), R = diag(1)
- * residual     ||Kx - K_ackermann||_inf = 0
+ * residual     ||Kx - K_ackermann||_inf = 1.11e-16
  * simulated    nominal: overshoot 0.1505, settling 0.32 s, peak torque 36.53 N m
  *              mpc_observer: overshoot 0.1479, settling 0.43 s, peak torque 38.48 N m
  *              pi_1: overshoot 0.2891, settling 1.94 s, peak torque 82.4 N m

@@ -7,7 +7,7 @@
  * spec         poles given directly
  * poles        0.8971 +- 0.1434i
  * mpc          Np = 6, Nc = 1, Q = diag(0.00228729, 0.00142323, 0.00125537, 0.00139015, 0.00212212, 0.0190419), R = diag(1)
- * residual     ||Kx - K_ackermann||_inf = 5.55e-17
+ * residual     ||Kx - K_ackermann||_inf = 1.39e-17
  * simulated    nominal: overshoot 0.1498, settling 0.42 s, peak torque 38.22 N m
  *              disturbed: overshoot 0.1715, settling 1.96 s, peak torque 41.85 N m
  * scalar       float (9 significant digits)
@@ -33,7 +33,7 @@
 #define PAPER_TABLE2_CD { 1.0f }
 
 /* The weights that give these gains. */
-#define PAPER_TABLE2_Q { 0.00228729262f, 0.00142323377f, 0.00125537231f, 0.00139015156f, 0.00212211558f, 0.0190418772f }
+#define PAPER_TABLE2_Q { 0.00228729285f, 0.00142323377f, 0.00125537231f, 0.00139015168f, 0.00212211534f, 0.0190418772f }
 #define PAPER_TABLE2_R { 1.0f }
 
 #endif /* PAPER_TABLE2_GAINS_H */

@@ -79,6 +79,38 @@ bool cholesky_solve(Eigen::MatrixXd S, Eigen::VectorXd rhs, Eigen::VectorXd* x) 
 
 namespace {
 
+/// min ||B x - rhs|| for a p x m matrix B of full column rank (p >= m), by Householder QR in
+/// plain loops; false when B is numerically rank deficient.
+bool least_squares(Eigen::MatrixXd B, Eigen::VectorXd rhs, Eigen::VectorXd* x) {
+  const Index p = B.rows(), m = B.cols();
+  double largest = 0.0;
+  for (Index j = 0; j < m; ++j) {
+    double norm = 0.0;  // the Householder vector v = B(j:, j) + sign * ||B(j:, j)|| e_1
+    for (Index i = j; i < p; ++i) norm += B(i, j) * B(i, j);
+    norm = std::sqrt(norm);
+    largest = std::max(largest, norm);
+    if (!(norm > 1e-14 * largest)) return false;
+    const double alpha = B(j, j) > 0.0 ? -norm : norm;
+    B(j, j) -= alpha;
+    double vv = 0.0;
+    for (Index i = j; i < p; ++i) vv += B(i, j) * B(i, j);
+    for (Index k = j + 1; k <= m; ++k) {  // k == m: the right-hand side
+      double dot = 0.0;
+      for (Index i = j; i < p; ++i) dot += B(i, j) * (k < m ? B(i, k) : rhs(i));
+      const double f = 2.0 * dot / vv;
+      for (Index i = j; i < p; ++i) (k < m ? B(i, k) : rhs(i)) -= f * B(i, j);
+    }
+    B(j, j) = alpha;  // R's diagonal; R's upper part is in place above it
+  }
+  for (Index j = m - 1; j >= 0; --j) {
+    double v = rhs(j);
+    for (Index k = j + 1; k < m; ++k) v -= B(j, k) * rhs(k);
+    rhs(j) = v / B(j, j);
+  }
+  *x = rhs.head(m);
+  return true;
+}
+
 /// max_j |(A q - b)_j| / (|b_j| + sum_k |A_jk q_k|): the primal residual relative to the size
 /// of the terms that make up each row, so that it is 1e-16-small at an exact solution
 /// whatever the scale of q.
@@ -110,9 +142,14 @@ CentreKkt centre_kkt(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const E
     return k;
   }
   k.primal = relative_primal(A, b, q);
-  // The multiplier that best fits 1/q_i = (A^T y)_i, weighted by q_i: A Q^2 A^T y = A q.
+  // The multiplier that best fits q_i (A^T y)_i = 1: least squares on B = Q A^T by Householder
+  // QR (not the normal equations, which square B's condition number).
+  Eigen::MatrixXd B(q.size(), A.rows());
+  for (Index i = 0; i < q.size(); ++i) {
+    for (Index j = 0; j < A.rows(); ++j) B(i, j) = q(i) * A(j, i);
+  }
   Eigen::VectorXd y;
-  if (!cholesky_solve(weighted_gram(A, q.cwiseProduct(q)), times(A, q), &y)) {
+  if (!least_squares(B, Eigen::VectorXd::Ones(q.size()), &y)) {
     k.dual = kInf;
     return k;
   }
@@ -169,9 +206,9 @@ CentreSolve newton_centre(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
       s.unbounded = true;
       break;
     }
-    // Quadratic convergence ends at round-off: stop once a full step moves q by less than a
-    // few units in the last place.
-    if (step == 1.0 && change <= 1e-15 && centrality <= 1e-12) {
+    // Quadratic convergence ends at round-off: stop once q_i s_i = 1 holds to round-off and a
+    // full step no longer moves q beyond the round-off of the step's linear solve.
+    if (step == 1.0 && change <= 1e-10 && centrality <= 1e-14) {
       s.converged = true;
       break;
     }
