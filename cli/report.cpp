@@ -42,7 +42,8 @@ std::string vector_text(const Eigen::MatrixXd& v, int digits = 6) { return "[" +
 std::string tuner_summary(const TunerResult& t) {
   std::string s = std::string(t.objective_balanced ? "balanced" : "residual") + ": " + to_string(t.status);
   if (t.method == "newton") {
-    s += (t.centred ? ", the analytic centre" : ", an exact match") + std::string(" by mpctune's Newton method in ") +
+    s += (t.centred ? ", the analytic centre" : t.local_centre ? ", a local centre" : ", an exact match") +
+         std::string(" by mpctune's Newton method in ") +
          std::to_string(t.newton_iterations) + (t.newton_iterations == 1 ? " step" : " steps");
   } else if (t.method == "simplex") {
     s += t.status == TunerStatus::kExact ? ", a basic exact match by mpctune's simplex"
@@ -152,7 +153,8 @@ Json to_json(const Report& r) {
       j["weights"]["objective"] = t.objective_balanced ? "balanced" : "residual";
       j["weights"]["method"] = t.method;
       j["weights"]["centred"] = t.centred;
-      j["weights"]["kkt"] = t.centred ? Json{{"primal", t.kkt_primal}, {"dual", t.kkt_dual}} : Json(nullptr);
+      j["weights"]["local_centre"] = t.local_centre;
+      j["weights"]["kkt"] = t.centred || t.local_centre ? Json{{"primal", t.kkt_primal}, {"dual", t.kkt_dual}} : Json(nullptr);
       j["weights"]["not_centred_reason"] = t.not_centred_reason.empty() ? Json(nullptr) : Json(t.not_centred_reason);
       Json floor = Json::array();
       for (int i : t.floor_zero) floor.push_back(i + 1);

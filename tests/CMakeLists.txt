@@ -81,3 +81,8 @@ add_test(NAME codegen.cmake_consumer
 # docs/bad_input.md is generated from tests/bad_configs: a fresh run must give the same page.
 add_test(NAME docs.bad_input_table
          COMMAND bash -c "diff -u ${PROJECT_SOURCE_DIR}/docs/bad_input.md <(bash ${PROJECT_SOURCE_DIR}/docs/bad_input.sh $<TARGET_FILE:mpctune_cli>)")
+
+# The same bytes on every BLAS and both backends: every example and tests/determinism/*.yaml
+# under reference BLAS and OpenBLAS (two kernels, one and two threads), compared byte for byte.
+add_test(NAME determinism.blas_matrix
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism/blas_matrix.sh $<TARGET_FILE:mpctune_cli> ${PROJECT_SOURCE_DIR})

@@ -129,6 +129,21 @@ double relative_primal(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const
 
 }  // namespace
 
+double dual_residual(const Eigen::MatrixXd& J, const Eigen::VectorXd& q) {
+  // The multiplier that best fits q_i (J^T y)_i = 1: least squares on B = Q J^T by Householder
+  // QR (not the normal equations, which square B's condition number).
+  Eigen::MatrixXd B(q.size(), J.rows());
+  for (Index i = 0; i < q.size(); ++i) {
+    for (Index j = 0; j < J.rows(); ++j) B(i, j) = q(i) * J(j, i);
+  }
+  Eigen::VectorXd y;
+  if (!least_squares(B, Eigen::VectorXd::Ones(q.size()), &y)) return kInf;
+  const Eigen::VectorXd Jty = transpose_times(J, y);
+  double worst = 0.0;
+  for (Index i = 0; i < q.size(); ++i) worst = std::max(worst, std::abs(q(i) * Jty(i) - 1.0));
+  return worst;
+}
+
 bool CentreKkt::passed() const {
   return positive && primal <= kCentreKktTolerance && dual <= kCentreKktTolerance;
 }
@@ -142,36 +157,41 @@ CentreKkt centre_kkt(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const E
     return k;
   }
   k.primal = relative_primal(A, b, q);
-  // The multiplier that best fits q_i (A^T y)_i = 1: least squares on B = Q A^T by Householder
-  // QR (not the normal equations, which square B's condition number).
-  Eigen::MatrixXd B(q.size(), A.rows());
-  for (Index i = 0; i < q.size(); ++i) {
-    for (Index j = 0; j < A.rows(); ++j) B(i, j) = q(i) * A(j, i);
-  }
-  Eigen::VectorXd y;
-  if (!least_squares(B, Eigen::VectorXd::Ones(q.size()), &y)) {
-    k.dual = kInf;
-    return k;
-  }
-  const Eigen::VectorXd Aty = transpose_times(A, y);
-  for (Index i = 0; i < q.size(); ++i) k.dual = std::max(k.dual, std::abs(q(i) * Aty(i) - 1.0));
+  k.dual = dual_residual(A, q);
   return k;
 }
 
 CentreSolve newton_centre(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
                           const Eigen::VectorXd& q0, int max_iterations) {
+  CentreSolve s = newton_centre(
+      [&A, &b](const Eigen::VectorXd& q, Eigen::VectorXd* F, Eigen::MatrixXd* J) {
+        *F = times(A, q) - b;
+        *J = A;
+      },
+      q0, max_iterations);
+  s.kkt = centre_kkt(A, b, s.q);
+  return s;
+}
+
+CentreSolve newton_centre(const MatchingEquations& equations, const Eigen::VectorXd& q0,
+                          int max_iterations) {
   // Primal-dual Newton on the centre's optimality conditions
-  //   A q = b,  A^T y - s = 0,  q_i s_i = 1,  q, s > 0
-  // from q = q0, s = 1/q0, y = 0. Each step eliminates to (A D A^T) dy = ..., D = diag(q/s),
-  // and goes at most 0.99 of the way to the boundary of q, s > 0.
-  const Index p = A.cols();
+  //   F(q) = 0,  J(q)^T y - s = 0,  q_i s_i = 1,  q, s > 0
+  // from q = q0, s = 1/q0, y = 0, with F linearized at each step (for F = A q - b this is
+  // Newton's method itself; for a nonlinear F the curvature of F is left out of the step,
+  // which changes how fast it converges, not where). Each step eliminates to
+  // (J D J^T) dy = ..., D = diag(q/s), and goes at most 0.99 of the way to the boundary.
+  const Index p = q0.size();
   CentreSolve s;
   s.q = q0;
-  Eigen::VectorXd z = q0.cwiseInverse();  // the slack s = A^T y at the centre
-  s.y = Eigen::VectorXd::Zero(A.rows());
+  Eigen::VectorXd z = q0.cwiseInverse();  // the slack s = J^T y at the centre
   const double start_scale = q0.maxCoeff();
+  Eigen::VectorXd F1;
+  Eigen::MatrixXd A;  // J(q)
   for (s.iterations = 0; s.iterations < max_iterations;) {
-    const Eigen::VectorXd F1 = times(A, s.q) - b;
+    equations(s.q, &F1, &A);
+    if (s.y.size() != A.rows()) s.y = Eigen::VectorXd::Zero(A.rows());
+    if (!F1.allFinite() || !A.allFinite()) break;
     const Eigen::VectorXd F2 = transpose_times(A, s.y) - z;
     Eigen::VectorXd D(p), u(p);  // u = -S^-1 F3 - D F2
     double centrality = 0.0;
@@ -213,7 +233,10 @@ CentreSolve newton_centre(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
       break;
     }
   }
-  s.kkt = centre_kkt(A, b, s.q);
+  equations(s.q, &F1, &A);
+  s.kkt.positive = s.q.minCoeff() > 0.0 && s.q.allFinite();
+  s.kkt.primal = F1.allFinite() ? F1.lpNorm<Eigen::Infinity>() : kInf;
+  s.kkt.dual = s.kkt.positive ? dual_residual(A, s.q) : kInf;
   return s;
 }
 

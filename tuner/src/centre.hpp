@@ -6,6 +6,8 @@
 // the same bits on every machine, whatever BLAS, CPU or thread count the process has.
 #pragma once
 
+#include <functional>
+
 #include <Eigen/Dense>
 
 namespace mpctune::tuner_detail {
@@ -40,6 +42,17 @@ struct CentreSolve {
   CentreKkt kkt;           ///< checked on q after the iteration, whatever it reported
   int iterations = 0;
 };
+
+/// The matching equations F(q) = 0 and their Jacobian J (m x p) at q.
+using MatchingEquations = std::function<void(const Eigen::VectorXd& q, Eigen::VectorXd* F, Eigen::MatrixXd* J)>;
+
+/// The same iteration for nonlinear equations (N_c > 1): a point where the KKT conditions hold
+/// (a local centre). kkt.primal is then max |F|, unscaled.
+CentreSolve newton_centre(const MatchingEquations& equations, const Eigen::VectorXd& q0,
+                          int max_iterations);
+
+/// max_i |q_i (J^T y)_i - 1| for the best multiplier y (least squares).
+double dual_residual(const Eigen::MatrixXd& J, const Eigen::VectorXd& q);
 
 /// Newton's method with an infeasible start (equality-constrained analytic centring) from q0 > 0.
 /// A is m x p with m <= p. Each step solves the m x m system A diag(q^2) A^T by Cholesky:

@@ -478,6 +478,29 @@ TunerResult solve_at(const Design& d, int np, int nc, const TunerOptions& o, boo
       t.floor_zero.clear();
     }
   }
+  if (t.objective_balanced && !map.linear()) {
+    // A local centre by the same Newton iteration on the nonlinear equations, from the same
+    // start whatever the backend.
+    const tuner_detail::CentreSolve s = tuner_detail::newton_centre(
+        [&map](const Eigen::VectorXd& q, Eigen::VectorXd* F, Eigen::MatrixXd* J) { map.evaluate(q, F, J); },
+        map.start(), std::min(o.max_iterations, 500));
+    t.newton_iterations = s.iterations;
+    std::vector<int> keep, small;
+    split_at_floor(s.q, map.all_entries(), &keep, &small);
+    const double scale = std::max(1.0, d.ackermann.K.lpNorm<Eigen::Infinity>());
+    if (s.kkt.positive && small.empty() && s.kkt.primal <= tuner_detail::kCentreKktTolerance * scale &&
+        s.kkt.dual <= tuner_detail::kCentreKktTolerance && exact(s.q)) {
+      t.status = TunerStatus::kExact;
+      t.method = "newton";
+      t.local_centre = true;
+      t.kkt_primal = s.kkt.primal / scale;
+      t.kkt_dual = s.kkt.dual;
+      t.check = forward(s.q);
+      t.not_centred_reason = "at N_c > 1 the problem is not convex: these weights are a local centre "
+                             "(its KKT conditions checked by mpctune), and another may exist";
+      return t;
+    }
+  }
   // The backend: the paper's relaxation, or N_c > 1 (the centre problem on the backend first).
   t.method = t.backend;
   if (t.objective_balanced && !map.linear()) {

@@ -75,8 +75,11 @@ struct TunerResult {
   /// The weights are the analytic centre (on the face of forced and floor zeros), and
   /// mpctune's own KKT check on them passed (N_c = 1 only; never on a solver's word).
   bool centred = false;
-  double kkt_primal = 0.0;  ///< with centred: the relative residual of the matching equations
-  double kkt_dual = 0.0;    ///< with centred: max |q_i (A^T y)_i - 1|
+  /// N_c > 1: the weights are a local centre, mpctune's KKT check on them passed (the problem
+  /// is not convex there, so another local centre may exist).
+  bool local_centre = false;
+  double kkt_primal = 0.0;  ///< with centred or local_centre: the relative residual of the matching equations
+  double kkt_dual = 0.0;    ///< with centred or local_centre: max |q_i (A^T y)_i - 1|
   std::string not_centred_reason;   ///< balanced but not centred: why, in words
   std::vector<int> forced_zero;  ///< 0-based indices of q that every exact match sets to 0 (proven)
   std::vector<int> floor_zero;   ///< 0-based indices set to 0 by the floor rule (not proven)
