@@ -48,9 +48,31 @@ void BM_Tune(benchmark::State& state, TunerBackend backend) {
 BENCHMARK_CAPTURE(BM_PaperPipeline, nlopt, TunerBackend::kNlopt)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_PaperPipeline, ipopt, TunerBackend::kIpopt)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Tune, nlopt, TunerBackend::kNlopt)
-    ->Args({50, 1})->Args({200, 1})->Args({10, 3})->Unit(benchmark::kMicrosecond);
+    ->Args({50, 1})->Args({200, 1})->Args({10, 3})->Args({20, 3})->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Tune, ipopt, TunerBackend::kIpopt)
-    ->Args({50, 1})->Args({200, 1})->Args({10, 3})->Unit(benchmark::kMicrosecond);
+    ->Args({50, 1})->Args({200, 1})->Args({10, 3})->Args({20, 3})->Unit(benchmark::kMicrosecond);
+
+// The smallest-horizon search for a light shaft (J = 0.05, b = 0.004, T = 5 ms, 8 %/0.25 s/2 %,
+// envelope rule), from Np = 2: the simplex probes of N_c = 1 and the centre at the horizon found.
+void BM_HorizonSearch(benchmark::State& state) {
+  DesignInputs in;
+  in.plant = make_shaft(0.05, 0.004);
+  in.sample_time_s = 0.005;
+  TransientSpec spec;
+  spec.overshoot = 0.08;
+  spec.settling_time_s = 0.25;
+  spec.settling_band = 0.02;
+  in.spec = spec;
+  const Design d = design(in);
+  for (auto _ : state) {
+    const TunerResult t = tune_weights(d, 2, 1, TunerOptions{});
+    if (!t.min_prediction_horizon) state.SkipWithError("no horizon found");
+    const TunerResult at = tune_weights(d, *t.min_prediction_horizon, 1, TunerOptions{});
+    if (at.status != TunerStatus::kExact) state.SkipWithError("not exact");
+    benchmark::DoNotOptimize(at.check.q.data());
+  }
+}
+BENCHMARK(BM_HorizonSearch)->Unit(benchmark::kMicrosecond);
 
 // Simulation throughput: the paper's scenario set (nominal, disturbed, with the observer),
 // 2 s at T = 10 ms with 20 RK4 substeps; items = simulated samples.
