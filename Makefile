@@ -12,7 +12,7 @@
 
 PACKAGES := cmake ninja-build g++ pkg-config libeigen3-dev libyaml-cpp-dev libcli11-dev \
             libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev coinor-libipopt-dev \
-            libnlopt-dev libplplot-dev plplot-driver-cairo clang libclang-rt-14-dev cppcheck
+            libnlopt-dev libplplot-dev plplot-driver-cairo clang libclang-rt-14-dev cppcheck python3
 BENCH_PACKAGES := octave octave-control python3-scipy hyperfine
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 DEMO_OUT := build/default/demo

@@ -90,7 +90,8 @@ ClosedLoopReport run_closed_loop(const Config& c, const Design& d, const MpcGain
         eps = std::max(eps, std::abs(r.trace.disturbance_Nm[k] - r.trace.disturbance_Nm[k - 1]));
       }
       const Eigen::RowVectorXd& L = scenario.observer_gain ? *scenario.observer_gain : *setup.observer_gain;
-      r.eq20_bound_Nm = eps / L.dot(d.discrete.Ed);
+      r.max_disturbance_change_Nm = eps;
+      r.disturbance_error_bound_Nm = observer_error_bound(d.discrete, L, eps);
     }
     report.scenarios.push_back(r);
   }

@@ -20,7 +20,11 @@ struct ScenarioResult {
   /// Overshoot and settling within the spec's tolerances; false for a diverged run; unset when
   /// the spec is given as poles (nothing to judge against).
   std::optional<bool> meets_spec;
-  std::optional<double> eq20_bound_Nm;   ///< observer runs: max |Delta d| / (L E_d)
+  /// Observer runs: eps, the largest change of d between two samples of the run [N m].
+  std::optional<double> max_disturbance_change_Nm;
+  /// Observer runs: eps / (1 - |1 - L E_d|), what the estimate error settles below for any
+  /// disturbance changing by at most eps per sample (observer_error_bound) [N m].
+  std::optional<double> disturbance_error_bound_Nm;
 };
 
 struct ClosedLoopReport {

@@ -173,7 +173,8 @@ Json to_json(const Report& r) {
                            {"peak_torque_Nm", m.peak_torque_Nm}, {"iae", m.iae},
                            {"sync_time_s", optional_json(m.sync_time_s)},
                            {"ripple", m.ripple},
-                           {"eq20_bound_Nm", optional_json(s.eq20_bound_Nm)},
+                           {"max_disturbance_change_Nm", optional_json(s.max_disturbance_change_Nm)},
+                           {"disturbance_error_bound_Nm", optional_json(s.disturbance_error_bound_Nm)},
                            {"diverged_at_s", optional_json(s.trace.diverged_at_s)},
                            {"pass", optional_json(s.meets_spec)}});
     }
@@ -275,7 +276,7 @@ std::string to_text(const Report& r) {
                          ", peak " + fmt(m.peak_torque_Nm, 4) + " N m, IAE " + fmt(m.iae, 4) + speed;
       if (m.sync_time_s) text += ", in sync from " + fmt(*m.sync_time_s, 4) + " s";
       text += ", ripple " + fmt(m.ripple, 3) + (cl.units == "rpm" ? " rpm" : "");
-      if (s.eq20_bound_Nm) text += ", eq. 20 bound " + fmt(*s.eq20_bound_Nm, 3) + " N m";
+      if (s.disturbance_error_bound_Nm) text += ", disturbance-error bound " + fmt(*s.disturbance_error_bound_Nm, 3) + " N m";
       if (s.trace.diverged_at_s) text += "; DIVERGED at " + fmt(*s.trace.diverged_at_s, 4) + " s";
       line(out, label, text);
       label = "";

@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Writes docs/user_guide.md from real runs: bash docs/user_guide.sh build/ci/cli/mpctune
+# With a file as second argument it writes that file instead; the test docs.user_guide_page
+# does that and compares it with docs/user_guide.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 D=$(realpath "${1:-build/ci/cli/mpctune}")
+OUT=${2:-docs/user_guide.md}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 sed 's/prediction_horizon: 6/prediction_horizon: 5/' examples/paper_table2.yaml > "$tmp/paper_np5.yaml"
@@ -78,9 +81,12 @@ why (a misprinted third weight).
 ## 5. JSON for scripts
 
 `--json FILE` writes the whole report as one JSON object (`--json -` to standard output,
-which then carries only the JSON). The keys are those of design.md §4: `tool.version`,
+which then carries only the JSON). Its main keys: `tool.version`,
 `name`, `exit_code`, `verdict`, `plant.Ad` …, `spec.poles`, `ackermann.Kx`, `weights.Q`,
-`weights.min_prediction_horizon`, `mpc.closed_loop_poles`. Complex numbers are `[re, im]`
+`weights.min_prediction_horizon`, `mpc.closed_loop_poles`, and for each simulated scenario
+`simulation.scenarios[i]` its metrics and, for a run with the observer, the largest change of
+the disturbance between two samples (`max_disturbance_change_Nm`) and the disturbance-error
+bound (`disturbance_error_bound_Nm`, docs/theory.md §10). Complex numbers are `[re, im]`
 pairs, matrices lists of rows. For example:
 
 ```
@@ -94,4 +100,4 @@ The same input gives the same bytes, in any locale. A report file is written ato
 temporary file in the same folder, then a rename), and nothing is written when the input is
 invalid (exit 2).
 EOF
-} > docs/user_guide.md
+} > "$OUT"

@@ -1,22 +1,26 @@
 #!/usr/bin/env bash
 # Writes docs/validation.md and docs/figures/*.png from real runs:
 #   bash docs/validation.sh build/ci/cli/mpctune
+# With a folder as second argument it writes OUT/validation.md and OUT/figures/*.png instead;
+# the test docs.validation_page does that and compares the page with docs/validation.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 D=$(realpath "${1:-build/ci/cli/mpctune}")
-mkdir -p docs/figures
+OUT=${2:-docs}
+mkdir -p "$OUT/figures"
 table() {  # table CONFIG: tune it, draw its figure, print its metrics as a markdown table
   local name; name=$(basename "$1" .yaml)
-  "$D" tune "$1" --json - --plot "docs/figures/$name.png" | /usr/bin/env python3 -c '
+  "$D" tune "$1" --json - --plot "$OUT/figures/$name.png" | /usr/bin/env python3 -c '
 import json, sys
 r = json.load(sys.stdin)
 s = r["simulation"]
-print("| scenario | overshoot | settling (s) | peak torque (N m) | IAE (rpm s) | ripple, 2nd second (rpm) | eq. 20 bound (N m) |")
+print("| scenario | overshoot | settling (s) | peak torque (N m) | IAE (rpm s) | ripple, 2nd second (rpm) | disturbance-error bound (N m) |")
 print("|---|---|---|---|---|---|---|")
 f = lambda v, d=3: "never" if v is None else ("%.*g" % (d, v))
 for c in s["scenarios"]:
     print("| %s | %.1f %% | %s | %s | %s | %s | %s |" % (c["name"], 100 * c["overshoot"], f(c["settling_time_s"]),
-          f(c["peak_torque_Nm"]), f(c["iae"], 4), f(c["ripple"]), "" if c["eq20_bound_Nm"] is None else f(c["eq20_bound_Nm"])))
+          f(c["peak_torque_Nm"]), f(c["iae"], 4), f(c["ripple"]),
+          "" if c["disturbance_error_bound_Nm"] is None else f(c["disturbance_error_bound_Nm"])))
 print()
 print("verdict: **%s** (exit %d)" % (r["verdict"], r["exit_code"]))'
 }
@@ -44,10 +48,16 @@ cat <<'EOF'
 ![the 1→3 upshift](figures/hdct_1to3_upshift.png)
 
 The nominal shift overshoots by 15.05 % (the spec asks 15 %; the verdict allows 0.5 %
-more) and is inside the 50 rpm band from 0.32 s on, well before 0.4 s. The `envelope` rule
-bounds the decay by its envelope e^(−σt), which the oscillating response stays below, so the
-band is reached early. The paper reports "the maximum overshoot and the settling time coincide
-with the desired preset values" — true for the overshoot; the settling time has margin. The
+more) and is inside the 50 rpm band from 0.32 s on, well before 0.4 s. The reason is not the
+`envelope` rule's envelope e^(−σt): the step error does not stay below it. It reaches
+1.117·e^(−σt) at 0.03 s and is above the envelope again for a few samples after each extremum
+(0.21 to 0.26 s, 0.42 to 0.47 s, and so on); only the extrema themselves lie near the curve,
+just under it. The band is reached early because the extremum after the overshoot, δ² = 0.0225
+of the step near 0.42 s, already lies inside the 50 rpm band (β = 0.026 of the step): once the
+error falls below β after the overshoot, at 0.32 s, it stays there. The paper's own poles
+(0.8971 ± 0.1434i) settle early too, at 0.30 s (Simulation.StepErrorLeavesTheEnvelopeButSettlesEarly).
+The paper reports "the maximum overshoot and the settling time coincide with the desired
+preset values" — true for the overshoot; the settling time has margin. The
 peak torque is 36.5 N m, and the simulated trace equals the exact discrete recursion
 x_(k+1) = A_d x_k + B_d u_k to 1e-9 (Simulation.NominalEqualsTheExactDiscreteRecursion).
 
@@ -70,10 +80,14 @@ observer suppresses it, as the paper says: to 66 rpm at L = 0.5 and 30 rpm at L 
 shift is in sync after 0.45 s and 0.43 s. The overshoot falls from 16.9 % to 16.4 % and
 14.8 %. The larger gain tracks better because this disturbance changes fast: at L = 2 the
 estimate lags the disturbance by about one sample (the dashed line in the bottom plot). The
-bound of eq. 20, ε/(L E_d) with ε the largest change of d between samples, is 5.5 N m at
-L = 0.5 and 1.4 N m at L = 2. We found it to be the error of the discrete model; against the
-continuous d(kT) the error is half a sample's change smaller (Observer.ErrorOnASlowRampApproachesEquation20,
-docs/theory.md §10).
+last column is the disturbance-error bound ε/(1 − |1 − L E_d|), with ε = 1.42 N m the largest
+change of d between two samples: the observer's error settles below it for any disturbance
+that changes by at most ε per sample (docs/theory.md §10). It is 5.46 N m at L = 0.5, where
+L E_d = 0.26 and it equals eq. 20's ε/(L E_d). At L = 2, L E_d = 1.04 is above 1, and eq. 20's
+1.36 N m is only the error a ramp leaves; a change of alternating sign leaves 1.043 ε, so the
+bound is 1.48 N m (Observer.ErrorBoundIsSharpForRampAndAlternatingDisturbances). Under this
+disturbance the simulated error stays within both bounds
+(Observer.SimulatedErrorStaysWithinTheBoundAndReachesIt).
 
 ## Fig. 8: MPC with observer against PI
 
@@ -100,7 +114,7 @@ not give; ours are illustrations of the same effects, not a reproduction of thos
 
 ## A spec the design cannot meet
 
-Two cases where the poles are exact but the shift is not, and `tune` says so (exit 5,
+Three cases where the poles are exact but the shift is not, and `tune` says so (exit 5,
 no weights claimed good):
 
 * `examples/two_inertia_upshift.yaml` without its `extra_poles` line: the torsional mode
@@ -113,4 +127,4 @@ no weights claimed good):
 * design.md §5's own example config (band 2 % of the step instead of 50 rpm, Ipopt) with its
   `header:` key removed: settled after 0.42 s where 0.41 s is allowed, exit 5.
 EOF
-} > docs/validation.md
+} > "$OUT/validation.md"

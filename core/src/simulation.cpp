@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "mpctune/core/error.hpp"
@@ -67,6 +68,11 @@ double observer_contraction(const DiscretePlant& plant, const Eigen::RowVectorXd
   return std::abs(1.0 - L.dot(plant.Ed));
 }
 
+double observer_error_bound(const DiscretePlant& plant, const Eigen::RowVectorXd& L, double eps) {
+  const double c = observer_contraction(plant, L);
+  return c < 1.0 ? eps / (1.0 - c) : std::numeric_limits<double>::infinity();
+}
+
 void validate_observer_gain(const DiscretePlant& plant, const Eigen::RowVectorXd& L,
                             const std::string& field) {
   if (L.size() != plant.order() || !L.allFinite()) {
@@ -120,7 +126,8 @@ Trace simulate(const ClosedLoopSetup& s, const Scenario& sc) {
   const ContinuousPlant plant = true_plant(s, sc, where);
   const Eigen::Index n = plant.A.rows();
 
-  // Start in steady state at the initial output: [A B; C 0] [x; u] = [0; y0].
+  // The state starts at the steady state for the initial output, [A B; C 0] [x; u] = [0; y0];
+  // the torque does not (u_(-1) = 0 below), so the start is not an equilibrium (theory.md §10).
   Eigen::MatrixXd steady = Eigen::MatrixXd::Zero(n + 1, n + 1);
   steady.topLeftCorner(n, n) = plant.A;
   steady.topRightCorner(n, 1) = plant.B;

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 namespace {
 
@@ -211,6 +212,33 @@ TEST(Cli, ObserverSuppressesTheRipple) {
   EXPECT_LT(high, 0.5 * low);
   EXPECT_LT(scenario(j, "observer_L2")["sync_time_s"].get<double>(), 0.5);
   EXPECT_EQ(j["simulation"]["scenarios"][0]["name"], "nominal");
+}
+
+// The disturbance-error bound of each observer run, eps / (1 - |1 - L Ed|) with eps the
+// largest change of d(kT) in the run: eq. 22 over 2 s changes by up to 1.4209 N m per sample
+// (tests/reference/theory_checks.py), so 5.46 N m at L = 0.5 (L Ed < 1, eq. 20's eps / (L Ed))
+// and 1.48 N m at L = 2 (L Ed > 1, where eq. 20 would give 1.36 N m). None for runs without it.
+TEST(Cli, ReportsTheDisturbanceErrorBound) {
+  const RunResult r = mpctune("sim examples/paper_fig5.yaml --json -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const double Ed = j["plant"]["Ed"][0];
+  for (const auto& [name, L] : {std::pair<const char*, double>{"observer_L0_5", 0.5}, {"observer_L2", 2.0}}) {
+    const auto s = scenario(j, name);
+    const double eps = s["max_disturbance_change_Nm"];
+    EXPECT_NEAR(eps, 1.4209, 5e-5) << name;
+    EXPECT_NEAR(s["disturbance_error_bound_Nm"].get<double>(), eps / (1.0 - std::abs(1.0 - L * Ed)), 1e-12) << name;
+  }
+  EXPECT_NEAR(scenario(j, "observer_L0_5")["disturbance_error_bound_Nm"].get<double>(), 5.4579, 5e-5);
+  EXPECT_NEAR(scenario(j, "observer_L2")["disturbance_error_bound_Nm"].get<double>(), 1.4822, 5e-5);
+  for (const char* name : {"nominal", "disturbed"}) {
+    EXPECT_TRUE(scenario(j, name)["disturbance_error_bound_Nm"].is_null()) << name;
+    EXPECT_TRUE(scenario(j, name)["max_disturbance_change_Nm"].is_null()) << name;
+  }
+  const RunResult text = mpctune("sim examples/paper_fig5.yaml");
+  EXPECT_NE(text.out.find("observer_L2: overshoot"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find(", disturbance-error bound 1.48 N m\n"), std::string::npos) << text.out;
+  EXPECT_EQ(text.out.find("eq. 20"), std::string::npos) << text.out;
 }
 
 // Fig. 8: both PI baselines synchronize far later than the MPC with the observer.

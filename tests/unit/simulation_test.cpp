@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
+#include <string>
+#include <vector>
 
 #include "mpctune/core/design.hpp"
 #include "mpctune/core/error.hpp"
@@ -59,6 +63,68 @@ TEST(Simulation, NominalEqualsTheExactDiscreteRecursion) {
   }
 }
 
+// The nominal shift of docs/validation.md (spec 15 %, 0.4 s, 50 rpm, envelope rule): the step
+// error does not stay below the envelope e^(-sigma t). It reaches 1.117 e^(-sigma t) at
+// 0.03 s and is above it again for a few samples after each extremum (0.21 to 0.26 s, ...);
+// the extrema themselves lie just under it. It settles at 0.32 s, early, because the
+// extremum after the overshoot (0.0226 of the step at 0.41 s, the continuous delta^2 =
+// 0.0225) is already inside the band beta = 0.026. The paper's printed poles settle at 0.30 s.
+// The run starts with u_(-1) = 0, not at equilibrium (b w_0 = 0.35 N m); from equilibrium the
+// overshoot would be 15.04 % instead of 15.05 %.
+TEST(Simulation, StepErrorLeavesTheEnvelopeButSettlesEarly) {
+  TransientSpec spec;
+  spec.overshoot = 0.15;
+  spec.settling_time_s = 0.4;
+  spec.settling_band = 50.0 / (3058.0 * (1.0 - 10.318 / 27.806));
+  DesignInputs in;
+  in.plant = make_shaft(kJ, kB);
+  in.sample_time_s = kT;
+  in.spec = spec;
+  const Design d = design(in);
+  ClosedLoopSetup s = paper_setup();
+  s.gain = {d.ackermann.K, d.ackermann.Ky};
+  const Trace tr = simulate(s, named("nominal"));
+  const double sigma = d.second_order->sigma, beta = spec.settling_band;
+  std::vector<double> e, ratio;
+  for (std::size_t k = 0; k < tr.output.size(); ++k) {
+    e.push_back((tr.output[k] - kOmegaT) / (kOmega0 - kOmegaT));
+    ratio.push_back(std::abs(e[k]) / std::exp(-sigma * tr.t_s[k]));
+  }
+  EXPECT_NEAR(beta, 0.026, 1e-4);
+  EXPECT_NEAR(ratio[3], 1.1167, 1e-4);
+  EXPECT_EQ(std::max_element(ratio.begin(), ratio.begin() + 15) - ratio.begin(), 3);
+  for (int k = 21; k <= 26; ++k) EXPECT_GT(ratio[k], 1.0) << "k = " << k;
+  for (int k : {20, 41, 62}) {  // the extrema of the error: local maxima of |e|, under the envelope
+    EXPECT_GT(std::abs(e[k]), std::max(std::abs(e[k - 1]), std::abs(e[k + 1]))) << "k = " << k;
+    EXPECT_LT(ratio[k], 1.0) << "k = " << k;
+    EXPECT_GT(ratio[k], 0.9) << "k = " << k;
+  }
+  EXPECT_NEAR(-e[20], 0.1505, 1e-4);
+  EXPECT_NEAR(e[41], 0.0226, 1e-4);
+  EXPECT_LT(e[41], beta);
+  const StepMetrics m = step_metrics(tr, kOmega0, beta, std::nullopt);
+  ASSERT_TRUE(m.settling_time_s.has_value());
+  EXPECT_NEAR(*m.settling_time_s, 0.32, 1e-9);
+  EXPECT_NEAR(m.overshoot, 0.15052, 1e-5);
+
+  const StepMetrics paper = step_metrics(simulate(paper_setup(), named("paper")), kOmega0, beta, std::nullopt);
+  ASSERT_TRUE(paper.settling_time_s.has_value());
+  EXPECT_NEAR(*paper.settling_time_s, 0.30, 1e-9);
+
+  // From equilibrium: the exact discrete recursion with u_(-1) = b w_0.
+  EXPECT_NEAR(kB * kOmega0, 0.352, 5e-4);
+  EXPECT_NEAR(kB * kOmega0 / kJ, 18.35, 5e-3);
+  const double Ad = s.discrete.Ad(0, 0), Bd = s.discrete.Bd(0);
+  double x = kOmega0, x_prev = kOmega0, u = kB * kOmega0, peak = 0.0;
+  for (int k = 0; k <= 100; ++k) {
+    u += s.gain.Ky * kOmegaT - (s.gain.Kx(0) * (x - x_prev) + s.gain.Kx(1) * x);
+    peak = std::max(peak, (kOmegaT - x) / (kOmega0 - kOmegaT));
+    x_prev = x;
+    x = Ad * x + Bd * u;
+  }
+  EXPECT_NEAR(peak, 0.15039, 1e-5);
+}
+
 TEST(Simulation, PaperDisturbanceIsEquation22) {
   const Disturbance d = Disturbance::paper();
   for (double t : {0.0, 0.013, 0.25, 1.7}) {
@@ -97,6 +163,140 @@ TEST(Observer, ErrorOnASlowRampApproachesEquation20) {
     const double bound = eps / (L * s.discrete.Ed(0));
     const double e = tr.disturbance_Nm[k] - tr.estimate_Nm[k];
     EXPECT_NEAR(e, bound - eps / 2, 0.01 * bound) << "L = " << L;
+  }
+}
+
+// The disturbance-error bound eps / (1 - |1 - L Ed|) on the error recursion of eq. 19,
+// e_(k+1) = (1 - L Ed) e_k + Delta d_k with |Delta d_k| <= eps, driven here directly. It is
+// never exceeded (by a ramp, an alternating Delta d or random ones), and it is reached: by the
+// ramp when L Ed < 1, by the alternating Delta d when L Ed > 1. Eq. 20's eps / (L Ed) is the
+// ramp's error; for L Ed > 1 the alternating disturbance exceeds it.
+TEST(Observer, ErrorBoundIsSharpForRampAndAlternatingDisturbances) {
+  const DiscretePlant plant = paper_setup().discrete;
+  const double Ed = plant.Ed(0), eps = 1.0;
+  auto settle = [](double a, auto delta, int steps, double* peak) {  // e_0 = 0
+    double e = 0.0;
+    *peak = 0.0;
+    for (int k = 0; k < steps; ++k) {
+      e = a * e + delta(k);
+      *peak = std::max(*peak, std::abs(e));
+    }
+    return std::abs(e);
+  };
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> change(-eps, eps);
+  for (const double LEd : {0.26034208, 0.5, 0.9, 1.04136833, 1.5, 1.9}) {  // 0.26, 1.04: L = 0.5, 2
+    const Eigen::RowVectorXd L = Eigen::RowVectorXd::Constant(1, LEd / Ed);
+    const double a = 1.0 - LEd, bound = observer_error_bound(plant, L, eps);
+    EXPECT_NEAR(bound, eps / (1.0 - std::abs(a)), 1e-12 * bound);
+    double ramp_peak = 0.0, alt_peak = 0.0, random_peak = 0.0;
+    const double ramp = settle(a, [&](int) { return eps; }, 2000, &ramp_peak);
+    const double alternating = settle(a, [&](int k) { return k % 2 ? -eps : eps; }, 2000, &alt_peak);
+    EXPECT_LE(ramp_peak, bound * (1 + 1e-12)) << "L Ed = " << LEd;
+    EXPECT_LE(alt_peak, bound * (1 + 1e-12)) << "L Ed = " << LEd;
+    for (int run = 0; run < 20; ++run) {
+      double peak = 0.0;
+      settle(a, [&](int) { return change(rng); }, 500, &peak);
+      random_peak = std::max(random_peak, peak);
+    }
+    EXPECT_LE(random_peak, bound) << "L Ed = " << LEd;
+    EXPECT_NEAR(ramp, eps / LEd, 1e-9 * bound) << "L Ed = " << LEd;  // eq. 20: the ramp's error
+    EXPECT_NEAR(alternating, eps / (2.0 - LEd), 1e-9 * bound) << "L Ed = " << LEd;
+    if (LEd < 1.0) {
+      EXPECT_NEAR(ramp, bound, 1e-9 * bound) << "L Ed = " << LEd;
+      EXPECT_LT(alternating, 0.9 * bound) << "L Ed = " << LEd;
+    } else {
+      EXPECT_NEAR(alternating, bound, 1e-9 * bound) << "L Ed = " << LEd;
+      EXPECT_LT(ramp, bound) << "L Ed = " << LEd;
+    }
+  }
+  // The paper's shaft at L = 2: the bound is 1.043 eps, eq. 20 gives 0.960 eps.
+  EXPECT_NEAR(observer_error_bound(plant, Eigen::RowVectorXd::Constant(1, 2.0), eps), 1.0432, 5e-5);
+  EXPECT_NEAR(eps / (2.0 * Ed), 0.9603, 5e-5);
+  EXPECT_TRUE(std::isinf(observer_error_bound(plant, Eigen::RowVectorXd::Constant(1, 2.0 / Ed), eps)));
+}
+
+/// The disturbance the ZOH model sees over sample k, d averaged over [kT, (k+1)T] with the
+/// weights of E_d = int_0^T e^(A (T - tau)) E dtau (shaft: scalars), by Simpson's rule.
+std::vector<double> seen_disturbance(const ClosedLoopSetup& s, const Disturbance& d, std::size_t samples) {
+  const double A = s.plant.A(0, 0), E = s.plant.E(0), Ed = s.discrete.Ed(0), T = s.discrete.sample_time_s;
+  const int n = 400;
+  const double h = T / n;
+  std::vector<double> seen;
+  for (std::size_t k = 0; k < samples; ++k) {
+    double sum = 0.0;
+    for (int j = 0; j <= n; ++j) {
+      const double tau = j * h, w = (j == 0 || j == n) ? 1.0 : (j % 2 ? 4.0 : 2.0);
+      sum += w * std::exp(A * (T - tau)) * E * d.at(static_cast<double>(k) * T + tau);
+    }
+    seen.push_back(sum * h / 3.0 / Ed);
+  }
+  return seen;
+}
+
+// The observer of the simulation (eq. 18, plant integrated in continuous time) against the
+// bound. Its error against the disturbance the plant sees over each sample, e_k = dbar_k -
+// d_hat_k, follows eq. 19 with Delta dbar_k; it stays within |1 - L Ed|^k |e_0| plus the
+// bound's share for eps = max |Delta dbar|, and reaches the bound: a 50 Hz sine (half the
+// sample rate) makes dbar alternate, the worst case for L Ed > 1, and a slow sine is a ramp,
+// the worst case for L Ed < 1. Eq. 22's disturbance stays within the bound the report gives,
+// with eps measured on the samples d(kT).
+TEST(Observer, SimulatedErrorStaysWithinTheBoundAndReachesIt) {
+  Disturbance alternating, ramp;
+  alternating.sines = {{1.0, 0.5 / kT, 0.0}};
+  ramp.sines = {{10.0, 0.01, 0.0}};  // slope 0.63 N m/s, within 0.2 % of it over the run
+  enum Expect { kReachesTheBound, kStaysWellBelow, kReportBound };
+  struct Case {
+    const char* name;
+    double LEd;
+    const Disturbance* d;
+    Expect expect;
+  };
+  const Disturbance paper = Disturbance::paper();
+  for (const Case& c : {Case{"alternating", 1.5, &alternating, kReachesTheBound},
+                        Case{"alternating", 0.5, &alternating, kStaysWellBelow},
+                        Case{"ramp", 0.5, &ramp, kReachesTheBound}, Case{"ramp", 1.5, &ramp, kStaysWellBelow},
+                        Case{"eq. 22", 2.0 * 0.52068416, &paper, kReportBound},     // L = 2
+                        Case{"eq. 22", 0.5 * 0.52068416, &paper, kReportBound}}) {  // L = 0.5
+    SCOPED_TRACE(std::string(c.name) + ", L Ed = " + std::to_string(c.LEd));
+    ClosedLoopSetup s = paper_setup();
+    const Eigen::RowVectorXd L = Eigen::RowVectorXd::Constant(1, c.LEd / s.discrete.Ed(0));
+    s.observer_gain = L;
+    Scenario sc = named(c.name);
+    sc.disturbance = *c.d;
+    sc.observer = true;
+    const Trace tr = simulate(s, sc);
+    const std::vector<double> seen = seen_disturbance(s, *c.d, tr.t_s.size());
+    const double a = 1.0 - L.dot(s.discrete.Ed), scale = std::abs(seen[0]) + 1.0;
+    double eps = 0.0, eps_samples = 0.0;
+    for (std::size_t k = 1; k < seen.size(); ++k) {
+      eps = std::max(eps, std::abs(seen[k] - seen[k - 1]));
+      eps_samples = std::max(eps_samples, std::abs(tr.disturbance_Nm[k] - tr.disturbance_Nm[k - 1]));
+    }
+    const double bound = observer_error_bound(s.discrete, L, eps);
+    const double e0 = seen[0] - tr.estimate_Nm[0];
+    double late_min = bound, late_max = 0.0;
+    for (std::size_t k = 0; k < seen.size(); ++k) {
+      const double e = seen[k] - tr.estimate_Nm[k];
+      if (k + 1 < seen.size()) {
+        const double next = seen[k + 1] - tr.estimate_Nm[k + 1];
+        EXPECT_NEAR(next, a * e + seen[k + 1] - seen[k], 1e-6 * scale) << "k = " << k;  // eq. 19
+      }
+      const double decay = std::pow(std::abs(a), static_cast<double>(k));
+      EXPECT_LE(std::abs(e), decay * std::abs(e0) + bound * (1.0 - decay) + 1e-6 * scale) << "k = " << k;
+      if (k >= 60) {
+        late_min = std::min(late_min, std::abs(e));
+        late_max = std::max(late_max, std::abs(e));
+      }
+    }
+    if (c.expect == kReachesTheBound) {
+      EXPECT_GE(late_min, 0.99 * bound);
+    } else if (c.expect == kStaysWellBelow) {
+      EXPECT_LT(late_max, 0.5 * bound);  // these settle at eps / (1 + |1 - L Ed|)
+    } else {  // the report's bound, eps from the samples d(kT), holds too
+      EXPECT_LT(eps, eps_samples);
+      EXPECT_LE(late_max, observer_error_bound(s.discrete, L, eps_samples));
+    }
   }
 }
 

@@ -95,6 +95,14 @@ Eigen::RowVectorXd observer_gain_from_pole(const DiscretePlant& plant, double po
 /// |1 - L E_d| (eq. 21): the observer error contracts when it is below 1.
 double observer_contraction(const DiscretePlant& plant, const Eigen::RowVectorXd& L);
 
+/// The disturbance-error bound eps / (1 - |1 - L E_d|). For a disturbance that changes by at
+/// most eps per sample, the estimate error of eq. 19, e_(k+1) = (1 - L E_d) e_k + Delta d_k,
+/// obeys |e_k| <= |1 - L E_d|^k |e_0| + eps (1 - |1 - L E_d|^k) / (1 - |1 - L E_d|), so it
+/// settles below this bound. The bound is sharp: when L E_d <= 1 a ramp reaches it, and it
+/// equals eq. 20's eps / (L E_d); when L E_d > 1 a Delta d of alternating sign reaches it, and
+/// eq. 20's value (the ramp's error) is smaller. Infinite when |1 - L E_d| >= 1.
+double observer_error_bound(const DiscretePlant& plant, const Eigen::RowVectorXd& L, double eps);
+
 /// Throws Error(kInvalidInput) naming `field` unless L has n finite entries and
 /// |1 - L E_d| < 1 (eq. 21; for the shaft 0 < L < 2 / E_d).
 void validate_observer_gain(const DiscretePlant& plant, const Eigen::RowVectorXd& L,
