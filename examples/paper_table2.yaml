@@ -1,6 +1,7 @@
 # The paper's printed design (Section 4.1, Table 2): the poles 0.8971 +- 0.1434i given
 # directly, and the weights of Table 2 for Np = 6, Nc = 1. `mpctune verify` checks whether
-# these weights produce those poles (they do not; see docs/theory.md, "What Table 2 gives").
+# these weights produce those poles (they do not; see docs/theory.md §8, "Table 2", and §9,
+# "The paper's Table 2, read again").
 name: paper_table2
 plant:
   inertia: 0.0192
