@@ -31,8 +31,9 @@ inline constexpr int kMaxHorizonSearch = 200;
 /// converge, so without the cap every such probe costs the full max_iterations.
 inline constexpr int kSearchIterations = 200;
 struct TunerOptions {
-  /// NLopt by default: on the paper's case it is about 100 times faster than Debian's Ipopt
-  /// 3.11, whose MUMPS set-up dominates small problems (docs/performance.md).
+  /// The solver asked where mpctune's own simplex and Newton method give no answer
+  /// (docs/theory.md §9). NLopt by default: Debian's Ipopt 3.11 spends about 1 ms per
+  /// iteration in MUMPS's set-up (docs/performance.md).
   TunerBackend backend = TunerBackend::kNlopt;
   TunerObjective objective = TunerObjective::kBalanced;
   double r = 1.0;             ///< normalization: R = r I (the tuner searches Q only); > 0
