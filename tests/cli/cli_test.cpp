@@ -14,22 +14,14 @@
 #include <string>
 #include <utility>
 
+#include "run_mpctune.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using mpctune_test::RunResult;
+using mpctune_test::slurp;
 
 const fs::path kSource = MPCTUNE_SOURCE_DIR;
 
@@ -44,15 +36,7 @@ fs::path scratch_dir() {
 /// (e.g. "LC_ALL=de_DE.UTF-8") added to its environment.
 RunResult mpctune(const std::string& args, const std::string& env = "") {
   static const fs::path dir = scratch_dir();
-  const fs::path out = dir / "stdout", err = dir / "stderr";
-  const std::string command = "cd '" + kSource.string() + "' && env " + env + " '" MPCTUNE_EXE "' " + args +
-                              " >'" + out.string() + "' 2>'" + err.string() + "'";
-  const int status = std::system(command.c_str());
-  RunResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
+  return mpctune_test::run_mpctune(dir, args, env);
 }
 
 TEST(Cli, DesignOfThePaperExample) {

@@ -21,6 +21,8 @@
 #include <string>
 #include <thread>
 
+#include "run_mpctune.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -28,18 +30,8 @@ namespace fs = std::filesystem;
 const fs::path kSource = MPCTUNE_SOURCE_DIR;
 const std::string kConfig = "examples/hdct_1to3_upshift.yaml";
 
-struct RunResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using mpctune_test::RunResult;
+using mpctune_test::slurp;
 
 std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
 
@@ -82,15 +74,7 @@ class Writes : public ::testing::Test {
   /// Runs mpctune with `args` (shell words) from the source folder, `env` added to its
   /// environment, its output in dir_/run.
   RunResult mpctune(const std::string& args, const std::string& env = "") {
-    const fs::path out = dir_ / "run/stdout", err = dir_ / "run/stderr";
-    const std::string command = "cd " + quoted(kSource) + " && env " + env + " '" MPCTUNE_EXE "' " + args +
-                                " >" + quoted(out) + " 2>" + quoted(err);
-    const int status = std::system(command.c_str());
-    RunResult r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
+    return mpctune_test::run_mpctune(dir_ / "run", args, env);
   }
 
   /// The JSON report of `command` on the example, as --json - prints it.
