@@ -77,8 +77,6 @@ bool cholesky_solve(Eigen::MatrixXd S, Eigen::VectorXd rhs, Eigen::VectorXd* x) 
   return true;
 }
 
-namespace {
-
 /// min ||B x - rhs|| for a p x m matrix B of full column rank (p >= m), by Householder QR in
 /// plain loops; false when B is numerically rank deficient.
 bool least_squares(Eigen::MatrixXd B, Eigen::VectorXd rhs, Eigen::VectorXd* x) {
@@ -110,6 +108,8 @@ bool least_squares(Eigen::MatrixXd B, Eigen::VectorXd rhs, Eigen::VectorXd* x) {
   *x = rhs.head(m);
   return true;
 }
+
+namespace {
 
 /// max_j |(A q - b)_j| / (|b_j| + sum_k |A_jk q_k|): the primal residual relative to the size
 /// of the terms that make up each row, so that it is 1e-16-small at an exact solution
@@ -185,14 +185,15 @@ CentreSolve newton_centre(const MatchingEquations& equations, const Eigen::Vecto
   CentreSolve s;
   s.q = q0;
   Eigen::VectorXd z = q0.cwiseInverse();  // the slack s = J^T y at the centre
+  Eigen::VectorXd y;                      // the multiplier
   const double start_scale = q0.maxCoeff();
   Eigen::VectorXd F1;
   Eigen::MatrixXd A;  // J(q)
   for (s.iterations = 0; s.iterations < max_iterations;) {
     equations(s.q, &F1, &A);
-    if (s.y.size() != A.rows()) s.y = Eigen::VectorXd::Zero(A.rows());
+    if (y.size() != A.rows()) y = Eigen::VectorXd::Zero(A.rows());
     if (!F1.allFinite() || !A.allFinite()) break;
-    const Eigen::VectorXd F2 = transpose_times(A, s.y) - z;
+    const Eigen::VectorXd F2 = transpose_times(A, y) - z;
     Eigen::VectorXd D(p), u(p);  // u = -S^-1 F3 - D F2
     double centrality = 0.0;
     for (Index i = 0; i < p; ++i) {
@@ -221,17 +222,14 @@ CentreSolve newton_centre(const MatchingEquations& equations, const Eigen::Vecto
       s.q(i) += step * dq(i);
       z(i) += step * dz(i);
     }
-    for (Index k = 0; k < s.y.size(); ++k) s.y(k) += step * dy(k);
+    for (Index k = 0; k < y.size(); ++k) y(k) += step * dy(k);
     if (s.q.maxCoeff() > 1e15 * start_scale) {
       s.unbounded = true;
       break;
     }
     // Quadratic convergence ends at round-off: stop once q_i s_i = 1 holds to round-off and a
     // full step no longer moves q beyond the round-off of the step's linear solve.
-    if (step == 1.0 && change <= 1e-10 && centrality <= 1e-14) {
-      s.converged = true;
-      break;
-    }
+    if (step == 1.0 && change <= 1e-10 && centrality <= 1e-14) break;
   }
   equations(s.q, &F1, &A);
   s.kkt.positive = s.q.minCoeff() > 0.0 && s.q.allFinite();

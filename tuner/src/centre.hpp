@@ -35,11 +35,9 @@ struct CentreKkt {
 inline constexpr double kCentreKktTolerance = 1e-10;
 
 struct CentreSolve {
-  bool converged = false;  ///< the Newton iteration met its stopping rule; see kkt for the proof
   bool unbounded = false;  ///< the weights grew without bound: no centre exists
   Eigen::VectorXd q;       ///< the last iterate (size of the columns of A), > 0
-  Eigen::VectorXd y;       ///< its multiplier
-  CentreKkt kkt;           ///< checked on q after the iteration, whatever it reported
+  CentreKkt kkt;           ///< checked on q after the iteration: what decides whether it is the centre
   int iterations = 0;
 };
 
@@ -54,11 +52,15 @@ CentreSolve newton_centre(const MatchingEquations& equations, const Eigen::Vecto
 /// max_i |q_i (J^T y)_i - 1| for the best multiplier y (least squares).
 double dual_residual(const Eigen::MatrixXd& J, const Eigen::VectorXd& q);
 
-/// Newton's method with an infeasible start (equality-constrained analytic centring) from q0 > 0.
-/// A is m x p with m <= p. Each step solves the m x m system A diag(q^2) A^T by Cholesky:
-/// O(p m^2) per step.
+/// The analytic centre of {q > 0 : A q = b} by a primal-dual Newton method from q0 > 0 (which
+/// need not satisfy A q = b). A is m x p with m <= p. Each step solves an m x m system
+/// A D A^T by Cholesky: O(p m^2) per step.
 CentreSolve newton_centre(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
                           const Eigen::VectorXd& q0, int max_iterations);
+
+/// min ||B x - rhs|| for a p x m matrix B of full column rank (p >= m), by Householder QR;
+/// false when B is numerically rank deficient.
+bool least_squares(Eigen::MatrixXd B, Eigen::VectorXd rhs, Eigen::VectorXd* x);
 
 /// The KKT residuals of q for the centre problem (the multiplier is solved for).
 CentreKkt centre_kkt(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& q);

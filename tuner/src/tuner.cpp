@@ -21,6 +21,13 @@ using tuner_detail::Solution;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+/// The columns `which` of X, in that order.
+Eigen::MatrixXd gather_columns(const Eigen::MatrixXd& X, const std::vector<int>& which) {
+  Eigen::MatrixXd out(X.rows(), static_cast<Eigen::Index>(which.size()));
+  for (std::size_t k = 0; k < which.size(); ++k) out.col(static_cast<Eigen::Index>(k)) = X.col(which[k]);
+  return out;
+}
+
 /// The matching equations F(q) = 0 over the Q diagonal, R = r I fixed (the gain is
 /// homogeneous of degree 0 in (Q, R), so one scale is free; we fix all of R):
 /// Nc = 1: F(q) = D (M q - r K), linear (D scales each row to unit size);
@@ -76,11 +83,7 @@ class MatchingMap {
   const Eigen::MatrixXd& M() const { return M_; }
   const Eigen::VectorXd& b() const { return b_; }
   /// The columns `free` of M.
-  Eigen::MatrixXd columns(const std::vector<int>& free) const {
-    Eigen::MatrixXd A(M_.rows(), static_cast<Eigen::Index>(free.size()));
-    for (std::size_t k = 0; k < free.size(); ++k) A.col(static_cast<Eigen::Index>(k)) = M_.col(free[k]);
-    return A;
-  }
+  Eigen::MatrixXd columns(const std::vector<int>& free) const { return gather_columns(M_, free); }
   /// The entries `free` of w, and back (zeros elsewhere).
   static Eigen::VectorXd restrict(const Eigen::VectorXd& w, const std::vector<int>& free) {
     Eigen::VectorXd x(static_cast<Eigen::Index>(free.size()));
@@ -99,14 +102,12 @@ class MatchingMap {
   }
 
   /// Linear maps only: the least-squares solution of M_P q_P = b over the entries P (others
-  /// zero), the one point of a face with no more entries than equations.
-  Eigen::VectorXd solve_on(const std::vector<int>& free) const {
-    Eigen::MatrixXd MP(M_.rows(), static_cast<Eigen::Index>(free.size()));
-    for (std::size_t k = 0; k < free.size(); ++k) MP.col(static_cast<Eigen::Index>(k)) = M_.col(free[k]);
-    const Eigen::VectorXd qP = MP.colPivHouseholderQr().solve(b_);
-    Eigen::VectorXd q = Eigen::VectorXd::Zero(size());
-    for (std::size_t k = 0; k < free.size(); ++k) q(free[k]) = qP(static_cast<Eigen::Index>(k));
-    return q;
+  /// zero), the one point of a face with no more entries than equations; nullopt when M_P is
+  /// rank deficient.
+  std::optional<Eigen::VectorXd> solve_on(const std::vector<int>& free) const {
+    Eigen::VectorXd qP;
+    if (!tuner_detail::least_squares(columns(free), b_, &qP)) return std::nullopt;
+    return expand(qP, free);
   }
 
   /// Linear maps only. True when every q >= 0 with M q = b has q_j = 0 for all j in `drop`,
@@ -123,8 +124,7 @@ class MatchingMap {
     while (rank < sv.size() && sv(rank) > 1e-10 * std::max(1.0, sv(0))) ++rank;
     if (rank >= m) return false;
     const Eigen::MatrixXd null = svd.matrixV().rightCols(m - rank);
-    Eigen::MatrixXd MZ(m, static_cast<Eigen::Index>(drop.size()));
-    for (std::size_t k = 0; k < drop.size(); ++k) MZ.col(static_cast<Eigen::Index>(k)) = M_.col(drop[k]);
+    const Eigen::MatrixXd MZ = columns(drop);
     std::vector<Eigen::VectorXd> candidates;
     for (Eigen::Index k = 0; k < null.cols(); ++k) {
       candidates.push_back(null.col(k));
@@ -229,7 +229,7 @@ Problem residual_problem(const MatchingMap& map, const Eigen::VectorXd& w0) {
 /// entries fixed at zero.
 Problem balanced_problem(const MatchingMap& map, const std::vector<int>& free,
                          const Eigen::VectorXd& w0) {
-  const int nf = static_cast<int>(free.size()), nw = map.size();
+  const int nf = static_cast<int>(free.size());
   const double floor = 1e-12 * std::max(1.0, w0.cwiseAbs().maxCoeff());
   Problem p;
   p.x0.resize(nf);
@@ -237,22 +237,14 @@ Problem balanced_problem(const MatchingMap& map, const std::vector<int>& free,
   p.lower = Eigen::VectorXd::Constant(nf, floor);
   p.upper = Eigen::VectorXd::Constant(nf, kInf);
   p.equalities = map.equations();
-  auto expand = [free, nw](const Eigen::VectorXd& x) {
-    Eigen::VectorXd w = Eigen::VectorXd::Zero(nw);
-    for (std::size_t k = 0; k < free.size(); ++k) w(free[k]) = x(static_cast<Eigen::Index>(k));
-    return w;
-  };
   p.objective = [](const Eigen::VectorXd& x, Eigen::VectorXd* g) {
     if (g) *g = -x.cwiseInverse();
     return -x.array().log().sum();
   };
-  p.constraints = [&map, free, expand](const Eigen::VectorXd& x, Eigen::VectorXd* c, Eigen::MatrixXd* jac) {
+  p.constraints = [&map, free](const Eigen::VectorXd& x, Eigen::VectorXd* c, Eigen::MatrixXd* jac) {
     Eigen::MatrixXd J;
-    map.evaluate(expand(x), c, jac ? &J : nullptr);
-    if (jac) {
-      jac->resize(J.rows(), static_cast<Eigen::Index>(free.size()));
-      for (std::size_t k = 0; k < free.size(); ++k) jac->col(static_cast<Eigen::Index>(k)) = J.col(free[k]);
-    }
+    map.evaluate(map.expand(x, free), c, jac ? &J : nullptr);
+    if (jac) *jac = gather_columns(J, free);
   };
   if (map.linear()) {
     p.objective_hessian = [](const Eigen::VectorXd& x) {
@@ -301,10 +293,12 @@ void split_at_floor(const Eigen::VectorXd& q, const std::vector<int>& free, std:
   for (int i : free) (q(i) < kWeightFloor * top ? small : keep)->push_back(i);
 }
 
-/// The analytic centre at N_c = 1 by mpctune's own Newton method (centre.hpp), face by face:
-/// entries that the iteration presses towards zero are dropped when a Farkas certificate
-/// proves them zero in every exact match (forced_zero); entries of a certified centre below
-/// the floor are dropped too, proven or not (floor_zero), and the centre solved again.
+/// The analytic centre by mpctune's own Newton method (centre.hpp), face by face. Entries of
+/// a point that passed the KKT check but lie below the floor are dropped and the centre is
+/// solved again over the others: proven zero in every exact match by a Farkas certificate
+/// (forced_zero, N_c = 1 only) or not (floor_zero). At N_c = 1, entries that a
+/// non-converging iteration presses towards zero are dropped only with that certificate.
+/// At N_c > 1 the point is a local centre, and kkt.primal is relative to max(1, ||K||_inf).
 struct Centre {
   Eigen::VectorXd q;
   bool certified = false;
@@ -314,26 +308,39 @@ struct Centre {
   std::string reason;  ///< when not certified
 };
 
-Centre newton_centre_on_faces(const MatchingMap& map, int max_iterations) {
+Centre newton_centre_on_faces(const MatchingMap& map, double gain_scale, int max_iterations) {
   Centre c;
   std::vector<int> free = map.all_entries();
   c.q = Eigen::VectorXd::Zero(map.size());
   const Eigen::VectorXd start = map.start();
   // Each round drops at least one entry, so this ends within Np rounds.
   while (!free.empty()) {
-    if (static_cast<int>(free.size()) <= map.equations()) {
-      // A face with no more free entries than equations holds one point at most.
-      c.q = map.solve_on(free);
-      // The multiplier condition says nothing on a single point: only A q = b, q > 0 count.
-      c.kkt = tuner_detail::centre_kkt(map.columns(free), map.b(), map.restrict(c.q, free));
-      c.kkt.dual = 0.0;
-      c.certified = c.kkt.passed();
+    if (map.linear() && static_cast<int>(free.size()) <= map.equations()) {
+      // A face with no more free entries than equations holds one point at most; the
+      // multiplier condition says nothing there: only A q = b, q > 0 count.
+      const std::optional<Eigen::VectorXd> point = map.solve_on(free);
+      if (point) {
+        c.q = *point;
+        c.kkt = tuner_detail::centre_kkt(map.columns(free), map.b(), map.restrict(c.q, free));
+        c.kkt.dual = 0.0;
+      }
+      c.certified = point && c.kkt.passed();
       if (!c.certified) c.reason = "the face left by the forced zeros holds no exact match";
       break;
     }
-    const Eigen::MatrixXd A = map.columns(free);
-    const tuner_detail::CentreSolve s =
-        tuner_detail::newton_centre(A, map.b(), map.restrict(start, free), max_iterations - c.iterations);
+    const int budget = max_iterations - c.iterations;
+    tuner_detail::CentreSolve s;
+    if (map.linear()) {
+      s = tuner_detail::newton_centre(map.columns(free), map.b(), map.restrict(start, free), budget);
+    } else {
+      const auto equations = [&map, &free](const Eigen::VectorXd& x, Eigen::VectorXd* F, Eigen::MatrixXd* J) {
+        Eigen::MatrixXd all;
+        map.evaluate(map.expand(x, free), F, &all);
+        *J = gather_columns(all, free);
+      };
+      s = tuner_detail::newton_centre(equations, map.restrict(start, free), budget);
+      s.kkt.primal /= gain_scale;
+    }
     c.iterations += s.iterations;
     c.q = map.expand(s.q, free);
     c.kkt = s.kkt;
@@ -344,7 +351,8 @@ Centre newton_centre_on_faces(const MatchingMap& map, int max_iterations) {
         c.certified = true;
         break;
       }
-      std::vector<int>& zeros = map.zero_in_every_match(keep, small) ? c.forced_zero : c.floor_zero;
+      const bool proven = map.linear() && map.zero_in_every_match(keep, small);
+      std::vector<int>& zeros = proven ? c.forced_zero : c.floor_zero;
       zeros.insert(zeros.end(), small.begin(), small.end());
       free = keep;
       continue;
@@ -359,10 +367,12 @@ Centre newton_centre_on_faces(const MatchingMap& map, int max_iterations) {
       break;
     }
     // Entries the iteration pushes towards zero are candidates (the barrier approaches a face
-    // slowly, so the cut is generous); they are dropped only with a Farkas certificate.
+    // slowly, so the cut is generous); they are dropped only with a Farkas certificate, which
+    // needs the linear (N_c = 1) problem.
     const double top = c.q.maxCoeff();
     bool dropped = false;
     for (const double cut : {1e-3, 1e-5, 1e-7}) {
+      if (!map.linear()) break;
       std::vector<int> keep, drop;
       for (int i : free) (c.q(i) > cut * top ? keep : drop).push_back(i);
       if (drop.empty() || keep.empty() || !map.zero_in_every_match(keep, drop)) continue;
@@ -399,18 +409,18 @@ std::optional<Eigen::VectorXd> settle(const MatchingMap& map, const Eigen::Vecto
     Eigen::VectorXd F;
     Eigen::MatrixXd J;
     map.evaluate(q, &F, &J);
-    Eigen::MatrixXd JK(J.rows(), static_cast<Eigen::Index>(keep.size()));
-    for (std::size_t k = 0; k < keep.size(); ++k) JK.col(static_cast<Eigen::Index>(k)) = J.col(keep[k]);
+    const Eigen::MatrixXd JK = gather_columns(J, keep);
     Eigen::VectorXd z;
     if (!tuner_detail::cholesky_solve(tuner_detail::weighted_gram(JK, Eigen::VectorXd::Ones(JK.cols())), F, &z)) break;
     const Eigen::VectorXd dq = tuner_detail::transpose_times(JK, z);
     for (std::size_t k = 0; k < keep.size(); ++k) q(keep[k]) -= dq(static_cast<Eigen::Index>(k));
     if (map.linear() || dq.lpNorm<Eigen::Infinity>() <= 1e-15 * q.maxCoeff()) break;
   }
-  if (q.minCoeff() < 0.0) return std::nullopt;
-  std::vector<int> keep2, small2;
-  split_at_floor(q, all, &keep2, &small2);
-  if (!small2.empty() && small2.size() != small.size()) return std::nullopt;
+  // The projection must not have pushed a kept entry below the floor (or below zero).
+  const double top = q.maxCoeff();
+  for (int i : keep) {
+    if (!(q(i) >= kWeightFloor * top)) return std::nullopt;
+  }
   if (!exact(q)) return std::nullopt;
   *floor_zero = small;
   return q;
@@ -436,8 +446,10 @@ TunerResult solve_at(const Design& d, int np, int nc, const TunerOptions& o, boo
     return check_mpc(d, np, nc, o.r * q.cwiseMax(0.0), o.r * map.r());
   };
   auto exact = [&](const Eigen::VectorXd& q) { return forward(q).exact(); };
+  bool try_newton = t.objective_balanced;
+  tuner_detail::Feasibility f;
   if (map.linear()) {
-    const tuner_detail::Feasibility f = tuner_detail::find_feasible(map.M(), map.b(), 50 * map.size());
+    f = tuner_detail::find_feasible(map.M(), map.b(), 50 * map.size());
     if (!f.feasible && f.certified) {
       t.status = TunerStatus::kUnreachable;
       t.unreachable_weight_bound = f.weight_bound;
@@ -449,57 +461,41 @@ TunerResult solve_at(const Design& d, int np, int nc, const TunerOptions& o, boo
       }
       return t;
     }
-    if (f.feasible && t.objective_balanced) {
-      const Centre c = newton_centre_on_faces(map, std::min(o.max_iterations, 500));
-      t.newton_iterations = c.iterations;
-      t.forced_zero = c.forced_zero;
-      t.floor_zero = c.floor_zero;
-      const bool centre_exact = exact(c.q);
-      if (c.certified && centre_exact) {
-        t.status = TunerStatus::kExact;
-        t.method = "newton";
-        t.centred = true;
-        t.kkt_primal = c.kkt.primal;
-        t.kkt_dual = c.kkt.dual;
-        t.check = forward(c.q);
-        return t;
-      }
-      t.not_centred_reason = c.certified ? "the centre's gain missed the forward check" : c.reason;
-      if (c.iterations < o.max_iterations && (centre_exact || exact(f.q))) {
-        // An exact match all the same, found by mpctune's own code (so reproducible): the last
-        // Newton iterate if it is exact, else the simplex's basic solution.
-        t.status = TunerStatus::kExact;
-        t.method = centre_exact ? "newton" : "simplex";
-        t.check = forward(centre_exact ? c.q : f.q);
-        if (!centre_exact) t.forced_zero.clear(), t.floor_zero.clear();
-        return t;
-      }
-      t.forced_zero.clear();
-      t.floor_zero.clear();
-    }
+    if (!f.feasible) try_newton = false;
   }
-  if (t.objective_balanced && !map.linear()) {
-    // A local centre by the same Newton iteration on the nonlinear equations, from the same
-    // start whatever the backend.
-    const tuner_detail::CentreSolve s = tuner_detail::newton_centre(
-        [&map](const Eigen::VectorXd& q, Eigen::VectorXd* F, Eigen::MatrixXd* J) { map.evaluate(q, F, J); },
-        map.start(), std::min(o.max_iterations, 500));
-    t.newton_iterations = s.iterations;
-    std::vector<int> keep, small;
-    split_at_floor(s.q, map.all_entries(), &keep, &small);
-    const double scale = std::max(1.0, d.ackermann.K.lpNorm<Eigen::Infinity>());
-    if (s.kkt.positive && small.empty() && s.kkt.primal <= tuner_detail::kCentreKktTolerance * scale &&
-        s.kkt.dual <= tuner_detail::kCentreKktTolerance && exact(s.q)) {
+  if (try_newton) {
+    const Centre c = newton_centre_on_faces(map, std::max(1.0, d.ackermann.K.lpNorm<Eigen::Infinity>()),
+                                            std::min(o.max_iterations, 500));
+    t.newton_iterations = c.iterations;
+    t.forced_zero = c.forced_zero;
+    t.floor_zero = c.floor_zero;
+    const bool centre_exact = exact(c.q);
+    if (c.certified && centre_exact) {
       t.status = TunerStatus::kExact;
       t.method = "newton";
-      t.local_centre = true;
-      t.kkt_primal = s.kkt.primal / scale;
-      t.kkt_dual = s.kkt.dual;
-      t.check = forward(s.q);
-      t.not_centred_reason = "at N_c > 1 the problem is not convex: these weights are a local centre "
-                             "(its KKT conditions checked by mpctune), and another may exist";
+      t.centred = map.linear();
+      t.local_centre = !map.linear();
+      t.kkt_primal = c.kkt.primal;
+      t.kkt_dual = c.kkt.dual;
+      t.check = forward(c.q);
+      if (t.local_centre) {
+        t.not_centred_reason = "at N_c > 1 the problem is not convex: these weights are a local centre "
+                               "(its KKT conditions checked by mpctune), and another may exist";
+      }
       return t;
     }
+    t.not_centred_reason = c.certified ? "the centre's gain missed the forward check" : c.reason;
+    if (map.linear() && c.iterations < o.max_iterations && (centre_exact || exact(f.q))) {
+      // An exact match all the same, found by mpctune's own code (so reproducible): the last
+      // Newton iterate if it is exact, else the simplex's basic solution.
+      t.status = TunerStatus::kExact;
+      t.method = centre_exact ? "newton" : "simplex";
+      t.check = forward(centre_exact ? c.q : f.q);
+      if (!centre_exact) t.forced_zero.clear(), t.floor_zero.clear();
+      return t;
+    }
+    t.forced_zero.clear();
+    t.floor_zero.clear();
   }
   // The backend: the paper's relaxation, or N_c > 1 (the centre problem on the backend first).
   t.method = t.backend;
@@ -532,9 +528,9 @@ TunerResult solve_at(const Design& d, int np, int nc, const TunerOptions& o, boo
 }
 
 /// A probe of the horizon search: does some weighting reach K at Np? At N_c = 1 mpctune's
-/// simplex decides; at N_c > 1 the centre problem on Ipopt, with the relaxation after it,
-/// whatever the configured backend: NLopt's SLSQP takes seconds per solve at long horizons
-/// and misses exact matches Ipopt finds.
+/// simplex decides; at N_c > 1 the tuner's own solve (the Newton iteration, then the backend)
+/// with Ipopt as the backend whatever is configured: NLopt's SLSQP misses exact matches that
+/// Ipopt finds there.
 bool probe_reaches(const Design& d, int np, int nc, TunerOptions o, TunerResult& search) {
   ++search.search_probes;
   if (nc == 1) {
