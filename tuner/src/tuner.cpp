@@ -478,10 +478,6 @@ TunerResult solve_at(const Design& d, int np, int nc, const TunerOptions& o, boo
       t.kkt_primal = c.kkt.primal;
       t.kkt_dual = c.kkt.dual;
       t.check = forward(c.q);
-      if (t.local_centre) {
-        t.not_centred_reason = "at N_c > 1 the problem is not convex: these weights are a local centre "
-                               "(its KKT conditions checked by mpctune), and another may exist";
-      }
       return t;
     }
     t.not_centred_reason = c.certified ? "the centre's gain missed the forward check" : c.reason;
@@ -554,6 +550,10 @@ std::string describe(const TunerResult& t, int np) {
       if (t.centred) {
         m += "; they are the analytic centre, certified by mpctune's own KKT check (residuals " +
              format_number(t.kkt_primal, 2) + ", " + format_number(t.kkt_dual, 2) + ")";
+      } else if (t.local_centre) {
+        m += "; they are a local centre, its KKT conditions checked by mpctune (residuals " +
+             format_number(t.kkt_primal, 2) + ", " + format_number(t.kkt_dual, 2) +
+             "); at N_c > 1 the problem is not convex, so another local centre may exist";
       } else if (t.objective_balanced) {
         m += "; they are not a certified centre: " + t.not_centred_reason;
       }
