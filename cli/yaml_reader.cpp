@@ -280,6 +280,27 @@ std::string describe(const YAML::Node& node) {
   return quoted(node.Scalar());
 }
 
+namespace {
+
+/// True when some line begins with a document marker ("---" or "...", then a blank or the
+/// end of the line): without one the stream is a single document (YAML 1.2, section 9.2),
+/// so there is no second one to look for.
+bool has_document_marker(const std::string& text) {
+  for (std::size_t at = 0; at < text.size();) {
+    if (text.compare(at, 3, "---") == 0 || text.compare(at, 3, "...") == 0) {
+      if (at + 3 == text.size() || std::string_view(" \t\r\n").find(text[at + 3]) != std::string_view::npos) {
+        return true;
+      }
+    }
+    const std::size_t newline = text.find('\n', at);
+    if (newline == std::string::npos) break;
+    at = newline + 1;
+  }
+  return false;
+}
+
+}  // namespace
+
 YAML::Node YamlReader::parse(const std::string& text) {
   check_limits(text, file_);
   YAML::Node root;
@@ -288,12 +309,16 @@ YAML::Node YamlReader::parse(const std::string& text) {
     root = YAML::Load(text);
     // Count documents with a parser of our own, stopping at two: yaml-cpp 0.7's LoadAll can
     // loop forever on a stray token between documents, returning empty ones without end.
-    std::istringstream in(text);
-    YAML::Parser parser(in);
-    DocumentStarts starts;
-    while (starts.marks.size() < 2 && parser.HandleNextDocument(starts)) {
+    // This second pass over the text took as long as the Load itself; it runs only where a
+    // second document can begin.
+    if (has_document_marker(text)) {
+      std::istringstream in(text);
+      YAML::Parser parser(in);
+      DocumentStarts starts;
+      while (starts.marks.size() < 2 && parser.HandleNextDocument(starts)) {
+      }
+      if (starts.marks.size() > 1) second = starts.marks[1];
     }
-    if (starts.marks.size() > 1) second = starts.marks[1];
   } catch (const YAML::Exception& e) {
     throw Error(ErrorKind::kInvalidInput,
                 file_ + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
