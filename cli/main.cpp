@@ -1,6 +1,8 @@
 // mpctune command line: one options struct per command, one exit path (design.md §4).
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cstring>
 #include <exception>
 #include <fstream>
@@ -27,14 +29,19 @@ struct Options {
   std::string overshoot, settling_time, sample_time, band = "0.02", rule = "envelope";
 };
 
-/// Reads at most kMaxConfigBytes + 1 bytes: YamlReader::parse refuses a larger file.
+/// Reads at most kMaxConfigBytes + 1 bytes: YamlReader::parse refuses a larger file. In
+/// pieces, so that a config of a few kilobytes costs a few kilobytes (a buffer of the whole
+/// limit, zero-filled, cost every run 256 page faults, about 3 ms of system time).
 std::string read_config_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(ErrorKind::kInvalidInput, path + ": cannot open the config file");
-  std::string text(kMaxConfigBytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  std::string text;
+  std::array<char, 16384> piece{};
+  while (in && text.size() <= kMaxConfigBytes) {
+    in.read(piece.data(), static_cast<std::streamsize>(std::min(piece.size(), kMaxConfigBytes + 1 - text.size())));
+    text.append(piece.data(), static_cast<std::size_t>(in.gcount()));
+  }
   if (in.bad()) throw Error(ErrorKind::kInvalidInput, path + ": cannot read the config file");
-  text.resize(static_cast<std::size_t>(in.gcount()));
   return text;
 }
 
