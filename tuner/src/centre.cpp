@@ -169,7 +169,7 @@ CentreSolve newton_centre(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
         *J = A;
       },
       q0, max_iterations);
-  s.kkt = centre_kkt(A, b, s.q);
+  if (s.kkt.positive) s.kkt.primal = relative_primal(A, b, s.q);  // row-relative, as centre_kkt
   return s;
 }
 
