@@ -42,12 +42,17 @@ void run_pipeline(const std::string& file, const std::string& text, bool want_he
     if (c.prediction_horizon) {
       make_prediction(report.design->model, *c.prediction_horizon, c.control_horizon);
     }
+    // The weights: section is checked by every command (sizes, values), also by tune, which
+    // finds weights of its own.
+    std::optional<MpcCheck> given;
+    if (c.weights_q) {
+      given = check_mpc(*report.design, *c.prediction_horizon, c.control_horizon, *c.weights_q, *c.weights_r);
+    }
     if (report.command == "tune") {
       report.tuning = tune_weights(*report.design, *c.prediction_horizon, c.control_horizon, c.tuner);
       report.mpc = report.tuning->check;
-    } else if (c.weights_q) {
-      report.mpc = check_mpc(*report.design, *c.prediction_horizon, c.control_horizon,
-                             *c.weights_q, *c.weights_r);
+    } else {
+      report.mpc = given;
     }
   } catch (const Error& e) {
     throw locate(e, reader);

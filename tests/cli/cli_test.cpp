@@ -590,6 +590,22 @@ TEST(Cli, JsonStyleConfigIsAccepted) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
+// A bad weights: section is refused by every command that reads a config, tune included
+// (which finds weights of its own and once ignored these): exit 2, the same message.
+TEST(Cli, BadWeightsAreRefusedByEveryCommand) {
+  for (const char* name : {"43_Q_wrong_length", "44_R_zero", "45_negative_Q_entry", "66_R_list_wrong_length",
+                           "110_weights_overflow"}) {
+    const std::string file = std::string("tests/bad_configs/") + name + ".yaml";
+    const RunResult design = mpctune("design " + file);
+    ASSERT_EQ(design.exit_code, 2) << name << "\n" << design.err;
+    for (const char* command : {"tune", "verify", "sim"}) {
+      const RunResult r = mpctune(std::string(command) + " " + file);
+      EXPECT_EQ(r.exit_code, 2) << command << " " << name << "\n" << r.err;
+      EXPECT_EQ(r.err, design.err) << command << " " << name;
+    }
+  }
+}
+
 // Every file in tests/bad_configs starts with  # expect: exit=N message="fragment".
 TEST(Cli, BadConfigCorpus) {
   const std::string prefix = "# expect: exit=", middle = " message=\"";
