@@ -3,6 +3,7 @@
 
 #include "mpctune/core/simulation.hpp"
 #include "mpctune/tuner/tuner.hpp"
+#include "mpctune/core/units.hpp"
 
 namespace {
 
@@ -85,7 +86,7 @@ void BM_PaperScenarios(benchmark::State& state) {
   s.discrete = d.discrete;
   s.gain = {d.ackermann.K, d.ackermann.Ky};
   s.observer_gain = Eigen::RowVectorXd::Constant(1, 2.0);
-  s.initial_output = 3058.0 * 2.0 * 3.14159265358979323846 / 60.0;
+  s.initial_output = 3058.0 * kRadPerSecPerRpm;
   s.target_output = s.initial_output * 10.318 / 27.806;
   Scenario nominal, disturbed, compensated;
   nominal.name = "nominal";

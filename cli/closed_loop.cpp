@@ -5,12 +5,11 @@
 #include "format.hpp"
 #include "mpctune/core/error.hpp"
 #include "mpctune/core/shift.hpp"
+#include "mpctune/core/units.hpp"
 
 namespace mpctune::cli {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kRadPerSecPerRpm = 2.0 * kPi / 60.0;
 
 std::optional<Eigen::RowVectorXd> observer_gain(const Config& c, const DiscretePlant& plant) {
   if (c.observer_pole) {

@@ -8,7 +8,8 @@ D=$(realpath "${1:-build/ci/cli/mpctune}")
 OUT=${2:-docs/user_guide.md}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-sed 's/prediction_horizon: 6/prediction_horizon: 5/' examples/paper_table2.yaml > "$tmp/paper_np5.yaml"
+# The Table 2 weights are for Np = 6, so they go too (every command checks the weights: section).
+sed -e 's/prediction_horizon: 6/prediction_horizon: 5/' -e '/^weights:/,/^  R:/d' examples/paper_table2.yaml > "$tmp/paper_np5.yaml"
 {
 cat <<'EOF'
 # User guide
@@ -51,7 +52,8 @@ requested poles, and its gain equals the Ackermann gain (`exact`). Exit code 0.
 
 The same poles at a prediction horizon of 5 steps cannot be produced by any diagonal weights.
 mpctune says so, shows the nearest match, and names the smallest horizon that works (here with
-the paper's printed poles: `examples/paper_table2.yaml` with `prediction_horizon: 5`). The
+the paper's printed poles: `examples/paper_table2.yaml` with `prediction_horizon: 5` and
+without its `weights:`, which are for 6 steps and which every command checks). The
 first lines of the report, the same as for the design, are left out:
 
 ```

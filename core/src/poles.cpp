@@ -5,11 +5,11 @@
 #include <limits>
 
 #include "mpctune/core/error.hpp"
+#include "mpctune/core/units.hpp"
 
 namespace mpctune {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 std::string format_pole(const Pole& p) {
   return "[" + format_number(p.real()) + ", " + format_number(p.imag()) + "]";

@@ -6,11 +6,11 @@
 #include <random>
 
 #include "mpctune/core/error.hpp"
+#include "mpctune/core/units.hpp"
 
 namespace mpctune {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 /// Standard normal numbers from mt19937 by Box-Muller: mt19937 is fully specified, so the
 /// noise is the same on every standard library (std::normal_distribution is not).

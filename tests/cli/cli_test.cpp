@@ -307,8 +307,9 @@ TEST(Cli, TuneWithIpoptGivesTheSameCentre) {
 }
 
 // At Np = 5 the paper's poles are out of reach: exit 3, and the smallest horizon is named.
+// (The demo config: the Table 2 example's weights are for Np = 6, and tune checks them.)
 TEST(Cli, TuneBelowTheSmallestHorizonExits3) {
-  const fs::path config = variant("paper_table2.yaml", "prediction_horizon: 6", "prediction_horizon: 5", "np5.yaml");
+  const fs::path config = variant("hdct_1to3_upshift.yaml", "prediction_horizon: 6", "prediction_horizon: 5", "np5.yaml");
   const RunResult r = mpctune("tune '" + config.string() + "' --json -");
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_NE(r.out.find("\"min_prediction_horizon\": 6"), std::string::npos) << r.out;

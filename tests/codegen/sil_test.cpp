@@ -11,6 +11,7 @@ extern "C" {
 }
 #include "mpctune/core/design.hpp"
 #include "mpctune/core/simulation.hpp"
+#include "mpctune/core/units.hpp"
 
 #ifdef MPCTUNE_RT_DOUBLE
 #include "golden/paper_fig5.h"
@@ -26,7 +27,6 @@ constexpr double kTolerance = 1e-5;
 namespace mpctune {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 mpctune_params params(bool observer, mpctune_real torque_limit) {
   mpctune_params p = {G(N), G(KX), G(KY), G(AD), G(BD), G(ED), G(OBSERVER_GAIN), observer ? 1 : 0, torque_limit};
@@ -49,7 +49,7 @@ Trace reference(const Scenario& scenario) {
   s.gain.Kx = Eigen::RowVector2d(static_cast<double>(kx[0]), static_cast<double>(kx[1]));
   s.gain.Ky = static_cast<double>(G(KY));
   s.observer_gain = Eigen::RowVectorXd::Constant(1, static_cast<double>(l[0]));
-  s.initial_output = 3058.0 * 2.0 * kPi / 60.0;
+  s.initial_output = 3058.0 * kRadPerSecPerRpm;
   s.target_output = s.initial_output * 10.318 / 27.806;
   s.duration_s = 2.0;
   return simulate(s, scenario);

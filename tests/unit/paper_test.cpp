@@ -8,12 +8,12 @@
 
 #include "mpctune/core/design.hpp"
 #include "mpctune/core/shift.hpp"
+#include "mpctune/core/units.hpp"
 #include "test_util.hpp"
 
 namespace mpctune {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 const Pole kPaperPole(0.8971, 0.1434);  // P_desired, Section 4.1
 const Eigen::VectorXd kTable2Q = (Eigen::VectorXd(6) << 0.0198, 0.0124, 0.110, 0.0123, 0.0192, 0.1672).finished();
 const Eigen::VectorXd kTable2R = Eigen::VectorXd::Constant(1, 8.7829);

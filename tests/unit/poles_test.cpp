@@ -5,12 +5,12 @@
 #include <cmath>
 
 #include "mpctune/core/error.hpp"
+#include "mpctune/core/units.hpp"
 #include "test_util.hpp"
 
 namespace mpctune {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 double overshoot_of(double zeta) { return std::exp(-kPi * zeta / std::sqrt(1.0 - zeta * zeta)); }
 

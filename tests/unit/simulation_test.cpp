@@ -11,14 +11,14 @@
 #include "mpctune/core/design.hpp"
 #include "mpctune/core/error.hpp"
 #include "mpctune/core/metrics.hpp"
+#include "mpctune/core/units.hpp"
 #include "test_util.hpp"
 
 namespace mpctune {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kJ = 0.0192, kB = 0.0011, kT = 0.01;
-const double kOmega0 = 3058.0 * 2.0 * kPi / 60.0;
+const double kOmega0 = 3058.0 * kRadPerSecPerRpm;
 const double kOmegaT = kOmega0 * 10.318 / 27.806;
 
 Scenario named(const char* name) {
