@@ -1,5 +1,5 @@
 // The closed-loop part of tune, verify and sim: the configured scenarios simulated with a
-// gain, their step metrics and the verdict on the nominal one (design.md §2, §4).
+// gain, their step metrics and the verdict on the nominal one (docs/design.md §1, §2.10, §2.11).
 #pragma once
 
 #include <optional>
@@ -43,7 +43,7 @@ void validate_closed_loop(const Config& config, const Design& design);
 /// transient spec (when the spec is one). Throws Error for invalid scenario or observer input.
 ClosedLoopReport run_closed_loop(const Config& config, const Design& design, const MpcGain& gain);
 
-/// The long-format CSV of design.md §5.
+/// The long-format CSV of docs/design.md §4.
 std::string to_csv(const ClosedLoopReport& report);
 
 }  // namespace mpctune::cli

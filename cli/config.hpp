@@ -1,4 +1,4 @@
-// The YAML configuration of design.md §5, read and checked (docs/config.md).
+// The YAML configuration of docs/design.md §5, read and checked (docs/config.md).
 #pragma once
 
 #include <optional>

@@ -1,5 +1,6 @@
-// The C gain header of design.md §6 (docs/header.md): rendered from a template that reads like
-// its output, with literals that read back exactly and no timestamp or absolute path.
+// The C gain header of docs/design.md §6 (docs/header.md): rendered from a template that
+// reads like its output, with literals that read back exactly and no timestamp or absolute
+// path.
 #pragma once
 
 #include <string>

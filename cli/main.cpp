@@ -1,4 +1,4 @@
-// mpctune command line: one options struct per command, one exit path (design.md §4).
+// mpctune command line: one options struct per command, one exit path (docs/design.md §4).
 #include <CLI/CLI.hpp>
 
 #include <algorithm>

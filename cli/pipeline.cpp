@@ -1,4 +1,4 @@
-// The pipeline behind design, tune, verify and sim (design.md §3), on the text of a config.
+// The pipeline behind design, tune, verify and sim (docs/design.md §1), on the text of a config.
 #include "pipeline.hpp"
 
 #include <filesystem>

@@ -1,4 +1,4 @@
-// The pipeline behind design, tune, verify and sim (design.md §3): config text -> design ->
+// The pipeline behind design, tune, verify and sim (docs/design.md §1): config text -> design ->
 // weights or MPC check -> closed loop -> verdict -> header text. It reads and writes no file,
 // so the CLI and the fuzz harness (fuzz/) run the same code.
 #pragma once

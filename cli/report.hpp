@@ -1,4 +1,4 @@
-// What a command found, as a readable report or as the JSON object of design.md §4.
+// What a command found, as a readable report or as the JSON object of docs/design.md §4.
 #pragma once
 
 #include <optional>
@@ -14,7 +14,7 @@
 
 namespace mpctune::cli {
 
-/// Exit codes of design.md §4.
+/// Exit codes of docs/design.md §4.
 enum ExitCode : int {
   kSuccess = 0,
   kInternal = 1,

@@ -1,7 +1,7 @@
 // Strict reading of YAML nodes for the config: yaml-cpp 0.7 takes the first of duplicate
 // keys, reads 010 as 8 and yes/on as true, accepts .nan and reports 0-based lines, so every
-// value goes through here (style.md, "Pitfalls"). Every error is an mpctune::Error of kind
-// kInvalidInput whose message starts with "file:line: key.path: ".
+// value goes through here (docs/design.md §5; docs/config.md, "Values"). Every error is an
+// mpctune::Error of kind kInvalidInput whose message starts with "file:line: key.path: ".
 #pragma once
 
 #include <initializer_list>

@@ -8,6 +8,8 @@ cd "$(dirname "$0")/.."
 D=$(realpath "${1:-build/ci/cli/mpctune}")
 OUT=${2:-docs}
 mkdir -p "$OUT/figures"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
 table() {  # table CONFIG: tune it, draw its figure, print its metrics as a markdown table
   local name; name=$(basename "$1" .yaml)
   "$D" tune "$1" --json - --plot "$OUT/figures/$name.png" | /usr/bin/env python3 -c '
@@ -124,7 +126,16 @@ no weights claimed good):
 * The paper's shift with the motor torque limited to 15 N m in the nominal run: the
   anti-windup keeps the overshoot at 6 %, but the speed needs 0.43 s to settle
   (Cli.TuneExits5UnderATorqueLimit).
-* design.md §5's own example config (band 2 % of the step instead of 50 rpm, Ipopt) with its
-  `header:` key removed: settled after 0.42 s where 0.41 s is allowed, exit 5.
+* The paper's shift held to a band of 2 % of the step instead of 50 rpm (2.6 %):
+  `examples/hdct_1to3_upshift.yaml` with `settling_band: 0.02` in place of
+  `settling_band_rpm: 50`. The swing back after the overshoot, about δ² = 2.25 % of the step,
+  now lies outside the band, and
 EOF
+sed 's/settling_band_rpm: 50/settling_band: 0.02/' examples/hdct_1to3_upshift.yaml > "$tmp/band_2_percent.yaml"
+{ "$D" tune "$tmp/band_2_percent.yaml" --json - 2>/dev/null || true; } | /usr/bin/env python3 -c '
+import json, sys
+r = json.load(sys.stdin)
+n = r["simulation"]["scenarios"][0]
+print("  the nominal shift settles after %g s where %g s is allowed (the spec plus one\n  sample), exit %d."
+      % (n["settling_time_s"], r["spec"]["settling_time_s"] + r["plant"]["sample_time_s"], r["exit_code"]))'
 } > "$OUT/validation.md"

@@ -127,7 +127,7 @@ Trace simulate(const ClosedLoopSetup& s, const Scenario& sc) {
   const Eigen::Index n = plant.A.rows();
 
   // The state starts at the steady state for the initial output, [A B; C 0] [x; u] = [0; y0];
-  // the torque does not (u_(-1) = 0 below), so the start is not an equilibrium (theory.md §10).
+  // the torque does not (u_(-1) = 0 below), so the start is not an equilibrium (docs/theory.md §10).
   Eigen::MatrixXd steady = Eigen::MatrixXd::Zero(n + 1, n + 1);
   steady.topLeftCorner(n, n) = plant.A;
   steady.topRightCorner(n, 1) = plant.B;

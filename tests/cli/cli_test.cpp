@@ -1,4 +1,4 @@
-// The mpctune executable as a user runs it: exit codes (design.md §4), reports, JSON and the
+// The mpctune executable as a user runs it: exit codes (docs/design.md §4), reports, JSON and the
 // corpus of bad configs in tests/bad_configs/ (each file's first line says what it expects).
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -317,7 +317,7 @@ TEST(Cli, TuneBelowTheSmallestHorizonExits3) {
 }
 
 // Each solver outcome that is not an exact match, forced on both backends: its named status
-// in the JSON report, its exit code, and no header (design.md §4). NaN inside a solver and
+// in the JSON report, its exit code, and no header (docs/design.md §4). NaN inside a solver and
 // NLopt's round-off stop are forced on the backends themselves (Backends.* in tuner_test).
 TEST(Cli, SolverFaultsAreNamedStatusesAndWriteNoHeader) {
   struct Case {

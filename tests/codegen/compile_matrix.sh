@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Compiles a generated gain header with gcc and clang as C89, C99, C11 and C++17 under strict
-# warnings, in a translation unit that uses only a few of its symbols (design.md §6).
+# warnings, in a translation unit that uses only a few of its symbols (docs/design.md §6).
 # Usage: compile_matrix.sh HEADER      (prefix and scalar type are read from the header)
 set -euo pipefail
 header=$(realpath "$1")

@@ -87,7 +87,7 @@ std::vector<std::string> header_problems(const std::string& text) {
     }
   }
   // C90 guarantees 509 characters per logical line; only initializer macros may pass it
-  // (docs/header.md, "Checks": a deviation the macro form of design.md §6 forces).
+  // (docs/header.md, "Checks": a deviation the macro form of docs/design.md §6 forces).
   std::istringstream lines(text);
   int number = 0;
   for (std::string line; std::getline(lines, line);) {

@@ -64,7 +64,7 @@ void expect_same_closed_loop(const Scenario& scenario, mpctune_real torque_limit
   double w_speed = tr.output[0];
   mpctune_state state;
   const mpctune_real x0[] = {static_cast<mpctune_real>(w_speed)};
-  mpctune_start(&p, &state, x0, 0);  // the motor is de-energized at the start (design.md §2)
+  mpctune_start(&p, &state, x0, 0);  // the motor is de-energized at the start (docs/design.md §2.10)
   double peak = 0.0;
   for (double u : tr.torque_Nm) peak = std::max(peak, std::abs(u));
   const double step = std::abs(tr.target[0] - tr.output[0]);

@@ -10,7 +10,7 @@
 namespace mpctune {
 namespace {
 
-// The shaft's ZOH in closed form (design.md §2): Ad = exp(-bT/J), Bd = Ed = (1 - Ad)/b.
+// The shaft's ZOH in closed form (docs/design.md §2.2): Ad = exp(-bT/J), Bd = Ed = (1 - Ad)/b.
 TEST(Discretize, ShaftEqualsClosedForm) {
   for (const double J : {0.0192, 0.5, 3.0}) {
     for (const double b : {0.0011, 0.1, 2.0}) {

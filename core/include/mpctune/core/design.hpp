@@ -1,4 +1,4 @@
-// The design chain of design.md §1 as two pure functions: inputs -> Ackermann gain, and
+// The design chain of docs/design.md §1 as two pure functions: inputs -> Ackermann gain, and
 // (design, horizons, weights) -> MPC gain with its closed loop. docs/theory.md.
 #pragma once
 
@@ -36,7 +36,7 @@ struct Design {
 Design design(const DesignInputs& inputs);
 
 /// A relative gain residual ||Kx - K||_inf / max(1, ||K||_inf) at or below this is an exact
-/// match (design.md §2, "Weight recovery").
+/// match (docs/design.md §2.7).
 inline constexpr double kExactGainTolerance = 1e-9;
 
 /// The MPC of given horizons and weights, compared with a design.

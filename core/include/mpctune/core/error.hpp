@@ -7,7 +7,7 @@
 
 namespace mpctune {
 
-/// Why a computation was refused. The CLI maps each kind to an exit code (design.md §4).
+/// Why a computation was refused. The CLI maps each kind to an exit code (docs/design.md §3, §4).
 enum class ErrorKind {
   kInvalidInput,  ///< a value out of its range or of the wrong size (exit 2)
   kInfeasible,    ///< a well-formed request no controller can meet, e.g. uncontrollable (exit 3)

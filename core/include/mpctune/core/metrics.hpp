@@ -1,4 +1,4 @@
-// Step-response metrics exactly as design.md §2 "Step metrics" defines them.
+// Step-response metrics exactly as docs/design.md §2.11 defines them.
 #pragma once
 
 #include <optional>

@@ -1,5 +1,5 @@
 // From a transient specification (overshoot, settling time) to discrete closed-loop poles,
-// and small helpers on pole sets. Formulas: design.md §2 "Spec -> poles", docs/theory.md.
+// and small helpers on pole sets. Formulas: docs/design.md §2.4, §2.5, docs/theory.md §4.
 #pragma once
 
 #include <array>

@@ -1,4 +1,4 @@
-// Closed-loop simulation (design.md §2 "Closed-loop simulation", docs/theory.md §10): the
+// Closed-loop simulation (docs/design.md §2.9, §2.10, docs/theory.md §10): the
 // continuous plant integrated with fixed-step RK4, the torque held over each sample, and the
 // controller at the sample rate: the incremental MPC of eq. 12, optionally with the
 // disturbance observer of eq. 18, or a discrete PI baseline.

@@ -1,4 +1,4 @@
-// Weight recovery (eq. 15-17, design.md §2 "Weight recovery", docs/theory.md §9): diagonal
+// Weight recovery (eq. 15-17, docs/design.md §2.8, docs/theory.md §9): diagonal
 // Q and R whose unconstrained MPC gain equals the Ackermann gain, for given horizons.
 // The solvers (Ipopt, NLopt) stay behind this header.
 #pragma once
