@@ -100,3 +100,7 @@ add_test(NAME docs.user_guide_page
 # tests/reference/theory_checks.txt is the output of the script beside it (plain Python 3).
 add_test(NAME docs.theory_checks_output
          COMMAND bash -c "diff -u ${PROJECT_SOURCE_DIR}/tests/reference/theory_checks.txt <(python3 ${PROJECT_SOURCE_DIR}/tests/reference/theory_checks.py)")
+# The repository stands alone: no file refers to one outside it (the design is docs/design.md),
+# and every page and example that README.md and docs/*.md name exists.
+add_test(NAME docs.repository_stands_alone
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/stands_alone.sh ${PROJECT_SOURCE_DIR})
