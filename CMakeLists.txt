@@ -14,22 +14,31 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
-add_subdirectory(core)
-add_subdirectory(tuner)
-add_subdirectory(cli)
-
-# Installed package: the mpctune program with its modules, the reference runtime's sources,
-# and a CMake package config with mpctune_add_gain_header() (docs/header.md).
 include(GNUInstallDirs)
-install(TARGETS mpctune_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS mpctune_ipopt mpctune_plot LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/mpctune)
-install(FILES examples/ecu/mpctune_runtime.h examples/ecu/mpctune_runtime.c
-        DESTINATION ${CMAKE_INSTALL_DATADIR}/mpctune/runtime)
+
+# The layers, each a library that depends only on the ones above it (docs/design.md §1):
+add_subdirectory(core)     # mpctune::core     math, Eigen only
+add_subdirectory(tuner)    # mpctune::tuner    weights Q and R (NLopt; Ipopt in a module)
+add_subdirectory(config)   # mpctune::config   YAML to a typed Config (yaml-cpp)
+add_subdirectory(codegen)  # mpctune::codegen  the gain header from a typed artifact
+add_subdirectory(runtime)  # mpctune::runtime  the C99 controller the ECU runs
+add_subdirectory(study)    # mpctune::study    design, tune, verify, simulate, verdict
+add_subdirectory(plot)     # the plotter module (PLplot)
+add_subdirectory(cli)      # the mpctune program
+
+# Installed package (docs/design.md §6): find_package(mpctune) gives the program, the runtime's
+# sources and mpctune_add_gain_header() to every project, and to C++ projects the libraries.
+install(TARGETS mpctune_cli EXPORT mpctuneProgramTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS mpctune_runtime EXPORT mpctuneProgramTargets)
+install(EXPORT mpctuneProgramTargets NAMESPACE mpctune:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mpctune)
+install(TARGETS mpctune_core mpctune_tuner mpctune_config mpctune_codegen mpctune_study
+        EXPORT mpctuneLibraryTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(EXPORT mpctuneLibraryTargets NAMESPACE mpctune:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mpctune)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/mpctuneConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/mpctuneConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mpctune
-  PATH_VARS CMAKE_INSTALL_BINDIR CMAKE_INSTALL_DATADIR)
-# A host program and C sources: usable by any target architecture (a 32-bit ECU, say).
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mpctune)
+# The program and the C sources serve any target architecture (a 32-bit ECU, say); the C++
+# libraries are for host programs only and are loaded only by projects that enable C++.
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/mpctuneConfigVersion.cmake
                                  COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mpctuneConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/mpctuneConfigVersion.cmake

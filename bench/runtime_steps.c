@@ -1,7 +1,7 @@
 /* Instruction count of one control step of the reference runtime (MPC + observer, float):
  * run N steps; `bench/runtime_callgrind.sh` counts with callgrind for two N and divides the
- * difference. Build: cc -O2 -std=c99 -Iexamples/ecu -Itests/golden bench/runtime_steps.c
- * examples/ecu/mpctune_runtime.c */
+ * difference. Build: cc -O2 -std=c99 -Iruntime -Itests/golden bench/runtime_steps.c
+ * runtime/mpctune_runtime.c */
 #include <stdlib.h>
 
 #include "hdct_1to3_upshift.h"

@@ -5,16 +5,19 @@
 #include <array>
 #include <cstring>
 #include <exception>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 
-#include "config.hpp"
+#include "mpctune/codegen/header.hpp"
+#include "mpctune/config/config.hpp"
 #include "mpctune/core/error.hpp"
+#include "mpctune/core/text.hpp"
+#include "mpctune/study/study.hpp"
 #include "output.hpp"
-#include "pipeline.hpp"
 #include "plot.hpp"
 #include "report.hpp"
-#include "version.hpp"
+#include "mpctune/core/version.hpp"
 
 namespace mpctune::cli {
 namespace {
@@ -45,9 +48,28 @@ std::string read_config_file(const std::string& path) {
   return text;
 }
 
-/// design, tune, verify and sim: the config file, read once, through the pipeline.
+StudyCommand study_command(const std::string& name) {
+  if (name == "design") return StudyCommand::kDesign;
+  if (name == "tune") return StudyCommand::kTune;
+  if (name == "verify") return StudyCommand::kVerify;
+  return StudyCommand::kSim;
+}
+
+/// design, tune, verify and sim: the config file, read once, through the study; an error the
+/// study finds is placed at its key's line.
 void run_config_command(const Options& o, Report& report) {
-  run_pipeline(o.config, read_config_file(o.config), !o.header.empty(), report);
+  report.config_file = o.config;
+  const std::string text = read_config_file(o.config);
+  const LoadedConfig loaded = load_config(o.config, text);
+  try {
+    static_cast<Study&>(report) = run_study(study_command(report.command), loaded.config, !o.header.empty());
+    report.exit_code = exit_code(report.verdict);
+    if (report.artifact) {
+      report.header_text = render_header(*report.artifact, {std::filesystem::path(o.config).filename().string(), text});
+    }
+  } catch (const Error& e) {
+    throw locate(e, loaded.source);
+  }
 }
 
 double option_number(const std::string& text, const char* option) {

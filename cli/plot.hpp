@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "closed_loop.hpp"
+#include "mpctune/study/closed_loop.hpp"
 
 namespace mpctune::cli {
 

@@ -5,7 +5,8 @@
 #include <cmath>
 
 #include "mpctune/core/shift.hpp"
-#include "version.hpp"
+#include "mpctune/core/text.hpp"
+#include "mpctune/core/version.hpp"
 
 namespace mpctune::cli {
 namespace {
@@ -70,6 +71,16 @@ void line(std::string& out, const char* label, const std::string& text) {
 }
 
 }  // namespace
+
+int exit_code(Verdict verdict) {
+  switch (verdict) {
+    case Verdict::kPass: return kSuccess;
+    case Verdict::kInfeasible: return kInfeasible;
+    case Verdict::kSolverFailure: return kSolverFailure;
+    case Verdict::kVerificationFailed: return kVerificationFailed;
+  }
+  return kInternal;
+}
 
 Json to_json(const Report& r) {
   Json j;
@@ -220,7 +231,7 @@ std::string to_text(const Report& r) {
   if (r.config) {
     const Config& c = *r.config;
     if (c.shaft) {
-      line(out, "plant", "shaft, J = " + fmt(c.inertia) + " kg m^2, b = " + fmt(c.damping) +
+      line(out, "plant", "shaft, J = " + readable(c.inertia) + " kg m^2, b = " + readable(c.damping) +
                              " N m s/rad");
     } else {
       line(out, "plant", "model of order " + std::to_string(c.design.plant.order()) +
@@ -229,13 +240,13 @@ std::string to_text(const Report& r) {
                         ", E = " + vector_text(c.design.plant.E));
     }
     if (c.shift) {
-      line(out, "shift", fmt(c.shift->motor_speed_rpm) + " rpm -> " +
-                             fmt(target_speed_rpm(*c.shift)) + " rpm (ratio " +
-                             fmt(c.shift->from_ratio) + " -> " + fmt(c.shift->to_ratio) +
-                             "), step " + fmt(step_rpm(*c.shift)) + " rpm");
+      line(out, "shift", readable(c.shift->motor_speed_rpm) + " rpm -> " +
+                             readable(target_speed_rpm(*c.shift)) + " rpm (ratio " +
+                             readable(c.shift->from_ratio) + " -> " + readable(c.shift->to_ratio) +
+                             "), step " + readable(step_rpm(*c.shift)) + " rpm");
     }
   }
-  if (r.sample_time_s) line(out, "sample time", fmt(*r.sample_time_s) + " s");
+  if (r.sample_time_s) line(out, "sample time", readable(*r.sample_time_s) + " s");
   if (r.design) {
     const DiscretePlant& d = r.design->discrete;
     line(out, "discrete", "Ad = " + matrix_text(d.Ad) + ", Bd = " + vector_text(d.Bd) +
@@ -244,25 +255,25 @@ std::string to_text(const Report& r) {
   if (r.spec) {
     std::string band = r.spec->rule == SettlingRule::kClassic
                            ? "band not used by the classic rule"
-                           : "band " + fmt(r.spec->settling_band) + " of the step";
+                           : "band " + readable(r.spec->settling_band) + " of the step";
     if (r.config && r.config->settling_band_rpm) {
-      band = fmt(*r.config->settling_band_rpm) + " rpm = " + band;
+      band = readable(*r.config->settling_band_rpm) + " rpm = " + band;
     }
-    line(out, "spec", "overshoot " + fmt(r.spec->overshoot) + ", settling time " +
-                          fmt(r.spec->settling_time_s) + " s, " + band + ", rule " +
+    line(out, "spec", "overshoot " + readable(r.spec->overshoot) + ", settling time " +
+                          readable(r.spec->settling_time_s) + " s, " + band + ", rule " +
                           to_string(r.spec->rule));
   }
   if (r.second_order) {
     const SecondOrder& s = *r.second_order;
-    line(out, "", "zeta " + fmt(s.zeta) + ", sigma " + fmt(s.sigma) + " 1/s, omega_n " +
-                      fmt(s.omega_n) + " rad/s, omega_d " + fmt(s.omega_d) + " rad/s");
+    line(out, "", "zeta " + readable(s.zeta) + ", sigma " + readable(s.sigma) + " 1/s, omega_n " +
+                      readable(s.omega_n) + " rad/s, omega_d " + readable(s.omega_d) + " rad/s");
   }
   if (!r.poles.empty()) line(out, "poles", poles_text(r.poles));
   if (r.design) {
     const AckermannResult& a = r.design->ackermann;
-    line(out, "ackermann", "K = " + vector_text(a.K, 9) + ", Ky = " + fmt(a.Ky, 9));
-    line(out, "", "controllability condition " + fmt(a.controllability_condition, 3) +
-                      ", eig(At - Bt K) within " + fmt(a.placement_error, 2) + " of the request");
+    line(out, "ackermann", "K = " + vector_text(a.K, 9) + ", Ky = " + readable(a.Ky, 9));
+    line(out, "", "controllability condition " + readable(a.controllability_condition, 3) +
+                      ", eig(At - Bt K) within " + readable(a.placement_error, 2) + " of the request");
   }
   if (r.tuning) {
     const TunerResult& t = *r.tuning;
@@ -273,7 +284,7 @@ std::string to_text(const Report& r) {
     std::string floor;
     for (int i : t.floor_zero) floor += (floor.empty() ? "" : ", ") + std::string("q") + std::to_string(i + 1);
     if (!floor.empty()) {
-      line(out, "", "below the floor of " + fmt(kWeightFloor, 2) + " times the largest weight, set to zero and solved again: " + floor);
+      line(out, "", "below the floor of " + readable(kWeightFloor, 2) + " times the largest weight, set to zero and solved again: " + floor);
     }
     line(out, "", t.message);
   }
@@ -282,31 +293,31 @@ std::string to_text(const Report& r) {
     line(out, "mpc", "Np = " + std::to_string(m.prediction_horizon) + ", Nc = " +
                          std::to_string(m.control_horizon) + ", Q = diag" + vector_text(m.q) +
                          ", R = diag" + vector_text(m.r));
-    line(out, "", "Kx = " + vector_text(m.gain.Kx, 9) + ", Ky = " + fmt(m.gain.Ky, 9));
+    line(out, "", "Kx = " + vector_text(m.gain.Kx, 9) + ", Ky = " + readable(m.gain.Ky, 9));
     line(out, "", "closed-loop poles " + poles_text(m.closed_loop_poles));
-    line(out, "check", "poles within " + fmt(m.pole_distance, 3) + " of the request (tolerance " +
-                           fmt(r.config ? r.config->pole_tolerance : 0.0, 3) + ")");
-    line(out, "", "gain residual ||Kx - K||_inf = " + fmt(m.gain_residual, 3) +
+    line(out, "check", "poles within " + readable(m.pole_distance, 3) + " of the request (tolerance " +
+                           readable(r.config ? r.config->pole_tolerance : 0.0, 3) + ")");
+    line(out, "", "gain residual ||Kx - K||_inf = " + readable(m.gain_residual, 3) +
                       (m.exact() ? " (an exact match)" : " (not an exact match)"));
   }
   if (r.closed_loop) {
     const ClosedLoopReport& cl = *r.closed_loop;
     if (cl.observer_gain) {
       line(out, "observer", "L = " + vector_text(*cl.observer_gain) + ", |1 - L Ed| = " +
-                                fmt(*cl.observer_contraction, 4) + " (stable below 1, eq. 21)");
+                                readable(*cl.observer_contraction, 4) + " (stable below 1, eq. 21)");
     }
     const std::string speed = cl.units == "rpm" ? " rpm s" : " s";
     const char* label = "simulation";
     for (const ScenarioResult& s : cl.scenarios) {
       const StepMetrics& m = s.metrics;
-      std::string text = s.scenario.name + ": overshoot " + fmt(m.overshoot, 4) + ", settling " +
-                         (m.settling_time_s ? fmt(*m.settling_time_s, 4) + " s" : std::string("never")) +
-                         ", rise " + (m.rise_time_s ? fmt(*m.rise_time_s, 3) + " s" : std::string("never")) +
-                         ", peak " + fmt(m.peak_torque_Nm, 4) + " N m, IAE " + fmt(m.iae, 4) + speed;
-      if (m.sync_time_s) text += ", in sync from " + fmt(*m.sync_time_s, 4) + " s";
-      text += ", ripple " + fmt(m.ripple, 3) + (cl.units == "rpm" ? " rpm" : "");
-      if (s.disturbance_error_bound_Nm) text += ", disturbance-error bound " + fmt(*s.disturbance_error_bound_Nm, 3) + " N m";
-      if (s.trace.diverged_at_s) text += "; DIVERGED at " + fmt(*s.trace.diverged_at_s, 4) + " s";
+      std::string text = s.scenario.name + ": overshoot " + readable(m.overshoot, 4) + ", settling " +
+                         (m.settling_time_s ? readable(*m.settling_time_s, 4) + " s" : std::string("never")) +
+                         ", rise " + (m.rise_time_s ? readable(*m.rise_time_s, 3) + " s" : std::string("never")) +
+                         ", peak " + readable(m.peak_torque_Nm, 4) + " N m, IAE " + readable(m.iae, 4) + speed;
+      if (m.sync_time_s) text += ", in sync from " + readable(*m.sync_time_s, 4) + " s";
+      text += ", ripple " + readable(m.ripple, 3) + (cl.units == "rpm" ? " rpm" : "");
+      if (s.disturbance_error_bound_Nm) text += ", disturbance-error bound " + readable(*s.disturbance_error_bound_Nm, 3) + " N m";
+      if (s.trace.diverged_at_s) text += "; DIVERGED at " + readable(*s.trace.diverged_at_s, 4) + " s";
       line(out, label, text);
       label = "";
     }
@@ -314,10 +325,10 @@ std::string to_text(const Report& r) {
   if (r.float_check) {
     const ScenarioResult& nominal = r.float_check->closed_loop.scenarios.front();
     const ScenarioResult& exact = r.closed_loop->scenarios.front();
-    line(out, "float gains", "poles within " + fmt(r.float_check->pole_distance, 3) +
-                                 " of the request; nominal overshoot " + fmt(nominal.metrics.overshoot, 6) +
-                                 " (double: " + fmt(exact.metrics.overshoot, 6) + "), settling " +
-                                 (nominal.metrics.settling_time_s ? fmt(*nominal.metrics.settling_time_s, 4) + " s"
+    line(out, "float gains", "poles within " + readable(r.float_check->pole_distance, 3) +
+                                 " of the request; nominal overshoot " + readable(nominal.metrics.overshoot, 6) +
+                                 " (double: " + readable(exact.metrics.overshoot, 6) + "), settling " +
+                                 (nominal.metrics.settling_time_s ? readable(*nominal.metrics.settling_time_s, 4) + " s"
                                                                   : std::string("never")));
   }
   out += "\n";
@@ -325,5 +336,20 @@ std::string to_text(const Report& r) {
                                                         "): " + r.failure);
   return out;
 }
+
+std::string to_csv(const ClosedLoopReport& report) {
+  // One header for every plant; without a shift, speed and target are in the output's units.
+  std::string out = "scenario,t_s,speed_rpm,target_rpm,torque_Nm,disturbance_Nm,estimate_Nm\n";
+  for (const ScenarioResult& r : report.scenarios) {
+    const Trace& t = r.trace;
+    for (std::size_t k = 0; k < t.t_s.size(); ++k) {
+      out += r.scenario.name + "," + format_number(t.t_s[k]) + "," + format_number(t.output[k]) + "," +
+             format_number(t.target[k]) + "," + format_number(t.torque_Nm[k]) + "," +
+             format_number(t.disturbance_Nm[k]) + "," + format_number(t.estimate_Nm[k]) + "\n";
+    }
+  }
+  return out;
+}
+
 
 }  // namespace mpctune::cli

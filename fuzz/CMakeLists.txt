@@ -1,6 +1,6 @@
 # The libFuzzer harness (clang only): configure with the fuzz preset (make fuzz, make test).
 add_executable(mpctune_fuzz_config fuzz_config.cpp)
-target_link_libraries(mpctune_fuzz_config PRIVATE mpctune_app)
+target_link_libraries(mpctune_fuzz_config PRIVATE mpctune::study)
 target_link_options(mpctune_fuzz_config PRIVATE -fsanitize=fuzzer)
 
 # The replay of make test: every committed input once (-runs=0), the examples, the bad-config

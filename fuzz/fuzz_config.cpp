@@ -1,16 +1,19 @@
 // libFuzzer harness: the bytes are a config file, run as `mpctune tune CONFIG --header FILE`
-// runs it (cli/pipeline.hpp): loader, design, weight recovery, closed loop, header text.
+// runs it (mpctune::config, mpctune::study, mpctune::codegen): loader, design, weight recovery,
+// closed loop, header text.
 // Invalid input must end in mpctune::Error; any other exception, a sanitizer report, or a
 // header for a run that did not pass is a finding (docs/fuzzing.md).
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
 
-#include "config.hpp"
+#include "mpctune/codegen/header.hpp"
+#include "mpctune/config/config.hpp"
 #include "mpctune/core/error.hpp"
-#include "pipeline.hpp"
+#include "mpctune/study/study.hpp"
 
 namespace {
 
@@ -24,7 +27,7 @@ constexpr double kMaxFuzzSimulatedSamples = 2.0e4;  // duration / T * substeps, 
   std::abort();
 }
 
-bool fast_enough(const mpctune::cli::Config& c) {
+bool fast_enough(const mpctune::Config& c) {
   if (c.prediction_horizon && *c.prediction_horizon > kMaxFuzzHorizon) return false;
   if (c.tuner.max_iterations > 3000) return false;
   const double samples = c.duration_s / c.design.sample_time_s * c.substeps;
@@ -35,29 +38,30 @@ bool fast_enough(const mpctune::cli::Config& c) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
+  std::optional<mpctune::LoadedConfig> loaded;
   try {
-    mpctune::cli::YamlReader reader("fuzz.yaml");
-    const mpctune::cli::Config config = mpctune::cli::parse_config(text, reader);
-    if (!fast_enough(config)) return 0;
+    loaded = mpctune::load_config("fuzz.yaml", text);
+    if (!fast_enough(loaded->config)) return 0;
   } catch (const mpctune::Error& e) {
     if (e.kind() != mpctune::ErrorKind::kInvalidInput) finding("the loader threw an error that is not kInvalidInput");
     return 0;
   }
-  mpctune::cli::Report report;
-  report.command = "tune";
+  mpctune::Study study;
+  std::string header;
   try {
-    mpctune::cli::run_pipeline("fuzz.yaml", text, true, report);
+    study = mpctune::run_study(mpctune::StudyCommand::kTune, loaded->config, true);
+    if (study.artifact) header = mpctune::render_header(*study.artifact, {"fuzz.yaml", text});
   } catch (const mpctune::Error&) {
     return 0;  // invalid input (or a core refusal), reported with its message
   }
   // What reaches an ECU: a header only for a pass, from exact weights, with finite gains.
-  if (!report.header_text.empty()) {
-    if (report.exit_code != 0 || !report.failure.empty()) finding("a header for a run that did not pass");
-    if (!report.tuning || report.tuning->status != mpctune::TunerStatus::kExact) finding("a header without exact weights");
-    if (!report.mpc || !(report.mpc->pole_distance <= report.config->pole_tolerance)) finding("a header whose poles miss");
-    if (!report.mpc->gain.Kx.allFinite() || !std::isfinite(report.mpc->gain.Ky)) finding("a header with a non-finite gain");
+  if (!header.empty()) {
+    if (study.verdict != mpctune::Verdict::kPass || !study.failure.empty()) finding("a header for a run that did not pass");
+    if (!study.tuning || study.tuning->status != mpctune::TunerStatus::kExact) finding("a header without exact weights");
+    if (!study.mpc || !(study.mpc->pole_distance <= study.config->pole_tolerance)) finding("a header whose poles miss");
+    if (!study.mpc->gain.Kx.allFinite() || !std::isfinite(study.mpc->gain.Ky)) finding("a header with a non-finite gain");
   }
-  if (report.exit_code == 0 && !report.failure.empty()) finding("exit 0 with a failure");
-  if (report.exit_code != 0 && report.failure.empty()) finding("a failure exit without a reason");
+  if (study.verdict == mpctune::Verdict::kPass && !study.failure.empty()) finding("a pass with a failure");
+  if (study.verdict != mpctune::Verdict::kPass && study.failure.empty()) finding("a failure without a reason");
   return 0;
 }

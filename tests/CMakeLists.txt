@@ -64,10 +64,9 @@ set_tests_properties(codegen.misra_refuses_a_violation PROPERTIES
 
 # Software in the loop: the reference C runtime against the C++ simulation, float and double.
 foreach(scalar float double)
-  add_executable(mpctune_sil_${scalar} codegen/sil_test.cpp ${PROJECT_SOURCE_DIR}/examples/ecu/mpctune_runtime.c)
-  target_include_directories(mpctune_sil_${scalar} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
-                             ${PROJECT_SOURCE_DIR}/examples/ecu)
-  target_link_libraries(mpctune_sil_${scalar} PRIVATE mpctune::core GTest::gtest_main)
+  add_executable(mpctune_sil_${scalar} codegen/sil_test.cpp)
+  target_include_directories(mpctune_sil_${scalar} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(mpctune_sil_${scalar} PRIVATE mpctune::runtime mpctune::core GTest::gtest_main)
   if(scalar STREQUAL "double")
     target_compile_definitions(mpctune_sil_${scalar} PRIVATE MPCTUNE_RT_DOUBLE)
   endif()

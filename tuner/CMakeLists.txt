@@ -12,14 +12,15 @@ set_target_properties(mpctune_ipopt PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib
   CXX_VISIBILITY_PRESET hidden)
 
-add_library(mpctune_tuner
+# mpctune::tuner: the weights Q and R that reproduce a design's gain.
+add_library(mpctune_tuner STATIC
   src/ipopt_backend.cpp
   src/centre.cpp
   src/nlopt_backend.cpp
   src/tuner.cpp)
 add_library(mpctune::tuner ALIAS mpctune_tuner)
 target_include_directories(mpctune_tuner
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(mpctune_tuner PUBLIC mpctune::core ${CMAKE_DL_LIBS} PRIVATE NLopt::nlopt)
 target_compile_definitions(mpctune_tuner PRIVATE
@@ -27,4 +28,6 @@ target_compile_definitions(mpctune_tuner PRIVATE
   MPCTUNE_MODULE_BUILD_DIR="${CMAKE_BINARY_DIR}/lib"
   MPCTUNE_MODULE_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/mpctune")
 add_dependencies(mpctune_tuner mpctune_ipopt)
-set_target_properties(mpctune_tuner PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(mpctune_tuner PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME tuner)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS mpctune_ipopt LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/mpctune)

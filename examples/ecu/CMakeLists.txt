@@ -8,8 +8,8 @@ find_package(mpctune 0.1 CONFIG REQUIRED)
 set(SHIFT_CONFIG "${CMAKE_CURRENT_SOURCE_DIR}/../hdct_1to3_upshift.yaml" CACHE FILEPATH
     "the mpctune config of the shift")
 
-add_executable(ecu_demo ecu_demo.c ${MPCTUNE_RUNTIME_SOURCES})
-target_include_directories(ecu_demo PRIVATE ${MPCTUNE_RUNTIME_INCLUDE_DIR})
+add_executable(ecu_demo ecu_demo.c)
+target_link_libraries(ecu_demo PRIVATE mpctune::runtime)
 target_compile_options(ecu_demo PRIVATE -std=c99 -Wall -Wextra -Wpedantic -Werror -Wconversion)
 mpctune_add_gain_header(ecu_demo CONFIG "${SHIFT_CONFIG}" OUTPUT gains/hdct_sync_gains.h)
 target_link_libraries(ecu_demo PRIVATE m)

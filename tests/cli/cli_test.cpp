@@ -565,9 +565,9 @@ TEST(Cli, HugeInputsAreRefusedBeforeParsing) {
 }
 
 // The fuzz dictionary (fuzz/config.dict) names every key the config reader accepts: the keys
-// are read from the expect_mapping calls of cli/config.cpp.
+// are read from the expect_mapping calls of config/src/config.cpp.
 TEST(Fuzz, DictionaryHasEveryConfigKey) {
-  const std::string source = slurp(kSource / "cli/config.cpp");
+  const std::string source = slurp(kSource / "config/src/config.cpp");
   const std::string dictionary = slurp(kSource / "fuzz/config.dict");
   int keys = 0;
   for (std::size_t at = source.find("expect_mapping("); at != std::string::npos;

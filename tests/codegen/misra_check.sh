@@ -6,7 +6,7 @@
 # Usage: misra_check.sh HEADER...     (MISRA_KEEP=DIR keeps the generated units in DIR)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-runtime=$(cd "$here/../../examples/ecu" && pwd)
+runtime=$(cd "$here/../../runtime" && pwd)
 dir=${MISRA_KEEP:-$(mktemp -d)}
 [ -n "${MISRA_KEEP:-}" ] || trap 'rm -rf "$dir"' EXIT
 misra() {  # files... ; prints findings, fails on any

@@ -1,12 +1,14 @@
-#include "config.hpp"
+#include "mpctune/config/config.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 
 #include "mpctune/core/error.hpp"
+#include "mpctune/core/text.hpp"
+#include "yaml_reader.hpp"
 
-namespace mpctune::cli {
+namespace mpctune {
 namespace {
 
 using YAML::Node;
@@ -353,8 +355,6 @@ bool is_c_identifier(const std::string& s) {
                      [&](char ch) { return letter(ch) || ch == '_' || (ch >= '0' && ch <= '9'); });
 }
 
-}  // namespace
-
 Config parse_config(const std::string& text, YamlReader& r) {
   const Node root = r.parse(text);
   r.expect_mapping(root, "", {"name", "plant", "spec", "mpc", "tuner", "weights", "verify", "shift",
@@ -376,7 +376,7 @@ Config parse_config(const std::string& text, YamlReader& r) {
     try {
       validate(c.tuner);
     } catch (const Error& e) {
-      throw locate(e, r);
+      throw locate(e, r.source());
     }
   }
   if (YamlReader::has(root, "weights")) read_weights(r, YamlReader::child(root, "weights"), c);
@@ -422,6 +422,18 @@ Config parse_config(const std::string& text, YamlReader& r) {
   return c;
 }
 
+}  // namespace
+
+LoadedConfig load_config(const std::string& file, const std::string& text) {
+  YamlReader reader(file);
+  try {
+    Config config = parse_config(text, reader);
+    return {std::move(config), reader.source()};
+  } catch (const Error& e) {
+    throw locate(e, reader.source());  // core's checks of a value name its key
+  }
+}
+
 std::vector<Scenario> scenarios_to_run(const Config& c) {
   std::vector<Scenario> list = c.scenarios;
   if (list.empty()) {
@@ -448,7 +460,7 @@ std::vector<Scenario> scenarios_to_run(const Config& c) {
   return list;
 }
 
-Error locate(const Error& error, const YamlReader& reader) {
+Error locate(const Error& error, const SourceMap& reader) {
   const std::string message = error.what();
   if (message.rfind(reader.file() + ":", 0) == 0) return error;  // placed by the reader
   const auto colon = message.find(": ");
@@ -456,4 +468,4 @@ Error locate(const Error& error, const YamlReader& reader) {
   return Error(error.kind(), reader.file() + ":" + std::to_string(reader.line_of(field)) + ": " + message);
 }
 
-}  // namespace mpctune::cli
+}  // namespace mpctune

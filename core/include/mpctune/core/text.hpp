@@ -1,4 +1,5 @@
-// Human-readable numbers for reports and messages: `digits` significant digits, locale-free.
+// Text for reports and messages, shared by every layer: readable numbers (`digits` significant
+// digits, locale-free), lists, poles, and quoted user text.
 #pragma once
 
 #include <array>
@@ -11,14 +12,21 @@
 #include "mpctune/core/error.hpp"
 #include "mpctune/core/poles.hpp"
 
-namespace mpctune::cli {
+namespace mpctune {
 
-inline std::string fmt(double value, int digits = 6) { return format_number(value, digits); }
+inline std::string readable(double value, int digits = 6) { return format_number(value, digits); }
+
+/// `text` in single quotes for a message; a text longer than 40 characters is cut to its first
+/// 32 and its length given, so that a huge scalar never turns into a huge message.
+inline std::string quoted(const std::string& text) {
+  if (text.size() <= 40) return "'" + text + "'";
+  return "'" + text.substr(0, 32) + "...' (" + std::to_string(text.size()) + " characters)";
+}
 
 /// "a, b, c" with `digits` significant digits each.
 inline std::string list_text(const Eigen::MatrixXd& v, int digits = 6) {
   std::string out;
-  for (Eigen::Index i = 0; i < v.size(); ++i) out += (i ? ", " : "") + fmt(v.data()[i], digits);
+  for (Eigen::Index i = 0; i < v.size(); ++i) out += (i ? ", " : "") + readable(v.data()[i], digits);
   return out;
 }
 
@@ -31,14 +39,14 @@ inline std::string poles_text(const Poles& unsorted, const char* pair_sign = "±
     const Pole& p = poles[i];
     if (p.imag() < 0.0 && i > 0 && poles[i - 1] == std::conj(p)) continue;  // shown with its pair
     if (!out.empty()) out += ", ";
-    out += fmt(p.real());
+    out += readable(p.real());
     if (p.imag() != 0.0) {
       const bool pair = i + 1 < poles.size() && poles[i + 1] == std::conj(p);
       out += (pair ? " " + std::string(pair_sign) + " " : std::string(p.imag() > 0 ? " + " : " - ")) +
-             fmt(std::abs(p.imag())) + "i";
+             readable(std::abs(p.imag())) + "i";
     }
   }
   return out;
 }
 
-}  // namespace mpctune::cli
+}  // namespace mpctune

@@ -12,11 +12,13 @@
 
 #include <yaml-cpp/yaml.h>
 
-namespace mpctune::cli {
+#include "mpctune/config/config.hpp"
+
+namespace mpctune {
 
 class YamlReader {
  public:
-  explicit YamlReader(std::string file) : file_(std::move(file)) {}
+  explicit YamlReader(std::string file) : source_(std::move(file)) {}
 
   /// Parses exactly one YAML document from `text` (errors: syntax, empty, several documents).
   YAML::Node parse(const std::string& text);
@@ -49,38 +51,27 @@ class YamlReader {
   /// Error at a recorded line of `path` (or its nearest recorded parent) with a full message.
   [[noreturn]] void fail_at(const std::string& path, const std::string& message) const;
 
-  /// 1-based line of a recorded key path, or its nearest recorded parent; 0 if none.
-  int line_of(std::string path) const;
-  const std::string& file() const { return file_; }
+  /// 1-based line of a recorded key path, or its nearest recorded parent.
+  int line_of(const std::string& path) const { return source_.line_of(path); }
+  const std::string& file() const { return source_.file(); }
+  const SourceMap& source() const { return source_; }
 
  private:
   std::string scalar_text(const YAML::Node& node, const std::string& path, const char* what);
   void record(const std::string& path, const YAML::Node& node);
 
-  std::string file_;
-  std::map<std::string, int> lines_;
+  SourceMap source_;
 };
 
-/// Limits checked on the text before yaml-cpp parses it (docs/config.md): the size in bytes,
+/// Limits checked on the text before yaml-cpp parses it (docs/config.md): the size in bytes
+/// (kMaxConfigBytes),
 /// an upper bound on the nesting depth, the number of anchors and aliases, and the number of
 /// keys and list entries.
-inline constexpr std::size_t kMaxConfigBytes = 1 << 20;
 inline constexpr int kMaxNestingDepth = 40;
 inline constexpr int kMaxAnchorsAndAliases = 64;
 inline constexpr int kMaxYamlItems = 20000;
 
-/// What a number field expects, in messages.
-inline constexpr const char* kDecimalExpected = "a finite decimal number such as 0.5 or 1e-3";
-
-/// Strict decimal: [-+]digits[.digits][e[-+]digits] without leading zeros, finite.
-/// On failure returns nullopt and sets *why to a parenthesized reason (or "").
-std::optional<double> parse_decimal(const std::string& text, std::string* why);
-
-/// `text` in single quotes for a message; a text longer than 40 characters is cut to its first
-/// 32 and its length given, so that a huge scalar never turns into a huge message.
-std::string quoted(const std::string& text);
-
 /// How a value reads in a message: the scalar itself, or "a list" / "a mapping" / "nothing".
 std::string describe(const YAML::Node& node);
 
-}  // namespace mpctune::cli
+}  // namespace mpctune

@@ -6,9 +6,9 @@
 #include <limits>
 #include <vector>
 
-#include "closed_loop.hpp"
+#include "mpctune/study/closed_loop.hpp"
 
-namespace mpctune::cli {
+namespace mpctune {
 namespace {
 
 // cmap0: 0 background, 1 axes and labels, then one colour per scenario.
@@ -137,9 +137,9 @@ void draw(const std::string& temp, const char* device, const ClosedLoopReport& r
 }
 
 }  // namespace
-}  // namespace mpctune::cli
+}  // namespace mpctune
 
 extern "C" __attribute__((visibility("default"))) void mpctune_draw_plot(
-    const std::string& temp, const char* device, const mpctune::cli::ClosedLoopReport& report) {
-  mpctune::cli::draw(temp, device, report);
+    const std::string& temp, const char* device, const mpctune::ClosedLoopReport& report) {
+  mpctune::draw(temp, device, report);
 }

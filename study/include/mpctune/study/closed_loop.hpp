@@ -6,12 +6,12 @@
 #include <string>
 #include <vector>
 
-#include "config.hpp"
+#include "mpctune/config/config.hpp"
 #include "mpctune/core/design.hpp"
 #include "mpctune/core/metrics.hpp"
 #include "mpctune/core/simulation.hpp"
 
-namespace mpctune::cli {
+namespace mpctune {
 
 struct ScenarioResult {
   Scenario scenario;
@@ -43,7 +43,4 @@ void validate_closed_loop(const Config& config, const Design& design);
 /// transient spec (when the spec is one). Throws Error for invalid scenario or observer input.
 ClosedLoopReport run_closed_loop(const Config& config, const Design& design, const MpcGain& gain);
 
-/// The long-format CSV of docs/design.md §4.
-std::string to_csv(const ClosedLoopReport& report);
-
-}  // namespace mpctune::cli
+}  // namespace mpctune

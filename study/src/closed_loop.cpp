@@ -1,13 +1,13 @@
-#include "closed_loop.hpp"
+#include "mpctune/study/closed_loop.hpp"
 
 #include <cmath>
 
-#include "format.hpp"
 #include "mpctune/core/error.hpp"
 #include "mpctune/core/shift.hpp"
+#include "mpctune/core/text.hpp"
 #include "mpctune/core/units.hpp"
 
-namespace mpctune::cli {
+namespace mpctune {
 namespace {
 
 
@@ -96,29 +96,15 @@ ClosedLoopReport run_closed_loop(const Config& c, const Design& d, const MpcGain
   }
   const ScenarioResult& nominal = report.scenarios.front();
   if (nominal.trace.diverged_at_s) {
-    report.failure = "the nominal closed loop diverged at t = " + fmt(*nominal.trace.diverged_at_s, 4) + " s";
+    report.failure = "the nominal closed loop diverged at t = " + readable(*nominal.trace.diverged_at_s, 4) + " s";
   } else if (spec && !*nominal.meets_spec) {
     const StepMetrics& m = nominal.metrics;
-    report.failure = "the nominal closed loop misses the spec: overshoot " + fmt(m.overshoot) +
-                     " (allowed " + fmt(spec->overshoot + c.overshoot_tolerance) + "), settling time " +
-                     (m.settling_time_s ? fmt(*m.settling_time_s) + " s" : std::string("never")) +
-                     " (allowed " + fmt(spec->settling_time_s + settling_tolerance) + " s)";
+    report.failure = "the nominal closed loop misses the spec: overshoot " + readable(m.overshoot) +
+                     " (allowed " + readable(spec->overshoot + c.overshoot_tolerance) + "), settling time " +
+                     (m.settling_time_s ? readable(*m.settling_time_s) + " s" : std::string("never")) +
+                     " (allowed " + readable(spec->settling_time_s + settling_tolerance) + " s)";
   }
   return report;
 }
 
-std::string to_csv(const ClosedLoopReport& report) {
-  // One header for every plant; without a shift, speed and target are in the output's units.
-  std::string out = "scenario,t_s,speed_rpm,target_rpm,torque_Nm,disturbance_Nm,estimate_Nm\n";
-  for (const ScenarioResult& r : report.scenarios) {
-    const Trace& t = r.trace;
-    for (std::size_t k = 0; k < t.t_s.size(); ++k) {
-      out += r.scenario.name + "," + format_number(t.t_s[k]) + "," + format_number(t.output[k]) + "," +
-             format_number(t.target[k]) + "," + format_number(t.torque_Nm[k]) + "," +
-             format_number(t.disturbance_Nm[k]) + "," + format_number(t.estimate_Nm[k]) + "\n";
-    }
-  }
-  return out;
-}
-
-}  // namespace mpctune::cli
+}  // namespace mpctune

@@ -11,8 +11,9 @@
 #include <yaml-cpp/eventhandler.h>
 
 #include "mpctune/core/error.hpp"
+#include "mpctune/core/text.hpp"
 
-namespace mpctune::cli {
+namespace mpctune {
 namespace {
 
 int line(const YAML::Node& node) { return node.Mark().line + 1; }
@@ -267,11 +268,6 @@ std::optional<double> parse_decimal(const std::string& text, std::string* why) {
   return value;
 }
 
-std::string quoted(const std::string& text) {
-  if (text.size() <= 40) return "'" + text + "'";
-  return "'" + text.substr(0, 32) + "...' (" + std::to_string(text.size()) + " characters)";
-}
-
 std::string describe(const YAML::Node& node) {
   if (!node.IsDefined()) return "nothing (the key is missing)";
   if (node.IsNull()) return "nothing (null)";
@@ -302,7 +298,7 @@ bool has_document_marker(const std::string& text) {
 }  // namespace
 
 YAML::Node YamlReader::parse(const std::string& text) {
-  check_limits(text, file_);
+  check_limits(text, file());
   YAML::Node root;
   std::optional<YAML::Mark> second;  // where a second document starts, if there is one
   try {
@@ -321,36 +317,36 @@ YAML::Node YamlReader::parse(const std::string& text) {
     }
   } catch (const YAML::Exception& e) {
     throw Error(ErrorKind::kInvalidInput,
-                file_ + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+                file() + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
   }
   if (!root.IsDefined() || root.IsNull()) {
-    throw Error(ErrorKind::kInvalidInput, file_ + ":1: the file holds no configuration; "
+    throw Error(ErrorKind::kInvalidInput, file() + ":1: the file holds no configuration; "
                                           "expected a mapping with name, plant and spec");
   }
   if (second) {
     throw Error(ErrorKind::kInvalidInput,
-                file_ + ":" + std::to_string(second->line + 1) +
+                file() + ":" + std::to_string(second->line + 1) +
                     ": the file holds a second YAML document here; expected exactly one (remove the extra '---')");
   }
   return root;
 }
 
 void YamlReader::record(const std::string& path, const YAML::Node& node) {
-  lines_.emplace(path, line(node));
+  source_.record(path, line(node));
 }
 
 void YamlReader::fail(const YAML::Node& node, const std::string& path, const std::string& value,
                       const std::string& expected) const {
   const int at = node.IsDefined() ? line(node) : line_of(path);
-  throw Error(ErrorKind::kInvalidInput, file_ + ":" + std::to_string(at) + ": " + path +
+  throw Error(ErrorKind::kInvalidInput, file() + ":" + std::to_string(at) + ": " + path +
                                             ": got " + value + "; expected " + expected);
 }
 
 void YamlReader::fail_at(const std::string& path, const std::string& message) const {
-  throw Error(ErrorKind::kInvalidInput, file_ + ":" + std::to_string(line_of(path)) + ": " + message);
+  throw Error(ErrorKind::kInvalidInput, file() + ":" + std::to_string(line_of(path)) + ": " + message);
 }
 
-int YamlReader::line_of(std::string path) const {
+int SourceMap::line_of(std::string path) const {
   while (!path.empty()) {
     const auto it = lines_.find(path);
     if (it != lines_.end()) return it->second;
@@ -359,6 +355,11 @@ int YamlReader::line_of(std::string path) const {
     path.resize(cut);
   }
   return lines_.count("") ? lines_.at("") : 1;
+}
+
+std::optional<int> SourceMap::recorded(const std::string& path) const {
+  const auto it = lines_.find(path);
+  return it == lines_.end() ? std::nullopt : std::optional<int>(it->second);
 }
 
 void YamlReader::expect_mapping(const YAML::Node& node, const std::string& path,
@@ -376,7 +377,7 @@ void YamlReader::expect_mapping(const YAML::Node& node, const std::string& path,
     const std::string name = key.Scalar();
     if (std::find(seen.begin(), seen.end(), name) != seen.end()) {
       fail(key, where + name, "a second " + quoted(name) + " (first at line " +
-                                  std::to_string(lines_.at(where + name)) + ")",
+                                  std::to_string(*source_.recorded(where + name)) + ")",
            "each key once (YAML parsers keep only one of duplicate keys)");
     }
     seen.push_back(name);
@@ -481,4 +482,4 @@ std::vector<double> YamlReader::number_list(const YAML::Node& node, const std::s
   return values;
 }
 
-}  // namespace mpctune::cli
+}  // namespace mpctune

@@ -1,4 +1,4 @@
-#include "header.hpp"
+#include "mpctune/codegen/header.hpp"
 
 #include <array>
 #include <cfloat>
@@ -7,11 +7,11 @@
 #include <cstdint>
 #include <map>
 
-#include "format.hpp"
 #include "mpctune/core/error.hpp"
-#include "version.hpp"
+#include "mpctune/core/text.hpp"
+#include "mpctune/core/version.hpp"
 
-namespace mpctune::cli {
+namespace mpctune {
 namespace {
 
 // The header as it will read; @KEY@ are filled in by render_header.
@@ -141,51 +141,50 @@ void check_header_name(const std::string& name) {
   }
 }
 
-std::string render_header(const HeaderInputs& in) {
-  const Config& c = in.config;
-  std::string config_name = in.config_name;  // a file name may hold anything; a comment may not
+std::string render_header(const GainArtifact& a, const HeaderSource& source) {
+  std::string config_name = source.file_name;  // a file name may hold anything; a comment may not
   for (char& ch : config_name) {
     if (ch == '*' || ch == '\\' || static_cast<unsigned char>(ch) < 0x20 || static_cast<unsigned char>(ch) > 0x7e) ch = '_';
   }
-  const bool f = c.header_float;
-  const std::string P = upper(c.name);
-  const DiscretePlant& d = in.design.discrete;
-  std::string plant = c.shaft ? "shaft, J = " + fmt(c.inertia) + " kg m^2, b = " + fmt(c.damping) + " N m s/rad"
-                              : "model of order " + std::to_string(d.order()) + " (A, B, C, E as in the config)";
+  const bool f = a.float_scalar;
+  const std::string P = upper(a.name);
+  const DiscretePlant& d = a.discrete;
+  std::string plant = a.inertia_kgm2 ? "shaft, J = " + readable(*a.inertia_kgm2) + " kg m^2, b = " + readable(*a.damping_Nms) + " N m s/rad"
+                                     : "model of order " + std::to_string(d.order()) + " (A, B, C, E as in the config)";
   std::string spec = "poles given directly";
-  if (const auto* t = std::get_if<TransientSpec>(&c.design.spec)) {
-    spec = "overshoot " + fmt(t->overshoot) + ", settling " + fmt(t->settling_time_s) + " s within " +
-           fmt(t->settling_band) + " of the step" +
-           (c.settling_band_rpm ? " (" + fmt(*c.settling_band_rpm) + " rpm)" : std::string()) + ", rule " +
-           to_string(t->rule);
+  if (a.spec) {
+    const TransientSpec& t = *a.spec;
+    spec = "overshoot " + readable(t.overshoot) + ", settling " + readable(t.settling_time_s) + " s within " +
+           readable(t.settling_band) + " of the step" +
+           (a.settling_band_rpm ? " (" + readable(*a.settling_band_rpm) + " rpm)" : std::string()) + ", rule " +
+           to_string(t.rule);
   }
   std::string simulated;
   const char* label = " * simulated    ";
-  for (const ScenarioResult& s : in.closed_loop.scenarios) {
-    const StepMetrics& m = s.metrics;
-    simulated += label + s.scenario.name + ": overshoot " + fmt(m.overshoot, 4) + ", settling " +
-                 (m.settling_time_s ? fmt(*m.settling_time_s, 4) + " s" : std::string("never")) +
-                 ", peak torque " + fmt(m.peak_torque_Nm, 4) + " N m\n";
+  for (const SimulatedSummary& m : a.simulated) {
+    simulated += label + m.scenario + ": overshoot " + readable(m.overshoot, 4) + ", settling " +
+                 (m.settling_time_s ? readable(*m.settling_time_s, 4) + " s" : std::string("never")) +
+                 ", peak torque " + readable(m.peak_torque_Nm, 4) + " N m\n";
     label = " *              ";
   }
   std::string observer;
-  if (in.closed_loop.observer_gain) {
+  if (a.observer_gain) {
     observer = "\n/* Disturbance observer (eq. 18): d_k = L x_k - z_k; |1 - L ED| = " +
-               fmt(*in.closed_loop.observer_contraction, 4) + " (eq. 21). */\n#define " + P +
-               "_OBSERVER_GAIN " + initializer(*in.closed_loop.observer_gain, f) + "\n";
+               readable(*a.observer_contraction, 4) + " (eq. 21). */\n#define " + P +
+               "_OBSERVER_GAIN " + initializer(*a.observer_gain, f) + "\n";
   }
   return fill(kTemplate, {
-      {"GUARD", P + "_GAINS_H"}, {"NAME", c.name}, {"VERSION", MPCTUNE_VERSION}, {"CONFIG", config_name},
-      {"FINGERPRINT", fingerprint(in.config_text)}, {"PLANT", plant}, {"T", fmt(d.sample_time_s)},
-      {"SPEC", spec}, {"POLES", poles_text(in.design.requested_poles, "+-")},
-      {"NP", std::to_string(in.mpc.prediction_horizon)}, {"NC", std::to_string(in.mpc.control_horizon)},
-      {"QTEXT", list_text(in.mpc.q)}, {"RTEXT", list_text(in.mpc.r)}, {"RESIDUAL", fmt(in.mpc.gain_residual, 3)},
+      {"GUARD", P + "_GAINS_H"}, {"NAME", a.name}, {"VERSION", MPCTUNE_VERSION}, {"CONFIG", config_name},
+      {"FINGERPRINT", fingerprint(source.text)}, {"PLANT", plant}, {"T", readable(d.sample_time_s)},
+      {"SPEC", spec}, {"POLES", poles_text(a.poles, "+-")},
+      {"NP", std::to_string(a.prediction_horizon)}, {"NC", std::to_string(a.control_horizon)},
+      {"QTEXT", list_text(a.q)}, {"RTEXT", list_text(a.r)}, {"RESIDUAL", readable(a.gain_residual, 3)},
       {"SIMULATED", simulated}, {"SCALAR", f ? "float (9 significant digits)" : "double (17 significant digits)"},
       {"P", P}, {"N", std::to_string(d.order())}, {"NX", std::to_string(d.order() + 1)},
-      {"TLIT", c_literal(d.sample_time_s, f)}, {"KY", c_literal(in.mpc.gain.Ky, f)},
-      {"KX", initializer(in.mpc.gain.Kx, f)}, {"AD", initializer(d.Ad, f)}, {"BD", initializer(d.Bd, f)},
-      {"ED", initializer(d.Ed, f)}, {"CD", initializer(d.Cd, f)}, {"Q", initializer(in.mpc.q, f)},
-      {"R", initializer(in.mpc.r, f)}, {"OBSERVER", observer}});
+      {"TLIT", c_literal(d.sample_time_s, f)}, {"KY", c_literal(a.gain.Ky, f)},
+      {"KX", initializer(a.gain.Kx, f)}, {"AD", initializer(d.Ad, f)}, {"BD", initializer(d.Bd, f)},
+      {"ED", initializer(d.Ed, f)}, {"CD", initializer(d.Cd, f)}, {"Q", initializer(a.q, f)},
+      {"R", initializer(a.r, f)}, {"OBSERVER", observer}});
 }
 
-}  // namespace mpctune::cli
+}  // namespace mpctune

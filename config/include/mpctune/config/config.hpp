@@ -1,8 +1,12 @@
-// The YAML configuration of docs/design.md §5, read and checked (docs/config.md).
+// mpctune::config: the YAML configuration of docs/design.md §5, read and checked into a typed
+// Config (docs/config.md), with the line of every key kept for messages. yaml-cpp stays behind
+// this header.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -11,9 +15,8 @@
 #include "mpctune/core/shift.hpp"
 #include "mpctune/core/simulation.hpp"
 #include "mpctune/tuner/tuner.hpp"
-#include "yaml_reader.hpp"
 
-namespace mpctune::cli {
+namespace mpctune {
 
 struct Config {
   std::string name;            ///< C identifier, at most 31 characters
@@ -46,13 +49,46 @@ struct Config {
 /// always comes first; it decides the verdict.
 std::vector<Scenario> scenarios_to_run(const Config& config);
 
-/// Reads `text` as the config in `file` (the name used in messages). Throws Error of kind
-/// kInvalidInput with "file:line: key: got ...; expected ..." for any problem.
-/// The reader keeps the line of every key so that errors found later (in core) can be placed.
-Config parse_config(const std::string& text, YamlReader& reader);
+/// Where each key of a config file is: the file's name and the 1-based line of every key path
+/// read ("plant.A[1]", "simulation.scenarios.nominal.noise_std", ...).
+class SourceMap {
+ public:
+  explicit SourceMap(std::string file = "") : file_(std::move(file)) {}
+  /// The line of `path`, or of its nearest recorded parent; the first key's line if none.
+  int line_of(std::string path) const;
+  const std::string& file() const { return file_; }
+  void record(const std::string& path, int line) { lines_.emplace(path, line); }
+  /// The line of `path` itself, if it was recorded.
+  std::optional<int> recorded(const std::string& path) const;
+
+ private:
+  std::string file_;
+  std::map<std::string, int> lines_;
+};
+
+struct LoadedConfig {
+  Config config;
+  SourceMap source;
+};
+
+/// Reads `text` as the config in `file` (the name used in messages), the whole file, every
+/// section. Throws Error of kind kInvalidInput with "file:line: key: got ...; expected ..." for
+/// any problem.
+LoadedConfig load_config(const std::string& file, const std::string& text);
 
 /// Prefixes an Error raised by core for this config with "file:line: " (the line of the key
 /// the message names) and returns it.
-Error locate(const Error& error, const YamlReader& reader);
+Error locate(const Error& error, const SourceMap& source);
 
-}  // namespace mpctune::cli
+/// Largest config file read, in bytes (docs/config.md).
+inline constexpr std::size_t kMaxConfigBytes = 1 << 20;
+
+/// What a number field expects, in messages.
+inline constexpr const char* kDecimalExpected = "a finite decimal number such as 0.5 or 1e-3";
+
+/// Strict decimal: [-+]digits[.digits][e[-+]digits] without leading zeros, finite. The rule for
+/// every number mpctune reads, in a config or on the command line. On failure returns nullopt
+/// and sets *why to a parenthesized reason (or "").
+std::optional<double> parse_decimal(const std::string& text, std::string* why);
+
+}  // namespace mpctune

@@ -1,0 +1,71 @@
+// mpctune::codegen: the C gain header of docs/design.md §6 (docs/header.md), rendered from a
+// typed artifact (what the study decided, not the config's YAML) by a template that reads like
+// its output, with literals that read back exactly and no timestamp or absolute path.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "mpctune/core/design.hpp"
+#include "mpctune/core/plant.hpp"
+#include "mpctune/core/poles.hpp"
+
+namespace mpctune {
+
+/// One simulated scenario as the header's banner states it.
+struct SimulatedSummary {
+  std::string scenario;
+  double overshoot = 0.0;
+  std::optional<double> settling_time_s;
+  double peak_torque_Nm = 0.0;
+};
+
+/// Everything a gain header holds, typed.
+struct GainArtifact {
+  std::string name;  ///< the design's name: the symbols' prefix, upper-cased
+  /// The plant: a shaft's inertia [kg m^2] and damping [N m s/rad], or a model (both unset).
+  std::optional<double> inertia_kgm2, damping_Nms;
+  DiscretePlant discrete;
+  std::optional<TransientSpec> spec;        ///< unset when the poles were given directly
+  std::optional<double> settling_band_rpm;  ///< the band as given in rpm, if it was
+  Poles poles;                              ///< the requested closed-loop poles
+  int prediction_horizon = 0;
+  int control_horizon = 0;
+  Eigen::VectorXd q, r;       ///< the weights' diagonals
+  double gain_residual = 0.0; ///< ||Kx - K_ackermann||_inf
+  MpcGain gain;
+  std::optional<Eigen::RowVectorXd> observer_gain;  ///< L, with its contraction |1 - L Ed|
+  std::optional<double> observer_contraction;
+  std::vector<SimulatedSummary> simulated;
+  bool float_scalar = true;  ///< header.scalar: float, else double
+};
+
+/// The config the header came from, for its banner: the file's base name and its bytes (for
+/// the fingerprint).
+struct HeaderSource {
+  std::string file_name;
+  std::string text;
+};
+
+/// Longest config name a header can carry: its longest symbol, NAME_OBSERVER_GAIN (and
+/// NAME_SAMPLE_TIME_S), then stays within the 31 significant characters C89 and MISRA C allow.
+inline constexpr std::size_t kMaxHeaderNameLength = 31 - sizeof("_OBSERVER_GAIN") + 1;
+
+/// Throws Error(kInvalidInput) naming `name` when it is longer than kMaxHeaderNameLength.
+void check_header_name(const std::string& name);
+
+/// FNV-1a 64 of `text` as 16 lower-case hex digits.
+std::string fingerprint(const std::string& text);
+
+/// A C literal of `value`: 9 significant digits and an f suffix for float, 17 digits for
+/// double, always with a decimal point or an exponent. Throws Error(kInvalidInput) naming
+/// header.scalar for NaN, Inf, or a value a float cannot hold.
+std::string c_literal(double value, bool float_scalar);
+
+/// The whole header text.
+std::string render_header(const GainArtifact& artifact, const HeaderSource& source);
+
+}  // namespace mpctune

@@ -1,0 +1,64 @@
+// mpctune::study: the chain behind design, tune, verify and sim (docs/design.md §1) on a typed
+// Config: design -> weights or MPC check -> closed loop -> verdict -> the gain artifact. It reads
+// and writes no file, prints nothing and knows no exit code, so that the program, the fuzz
+// harness (fuzz/) and any other program (examples/study) run the same code.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "mpctune/codegen/header.hpp"
+#include "mpctune/config/config.hpp"
+#include "mpctune/core/design.hpp"
+#include "mpctune/study/closed_loop.hpp"
+#include "mpctune/tuner/tuner.hpp"
+
+namespace mpctune {
+
+enum class StudyCommand {
+  kDesign,  ///< plant, discrete plant, poles and Ackermann gain
+  kTune,    ///< design, weights Q and R that reproduce the gain, closed loop, verdict
+  kVerify,  ///< design, the config's weights, closed loop, verdict
+  kSim,     ///< design, the config's weights (or the Ackermann gain), closed loop, no verdict
+};
+
+/// "design", "tune", "verify", "sim".
+const char* to_string(StudyCommand command);
+
+/// What a study came to. Invalid input is not an outcome: it is an Error.
+enum class Verdict {
+  kPass,
+  kInfeasible,          ///< no controller of this form can meet the request
+  kSolverFailure,       ///< the weights' solver stopped without an answer
+  kVerificationFailed,  ///< the closed loop, the poles or the float check missed
+};
+
+struct Study {
+  std::optional<Config> config;
+  std::optional<TransientSpec> spec;   ///< the transient spec used
+  std::optional<SecondOrder> second_order;
+  Poles poles;                         ///< requested closed-loop poles (all n + 1 with a plant)
+  std::optional<double> sample_time_s;
+  std::optional<Design> design;
+  std::optional<MpcCheck> mpc;         ///< verify: the config's weights; tune: the tuner's
+  std::optional<TunerResult> tuning;   ///< tune only
+  std::optional<ClosedLoopReport> closed_loop;  ///< tune, verify and sim
+  /// With a header of float scalars: the closed loop again with the gains rounded.
+  struct FloatCheck {
+    double pole_distance = 0.0;  ///< of eig(At - Bt float(Kx)) from the requested poles
+    ClosedLoopReport closed_loop;
+  };
+  std::optional<FloatCheck> float_check;
+  /// With `want_header` and a pass: what the gain header holds (codegen renders it).
+  std::optional<GainArtifact> artifact;
+  Verdict verdict = Verdict::kPass;
+  std::string failure;  ///< why the verdict is not a pass (empty on pass)
+};
+
+/// Runs `command` on `config`. Outcomes (infeasible, solver stopped, verification failed) are
+/// the verdict with its reason; `want_header` also checks the header's rules (name, float
+/// gains) and fills the artifact on a pass. Throws Error for invalid input, naming the config
+/// field (locate() in the config layer places it in the file).
+Study run_study(StudyCommand command, const Config& config, bool want_header);
+
+}  // namespace mpctune

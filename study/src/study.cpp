@@ -1,0 +1,134 @@
+// The chain behind design, tune, verify and sim (docs/design.md §1), on a typed config.
+#include "mpctune/study/study.hpp"
+
+#include "mpctune/core/error.hpp"
+#include "mpctune/core/text.hpp"
+
+namespace mpctune {
+namespace {
+
+/// What the header holds: the config's values and the study's results, typed, once.
+GainArtifact make_artifact(const Config& c, const Design& design, const MpcCheck& mpc,
+                           const ClosedLoopReport& closed_loop) {
+  GainArtifact a;
+  a.name = c.name;
+  if (c.shaft) {
+    a.inertia_kgm2 = c.inertia;
+    a.damping_Nms = c.damping;
+  }
+  a.discrete = design.discrete;
+  if (const auto* spec = std::get_if<TransientSpec>(&c.design.spec)) a.spec = *spec;
+  a.settling_band_rpm = c.settling_band_rpm;
+  a.poles = design.requested_poles;
+  a.prediction_horizon = mpc.prediction_horizon;
+  a.control_horizon = mpc.control_horizon;
+  a.q = mpc.q;
+  a.r = mpc.r;
+  a.gain_residual = mpc.gain_residual;
+  a.gain = mpc.gain;
+  a.observer_gain = closed_loop.observer_gain;
+  a.observer_contraction = closed_loop.observer_contraction;
+  for (const ScenarioResult& s : closed_loop.scenarios) {
+    a.simulated.push_back({s.scenario.name, s.metrics.overshoot, s.metrics.settling_time_s, s.metrics.peak_torque_Nm});
+  }
+  a.float_scalar = c.header_float;
+  return a;
+}
+
+}  // namespace
+
+const char* to_string(StudyCommand command) {
+  switch (command) {
+    case StudyCommand::kDesign: return "design";
+    case StudyCommand::kTune: return "tune";
+    case StudyCommand::kVerify: return "verify";
+    case StudyCommand::kSim: return "sim";
+  }
+  return "?";
+}
+
+Study run_study(StudyCommand command, const Config& c, bool want_header) {
+  Study study;
+  study.config = c;
+  if (want_header) check_header_name(c.name);
+  study.sample_time_s = c.design.sample_time_s;
+  if (const auto* spec = std::get_if<TransientSpec>(&c.design.spec)) study.spec = *spec;
+  if (command == StudyCommand::kVerify && !c.weights_q) {
+    throw_invalid("weights", "nothing (the key is missing)",
+                  "weights.Q and weights.R (and mpc:) for verify to check");
+  }
+  if (command == StudyCommand::kSim && c.weights_q && !c.prediction_horizon) {
+    throw_invalid("weights", "weights without mpc:", "mpc.prediction_horizon");
+  }
+  if (command == StudyCommand::kTune && !c.prediction_horizon) {
+    throw_invalid("mpc", "nothing (the key is missing)", "mpc.prediction_horizon (and control_horizon) for tune");
+  }
+  try {
+    study.design = design(c.design);
+  } catch (const Error& e) {
+    if (e.kind() != ErrorKind::kInfeasible) throw;
+    study.verdict = Verdict::kInfeasible;
+    study.failure = e.what();
+    return study;
+  }
+  study.second_order = study.design->second_order;
+  study.poles = study.design->requested_poles;
+  validate_closed_loop(c, *study.design);
+  if (c.prediction_horizon) make_prediction(study.design->model, *c.prediction_horizon, c.control_horizon);
+  // The weights: section is checked by every command (sizes, values), also by tune, which
+  // finds weights of its own.
+  std::optional<MpcCheck> given;
+  if (c.weights_q) {
+    given = check_mpc(*study.design, *c.prediction_horizon, c.control_horizon, *c.weights_q, *c.weights_r);
+  }
+  if (command == StudyCommand::kTune) {
+    study.tuning = tune_weights(*study.design, *c.prediction_horizon, c.control_horizon, c.tuner);
+    study.mpc = study.tuning->check;
+  } else {
+    study.mpc = given;
+  }
+  if (study.tuning && study.tuning->status != TunerStatus::kExact) {
+    study.verdict = study.tuning->status == TunerStatus::kUnreachable ? Verdict::kInfeasible : Verdict::kSolverFailure;
+    study.failure = study.tuning->message;
+    return study;
+  }
+  if (command == StudyCommand::kDesign) return study;
+  const bool judged = command != StudyCommand::kSim;  // sim runs the scenarios alone, no verdict
+  if (judged && study.mpc && !(study.mpc->pole_distance <= c.pole_tolerance)) {
+    study.verdict = Verdict::kVerificationFailed;
+    study.failure = "the MPC's closed-loop poles miss the requested poles by " +
+                    readable(study.mpc->pole_distance, 3) + " (verify.pole_tolerance " +
+                    readable(c.pole_tolerance, 3) + ")";
+  }
+  // The closed loop: the MPC's gain, or for sim without weights the Ackermann gain (which an
+  // exact MPC reproduces).
+  const MpcGain gain = study.mpc ? study.mpc->gain
+                                 : MpcGain{study.design->ackermann.K, study.design->ackermann.Ky};
+  study.closed_loop = run_closed_loop(c, *study.design, gain);
+  if (judged && study.failure.empty() && !study.closed_loop->failure.empty()) {
+    study.verdict = Verdict::kVerificationFailed;
+    study.failure = study.closed_loop->failure;
+  }
+  if (!want_header || !study.failure.empty()) return study;  // a header only when all passed
+  if (c.header_float) {  // the ECU runs float gains: check them, not just the doubles
+    const Eigen::RowVectorXd kx = study.mpc->gain.Kx.cast<float>().cast<double>();
+    const MpcGain rounded{kx, static_cast<double>(static_cast<float>(study.mpc->gain.Ky))};
+    Study::FloatCheck check;
+    check.pole_distance = max_pole_distance(study.design->requested_poles,
+                                            closed_loop_poles(study.design->model, kx));
+    check.closed_loop = run_closed_loop(c, *study.design, rounded);
+    study.float_check = check;
+    if (!(check.pole_distance <= c.pole_tolerance) || !check.closed_loop.failure.empty()) {
+      study.verdict = Verdict::kVerificationFailed;
+      study.failure = "with the gains rounded to float: " +
+                      (check.closed_loop.failure.empty()
+                           ? "the poles move " + readable(check.pole_distance, 3) + " from the request"
+                           : check.closed_loop.failure);
+      return study;
+    }
+  }
+  study.artifact = make_artifact(c, *study.design, *study.mpc, *study.closed_loop);
+  return study;
+}
+
+}  // namespace mpctune
