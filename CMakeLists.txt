@@ -19,8 +19,8 @@ include(GNUInstallDirs)
 # The layers, each a library that depends only on the ones above it (docs/design.md §1):
 add_subdirectory(core)     # mpctune::core     math, Eigen only
 add_subdirectory(tuner)    # mpctune::tuner    weights Q and R (NLopt; Ipopt in a module)
-add_subdirectory(config)   # mpctune::config   YAML to a typed Config (yaml-cpp)
 add_subdirectory(codegen)  # mpctune::codegen  the gain header from a typed artifact
+add_subdirectory(config)   # mpctune::config   YAML to a typed Config (yaml-cpp)
 add_subdirectory(runtime)  # mpctune::runtime  the C99 controller the ECU runs
 add_subdirectory(study)    # mpctune::study    design, tune, verify, simulate, verdict
 add_subdirectory(plot)     # the plotter module (PLplot)

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -37,14 +36,14 @@ struct Options {
 /// limit, zero-filled, cost every run 256 page faults, about 3 ms of system time).
 std::string read_config_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(ErrorKind::kInvalidInput, path + ": cannot open the config file");
+  if (!in) throw Error(ErrorKind::kInvalidInput, "cannot open the config file").at(path, 0);
   std::string text;
   std::array<char, 16384> piece{};
   while (in && text.size() <= kMaxConfigBytes) {
     in.read(piece.data(), static_cast<std::streamsize>(std::min(piece.size(), kMaxConfigBytes + 1 - text.size())));
     text.append(piece.data(), static_cast<std::size_t>(in.gcount()));
   }
-  if (in.bad()) throw Error(ErrorKind::kInvalidInput, path + ": cannot read the config file");
+  if (in.bad()) throw Error(ErrorKind::kInvalidInput, "cannot read the config file").at(path, 0);
   return text;
 }
 
@@ -76,8 +75,7 @@ double option_number(const std::string& text, const char* option) {
   std::string why;
   const auto value = parse_decimal(text, &why);
   if (!value) {
-    throw Error(ErrorKind::kInvalidInput, std::string(option) + ": got " + quoted(text) + why +
-                                              "; expected " + kDecimalExpected);
+    throw Error(ErrorKind::kInvalidInput, option, quoted(text) + why, kDecimalExpected);
   }
   return *value;
 }
@@ -89,14 +87,12 @@ void run_poles_command(const Options& o, Report& report) {
   spec.settling_band = option_number(o.band, "--band");
   const auto rule = settling_rule_from_string(o.rule);
   if (!rule) {
-    throw Error(ErrorKind::kInvalidInput,
-                "--rule: got '" + o.rule + "'; expected envelope, damped_envelope or classic");
+    throw Error(ErrorKind::kInvalidInput, "--rule", "'" + o.rule + "'", "envelope, damped_envelope or classic");
   }
   spec.rule = *rule;
   const double T = option_number(o.sample_time, "--sample-time");
   if (!(T > 0.0)) {
-    throw Error(ErrorKind::kInvalidInput, "--sample-time: got " + o.sample_time +
-                                              "; expected a time > 0 [s]");
+    throw Error(ErrorKind::kInvalidInput, "--sample-time", o.sample_time, "a time > 0 [s]");
   }
   report.spec = spec;
   report.sample_time_s = T;
@@ -106,16 +102,13 @@ void run_poles_command(const Options& o, Report& report) {
     report.poles = {pair[0], pair[1]};
   } catch (const Error& e) {
     // core names the config keys; here they are command-line options.
-    std::string message = e.what();
     for (const auto& [key, option] : {std::pair{"spec.overshoot", "--overshoot"},
                                       {"spec.settling_time_s", "--settling-time"},
                                       {"spec.settling_band", "--band"}, {"spec.settling_rule", "--rule"},
                                       {"plant.sample_time_s", "--sample-time"}}) {
-      if (message.rfind(key, 0) == 0 && message.compare(0, std::strlen(key) + 1, std::string(key) + ":") == 0) {
-        message.replace(0, std::strlen(key), option);
-      }
+      if (e.field() == key) throw e.renamed(option);
     }
-    throw Error(e.kind(), message);
+    throw;
   }
 }
 
@@ -124,14 +117,14 @@ void run_poles_command(const Options& o, Report& report) {
 void check_outputs(const Options& o) {
   const int on_stdout = (o.json == "-") + (o.csv == "-") + (o.header == "-");
   if (on_stdout > 1) {
-    throw Error(ErrorKind::kInvalidInput, "--json, --csv, --header: got more than one of them as - "
-                                          "(standard output); expected at most one");
+    throw Error(ErrorKind::kInvalidInput, "--json, --csv, --header", "more than one of them as - (standard output)",
+                "at most one");
   }
   if (!o.plot.empty()) {
     const auto dot = o.plot.rfind('.');
     const std::string ext = dot == std::string::npos ? "" : o.plot.substr(dot + 1);
     if (ext != "svg" && ext != "png") {
-      throw Error(ErrorKind::kInvalidInput, "--plot: got '" + o.plot + "'; expected a file name ending in .svg or .png");
+      throw Error(ErrorKind::kInvalidInput, "--plot", "'" + o.plot + "'", "a file name ending in .svg or .png");
     }
   }
 }

@@ -6,6 +6,6 @@ add_library(mpctune::config ALIAS mpctune_config)
 target_include_directories(mpctune_config
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(mpctune_config PUBLIC mpctune::tuner PRIVATE yaml-cpp)
+target_link_libraries(mpctune_config PUBLIC mpctune::tuner PRIVATE mpctune::codegen yaml-cpp)
 set_target_properties(mpctune_config PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME config)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

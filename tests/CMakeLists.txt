@@ -19,6 +19,11 @@ target_include_directories(mpctune_tuner_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(mpctune_tuner_tests PRIVATE mpctune::tuner GTest::gtest_main)
 gtest_discover_tests(mpctune_tuner_tests DISCOVERY_TIMEOUT 60)
 
+# The layers as a program uses them: errors as data, placed by field; the study on a typed config.
+add_executable(mpctune_study_tests unit/study_test.cpp)
+target_link_libraries(mpctune_study_tests PRIVATE mpctune::study GTest::gtest_main)
+gtest_discover_tests(mpctune_study_tests DISCOVERY_TIMEOUT 60)
+
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 add_executable(mpctune_cli_tests cli/cli_test.cpp)
 target_link_libraries(mpctune_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)

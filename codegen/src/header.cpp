@@ -137,7 +137,7 @@ void check_header_name(const std::string& name) {
   if (name.size() > kMaxHeaderNameLength) {
     throw_invalid("name", quoted(name) + " (" + std::to_string(name.size()) + " characters) for a header",
                   "at most " + std::to_string(kMaxHeaderNameLength) + " characters, so that " +
-                      upper(name) + "_OBSERVER_GAIN and the other symbols stay within 31");
+                      upper(name) + "_OBSERVER_GAIN and the other symbols stay within " + std::to_string(kMaxIdentifierLength));
   }
 }
 

@@ -1,4 +1,5 @@
 #include "mpctune/config/config.hpp"
+#include "mpctune/codegen/identifier.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -87,9 +88,12 @@ Disturbance read_disturbance(YamlReader& r, const Node& node, const std::string&
   return d;
 }
 
+const std::initializer_list<const char*> kScenarioKeys = {
+    "name", "disturbance", "observer", "observer_gain", "torque_limit_Nm", "inertia_scale",
+    "damping_scale", "noise_std", "noise_seed", "controller"};
+
 Scenario read_scenario(YamlReader& r, const Node& node, const std::string& at) {
-  r.expect_mapping(node, at, {"name", "disturbance", "observer", "observer_gain", "torque_limit_Nm", "inertia_scale",
-                              "damping_scale", "noise_std", "noise_seed", "controller"});
+  r.expect_mapping(node, at, kScenarioKeys);
   Scenario s;
   const Node name = YamlReader::child(node, "name");
   s.name = r.string(name, at + ".name");
@@ -98,13 +102,12 @@ Scenario read_scenario(YamlReader& r, const Node& node, const std::string& at) {
   });
   if (!plain) r.fail(name, at + ".name", quoted(s.name), "letters, digits, _ and - only (it names CSV rows)");
   const std::string p = "simulation.scenarios." + s.name;
-  r.expect_mapping(node, p, {"name", "disturbance", "observer", "observer_gain", "torque_limit_Nm",
-                             "inertia_scale", "damping_scale", "noise_std", "noise_seed", "controller"});
+  r.expect_mapping(node, p, kScenarioKeys);  // again, to record its keys' lines under its name
   if (YamlReader::has(node, "disturbance")) s.disturbance = read_disturbance(r, YamlReader::child(node, "disturbance"), p + ".disturbance");
   if (YamlReader::has(node, "observer")) s.observer = r.boolean(YamlReader::child(node, "observer"), p + ".observer");
   if (YamlReader::has(node, "observer_gain")) {
     if (YamlReader::has(node, "observer") && !s.observer) {
-      r.fail_at(p + ".observer", p + ".observer: got false together with observer_gain; expected "
+      r.fail_at(p + ".observer", "false together with observer_gain",
                 "true, or no observer_gain (a gain means the observer runs)");
     }
     s.observer_gain = read_gain(r, YamlReader::child(node, "observer_gain"), p + ".observer_gain");
@@ -141,7 +144,9 @@ void read_simulation(YamlReader& r, const Node& node, Config& c) {
   if (YamlReader::has(node, "substeps")) {
     const Node n = YamlReader::child(node, "substeps");
     c.substeps = r.integer(n, "simulation.substeps");
-    if (c.substeps < 1 || c.substeps > 10000) r.fail(n, "simulation.substeps", std::to_string(c.substeps), "an integer in [1, 10000]");
+    if (c.substeps < 1 || c.substeps > kMaxSubsteps) {
+      r.fail(n, "simulation.substeps", std::to_string(c.substeps), "an integer in [1, " + std::to_string(kMaxSubsteps) + "]");
+    }
   }
   if (YamlReader::has(node, "scenarios")) {
     const Node list = YamlReader::child(node, "scenarios");
@@ -178,8 +183,7 @@ void read_plant(YamlReader& r, const Node& node, Config& c) {
   const bool model = YamlReader::has(node, "A") || YamlReader::has(node, "B") ||
                      YamlReader::has(node, "C") || YamlReader::has(node, "E");
   if (shaft && model) {
-    r.fail_at("plant", "plant: got both a shaft (inertia, damping) and a model (A, B, C, E); "
-                       "expected one of the two");
+    r.fail_at("plant", "both a shaft (inertia, damping) and a model (A, B, C, E)", "one of the two");
   }
   if (!shaft && !model) {
     r.fail(node, "plant", "neither inertia/damping nor A/B/C",
@@ -245,8 +249,7 @@ void read_spec(YamlReader& r, const Node& node, Config& c) {
     for (const char* other : {"overshoot", "settling_time_s", "settling_band", "settling_band_rpm",
                               "settling_rule", "extra_poles"}) {
       if (YamlReader::has(node, other)) {
-        r.fail_at(std::string("spec.") + other,
-                  std::string("spec.") + other + ": got it together with spec.poles; expected "
+        r.fail_at(std::string("spec.") + other, "it together with spec.poles",
                   "either poles (all of them, given directly) or a transient spec (overshoot, "
                   "settling_time_s, ...), not both");
       }
@@ -258,8 +261,8 @@ void read_spec(YamlReader& r, const Node& node, Config& c) {
   spec.overshoot = r.number(YamlReader::child(node, "overshoot"), "spec.overshoot");
   spec.settling_time_s = r.number(YamlReader::child(node, "settling_time_s"), "spec.settling_time_s");
   if (YamlReader::has(node, "settling_band") && YamlReader::has(node, "settling_band_rpm")) {
-    r.fail_at("spec.settling_band_rpm", "spec.settling_band_rpm: got it together with "
-              "spec.settling_band; expected one of the two (a fraction of the step, or rpm)");
+    r.fail_at("spec.settling_band_rpm", "it together with spec.settling_band",
+              "one of the two (a fraction of the step, or rpm)");
   }
   if (YamlReader::has(node, "settling_band")) {
     spec.settling_band = r.number(YamlReader::child(node, "settling_band"), "spec.settling_band");
@@ -267,9 +270,8 @@ void read_spec(YamlReader& r, const Node& node, Config& c) {
   if (YamlReader::has(node, "settling_band_rpm")) {
     const double band_rpm = r.number(YamlReader::child(node, "settling_band_rpm"), "spec.settling_band_rpm");
     if (!c.shift) {
-      r.fail_at("spec.settling_band_rpm", "spec.settling_band_rpm: got " + format_number(band_rpm) +
-                " rpm without a shift; expected a shift: section (its speed step turns rpm into a "
-                "fraction) or spec.settling_band as a fraction");
+      r.fail_at("spec.settling_band_rpm", format_number(band_rpm) + " rpm without a shift",
+                "a shift: section (its speed step turns rpm into a fraction) or spec.settling_band as a fraction");
     }
     c.settling_band_rpm = band_rpm;
     spec.settling_band = settling_band_from_rpm(band_rpm, step_rpm(*c.shift));
@@ -314,7 +316,7 @@ void read_tuner(YamlReader& r, const Node& node, Config& c) {
 void read_weights(YamlReader& r, const Node& node, Config& c) {
   r.expect_mapping(node, "weights", {"Q", "R"});
   if (!c.prediction_horizon) {
-    r.fail_at("weights", "weights: got weights without an mpc: section; expected "
+    r.fail_at("weights", "weights without an mpc: section",
               "mpc.prediction_horizon (and control_horizon) to size Q and R");
   }
   const std::vector<double> q = r.number_list(YamlReader::child(node, "Q"), "weights.Q");
@@ -328,33 +330,6 @@ void read_weights(YamlReader& r, const Node& node, Config& c) {
   }
 }
 
-/// A C identifier that is safe as a prefix: letters, digits and _, starting with a letter
-/// (a leading _ is reserved in C), and no C or C++ keyword.
-bool is_c_identifier(const std::string& s) {
-  static const char* const kKeywords[] = {
-      // C (C89 to C11)
-      "auto", "break", "case", "char", "const", "continue", "default", "do", "double", "else",
-      "enum", "extern", "float", "for", "goto", "if", "inline", "int", "long", "register",
-      "restrict", "return", "short", "signed", "sizeof", "static", "struct", "switch",
-      "typedef", "union", "unsigned", "void", "volatile", "while",
-      // C++ (to C++20), with the alternative tokens
-      "alignas", "alignof", "and", "and_eq", "asm", "bitand", "bitor", "bool", "catch", "char8_t",
-      "char16_t", "char32_t", "class", "co_await", "co_return", "co_yield", "compl", "concept",
-      "const_cast", "consteval", "constexpr", "constinit", "decltype", "delete", "dynamic_cast",
-      "explicit", "export", "false", "friend", "mutable", "namespace", "new", "noexcept", "not",
-      "not_eq", "nullptr", "operator", "or", "or_eq", "private", "protected", "public",
-      "reinterpret_cast", "requires", "static_assert", "static_cast", "template", "this",
-      "thread_local", "throw", "true", "try", "typeid", "typename", "using", "virtual",
-      "wchar_t", "xor", "xor_eq"};
-  auto letter = [](char ch) { return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z'); };
-  if (s.empty() || !letter(s[0])) return false;
-  for (const char* k : kKeywords) {
-    if (s == k) return false;
-  }
-  return std::all_of(s.begin(), s.end(),
-                     [&](char ch) { return letter(ch) || ch == '_' || (ch >= '0' && ch <= '9'); });
-}
-
 Config parse_config(const std::string& text, YamlReader& r) {
   const Node root = r.parse(text);
   r.expect_mapping(root, "", {"name", "plant", "spec", "mpc", "tuner", "weights", "verify", "shift",
@@ -362,9 +337,9 @@ Config parse_config(const std::string& text, YamlReader& r) {
   Config c;
   const Node name = YamlReader::child(root, "name");
   c.name = r.string(name, "name");
-  if (!is_c_identifier(c.name) || c.name.size() > 31) {
+  if (!is_c_identifier(c.name) || c.name.size() > kMaxIdentifierLength) {
     r.fail(name, "name", quoted(c.name),
-           "a C identifier of at most 31 characters (letters, digits and _, starting with a "
+           "a C identifier of at most " + std::to_string(kMaxIdentifierLength) + " characters (letters, digits and _, starting with a "
            "letter; not a C or C++ keyword)");
   }
   read_plant(r, YamlReader::child(root, "plant"), c);
@@ -397,7 +372,7 @@ Config parse_config(const std::string& text, YamlReader& r) {
   if (YamlReader::has(root, "step")) {
     const Node st = YamlReader::child(root, "step");
     r.expect_mapping(st, "step", {"initial", "target"});
-    if (c.shift) r.fail_at("step", "step: got it together with shift:; expected one of the two (a shift sets the step)");
+    if (c.shift) r.fail_at("step", "it together with shift:", "one of the two (a shift sets the step)");
     c.step_initial = YamlReader::has(st, "initial") ? r.number(YamlReader::child(st, "initial"), "step.initial") : 0.0;
     c.step_target = YamlReader::has(st, "target") ? r.number(YamlReader::child(st, "target"), "step.target") : 1.0;
     if (*c.step_initial == *c.step_target) {
@@ -460,12 +435,9 @@ std::vector<Scenario> scenarios_to_run(const Config& c) {
   return list;
 }
 
-Error locate(const Error& error, const SourceMap& reader) {
-  const std::string message = error.what();
-  if (message.rfind(reader.file() + ":", 0) == 0) return error;  // placed by the reader
-  const auto colon = message.find(": ");
-  const std::string field = message.substr(0, colon);
-  return Error(error.kind(), reader.file() + ":" + std::to_string(reader.line_of(field)) + ": " + message);
+Error locate(const Error& error, const SourceMap& source) {
+  if (!error.file().empty()) return error;  // placed by the reader
+  return error.at(source.file(), source.line_of(error.field()));
 }
 
 }  // namespace mpctune

@@ -90,11 +90,11 @@ bool has_leading_zero(const std::string& text) {
 /// yaml-cpp's own depth guard stays behind it.
 void check_limits(const std::string& text, const std::string& file) {
   if (text.size() > kMaxConfigBytes) {
-    throw Error(ErrorKind::kInvalidInput, file + ": the file is larger than " + std::to_string(kMaxConfigBytes) +
-                                              " bytes; expected a config of a few kilobytes");
+    throw Error(ErrorKind::kInvalidInput, "the file is larger than " + std::to_string(kMaxConfigBytes) +
+                                              " bytes; expected a config of a few kilobytes").at(file, 0);
   }
   const auto fail = [&](int line_number, const std::string& what) {
-    throw Error(ErrorKind::kInvalidInput, file + ":" + std::to_string(line_number) + ": " + what);
+    throw Error(ErrorKind::kInvalidInput, what).at(file, line_number);
   };
   std::vector<std::size_t> indents;  // open block indentations, increasing
   int flow = 0;                      // open [ and {
@@ -316,17 +316,16 @@ YAML::Node YamlReader::parse(const std::string& text) {
       if (starts.marks.size() > 1) second = starts.marks[1];
     }
   } catch (const YAML::Exception& e) {
-    throw Error(ErrorKind::kInvalidInput,
-                file() + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+    throw Error(ErrorKind::kInvalidInput, "YAML syntax error: " + e.msg).at(file(), e.mark.line + 1);
   }
   if (!root.IsDefined() || root.IsNull()) {
-    throw Error(ErrorKind::kInvalidInput, file() + ":1: the file holds no configuration; "
-                                          "expected a mapping with name, plant and spec");
+    throw Error(ErrorKind::kInvalidInput, "the file holds no configuration; expected a mapping with name, plant and spec")
+        .at(file(), 1);
   }
   if (second) {
     throw Error(ErrorKind::kInvalidInput,
-                file() + ":" + std::to_string(second->line + 1) +
-                    ": the file holds a second YAML document here; expected exactly one (remove the extra '---')");
+                "the file holds a second YAML document here; expected exactly one (remove the extra '---')")
+        .at(file(), second->line + 1);
   }
   return root;
 }
@@ -338,12 +337,11 @@ void YamlReader::record(const std::string& path, const YAML::Node& node) {
 void YamlReader::fail(const YAML::Node& node, const std::string& path, const std::string& value,
                       const std::string& expected) const {
   const int at = node.IsDefined() ? line(node) : line_of(path);
-  throw Error(ErrorKind::kInvalidInput, file() + ":" + std::to_string(at) + ": " + path +
-                                            ": got " + value + "; expected " + expected);
+  throw Error(ErrorKind::kInvalidInput, path, value, expected).at(file(), at);
 }
 
-void YamlReader::fail_at(const std::string& path, const std::string& message) const {
-  throw Error(ErrorKind::kInvalidInput, file() + ":" + std::to_string(line_of(path)) + ": " + message);
+void YamlReader::fail_at(const std::string& path, const std::string& value, const std::string& expected) const {
+  throw Error(ErrorKind::kInvalidInput, path, value, expected).at(file(), line_of(path));
 }
 
 int SourceMap::line_of(std::string path) const {

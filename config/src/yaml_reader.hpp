@@ -1,7 +1,7 @@
 // Strict reading of YAML nodes for the config: yaml-cpp 0.7 takes the first of duplicate
 // keys, reads 010 as 8 and yes/on as true, accepts .nan and reports 0-based lines, so every
 // value goes through here (docs/design.md §5; docs/config.md, "Values"). Every error is an
-// mpctune::Error of kind kInvalidInput whose message starts with "file:line: key.path: ".
+// mpctune::Error of kind kInvalidInput about its key path, placed at its file and line.
 #pragma once
 
 #include <initializer_list>
@@ -48,8 +48,8 @@ class YamlReader {
   /// [[noreturn]] error at `node`'s line: "file:line: path: got value; expected expected".
   [[noreturn]] void fail(const YAML::Node& node, const std::string& path, const std::string& value,
                          const std::string& expected) const;
-  /// Error at a recorded line of `path` (or its nearest recorded parent) with a full message.
-  [[noreturn]] void fail_at(const std::string& path, const std::string& message) const;
+  /// The same error at the recorded line of `path` (or of its nearest recorded parent).
+  [[noreturn]] void fail_at(const std::string& path, const std::string& value, const std::string& expected) const;
 
   /// 1-based line of a recorded key path, or its nearest recorded parent.
   int line_of(const std::string& path) const { return source_.line_of(path); }

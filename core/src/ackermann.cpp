@@ -27,7 +27,7 @@ AckermannResult ackermann(const IncrementalModel& model, const Poles& poles) {
   const double smin = sv(m - 1);
   r.controllability_condition = smin > 0.0 ? smax / smin : HUGE_VAL;
   if (!(smax > 0.0) || !(smin > kControllabilityRankTolerance * smax)) {
-    throw_infeasible("the incremental model is not controllable: its controllability matrix "
+    throw_infeasible("", "the incremental model is not controllable: its controllability matrix "
                      "has condition number " + format_number(r.controllability_condition) +
                      " (rank test: sigma_min <= " + format_number(kControllabilityRankTolerance) +
                      " sigma_max), so no gain can place its poles");
@@ -49,7 +49,7 @@ AckermannResult ackermann(const IncrementalModel& model, const Poles& poles) {
   double scale = 1.0;
   for (const Pole& p : poles) scale = std::max(scale, std::abs(p));
   if (!(r.placement_error <= kPlacementTolerance * scale)) {
-    throw_infeasible("Ackermann's gain misses the requested poles by " +
+    throw_infeasible("", "Ackermann's gain misses the requested poles by " +
                      format_number(r.placement_error) + " (allowed " +
                      format_number(kPlacementTolerance * scale) +
                      "); the controllability matrix is too ill-conditioned (condition number " +

@@ -100,7 +100,7 @@ std::array<Pole, 2> dominant_poles(const SecondOrder& so, double sample_time_s) 
   }
   const double angle = so.omega_d * sample_time_s;
   if (!(angle < kPi)) {
-    throw_infeasible("spec.settling_time_s: the spec needs omega_d = " + format_number(so.omega_d) +
+    throw_infeasible("spec.settling_time_s", "the spec needs omega_d = " + format_number(so.omega_d) +
                      " rad/s, and omega_d T = " + format_number(angle) + " is not below pi at T = " +
                      format_number(sample_time_s) + " s, so its poles would alias; expected a "
                      "longer settling time or a shorter sample time");

@@ -96,8 +96,8 @@ void validate(const ClosedLoopSetup& s, const Scenario& sc) {
   require(std::isfinite(s.duration_s) && s.duration_s >= T && s.duration_s / T <= kMaxSimulationSamples,
           "simulation.duration_s", format_number(s.duration_s),
           "a duration from one sample time to " + std::to_string(kMaxSimulationSamples) + " samples [s]");
-  require(s.substeps >= 1 && s.substeps <= 10000, "simulation.substeps", std::to_string(s.substeps),
-          "an integer in [1, 10000]");
+  require(s.substeps >= 1 && s.substeps <= kMaxSubsteps, "simulation.substeps", std::to_string(s.substeps),
+          "an integer in [1, " + std::to_string(kMaxSubsteps) + "]");
   if (sc.torque_limit_Nm) {
     require(std::isfinite(*sc.torque_limit_Nm) && *sc.torque_limit_Nm > 0.0, where + ".torque_limit_Nm",
             format_number(*sc.torque_limit_Nm), "a limit > 0 [N m]");

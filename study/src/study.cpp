@@ -50,9 +50,26 @@ const char* to_string(StudyCommand command) {
 Study run_study(StudyCommand command, const Config& c, bool want_header) {
   Study study;
   study.config = c;
-  if (want_header) check_header_name(c.name);
   study.sample_time_s = c.design.sample_time_s;
   if (const auto* spec = std::get_if<TransientSpec>(&c.design.spec)) study.spec = *spec;
+  // Every check of the file comes first and is the same for every command: the design's, the
+  // scenarios' and observer's (which need the discrete plant), the horizons' and the weights'.
+  // What a command needs of the file comes after, and an infeasible design last.
+  std::optional<Error> infeasible;
+  try {
+    study.design = design(c.design);
+  } catch (const Error& e) {
+    if (e.kind() != ErrorKind::kInfeasible) throw;
+    infeasible = e;
+  }
+  std::optional<MpcCheck> given;
+  if (study.design) {
+    validate_closed_loop(c, *study.design);
+    if (c.prediction_horizon) make_prediction(study.design->model, *c.prediction_horizon, c.control_horizon);
+    if (c.weights_q) {  // checked by every command (sizes, values), also by tune, which finds its own
+      given = check_mpc(*study.design, *c.prediction_horizon, c.control_horizon, *c.weights_q, *c.weights_r);
+    }
+  }
   if (command == StudyCommand::kVerify && !c.weights_q) {
     throw_invalid("weights", "nothing (the key is missing)",
                   "weights.Q and weights.R (and mpc:) for verify to check");
@@ -63,24 +80,14 @@ Study run_study(StudyCommand command, const Config& c, bool want_header) {
   if (command == StudyCommand::kTune && !c.prediction_horizon) {
     throw_invalid("mpc", "nothing (the key is missing)", "mpc.prediction_horizon (and control_horizon) for tune");
   }
-  try {
-    study.design = design(c.design);
-  } catch (const Error& e) {
-    if (e.kind() != ErrorKind::kInfeasible) throw;
+  if (want_header) check_header_name(c.name);
+  if (infeasible) {
     study.verdict = Verdict::kInfeasible;
-    study.failure = e.what();
+    study.failure = infeasible->what();
     return study;
   }
   study.second_order = study.design->second_order;
   study.poles = study.design->requested_poles;
-  validate_closed_loop(c, *study.design);
-  if (c.prediction_horizon) make_prediction(study.design->model, *c.prediction_horizon, c.control_horizon);
-  // The weights: section is checked by every command (sizes, values), also by tune, which
-  // finds weights of its own.
-  std::optional<MpcCheck> given;
-  if (c.weights_q) {
-    given = check_mpc(*study.design, *c.prediction_horizon, c.control_horizon, *c.weights_q, *c.weights_r);
-  }
   if (command == StudyCommand::kTune) {
     study.tuning = tune_weights(*study.design, *c.prediction_horizon, c.control_horizon, c.tuner);
     study.mpc = study.tuning->check;

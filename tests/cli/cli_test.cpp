@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 #include <utility>
 
 #include "run_mpctune.hpp"
@@ -565,14 +566,20 @@ TEST(Cli, HugeInputsAreRefusedBeforeParsing) {
 }
 
 // The fuzz dictionary (fuzz/config.dict) names every key the config reader accepts: the keys
-// are read from the expect_mapping calls of config/src/config.cpp.
+// are read from the lists of config/src/config.cpp's expect_mapping calls (and kScenarioKeys).
 TEST(Fuzz, DictionaryHasEveryConfigKey) {
   const std::string source = slurp(kSource / "config/src/config.cpp");
   const std::string dictionary = slurp(kSource / "fuzz/config.dict");
   int keys = 0;
+  std::vector<std::size_t> lists;
   for (std::size_t at = source.find("expect_mapping("); at != std::string::npos;
        at = source.find("expect_mapping(", at + 1)) {
-    const std::size_t open = source.find('{', at), close = source.find('}', open);
+    const std::size_t open = source.find('{', at);
+    if (open < source.find(';', at)) lists.push_back(open);  // a list in the call itself
+  }
+  lists.push_back(source.find('{', source.find("kScenarioKeys = ")));
+  for (const std::size_t open : lists) {
+    const std::size_t close = source.find('}', open);
     const std::string list = source.substr(open, close - open);
     for (std::size_t q = list.find('"'); q != std::string::npos; q = list.find('"', q + 1)) {
       const std::size_t end = list.find('"', q + 1);

@@ -9,6 +9,7 @@
 
 #include <Eigen/Dense>
 
+#include "mpctune/codegen/identifier.hpp"
 #include "mpctune/core/design.hpp"
 #include "mpctune/core/plant.hpp"
 #include "mpctune/core/poles.hpp"
@@ -52,7 +53,7 @@ struct HeaderSource {
 
 /// Longest config name a header can carry: its longest symbol, NAME_OBSERVER_GAIN (and
 /// NAME_SAMPLE_TIME_S), then stays within the 31 significant characters C89 and MISRA C allow.
-inline constexpr std::size_t kMaxHeaderNameLength = 31 - sizeof("_OBSERVER_GAIN") + 1;
+inline constexpr std::size_t kMaxHeaderNameLength = kMaxIdentifierLength - sizeof("_OBSERVER_GAIN") + 1;
 
 /// Throws Error(kInvalidInput) naming `name` when it is longer than kMaxHeaderNameLength.
 void check_header_name(const std::string& name);

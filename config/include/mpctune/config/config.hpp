@@ -76,8 +76,8 @@ struct LoadedConfig {
 /// any problem.
 LoadedConfig load_config(const std::string& file, const std::string& text);
 
-/// Prefixes an Error raised by core for this config with "file:line: " (the line of the key
-/// the message names) and returns it.
+/// Places an error about a field of this config (one that core or the study raised) at the
+/// line of that field, or of its nearest recorded parent; an error already placed stays.
 Error locate(const Error& error, const SourceMap& source);
 
 /// Largest config file read, in bytes (docs/config.md).

@@ -78,6 +78,8 @@ struct Trace {
 
 /// Most samples one run may have (duration_s / T).
 inline constexpr int kMaxSimulationSamples = 1000000;
+/// Most RK4 steps per sample (ClosedLoopSetup::substeps is in [1, kMaxSubsteps]).
+inline constexpr int kMaxSubsteps = 10000;
 
 /// The checks simulate() makes before running, on their own: every command validates the
 /// scenarios of a config this way, whether or not it simulates.
