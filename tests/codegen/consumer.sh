@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs this build to a temporary prefix, builds examples/ecu against it as a stand-alone
 # CMake project (which generates its header at build time), runs it, then edits the config
-# and checks that the next build regenerates the header.
+# and checks that the next build regenerates the header. Then builds and runs examples/study,
+# a C++ program on the installed libraries.
 # Usage: consumer.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
 build=$(realpath "$1"); source=$(realpath "$2")
@@ -23,3 +24,8 @@ after=$(sed -n 's/^#define HDCT_SYNC_KX //p' "$header")
 [ "$before" != "$after" ] || { echo "the gains did not change with the config"; exit 1; }
 "$work/ecu/ecu_demo"
 echo "consumer built, header regenerated after the config changed: KX $before -> $after"
+# examples/study: a C++ program on the installed libraries (mpctune::study and below).
+cmake -S "$source/examples/study" -B "$work/study" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" > /dev/null
+cmake --build "$work/study" > "$work/build3.log" || { cat "$work/build3.log"; exit 1; }
+"$work/study/study_example" "$source/examples/hdct_1to3_upshift.yaml" | tee "$work/study.out"
+[ "$(grep -c '^overshoot limit .*: pass, Np ' "$work/study.out")" -ge 1 ] || { echo "the study example passed no design"; exit 1; }
