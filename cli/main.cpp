@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
+#include <vector>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +18,7 @@
 #include "output.hpp"
 #include "plot.hpp"
 #include "report.hpp"
+#include "built_with.hpp"
 #include "mpctune/core/version.hpp"
 
 namespace mpctune::cli {
@@ -34,17 +37,26 @@ struct Options {
 /// Reads at most kMaxConfigBytes + 1 bytes: YamlReader::parse refuses a larger file. In
 /// pieces, so that a config of a few kilobytes costs a few kilobytes (a buffer of the whole
 /// limit, zero-filled, cost every run 256 page faults, about 3 ms of system time).
-std::string read_config_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(ErrorKind::kInvalidInput, "cannot open the config file").at(path, 0);
+std::string read_config(std::istream& in, const std::string& shown) {
   std::string text;
   std::array<char, 16384> piece{};
   while (in && text.size() <= kMaxConfigBytes) {
     in.read(piece.data(), static_cast<std::streamsize>(std::min(piece.size(), kMaxConfigBytes + 1 - text.size())));
     text.append(piece.data(), static_cast<std::size_t>(in.gcount()));
   }
-  if (in.bad()) throw Error(ErrorKind::kInvalidInput, "cannot read the config file").at(path, 0);
+  if (in.bad()) throw Error(ErrorKind::kInvalidInput, "cannot read the config file").at(shown, 0);
   return text;
+}
+
+/// The name of the config in messages and in the header's banner: the path, or for "-" (the
+/// config on standard input) "<stdin>".
+std::string config_name(const std::string& path) { return path == "-" ? "<stdin>" : path; }
+
+std::string read_config_file(const std::string& path) {
+  if (path == "-") return read_config(std::cin, config_name(path));
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(ErrorKind::kInvalidInput, "cannot open the config file").at(path, 0);
+  return read_config(in, path);
 }
 
 StudyCommand study_command(const std::string& name) {
@@ -57,14 +69,14 @@ StudyCommand study_command(const std::string& name) {
 /// design, tune, verify and sim: the config file, read once, through the study; an error the
 /// study finds is placed at its key's line.
 void run_config_command(const Options& o, Report& report) {
-  report.config_file = o.config;
+  report.config_file = config_name(o.config);
   const std::string text = read_config_file(o.config);
-  const LoadedConfig loaded = load_config(o.config, text);
+  const LoadedConfig loaded = load_config(report.config_file, text);
   try {
     static_cast<Study&>(report) = run_study(study_command(report.command), loaded.config, !o.header.empty());
     report.exit_code = exit_code(report.verdict);
     if (report.artifact) {
-      report.header_text = render_header(*report.artifact, {std::filesystem::path(o.config).filename().string(), text});
+      report.header_text = render_header(*report.artifact, {std::filesystem::path(report.config_file).filename().string(), text});
     }
   } catch (const Error& e) {
     throw locate(e, loaded.source);
@@ -140,24 +152,37 @@ void emit(const Options& o, const Report& report) {
   if (!report.failure.empty()) std::cerr << "mpctune: fail: " << report.failure << "\n";
 }
 
+/// The footer of --help: what each exit code means (docs/design.md §4).
+constexpr const char* kExitCodeHelp = R"(Exit codes:
+  0  pass: everything asked for was done and every check passed
+  1  internal error (a bug: please report it)
+  2  invalid input: a config value, an option or the command line; nothing is written
+  3  infeasible: no controller of this form meets the request (the reason is printed)
+  4  the weights' solver stopped without an answer
+  5  verification failed: poles, the simulated spec or the float check missed
+  6  an output could not be written; the file is left as it was)";
+
 int run(int argc, char** argv) {
   CLI::App app{"mpctune: from a gear-shift speed requirement to verified MPC gains", "mpctune"};
-  app.set_version_flag("--version", MPCTUNE_VERSION);
+  app.set_version_flag("--version", std::string("mpctune ") + MPCTUNE_VERSION + "\nbuilt with " + MPCTUNE_BUILT_WITH);
   app.require_subcommand(1);
+  app.footer(kExitCodeHelp);
   Options o;
   auto add_common = [&](CLI::App* sub, bool with_config) {
-    if (with_config) sub->add_option("CONFIG", o.config, "YAML configuration")->required();
-    sub->add_option("--json", o.json, "also write the report as JSON to FILE (- for stdout)");
+    if (with_config) {
+      sub->add_option("CONFIG", o.config, "YAML configuration (- for standard input)")->required()->type_name("FILE");
+    }
+    sub->add_option("--json", o.json, "also write the report as JSON to FILE (- for stdout)")->type_name("FILE");
   };
   add_common(app.add_subcommand("design", "plant, discrete plant, poles and Ackermann gain"), true);
   auto add_outputs = [&](CLI::App* sub) {
-    sub->add_option("--csv", o.csv, "write the simulated traces as CSV to FILE (- for stdout)");
-    sub->add_option("--plot", o.plot, "draw the simulated traces to FILE.svg or FILE.png");
+    sub->add_option("--csv", o.csv, "write the simulated traces as CSV to FILE (- for stdout)")->type_name("FILE");
+    sub->add_option("--plot", o.plot, "draw the simulated traces to FILE.svg or FILE.png")->type_name("FILE");
   };
   CLI::App* tune = app.add_subcommand("tune", "design, weights Q and R that reproduce the gain, closed-loop check");
   add_common(tune, true);
   add_outputs(tune);
-  tune->add_option("--header", o.header, "write the C gain header to FILE when everything passed");
+  tune->add_option("--header", o.header, "write the C gain header to FILE when everything passed")->type_name("FILE");
   CLI::App* sim = app.add_subcommand("sim", "closed-loop scenarios with the config's weights (or the Ackermann gain)");
   add_common(sim, true);
   add_outputs(sim);
@@ -165,18 +190,42 @@ int run(int argc, char** argv) {
   add_common(verify, true);
   add_outputs(verify);
   CLI::App* poles = app.add_subcommand("poles", "discrete poles of a transient spec (no config)");
-  poles->add_option("--overshoot", o.overshoot, "maximum overshoot, a fraction in [0, 1)")->required();
-  poles->add_option("--settling-time", o.settling_time, "settling time [s]")->required();
-  poles->add_option("--sample-time", o.sample_time, "sample time [s]")->required();
-  poles->add_option("--band", o.band, "settling band, a fraction of the step (default 0.02)");
-  poles->add_option("--rule", o.rule, "envelope (default), damped_envelope or classic");
+  poles->add_option("--overshoot", o.overshoot, "maximum overshoot, a fraction in [0, 1)")->required()->type_name("FLOAT");
+  poles->add_option("--settling-time", o.settling_time, "settling time [s]")->required()->type_name("FLOAT");
+  poles->add_option("--sample-time", o.sample_time, "sample time [s]")->required()->type_name("FLOAT");
+  poles->add_option("--band", o.band, "settling band, a fraction of the step (default 0.02)")->type_name("FLOAT");
+  poles->add_option("--rule", o.rule, "envelope (default), damped_envelope or classic")->type_name("RULE");
   add_common(poles, false);
+  for (CLI::App* sub : app.get_subcommands({})) sub->footer(kExitCodeHelp);
 
+  // A first word that names no command: say which one was meant (CLI11 would only say that a
+  // command is required).
+  std::vector<std::string> names;
+  for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+  if (argc < 2) {
+    std::cerr << "mpctune: error: a command is required (commands: design, tune, verify, sim, poles; mpctune --help)\n";
+    return kInvalidInput;
+  }
+  if (argv[1][0] != '-') {
+    if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+      const std::optional<std::string> near = closest_name(argv[1], names);
+      std::cerr << "mpctune: error: " << quoted(argv[1]) << " is not a command"
+                << (near ? "; did you mean '" + *near + "'?" : std::string()) << " (commands: design, tune, verify, sim, poles; "
+                << "mpctune --help)\n";
+      return kInvalidInput;
+    }
+  }
   try {
     app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e) == 0 ? kSuccess : kInvalidInput;
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e) == 0 ? kSuccess : kInvalidInput;
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e) == 0 ? kSuccess : kInvalidInput;
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? kSuccess : kInvalidInput;
+    std::cerr << "mpctune: error: " << e.what() << " (mpctune --help)\n";
+    return kInvalidInput;
   }
 
   Report report;

@@ -10,7 +10,8 @@ add_library(mpctune_core STATIC
   src/plant.cpp
   src/poles.cpp
   src/shift.cpp
-  src/simulation.cpp)
+  src/simulation.cpp
+  src/text.cpp)
 add_library(mpctune::core ALIAS mpctune_core)
 target_include_directories(mpctune_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -18,21 +18,6 @@ namespace {
 
 int line(const YAML::Node& node) { return node.Mark().line + 1; }
 
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
 std::string join(const std::vector<std::string>& words) {
   std::string out;
   for (const auto& w : words) out += (out.empty() ? "" : ", ") + w;
@@ -381,18 +366,8 @@ void YamlReader::expect_mapping(const YAML::Node& node, const std::string& path,
     seen.push_back(name);
     if (std::find_if(allowed.begin(), allowed.end(), [&](const char* a) { return name == a; }) ==
         allowed.end()) {
-      std::string hint;
-      std::size_t best = 3;
-      for (const char* a : allowed) {
-        const std::string candidate = a;
-        // A prefix counts as close whatever its length (torque_limit for torque_limit_Nm).
-        const bool prefix = name.size() >= 3 && (candidate.rfind(name, 0) == 0 || name.rfind(candidate, 0) == 0);
-        const std::size_t d = prefix ? 1 : edit_distance(name, candidate);
-        if (d < best) {
-          best = d;
-          hint = std::string(" (did you mean '") + a + "'?)";
-        }
-      }
+      const std::optional<std::string> near = closest_name(name, {allowed.begin(), allowed.end()});
+      const std::string hint = near ? " (did you mean '" + *near + "'?)" : "";
       // A huge key is shown cut, like any value (quoted).
       fail(key, where + (name.size() <= 40 ? name : quoted(name)), "an unknown key" + hint,
            "one of " + join({allowed.begin(), allowed.end()}) + " in " + shown);

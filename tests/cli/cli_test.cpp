@@ -418,6 +418,47 @@ TEST(Cli, UsageErrorsExit2AndHelpExits0) {
   EXPECT_NE(v.out.find("0.1.0"), std::string::npos) << v.out;
 }
 
+// --help names the kinds of its arguments and lists the exit codes; a mistyped command gets a
+// suggestion; --version names the libraries.
+TEST(Cli, HelpVersionAndMistypedCommands) {
+  const RunResult help = mpctune("tune --help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("CONFIG FILE REQUIRED"), std::string::npos) << help.out;
+  EXPECT_NE(help.out.find("--header FILE"), std::string::npos) << help.out;
+  EXPECT_EQ(help.out.find(" TEXT "), std::string::npos) << help.out;
+  for (const char* code : {"  0  pass", "  2  invalid input", "  3  infeasible", "  5  verification failed", "  6  an output"}) {
+    EXPECT_NE(help.out.find(code), std::string::npos) << code << "\n" << help.out;
+  }
+  EXPECT_NE(mpctune("poles --help").out.find("--overshoot FLOAT REQUIRED"), std::string::npos);
+  const RunResult typo = mpctune("tun examples/hdct_1to3_upshift.yaml");
+  EXPECT_EQ(typo.exit_code, 2);
+  EXPECT_EQ(typo.err.rfind("mpctune: error: 'tun' is not a command; did you mean 'tune'?", 0), 0u) << typo.err;
+  const RunResult none = mpctune("");
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_EQ(none.err.rfind("mpctune: error: a command is required", 0), 0u) << none.err;
+  const RunResult option = mpctune("design --bogus examples/hdct_1to3_upshift.yaml");
+  EXPECT_EQ(option.exit_code, 2);
+  EXPECT_EQ(option.err.rfind("mpctune: error: ", 0), 0u) << option.err;
+  const RunResult v = mpctune("--version");
+  for (const char* library : {"mpctune 0.1.0", "Eigen 3.", "NLopt 2.", "Ipopt 3.", "yaml-cpp 0.", "PLplot 5."}) {
+    EXPECT_NE(v.out.find(library), std::string::npos) << library << "\n" << v.out;
+  }
+}
+
+// "-" reads the config from standard input: the same report as from the file, named <stdin>.
+TEST(Cli, ConfigFromStandardInput) {
+  const RunResult file = mpctune("tune examples/hdct_1to3_upshift.yaml --json -");
+  const RunResult in = mpctune("tune - --json - < examples/hdct_1to3_upshift.yaml");
+  ASSERT_EQ(in.exit_code, 0) << in.err;
+  const auto a = nlohmann::json::parse(file.out), b = nlohmann::json::parse(in.out);
+  EXPECT_EQ(b["config"], "<stdin>");
+  EXPECT_EQ(a["mpc"], b["mpc"]);
+  EXPECT_EQ(a["simulation"], b["simulation"]);
+  const RunResult bad = mpctune("design - < tests/bad_configs/35_negative_inertia.yaml");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("mpctune: error: <stdin>:5: plant.inertia: got -0.0192"), std::string::npos) << bad.err;
+}
+
 TEST(Cli, UnwritableJsonExits6) {
   const RunResult r = mpctune("design examples/hdct_1to3_upshift.yaml --json /nonexistent/dir/out.json");
   EXPECT_EQ(r.exit_code, 6) << r.err;

@@ -5,7 +5,9 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -15,6 +17,10 @@
 namespace mpctune {
 
 inline std::string readable(double value, int digits = 6) { return format_number(value, digits); }
+
+/// The name of `candidates` closest to `name`, for a "did you mean": one that `name` begins, or
+/// that begins `name` (at least 3 characters), or fewer than 3 edits away; nullopt if none is.
+std::optional<std::string> closest_name(const std::string& name, const std::vector<std::string>& candidates);
 
 /// `text` in single quotes for a message; a text longer than 40 characters is cut to its first
 /// 32 and its length given, so that a huge scalar never turns into a huge message.
