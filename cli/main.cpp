@@ -30,6 +30,7 @@ struct Options {
   std::string csv;   // tune, verify, sim: the traces
   std::string plot;  // tune, verify, sim: .svg or .png
   std::string header;  // tune: the C gain header
+  std::vector<std::string> set;  // --set KEY=VALUE, in order
   // poles
   std::string overshoot, settling_time, sample_time, band = "0.02", rule = "envelope";
 };
@@ -71,7 +72,9 @@ StudyCommand study_command(const std::string& name) {
 void run_config_command(const Options& o, Report& report) {
   report.config_file = config_name(o.config);
   const std::string text = read_config_file(o.config);
-  const LoadedConfig loaded = load_config(report.config_file, text);
+  std::vector<Override> overrides;
+  for (const std::string& item : o.set) overrides.push_back(parse_override(item));
+  const LoadedConfig loaded = load_config(report.config_file, text, overrides);
   try {
     static_cast<Study&>(report) = run_study(study_command(report.command), loaded.config, !o.header.empty());
     report.exit_code = exit_code(report.verdict);
@@ -173,6 +176,10 @@ int run(int argc, char** argv) {
       sub->add_option("CONFIG", o.config, "YAML configuration (- for standard input)")->required()->type_name("FILE");
     }
     sub->add_option("--json", o.json, "also write the report as JSON to FILE (- for stdout)")->type_name("FILE");
+    if (with_config) {
+      sub->add_option("--set", o.set, "use VALUE for the config key KEY (a path such as spec.overshoot); repeatable")
+          ->type_name("KEY=VALUE")->take_all()->allow_extra_args(false);
+    }
   };
   add_common(app.add_subcommand("design", "plant, discrete plant, poles and Ackermann gain"), true);
   auto add_outputs = [&](CLI::App* sub) {

@@ -330,8 +330,11 @@ void read_weights(YamlReader& r, const Node& node, Config& c) {
   }
 }
 
-Config parse_config(const std::string& text, YamlReader& r) {
-  const Node root = r.parse(text);
+Config parse_config(const std::string& text, const std::vector<Override>& overrides, YamlReader& r) {
+  Node root = r.parse(text);
+  if (root.IsMap()) {
+    for (const Override& o : overrides) r.apply(root, o);
+  }
   r.expect_mapping(root, "", {"name", "plant", "spec", "mpc", "tuner", "weights", "verify", "shift",
                               "observer", "step", "simulation", "header"});
   Config c;
@@ -399,10 +402,10 @@ Config parse_config(const std::string& text, YamlReader& r) {
 
 }  // namespace
 
-LoadedConfig load_config(const std::string& file, const std::string& text) {
+LoadedConfig load_config(const std::string& file, const std::string& text, const std::vector<Override>& overrides) {
   YamlReader reader(file);
   try {
-    Config config = parse_config(text, reader);
+    Config config = parse_config(text, overrides, reader);
     return {std::move(config), reader.source()};
   } catch (const Error& e) {
     throw locate(e, reader.source());  // core's checks of a value name its key
@@ -435,8 +438,17 @@ std::vector<Scenario> scenarios_to_run(const Config& c) {
   return list;
 }
 
+Override parse_override(const std::string& text) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw Error(ErrorKind::kInvalidInput, kOverrideSource, quoted(text), "KEY=VALUE, e.g. spec.overshoot=0.2");
+  }
+  return {text.substr(0, eq), text.substr(eq + 1)};
+}
+
 Error locate(const Error& error, const SourceMap& source) {
   if (!error.file().empty()) return error;  // placed by the reader
+  if (source.overridden(error.field())) return error.at(kOverrideSource, 0);
   return error.at(source.file(), source.line_of(error.field()));
 }
 

@@ -321,8 +321,52 @@ void YamlReader::record(const std::string& path, const YAML::Node& node) {
 
 void YamlReader::fail(const YAML::Node& node, const std::string& path, const std::string& value,
                       const std::string& expected) const {
-  const int at = node.IsDefined() ? line(node) : line_of(path);
-  throw Error(ErrorKind::kInvalidInput, path, value, expected).at(file(), at);
+  const Error e(ErrorKind::kInvalidInput, path, value, expected);
+  if (source_.overridden(path)) throw e.at(kOverrideSource, 0);
+  throw e.at(file(), node.IsDefined() ? line(node) : line_of(path));
+}
+
+void YamlReader::apply(YAML::Node& root, const Override& o) {
+  const auto refuse = [&](const std::string& value, const std::string& expected) {
+    throw Error(ErrorKind::kInvalidInput, o.key, value, expected).at(kOverrideSource, 0);
+  };
+  YAML::Node value;
+  try {
+    check_limits(o.value, kOverrideSource);
+    value = YAML::Load(o.value);
+  } catch (const YAML::Exception& e) {
+    refuse(quoted(o.value) + " (YAML syntax error: " + e.msg + ")", "a YAML value such as 0.2, [0.5, 0.1] or ipopt");
+  }
+  YAML::Node at;
+  at.reset(root);
+  std::string path;
+  for (std::size_t begin = 0; begin <= o.key.size();) {
+    const std::size_t dot = std::min(o.key.find('.', begin), o.key.size());
+    const std::string segment = o.key.substr(begin, dot - begin);
+    const std::size_t bracket = segment.find('[');
+    const std::string name = segment.substr(0, bracket);
+    if (name.empty()) refuse(quoted(o.key), "a key path such as spec.overshoot or plant.A[0][1]");
+    path += (path.empty() ? "" : ".") + name;
+    if (at.IsDefined() && !at.IsNull() && !at.IsMap()) refuse(quoted(o.key), path.substr(0, path.rfind('.')) + " to be a mapping");
+    YAML::Node next = at[name];
+    at.reset(next);
+    for (std::size_t i = bracket; i != std::string::npos && i < segment.size();) {
+      const std::size_t close = segment.find(']', i);
+      const std::string index = close == std::string::npos ? "" : segment.substr(i + 1, close - i - 1);
+      if (!is_whole(index) || index[0] == '-' || index[0] == '+' || !at.IsSequence() ||
+          std::stoul(index) >= at.size()) {
+        refuse(quoted(o.key), "[i] only after a list of the file, with 0 <= i < its length");
+      }
+      path += "[" + index + "]";
+      YAML::Node element = at[std::stoul(index)];
+      at.reset(element);
+      i = close + 1 < segment.size() && segment[close + 1] == '[' ? close + 1 : std::string::npos;
+      if (i == std::string::npos && close + 1 != segment.size()) refuse(quoted(o.key), "a key path such as spec.overshoot or plant.A[0][1]");
+    }
+    begin = dot + 1;
+  }
+  at = value;  // assigns through the reference: the file's value is replaced
+  source_.record_override(o.key);
 }
 
 void YamlReader::fail_at(const std::string& path, const std::string& value, const std::string& expected) const {
@@ -338,6 +382,15 @@ int SourceMap::line_of(std::string path) const {
     path.resize(cut);
   }
   return lines_.count("") ? lines_.at("") : 1;
+}
+
+bool SourceMap::overridden(const std::string& path) const {
+  for (const std::string& key : overrides_) {
+    if (path.rfind(key, 0) == 0 && (path.size() == key.size() || path[key.size()] == '.' || path[key.size()] == '[')) {
+      return true;
+    }
+  }
+  return false;
 }
 
 std::optional<int> SourceMap::recorded(const std::string& path) const {

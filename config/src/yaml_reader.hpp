@@ -22,6 +22,8 @@ class YamlReader {
 
   /// Parses exactly one YAML document from `text` (errors: syntax, empty, several documents).
   YAML::Node parse(const std::string& text);
+  /// Puts `o`'s value at its key in `root` (a mapping), creating the mappings on the way.
+  void apply(YAML::Node& root, const Override& o);
 
   /// `node` must be a mapping whose keys are unique plain strings from `allowed`; an unknown
   /// key gets a did-you-mean. Records the line of every key.

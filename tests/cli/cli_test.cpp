@@ -445,6 +445,43 @@ TEST(Cli, HelpVersionAndMistypedCommands) {
   }
 }
 
+// --set KEY=VALUE gives the same run as a file that holds the value; its mistakes are placed
+// at --set, with the key, and nothing is written.
+TEST(Cli, SetOverridesAConfigKey) {
+  const fs::path dir = scratch_dir();
+  std::string text = slurp(kSource / "examples/hdct_1to3_upshift.yaml");
+  const std::size_t at = text.find("overshoot: 0.15");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 15, "overshoot: 0.2");
+  std::ofstream(dir / "edited.yaml") << text;
+  const RunResult edited = mpctune("tune '" + (dir / "edited.yaml").string() + "' --json -");
+  const RunResult set = mpctune("tune examples/hdct_1to3_upshift.yaml --set spec.overshoot=0.2 --json -");
+  ASSERT_EQ(set.exit_code, 0) << set.err;
+  const auto a = nlohmann::json::parse(edited.out), b = nlohmann::json::parse(set.out);
+  for (const char* key : {"spec", "ackermann", "weights", "mpc", "simulation", "verdict"}) EXPECT_EQ(a[key], b[key]) << key;
+  // A key the file lacks, with the section above it, and an element of a list.
+  const RunResult added = mpctune("design examples/hdct_1to3_upshift.yaml --set tuner.backend=ipopt --json -");
+  EXPECT_EQ(added.exit_code, 0) << added.err;
+  const RunResult element = mpctune("design examples/two_inertia_upshift.yaml --set 'plant.A[0][0]=-0.5' --json -");
+  ASSERT_EQ(element.exit_code, 0) << element.err;
+  EXPECT_EQ(nlohmann::json::parse(element.out)["plant"]["A"][0][0], -0.5);
+  struct Bad { const char* set; const char* message; };
+  for (const Bad& bad : {Bad{"spec.overshot=0.2", "mpctune: error: --set: spec.overshot: got an unknown key (did you mean 'overshoot'?)"},
+                         Bad{"spec.overshoot=abc", "mpctune: error: --set: spec.overshoot: got 'abc'; expected a finite decimal"},
+                         Bad{"plant.inertia=-1", "mpctune: error: --set: plant.inertia: got -1; expected a finite inertia > 0"},
+                         Bad{"observer.gain=9", "mpctune: error: --set: observer.gain: got L E_d = "},
+                         Bad{"'plant.A[5]=1'", "mpctune: error: --set: plant.A[5]: got 'plant.A[5]'; expected [i] only after a list"},
+                         Bad{"name.x=1", "mpctune: error: --set: name.x: got 'name.x'; expected name to be a mapping"},
+                         Bad{"novalue", "mpctune: error: --set: got 'novalue'; expected KEY=VALUE"}}) {
+    fs::remove(dir / "out.json");
+    const RunResult r = mpctune(std::string("tune examples/hdct_1to3_upshift.yaml --json '") + (dir / "out.json").string() +
+                                "' --set " + bad.set);
+    EXPECT_EQ(r.exit_code, 2) << bad.set;
+    EXPECT_EQ(r.err.rfind(bad.message, 0), 0u) << bad.set << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out.json")) << bad.set;
+  }
+}
+
 // "-" reads the config from standard input: the same report as from the file, named <stdin>.
 TEST(Cli, ConfigFromStandardInput) {
   const RunResult file = mpctune("tune examples/hdct_1to3_upshift.yaml --json -");

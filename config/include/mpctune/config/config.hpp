@@ -49,11 +49,24 @@ struct Config {
 /// always comes first; it decides the verdict.
 std::vector<Scenario> scenarios_to_run(const Config& config);
 
+/// A value given on the command line for a key of the config, `--set KEY=VALUE`: the key path
+/// ("spec.overshoot", "plant.A[0][1]", "tuner.backend") and the value as YAML text ("0.2",
+/// "[0.5, 0.1]", "ipopt"). It replaces the file's value, or adds the key (and the sections above
+/// it) where the file has none; the result is read and checked as if the file held it.
+struct Override {
+  std::string key;
+  std::string value;
+};
+
 /// Where each key of a config file is: the file's name and the 1-based line of every key path
-/// read ("plant.A[1]", "simulation.scenarios.nominal.noise_std", ...).
+/// read ("plant.A[1]", "simulation.scenarios.nominal.noise_std", ...), and which keys came
+/// from the command line instead (Override).
 class SourceMap {
  public:
   explicit SourceMap(std::string file = "") : file_(std::move(file)) {}
+  /// True when `path` is an overridden key or lies below one.
+  bool overridden(const std::string& path) const;
+  void record_override(const std::string& key) { overrides_.push_back(key); }
   /// The line of `path`, or of its nearest recorded parent; the first key's line if none.
   int line_of(std::string path) const;
   const std::string& file() const { return file_; }
@@ -64,7 +77,11 @@ class SourceMap {
  private:
   std::string file_;
   std::map<std::string, int> lines_;
+  std::vector<std::string> overrides_;
 };
+
+/// Where an error about an overridden key is placed instead of a file and line.
+inline constexpr const char* kOverrideSource = "--set";
 
 struct LoadedConfig {
   Config config;
@@ -74,10 +91,16 @@ struct LoadedConfig {
 /// Reads `text` as the config in `file` (the name used in messages), the whole file, every
 /// section. Throws Error of kind kInvalidInput with "file:line: key: got ...; expected ..." for
 /// any problem.
-LoadedConfig load_config(const std::string& file, const std::string& text);
+LoadedConfig load_config(const std::string& file, const std::string& text,
+                         const std::vector<Override>& overrides = {});
+
+/// Reads "KEY=VALUE" (the text of a --set option) as an Override; throws Error about `--set`
+/// when there is no '=' or the key is empty.
+Override parse_override(const std::string& text);
 
 /// Places an error about a field of this config (one that core or the study raised) at the
-/// line of that field, or of its nearest recorded parent; an error already placed stays.
+/// line of that field, or of its nearest recorded parent, or at "--set" for an overridden key;
+/// an error already placed stays.
 Error locate(const Error& error, const SourceMap& source);
 
 /// Largest config file read, in bytes (docs/config.md).
