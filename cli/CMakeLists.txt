@@ -2,7 +2,7 @@
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 
-add_executable(mpctune_cli main.cpp output.cpp plot.cpp report.cpp)
+add_executable(mpctune_cli input.cpp main.cpp output.cpp plot.cpp report.cpp sweep.cpp)
 set_target_properties(mpctune_cli PROPERTIES OUTPUT_NAME mpctune EXPORT_NAME mpctune)
 target_link_libraries(mpctune_cli PRIVATE mpctune::study nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_definitions(mpctune_cli PRIVATE

@@ -15,7 +15,9 @@
 #include "mpctune/core/error.hpp"
 #include "mpctune/core/text.hpp"
 #include "mpctune/study/study.hpp"
+#include "input.hpp"
 #include "output.hpp"
+#include "sweep.hpp"
 #include "plot.hpp"
 #include "report.hpp"
 #include "built_with.hpp"
@@ -34,31 +36,6 @@ struct Options {
   // poles
   std::string overshoot, settling_time, sample_time, band = "0.02", rule = "envelope";
 };
-
-/// Reads at most kMaxConfigBytes + 1 bytes: YamlReader::parse refuses a larger file. In
-/// pieces, so that a config of a few kilobytes costs a few kilobytes (a buffer of the whole
-/// limit, zero-filled, cost every run 256 page faults, about 3 ms of system time).
-std::string read_config(std::istream& in, const std::string& shown) {
-  std::string text;
-  std::array<char, 16384> piece{};
-  while (in && text.size() <= kMaxConfigBytes) {
-    in.read(piece.data(), static_cast<std::streamsize>(std::min(piece.size(), kMaxConfigBytes + 1 - text.size())));
-    text.append(piece.data(), static_cast<std::size_t>(in.gcount()));
-  }
-  if (in.bad()) throw Error(ErrorKind::kInvalidInput, "cannot read the config file").at(shown, 0);
-  return text;
-}
-
-/// The name of the config in messages and in the header's banner: the path, or for "-" (the
-/// config on standard input) "<stdin>".
-std::string config_name(const std::string& path) { return path == "-" ? "<stdin>" : path; }
-
-std::string read_config_file(const std::string& path) {
-  if (path == "-") return read_config(std::cin, config_name(path));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(ErrorKind::kInvalidInput, "cannot open the config file").at(path, 0);
-  return read_config(in, path);
-}
 
 StudyCommand study_command(const std::string& name) {
   if (name == "design") return StudyCommand::kDesign;
@@ -203,6 +180,16 @@ int run(int argc, char** argv) {
   poles->add_option("--band", o.band, "settling band, a fraction of the step (default 0.02)")->type_name("FLOAT");
   poles->add_option("--rule", o.rule, "envelope (default), damped_envelope or classic")->type_name("RULE");
   add_common(poles, false);
+  SweepOptions sweep_options;
+  CLI::App* sweep = app.add_subcommand("sweep", "tune at every point of a grid over config keys; one row per point");
+  sweep->add_option("CONFIG", sweep_options.config, "YAML configuration (- for standard input)")->required()->type_name("FILE");
+  sweep->add_option("--set", sweep_options.set,
+                    "sweep KEY over COUNT values from START to STOP (KEY=START:STOP:COUNT), or set it (KEY=VALUE); repeatable")
+      ->type_name("KEY=RANGE|VALUE")->take_all()->allow_extra_args(false)->required();
+  sweep->add_option("--jobs", sweep_options.jobs, "threads to run the points on (default: every core)")->type_name("INT");
+  sweep->add_option("--csv", sweep_options.csv, "write the rows as CSV to FILE (- for stdout; the default)")->type_name("FILE");
+  sweep->add_option("--json", sweep_options.json, "write the rows as JSON to FILE (- for stdout)")->type_name("FILE");
+  sweep->add_flag("--quiet", sweep_options.quiet, "no progress line on a terminal");
   for (CLI::App* sub : app.get_subcommands({})) sub->footer(kExitCodeHelp);
 
   // A first word that names no command: say which one was meant (CLI11 would only say that a
@@ -210,14 +197,14 @@ int run(int argc, char** argv) {
   std::vector<std::string> names;
   for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
   if (argc < 2) {
-    std::cerr << "mpctune: error: a command is required (commands: design, tune, verify, sim, poles; mpctune --help)\n";
+    std::cerr << "mpctune: error: a command is required (commands: design, tune, verify, sim, poles, sweep; mpctune --help)\n";
     return kInvalidInput;
   }
   if (argv[1][0] != '-') {
     if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
       const std::optional<std::string> near = closest_name(argv[1], names);
       std::cerr << "mpctune: error: " << quoted(argv[1]) << " is not a command"
-                << (near ? "; did you mean '" + *near + "'?" : std::string()) << " (commands: design, tune, verify, sim, poles; "
+                << (near ? "; did you mean '" + *near + "'?" : std::string()) << " (commands: design, tune, verify, sim, poles, sweep; "
                 << "mpctune --help)\n";
       return kInvalidInput;
     }
@@ -239,6 +226,12 @@ int run(int argc, char** argv) {
   report.command = app.get_subcommands().front()->get_name();
   try {
     check_outputs(o);
+    if (report.command == "sweep") {
+      if (sweep_options.csv == "-" && sweep_options.json == "-") {
+        throw Error(ErrorKind::kInvalidInput, "--json, --csv", "both as - (standard output)", "at most one");
+      }
+      return run_sweep_command(sweep_options);
+    }
     if (report.command == "poles") {
       run_poles_command(o, report);
     } else {

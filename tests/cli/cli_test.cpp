@@ -1,6 +1,8 @@
 // The mpctune executable as a user runs it: exit codes (docs/design.md §4), reports, JSON and the
 // corpus of bad configs in tests/bad_configs/ (each file's first line says what it expects).
 #include <gtest/gtest.h>
+
+#include <charconv>
 #include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
@@ -31,6 +33,13 @@ fs::path scratch_dir() {
                        ("mpctune_cli_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   return dir;
+}
+
+/// The shortest text that reads back to `v` (as a config reads it).
+std::string format_double(double v) {
+  char buffer[32];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return std::string(buffer, r.ptr);
 }
 
 /// Runs mpctune with `args` (a shell-quoted string) from the source folder, with `env`
@@ -480,6 +489,52 @@ TEST(Cli, SetOverridesAConfigKey) {
     EXPECT_EQ(r.err.rfind(bad.message, 0), 0u) << bad.set << "\n" << r.err;
     EXPECT_FALSE(fs::exists(dir / "out.json")) << bad.set;
   }
+}
+
+// A sweep's rows equal single runs of the same points, on any number of jobs; a point whose
+// config is invalid is a row (exit 2 and its reason), and the sweep still exits 0.
+TEST(Cli, SweepRowsEqualSingleRuns) {
+  const fs::path dir = scratch_dir();
+  const std::string sweep = "sweep examples/hdct_1to3_upshift.yaml --set spec.overshoot=0.1:1:3 --set spec.settling_time_s=0.3:0.5:3 --quiet";
+  const RunResult one = mpctune(sweep + " --jobs 1 --csv '" + (dir / "one.csv").string() + "' --json '" + (dir / "one.json").string() + "'");
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_EQ(one.out, "sweep of examples/hdct_1to3_upshift.yaml: 9 points, " +
+                         std::to_string(nlohmann::json::parse(slurp(dir / "one.json"))["passed"].get<int>()) + " pass, " +
+                         std::to_string(9 - nlohmann::json::parse(slurp(dir / "one.json"))["passed"].get<int>()) + " fail\n");
+  const RunResult two = mpctune(sweep + " --jobs 2");
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  EXPECT_EQ(two.out, slurp(dir / "one.csv"));  // without --csv and --json the rows go to stdout
+  const auto rows = nlohmann::json::parse(slurp(dir / "one.json"))["rows"];
+  ASSERT_EQ(rows.size(), 9u);
+  int invalid = 0;
+  for (const auto& row : rows) {
+    const std::string overshoot = format_double(row["spec.overshoot"].get<double>());
+    const std::string settling = format_double(row["spec.settling_time_s"].get<double>());
+    const RunResult single = mpctune("tune examples/hdct_1to3_upshift.yaml --set spec.overshoot=" + overshoot +
+                                     " --set spec.settling_time_s=" + settling + " --json -");
+    EXPECT_EQ(row["exit_code"].get<int>(), single.exit_code) << overshoot << " " << settling;
+    if (single.exit_code == 2) {
+      ++invalid;
+      EXPECT_NE(single.err.find(row["reason"].get<std::string>()), std::string::npos) << single.err;
+      continue;
+    }
+    const auto j = nlohmann::json::parse(single.out);
+    EXPECT_EQ(row["verdict"], j["verdict"]);
+    EXPECT_EQ(row["prediction_horizon"], j["mpc"]["prediction_horizon"]);
+    if (!j["simulation"].is_null()) {
+      EXPECT_EQ(row["overshoot"], j["simulation"]["scenarios"][0]["overshoot"]);
+      EXPECT_EQ(row["settling_time_s"], j["simulation"]["scenarios"][0]["settling_time_s"]);
+      EXPECT_EQ(row["peak_torque_Nm"], j["simulation"]["scenarios"][0]["peak_torque_Nm"]);
+    }
+    EXPECT_EQ(row["reason"].is_null() ? std::string() : row["reason"].get<std::string>(),
+              j["failure"].is_null() ? std::string() : j["failure"].get<std::string>());
+  }
+  EXPECT_EQ(invalid, 3);  // overshoot 1 is outside [0, 1)
+  // A range that is not one, or a key that does not exist: exit 2 before any point runs.
+  EXPECT_EQ(mpctune("sweep examples/hdct_1to3_upshift.yaml --set spec.overshoot=0.1:0.2:0").exit_code, 2);
+  const RunResult unknown = mpctune("sweep examples/hdct_1to3_upshift.yaml --set spec.overshot=0.1:0.2:2");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_EQ(unknown.err.rfind("mpctune: error: --set: spec.overshot: got an unknown key", 0), 0u) << unknown.err;
 }
 
 // "-" reads the config from standard input: the same report as from the file, named <stdin>.

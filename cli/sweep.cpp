@@ -1,0 +1,171 @@
+#include "sweep.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "mpctune/core/error.hpp"
+#include "mpctune/core/version.hpp"
+#include "mpctune/study/sweep.hpp"
+#include "input.hpp"
+#include "output.hpp"
+#include "report.hpp"
+
+namespace mpctune::cli {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+/// A stream written as it goes: standard output, or a staged file committed at the end (so a
+/// failure leaves the old file as it was).
+class Sink {
+ public:
+  explicit Sink(const std::string& path, const char* suffix) {
+    if (path == "-") {
+      out_ = &std::cout;
+      return;
+    }
+    staged_ = std::make_unique<StagedOutput>(path, suffix);
+    file_.open(staged_->temp_path(), std::ios::binary | std::ios::trunc);
+    out_ = &file_;
+    path_ = path;
+  }
+  std::ostream& out() { return *out_; }
+  void commit() {
+    out_->flush();
+    if (!*out_) throw WriteError("cannot write " + (path_.empty() ? std::string("standard output") : path_));
+    if (staged_) {
+      file_.close();
+      staged_->commit();
+    }
+  }
+
+ private:
+  std::unique_ptr<StagedOutput> staged_;
+  std::ofstream file_;
+  std::ostream* out_ = nullptr;
+  std::string path_;
+};
+
+int row_exit_code(const SweepRow& row) {
+  if (row.verdict) return exit_code(*row.verdict);
+  if (row.error) return row.error->kind() == ErrorKind::kInfeasible ? kInfeasible : kInvalidInput;
+  return kInternal;
+}
+
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c == '\n' ? ' ' : c);
+  return out + "\"";
+}
+
+template <typename T>
+std::string csv_optional(const std::optional<T>& v) {
+  if (!v) return "";
+  if constexpr (std::is_same_v<T, int>) {
+    return std::to_string(*v);
+  } else {
+    return format_number(*v);
+  }
+}
+
+template <typename T>
+Json json_optional(const std::optional<T>& v) {
+  return v ? Json(*v) : Json(nullptr);
+}
+
+}  // namespace
+
+int run_sweep_command(const SweepOptions& o) {
+  std::vector<Override> fixed;
+  std::vector<SweepAxis> axes;
+  for (const std::string& item : o.set) {
+    const Override set = parse_override(item);
+    // A range is two numbers and a count between colons; anything else is one value.
+    if (std::count(set.value.begin(), set.value.end(), ':') == 2 && set.value.find_first_of(" {}[]") == std::string::npos) {
+      axes.push_back(parse_sweep_axis(set.key, set.value));
+    } else {
+      fixed.push_back(set);
+    }
+  }
+  const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const std::string name = config_name(o.config);
+  const std::string text = read_config_file(o.config);
+
+  std::optional<Sink> csv, json;
+  const bool rows_to_stdout = o.csv.empty() && o.json.empty();
+  if (!o.csv.empty() || rows_to_stdout) csv.emplace(rows_to_stdout ? "-" : o.csv, ".csv");
+  if (!o.json.empty()) json.emplace(o.json, ".json");
+  const bool progress = !o.quiet && ::isatty(STDERR_FILENO) == 1;
+  std::size_t points = 1;
+  for (const SweepAxis& a : axes) points *= static_cast<std::size_t>(a.count);
+
+  bool first = true;
+  std::size_t passed = 0, rows = 0;
+  auto last_progress = std::chrono::steady_clock::now();
+  run_sweep(name, text, fixed, axes, jobs, [&](const SweepRow& row) {
+    if (first) {  // the headers, once the sweep is known to run
+      if (csv) {
+        for (const SweepAxis& a : axes) csv->out() << csv_field(a.key) << ",";
+        csv->out() << "verdict,exit_code,prediction_horizon,min_prediction_horizon,overshoot,settling_time_s,peak_torque_Nm,reason\n";
+      }
+      if (json) {
+        Json keys = Json::array();
+        for (const SweepAxis& a : axes) keys.push_back(a.key);
+        json->out() << "{\n  \"tool\": " << Json({{"name", "mpctune"}, {"version", MPCTUNE_VERSION}}).dump()
+                    << ",\n  \"command\": \"sweep\",\n  \"config\": " << Json(name).dump() << ",\n  \"keys\": " << keys.dump()
+                    << ",\n  \"rows\": [";
+      }
+      first = false;
+    }
+    const int code = row_exit_code(row);
+    const char* verdict = code == kSuccess ? "pass" : "fail";
+    passed += code == kSuccess;
+    ++rows;
+    if (csv) {
+      for (const std::string& v : row.values) csv->out() << csv_field(v) << ",";
+      csv->out() << verdict << "," << code << "," << csv_optional(row.prediction_horizon) << ","
+                 << csv_optional(row.min_prediction_horizon) << "," << csv_optional(row.overshoot) << ","
+                 << csv_optional(row.settling_time_s) << "," << csv_optional(row.peak_torque_Nm) << ","
+                 << csv_field(row.reason) << "\n";
+    }
+    if (json) {
+      Json j;
+      for (std::size_t a = 0; a < axes.size(); ++a) j[axes[a].key] = std::stod(row.values[a]);
+      j["verdict"] = verdict;
+      j["exit_code"] = code;
+      j["prediction_horizon"] = json_optional(row.prediction_horizon);
+      j["min_prediction_horizon"] = json_optional(row.min_prediction_horizon);
+      j["overshoot"] = json_optional(row.overshoot);
+      j["settling_time_s"] = json_optional(row.settling_time_s);
+      j["peak_torque_Nm"] = json_optional(row.peak_torque_Nm);
+      j["reason"] = row.reason.empty() ? Json(nullptr) : Json(row.reason);
+      json->out() << (row.index ? ",\n    " : "\n    ") << j.dump();
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (progress && (now - last_progress > std::chrono::milliseconds(100) || rows == points)) {
+      last_progress = now;
+      std::cerr << "\rsweep: " << rows << " of " << points << " points, " << passed << " pass" << std::flush;
+    }
+  });
+  if (progress) std::cerr << "\n";
+  if (json) json->out() << "\n  ],\n  \"points\": " << rows << ",\n  \"passed\": " << passed << "\n}\n";
+  if (csv) csv->commit();
+  if (json) json->commit();
+  if (!rows_to_stdout && o.csv != "-" && o.json != "-") {
+    std::cout << "sweep of " << name << ": " << rows << " points, " << passed << " pass, " << rows - passed << " fail\n";
+  }
+  return kSuccess;
+}
+
+}  // namespace mpctune::cli
