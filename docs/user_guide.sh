@@ -14,7 +14,7 @@ sed -e 's/prediction_horizon: 6/prediction_horizon: 5/' -e '/^weights:/,/^  R:/d
 cat <<'EOF'
 # User guide
 
-A walk through the four commands on the bundled examples. Every block below is real output of
+A walk through the commands on the bundled examples. Every block below is real output of
 the commands shown, run from the repository root (regenerate: `bash docs/user_guide.sh`).
 
 ## 1. Poles from a requirement
@@ -123,5 +123,41 @@ before is left as it was, and no temporary file is left behind. A figure is draw
 temporary file first (next to the file it replaces, or in `$TMPDIR`, else `/tmp`, when it goes
 to a device or a pipe) and then renamed or copied there by the same rules; PLplot does not
 report a failed write, so a figure that does not end as an SVG or PNG must is such a failure.
+
+## 6. Trying a variant, and sweeping a region
+
+`--set KEY=VALUE` gives any config key a value for one run, without editing the file. KEY is the
+key's path (`spec.overshoot`, `plant.inertia`, `tuner.backend`, `plant.A[0][1]` for a list
+element); the value is read and checked as if the file held it, and a mistake is reported at
+`--set`:
+
+```
+$ mpctune tune examples/hdct_1to3_upshift.yaml --set spec.overshoot=0.2
+EOF
+"$D" tune examples/hdct_1to3_upshift.yaml --set spec.overshoot=0.2 2>&1 | sed -n '/^spec/p;/^verdict/p'
+echo '$ mpctune tune examples/hdct_1to3_upshift.yaml --set spec.overshot=0.2'
+"$D" tune examples/hdct_1to3_upshift.yaml --set spec.overshot=0.2 2>&1 || true
+cat <<'EOF'
+```
+
+`mpctune sweep` runs the whole chain of `tune` (design, weights, closed loop, verdict) at every
+point of a grid: each `--set KEY=START:STOP:COUNT` sweeps a key over COUNT evenly spaced values
+(rounded to 12 significant digits), and a plain `--set KEY=VALUE` holds one fixed. The points
+run on every core (`--jobs N`), and the rows come in grid order, the last key fastest, as they
+are done; memory stays flat in the grid size. A point that fails is a row with its exit code
+and reason, and the sweep exits 0 whatever its points' verdicts. The rows go to standard output
+as CSV, or to `--csv FILE` and `--json FILE`; a progress line goes to standard error when it is
+a terminal (`--quiet` turns it off).
+
+```
+$ mpctune sweep examples/hdct_1to3_upshift.yaml --set spec.overshoot=0.1:0.3:3 --set spec.settling_time_s=0.3:0.5:3 | cut -d, -f1-9
+EOF
+"$D" sweep examples/hdct_1to3_upshift.yaml --set spec.overshoot=0.1:0.3:3 --set spec.settling_time_s=0.3:0.5:3 | cut -d, -f1-9
+cat <<'EOF'
+```
+
+The last column, `reason` (cut here), says why a point failed: for exit 3, that no weights
+reproduce the gain at Np = 6, and `min_prediction_horizon` is the smallest horizon at which they
+would; for exit 5, what the closed loop missed.
 EOF
 } > "$OUT"
