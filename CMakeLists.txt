@@ -15,6 +15,8 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 include(GNUInstallDirs)
+# The date of this version (2026-12-15), for generated pages that carry one (the man page).
+set(MPCTUNE_VERSION_EPOCH 1797292800)
 
 # The layers, each a library that depends only on the ones above it (docs/design.md §1):
 add_subdirectory(core)     # mpctune::core     math, Eigen only

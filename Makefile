@@ -13,7 +13,7 @@
 PACKAGES := cmake ninja-build g++ pkg-config libeigen3-dev libyaml-cpp-dev libcli11-dev \
             libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev coinor-libipopt-dev \
             libnlopt-dev libplplot-dev plplot-driver-cairo clang libclang-rt-14-dev cppcheck \
-            libblas3 liblapack3 libopenblas0-pthread python3
+            libblas3 liblapack3 libopenblas0-pthread python3 help2man
 BENCH_PACKAGES := octave octave-control python3-scipy hyperfine
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 DEMO_OUT := build/default/demo

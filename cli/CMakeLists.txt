@@ -22,3 +22,28 @@ file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/built_with.hpp CONTENT [[
 #define MPCTUNE_BUILT_WITH "Eigen ${Eigen3_VERSION}, NLopt ${NLopt_VERSION}, Ipopt ${IPOPT_BUILT_VERSION} (module), yaml-cpp ${yaml-cpp_VERSION}, PLplot ${PLPLOT_BUILT_VERSION} (module), CLI11 ${CLI11_VERSION}, nlohmann-json ${nlohmann_json_VERSION}"
 ]])
 target_include_directories(mpctune_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+
+# The bash completion and the man page, generated from the program's own help definitions
+# (mpctune --bash-completion; help2man on --help, --version and every command's --help).
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/mpctune.bash
+  COMMAND mpctune_cli --bash-completion > ${CMAKE_CURRENT_BINARY_DIR}/mpctune.bash
+  DEPENDS mpctune_cli VERBATIM)
+set(docs_outputs ${CMAKE_CURRENT_BINARY_DIR}/mpctune.bash)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mpctune.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+        RENAME mpctune)
+find_program(HELP2MAN help2man)
+if(HELP2MAN)
+  # The page's date is this version's, so that the same sources give the same page.
+  add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/mpctune.1
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/man_sections.sh $<TARGET_FILE:mpctune_cli> > ${CMAKE_CURRENT_BINARY_DIR}/mpctune.h2m
+    COMMAND ${CMAKE_COMMAND} -E env SOURCE_DATE_EPOCH=${MPCTUNE_VERSION_EPOCH}
+            ${HELP2MAN} --no-info --section=1 "--name=from a gear-shift speed requirement to verified MPC gains"
+            --include=${CMAKE_CURRENT_BINARY_DIR}/mpctune.h2m --output=${CMAKE_CURRENT_BINARY_DIR}/mpctune.1
+            $<TARGET_FILE:mpctune_cli>
+    DEPENDS mpctune_cli man_sections.sh VERBATIM)
+  list(APPEND docs_outputs ${CMAKE_CURRENT_BINARY_DIR}/mpctune.1)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mpctune.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+else()
+  message(STATUS "help2man not found: no man page (make deps installs it)")
+endif()
+add_custom_target(mpctune_cli_docs ALL DEPENDS ${docs_outputs})

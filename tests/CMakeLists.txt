@@ -43,6 +43,10 @@ target_compile_definitions(mpctune_write_tests PRIVATE
 add_dependencies(mpctune_write_tests mpctune_cli)
 gtest_discover_tests(mpctune_write_tests DISCOVERY_TIMEOUT 60)
 
+# The bash completion and the man page, generated at build time from the program's help.
+add_test(NAME cli.man_and_completion
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/man_and_completion.sh ${PROJECT_BINARY_DIR}/cli ${PROJECT_SOURCE_DIR})
+
 # The generated headers as C89/C99/C11/C++17 under strict warnings, with gcc and clang.
 file(GLOB golden_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/golden/*.h)
 foreach(header IN LISTS golden_headers)
