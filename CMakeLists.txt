@@ -27,6 +27,7 @@ add_subdirectory(runtime)  # mpctune::runtime  the C99 controller the ECU runs
 add_subdirectory(study)    # mpctune::study    design, tune, verify, simulate, verdict
 add_subdirectory(plot)     # the plotter module (PLplot)
 add_subdirectory(cli)      # the mpctune program
+add_subdirectory(python)   # the Python module (pybind11)
 
 # Installed package (docs/design.md §6): find_package(mpctune) gives the program, the runtime's
 # sources and mpctune_add_gain_header() to every project, and to C++ projects the libraries.

@@ -13,7 +13,8 @@
 PACKAGES := cmake ninja-build g++ pkg-config libeigen3-dev libyaml-cpp-dev libcli11-dev \
             libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev coinor-libipopt-dev \
             libnlopt-dev libplplot-dev plplot-driver-cairo clang libclang-rt-14-dev cppcheck \
-            libblas3 liblapack3 libopenblas0-pthread python3 help2man
+            libblas3 liblapack3 libopenblas0-pthread python3 help2man \
+            pybind11-dev python3-pybind11 python3-dev python3-numpy python3-matplotlib
 BENCH_PACKAGES := octave octave-control python3-scipy hyperfine
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 DEMO_OUT := build/default/demo

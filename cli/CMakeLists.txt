@@ -2,9 +2,15 @@
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 
-add_executable(mpctune_cli input.cpp main.cpp output.cpp plot.cpp report.cpp sweep.cpp)
+# The reports (text, JSON, CSV) and reading the config: the program's, and the Python module's.
+add_library(mpctune_report STATIC input.cpp report.cpp)
+target_include_directories(mpctune_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mpctune_report PUBLIC mpctune::study nlohmann_json::nlohmann_json)
+set_target_properties(mpctune_report PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_executable(mpctune_cli main.cpp output.cpp plot.cpp sweep.cpp)
 set_target_properties(mpctune_cli PROPERTIES OUTPUT_NAME mpctune EXPORT_NAME mpctune)
-target_link_libraries(mpctune_cli PRIVATE mpctune::study nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(mpctune_cli PRIVATE mpctune_report CLI11::CLI11)
 target_compile_definitions(mpctune_cli PRIVATE
   MPCTUNE_PLOT_MODULE_NAME="$<TARGET_FILE_NAME:mpctune_plot>"
   MPCTUNE_MODULE_BUILD_DIR="${CMAKE_BINARY_DIR}/lib"

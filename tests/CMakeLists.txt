@@ -43,6 +43,18 @@ target_compile_definitions(mpctune_write_tests PRIVATE
 add_dependencies(mpctune_write_tests mpctune_cli)
 gtest_discover_tests(mpctune_write_tests DISCOVERY_TIMEOUT 60)
 
+# The Python module against the program (Debian's python3, with numpy), and its example script
+# (matplotlib, to a PNG).
+if(TARGET mpctune_python)
+  add_test(NAME python.module COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/python/test_mpctune.py)
+  add_test(NAME python.example
+           COMMAND bash -c "out=$(mktemp --suffix=.png) && trap 'rm -f \"$out\"' EXIT && \
+                   /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/python/tune_paper.py \"$out\" && \
+                   head -c 8 \"$out\" | od -An -c | grep -q 'P   N   G'")
+  set_tests_properties(python.module python.example PROPERTIES
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MPCTUNE=$<TARGET_FILE:mpctune_cli>")
+endif()
+
 # The bash completion and the man page, generated at build time from the program's help.
 add_test(NAME cli.man_and_completion
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/man_and_completion.sh ${PROJECT_BINARY_DIR}/cli ${PROJECT_SOURCE_DIR})

@@ -29,3 +29,8 @@ cmake -S "$source/examples/study" -B "$work/study" -G Ninja -DCMAKE_PREFIX_PATH=
 cmake --build "$work/study" > "$work/build3.log" || { cat "$work/build3.log"; exit 1; }
 "$work/study/study_example" "$source/examples/hdct_1to3_upshift.yaml" | tee "$work/study.out"
 [ "$(grep -c '^overshoot limit .*: pass, Np ' "$work/study.out")" -ge 1 ] || { echo "the study example passed no design"; exit 1; }
+# The Python module, where it was built, imports from the installed tree.
+if [ -d "$work/prefix/lib/python3/dist-packages" ]; then
+  PYTHONPATH="$work/prefix/lib/python3/dist-packages" /usr/bin/python3 -c \
+    "import mpctune; r = mpctune.tune('$source/examples/hdct_1to3_upshift.yaml'); print('installed python module:', r['verdict']); assert r['verdict'] == 'pass'"
+fi
