@@ -159,5 +159,37 @@ cat <<'EOF'
 The last column, `reason` (cut here), says why a point failed: for exit 3, that no weights
 reproduce the gain at Np = 6, and `min_prediction_horizon` is the smallest horizon at which they
 would; for exit 5, what the closed loop missed.
+
+## 7. From Python
+
+`import mpctune` (the module is built beside the program and installed with it) runs the same
+studies in-process: `load_config` takes a path or a dict, with `set=` as `--set`; `design`,
+`tune`, `verify` and `simulate` return the JSON report of the command as a dict, with the
+simulated traces as numpy arrays under `traces`; invalid input raises `mpctune.Error`, which
+carries the program's message and its `kind`, `field`, `value`, `expected`, `file` and `line`.
+`examples/python/tune_paper.py` tunes the paper's shift and plots it with matplotlib.
+
+```
+$ python3
+>>> import mpctune
+>>> r = mpctune.tune("examples/hdct_1to3_upshift.yaml", header=True)
+EOF
+PYTHONPATH="$(dirname "$D")/../python" /usr/bin/python3 - <<'PY'
+import mpctune
+r = mpctune.tune("examples/hdct_1to3_upshift.yaml", header=True)
+print('>>> r["verdict"], r["mpc"]["Kx"], r["traces"]["nominal"]["output"][:3]')
+print((r["verdict"], r["mpc"]["Kx"], r["traces"]["nominal"]["output"][:3]))
+print('>>> r["header_text"].splitlines()[0]')
+print(repr(r["header_text"].splitlines()[0]))
+print('>>> mpctune.tune(mpctune.load_config("examples/hdct_1to3_upshift.yaml", set={"plant.inertia": -1}))')
+try:
+    mpctune.tune(mpctune.load_config("examples/hdct_1to3_upshift.yaml", set={"plant.inertia": -1}))
+except mpctune.Error as e:
+    print("mpctune.Error:", e)
+    print(">>> e.field, e.value, e.file")
+    print((e.field, e.value, e.file))
+PY
+cat <<'EOF'
+```
 EOF
 } > "$OUT"
