@@ -1,8 +1,10 @@
 #include "report.hpp"
 
-#include <array>
-#include <charconv>
-#include <cmath>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
 
 #include "mpctune/core/shift.hpp"
 #include "mpctune/core/text.hpp"
@@ -36,38 +38,49 @@ Json optional_json(const std::optional<T>& v) {
   return v ? Json(*v) : Json(nullptr);
 }
 
-std::string vector_text(const Eigen::MatrixXd& v, int digits = 6) { return "[" + list_text(v, digits) + "]"; }
+std::string vector_text(const Eigen::MatrixXd& v, int digits = 6) { return fmt::format("[{}]", list_text(v, digits)); }
+
+std::string matrix_text(const Eigen::MatrixXd& m) {
+  std::vector<std::string> rows;
+  for (Eigen::Index i = 0; i < m.rows(); ++i) rows.push_back(vector_text(m.row(i)));
+  return fmt::format("[{}]", fmt::join(rows, ", "));
+}
+
+/// "q1, q3" for 0-based indices of q.
+std::string weight_names(const std::vector<int>& indices) {
+  std::vector<std::string> names;
+  for (int i : indices) names.push_back(fmt::format("q{}", i + 1));
+  return fmt::to_string(fmt::join(names, ", "));
+}
+
+/// "1.25 s", or "never" for a time that never came.
+std::string time_text(const std::optional<double>& t_s, int digits) {
+  return t_s ? fmt::format("{} s", readable(*t_s, digits)) : "never";
+}
 
 /// How the weights were found: mpctune's own Newton method or simplex, and the backend's
 /// solves where it was asked.
 std::string tuner_summary(const TunerResult& t) {
-  std::string s = std::string(t.objective_balanced ? "balanced" : "residual") + ": " + to_string(t.status);
+  std::string s = fmt::format("{}: {}", t.objective_balanced ? "balanced" : "residual", to_string(t.status));
   if (t.method == "newton") {
-    s += (t.centred ? ", the analytic centre" : t.local_centre ? ", a local centre" : ", an exact match") +
-         std::string(" by mpctune's Newton method in ") +
-         std::to_string(t.newton_iterations) + (t.newton_iterations == 1 ? " step" : " steps");
+    s += fmt::format(", {} by mpctune's Newton method in {} {}",
+                     t.centred ? "the analytic centre" : t.local_centre ? "a local centre" : "an exact match",
+                     t.newton_iterations, t.newton_iterations == 1 ? "step" : "steps");
   } else if (t.method == "simplex") {
     s += t.status == TunerStatus::kExact ? ", a basic exact match by mpctune's simplex"
                                          : ", proven by mpctune's simplex (a Farkas certificate)";
   }
   if (t.solves > 0) {
-    s += "; " + t.backend + " " + std::to_string(t.iterations) + " iterations in " + std::to_string(t.solves) +
-         (t.solves == 1 ? " solve (" : " solves (") + t.solver_status + ")";
+    s += fmt::format("; {} {} iterations in {} {} ({})", t.backend, t.iterations, t.solves,
+                     t.solves == 1 ? "solve" : "solves", t.solver_status);
   }
   return s;
 }
 
-std::string matrix_text(const Eigen::MatrixXd& m) {
-  if (m.rows() == 1) return "[" + vector_text(m.row(0)) + "]";
-  std::string out = "[";
-  for (Eigen::Index i = 0; i < m.rows(); ++i) out += (i ? ", " : "") + vector_text(m.row(i));
-  return out + "]";
-}
-
-void line(std::string& out, const char* label, const std::string& text) {
-  std::string padded = label;
-  padded.resize(13, ' ');
-  out += padded + text + "\n";
+/// One line of the text report: `label` padded to 13 columns, then the formatted text.
+template <typename... Args>
+void line(std::string& out, std::string_view label, fmt::format_string<Args...> text, Args&&... args) {
+  out += fmt::format("{:<13}{}\n", label, fmt::format(text, std::forward<Args>(args)...));
 }
 
 }  // namespace
@@ -225,115 +238,105 @@ Json to_json(const Report& r) {
 }
 
 std::string to_text(const Report& r) {
-  std::string out = "mpctune " + std::string(MPCTUNE_VERSION) + " " + r.command;
-  if (r.config) out += ": " + r.config->name + " (" + r.config_file + ")";
+  std::string out = fmt::format("mpctune {} {}", MPCTUNE_VERSION, r.command);
+  if (r.config) out += fmt::format(": {} ({})", r.config->name, r.config_file);
   out += "\n\n";
   if (r.config) {
     const Config& c = *r.config;
+    const ContinuousPlant& p = c.design.plant;
     if (c.shaft) {
-      line(out, "plant", "shaft, J = " + readable(c.inertia) + " kg m^2, b = " + readable(c.damping) +
-                             " N m s/rad");
+      line(out, "plant", "shaft, J = {} kg m^2, b = {} N m s/rad", readable(c.inertia), readable(c.damping));
     } else {
-      line(out, "plant", "model of order " + std::to_string(c.design.plant.order()) +
-                             ", A = " + matrix_text(c.design.plant.A));
-      line(out, "", "B = " + vector_text(c.design.plant.B) + ", C = " + vector_text(c.design.plant.C) +
-                        ", E = " + vector_text(c.design.plant.E));
+      line(out, "plant", "model of order {}, A = {}", p.order(), matrix_text(p.A));
+      line(out, "", "B = {}, C = {}, E = {}", vector_text(p.B), vector_text(p.C), vector_text(p.E));
     }
     if (c.shift) {
-      line(out, "shift", readable(c.shift->motor_speed_rpm) + " rpm -> " +
-                             readable(target_speed_rpm(*c.shift)) + " rpm (ratio " +
-                             readable(c.shift->from_ratio) + " -> " + readable(c.shift->to_ratio) +
-                             "), step " + readable(step_rpm(*c.shift)) + " rpm");
+      const GearShift& s = *c.shift;
+      line(out, "shift", "{} rpm -> {} rpm (ratio {} -> {}), step {} rpm", readable(s.motor_speed_rpm),
+           readable(target_speed_rpm(s)), readable(s.from_ratio), readable(s.to_ratio), readable(step_rpm(s)));
     }
   }
-  if (r.sample_time_s) line(out, "sample time", readable(*r.sample_time_s) + " s");
+  if (r.sample_time_s) line(out, "sample time", "{} s", readable(*r.sample_time_s));
   if (r.design) {
     const DiscretePlant& d = r.design->discrete;
-    line(out, "discrete", "Ad = " + matrix_text(d.Ad) + ", Bd = " + vector_text(d.Bd) +
-                              ", Ed = " + vector_text(d.Ed) + ", Cd = " + vector_text(d.Cd));
+    line(out, "discrete", "Ad = {}, Bd = {}, Ed = {}, Cd = {}", matrix_text(d.Ad), vector_text(d.Bd),
+         vector_text(d.Ed), vector_text(d.Cd));
   }
   if (r.spec) {
     std::string band = r.spec->rule == SettlingRule::kClassic
                            ? "band not used by the classic rule"
-                           : "band " + readable(r.spec->settling_band) + " of the step";
+                           : fmt::format("band {} of the step", readable(r.spec->settling_band));
     if (r.config && r.config->settling_band_rpm) {
-      band = readable(*r.config->settling_band_rpm) + " rpm = " + band;
+      band = fmt::format("{} rpm = {}", readable(*r.config->settling_band_rpm), band);
     }
-    line(out, "spec", "overshoot " + readable(r.spec->overshoot) + ", settling time " +
-                          readable(r.spec->settling_time_s) + " s, " + band + ", rule " +
-                          to_string(r.spec->rule));
+    line(out, "spec", "overshoot {}, settling time {} s, {}, rule {}", readable(r.spec->overshoot),
+         readable(r.spec->settling_time_s), band, to_string(r.spec->rule));
   }
   if (r.second_order) {
     const SecondOrder& s = *r.second_order;
-    line(out, "", "zeta " + readable(s.zeta) + ", sigma " + readable(s.sigma) + " 1/s, omega_n " +
-                      readable(s.omega_n) + " rad/s, omega_d " + readable(s.omega_d) + " rad/s");
+    line(out, "", "zeta {}, sigma {} 1/s, omega_n {} rad/s, omega_d {} rad/s", readable(s.zeta),
+         readable(s.sigma), readable(s.omega_n), readable(s.omega_d));
   }
-  if (!r.poles.empty()) line(out, "poles", poles_text(r.poles));
+  if (!r.poles.empty()) line(out, "poles", "{}", poles_text(r.poles));
   if (r.design) {
     const AckermannResult& a = r.design->ackermann;
-    line(out, "ackermann", "K = " + vector_text(a.K, 9) + ", Ky = " + readable(a.Ky, 9));
-    line(out, "", "controllability condition " + readable(a.controllability_condition, 3) +
-                      ", eig(At - Bt K) within " + readable(a.placement_error, 2) + " of the request");
+    line(out, "ackermann", "K = {}, Ky = {}", vector_text(a.K, 9), readable(a.Ky, 9));
+    line(out, "", "controllability condition {}, eig(At - Bt K) within {} of the request",
+         readable(a.controllability_condition, 3), readable(a.placement_error, 2));
   }
   if (r.tuning) {
     const TunerResult& t = *r.tuning;
-    std::string forced;
-    for (int i : t.forced_zero) forced += (forced.empty() ? "" : ", ") + std::string("q") + std::to_string(i + 1);
-    line(out, "tuner", tuner_summary(t));
-    if (!forced.empty()) line(out, "", "zero in every exact match: " + forced);
-    std::string floor;
-    for (int i : t.floor_zero) floor += (floor.empty() ? "" : ", ") + std::string("q") + std::to_string(i + 1);
-    if (!floor.empty()) {
-      line(out, "", "below the floor of " + readable(kWeightFloor, 2) + " times the largest weight, set to zero and solved again: " + floor);
+    line(out, "tuner", "{}", tuner_summary(t));
+    if (!t.forced_zero.empty()) line(out, "", "zero in every exact match: {}", weight_names(t.forced_zero));
+    if (!t.floor_zero.empty()) {
+      line(out, "", "below the floor of {} times the largest weight, set to zero and solved again: {}",
+           readable(kWeightFloor, 2), weight_names(t.floor_zero));
     }
-    line(out, "", t.message);
+    line(out, "", "{}", t.message);
   }
   if (r.mpc) {
     const MpcCheck& m = *r.mpc;
-    line(out, "mpc", "Np = " + std::to_string(m.prediction_horizon) + ", Nc = " +
-                         std::to_string(m.control_horizon) + ", Q = diag" + vector_text(m.q) +
-                         ", R = diag" + vector_text(m.r));
-    line(out, "", "Kx = " + vector_text(m.gain.Kx, 9) + ", Ky = " + readable(m.gain.Ky, 9));
-    line(out, "", "closed-loop poles " + poles_text(m.closed_loop_poles));
-    line(out, "check", "poles within " + readable(m.pole_distance, 3) + " of the request (tolerance " +
-                           readable(r.config ? r.config->pole_tolerance : 0.0, 3) + ")");
-    line(out, "", "gain residual ||Kx - K||_inf = " + readable(m.gain_residual, 3) +
-                      (m.exact() ? " (an exact match)" : " (not an exact match)"));
+    line(out, "mpc", "Np = {}, Nc = {}, Q = diag{}, R = diag{}", m.prediction_horizon, m.control_horizon,
+         vector_text(m.q), vector_text(m.r));
+    line(out, "", "Kx = {}, Ky = {}", vector_text(m.gain.Kx, 9), readable(m.gain.Ky, 9));
+    line(out, "", "closed-loop poles {}", poles_text(m.closed_loop_poles));
+    line(out, "check", "poles within {} of the request (tolerance {})", readable(m.pole_distance, 3),
+         readable(r.config ? r.config->pole_tolerance : 0.0, 3));
+    line(out, "", "gain residual ||Kx - K||_inf = {} ({})", readable(m.gain_residual, 3),
+         m.exact() ? "an exact match" : "not an exact match");
   }
   if (r.closed_loop) {
     const ClosedLoopReport& cl = *r.closed_loop;
     if (cl.observer_gain) {
-      line(out, "observer", "L = " + vector_text(*cl.observer_gain) + ", |1 - L Ed| = " +
-                                readable(*cl.observer_contraction, 4) + " (stable below 1, eq. 21)");
+      line(out, "observer", "L = {}, |1 - L Ed| = {} (stable below 1, eq. 21)", vector_text(*cl.observer_gain),
+           readable(*cl.observer_contraction, 4));
     }
-    const std::string speed = cl.units == "rpm" ? " rpm s" : " s";
+    const bool rpm = cl.units == "rpm";
     const char* label = "simulation";
     for (const ScenarioResult& s : cl.scenarios) {
       const StepMetrics& m = s.metrics;
-      std::string text = s.scenario.name + ": overshoot " + readable(m.overshoot, 4) + ", settling " +
-                         (m.settling_time_s ? readable(*m.settling_time_s, 4) + " s" : std::string("never")) +
-                         ", rise " + (m.rise_time_s ? readable(*m.rise_time_s, 3) + " s" : std::string("never")) +
-                         ", peak " + readable(m.peak_torque_Nm, 4) + " N m, IAE " + readable(m.iae, 4) + speed;
-      if (m.sync_time_s) text += ", in sync from " + readable(*m.sync_time_s, 4) + " s";
-      text += ", ripple " + readable(m.ripple, 3) + (cl.units == "rpm" ? " rpm" : "");
-      if (s.disturbance_error_bound_Nm) text += ", disturbance-error bound " + readable(*s.disturbance_error_bound_Nm, 3) + " N m";
-      if (s.trace.diverged_at_s) text += "; DIVERGED at " + readable(*s.trace.diverged_at_s, 4) + " s";
-      line(out, label, text);
+      std::string text = fmt::format("{}: overshoot {}, settling {}, rise {}, peak {} N m, IAE {} {}",
+                                     s.scenario.name, readable(m.overshoot, 4), time_text(m.settling_time_s, 4),
+                                     time_text(m.rise_time_s, 3), readable(m.peak_torque_Nm, 4),
+                                     readable(m.iae, 4), rpm ? "rpm s" : "s");
+      if (m.sync_time_s) text += fmt::format(", in sync from {} s", readable(*m.sync_time_s, 4));
+      text += fmt::format(", ripple {}{}", readable(m.ripple, 3), rpm ? " rpm" : "");
+      if (s.disturbance_error_bound_Nm) {
+        text += fmt::format(", disturbance-error bound {} N m", readable(*s.disturbance_error_bound_Nm, 3));
+      }
+      if (s.trace.diverged_at_s) text += fmt::format("; DIVERGED at {} s", readable(*s.trace.diverged_at_s, 4));
+      line(out, label, "{}", text);
       label = "";
     }
   }
   if (r.float_check) {
-    const ScenarioResult& nominal = r.float_check->closed_loop.scenarios.front();
-    const ScenarioResult& exact = r.closed_loop->scenarios.front();
-    line(out, "float gains", "poles within " + readable(r.float_check->pole_distance, 3) +
-                                 " of the request; nominal overshoot " + readable(nominal.metrics.overshoot, 6) +
-                                 " (double: " + readable(exact.metrics.overshoot, 6) + "), settling " +
-                                 (nominal.metrics.settling_time_s ? readable(*nominal.metrics.settling_time_s, 4) + " s"
-                                                                  : std::string("never")));
+    const StepMetrics& nominal = r.float_check->closed_loop.scenarios.front().metrics;
+    line(out, "float gains", "poles within {} of the request; nominal overshoot {} (double: {}), settling {}",
+         readable(r.float_check->pole_distance, 3), readable(nominal.overshoot, 6),
+         readable(r.closed_loop->scenarios.front().metrics.overshoot, 6), time_text(nominal.settling_time_s, 4));
   }
   out += "\n";
-  line(out, "verdict", r.failure.empty() ? "pass" : "fail (exit " + std::to_string(r.exit_code) +
-                                                        "): " + r.failure);
+  line(out, "verdict", "{}", r.failure.empty() ? "pass" : fmt::format("fail (exit {}): {}", r.exit_code, r.failure));
   return out;
 }
 
@@ -343,13 +346,12 @@ std::string to_csv(const ClosedLoopReport& report) {
   for (const ScenarioResult& r : report.scenarios) {
     const Trace& t = r.trace;
     for (std::size_t k = 0; k < t.t_s.size(); ++k) {
-      out += r.scenario.name + "," + format_number(t.t_s[k]) + "," + format_number(t.output[k]) + "," +
-             format_number(t.target[k]) + "," + format_number(t.torque_Nm[k]) + "," +
-             format_number(t.disturbance_Nm[k]) + "," + format_number(t.estimate_Nm[k]) + "\n";
+      out += fmt::format("{},{},{},{},{},{},{}\n", r.scenario.name, format_number(t.t_s[k]),
+                         format_number(t.output[k]), format_number(t.target[k]), format_number(t.torque_Nm[k]),
+                         format_number(t.disturbance_Nm[k]), format_number(t.estimate_Nm[k]));
     }
   }
   return out;
 }
-
 
 }  // namespace mpctune::cli
