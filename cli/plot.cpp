@@ -1,17 +1,18 @@
-// write_plot: picks the device, loads the plot module (plot_module.cpp) on first use, draws
-// into a temporary file and commits it to the target by write_output's rules (output.hpp).
+// write_plot: picks the device, loads the plot module (plot/plot_module.cpp) on first use, hands
+// it the traces as the plain arrays of its C ABI (plot/plot_abi.h), draws into a temporary file
+// and commits it to the target by write_output's rules (output.hpp).
 #include "plot.hpp"
 
 #include <algorithm>
 #include <fstream>
+#include <vector>
 
-#include "mpctune/tuner/module.hpp"
+#include "module.hpp"
 #include "output.hpp"
+#include "plot_abi.h"
 
 namespace mpctune::cli {
 namespace {
-
-using DrawFn = void (*)(const std::string&, const char*, const ClosedLoopReport&);
 
 /// PLplot does not report a failed write (a full file system, say): a complete figure ends as
 /// its format does, a PNG with its IEND chunk, an SVG with its closing tag.
@@ -42,16 +43,21 @@ void write_plot(const std::string& path, const ClosedLoopReport& report) {
     throw WriteError("cannot write " + path + ": expected a file name ending in .svg or .png");
   }
   static std::string error;
-  static const auto draw = reinterpret_cast<DrawFn>(load_module_symbol(
-      MPCTUNE_PLOT_MODULE_NAME,
-      {folder_of(reinterpret_cast<const void*>(&write_plot)),
-       folder_of(reinterpret_cast<const void*>(&write_plot)) + "/../lib/mpctune",  // installed
-       MPCTUNE_MODULE_BUILD_DIR, MPCTUNE_MODULE_INSTALL_DIR},
-      "mpctune_draw_plot", &error));
+  static const auto draw = reinterpret_cast<decltype(&mpctune_plot_draw)>(load_module_symbol(
+      MPCTUNE_PLOT_MODULE_NAME, module_folders(reinterpret_cast<const void*>(&write_plot)),
+      {"mpctune_plot_abi_version", MPCTUNE_PLOT_ABI_VERSION}, "mpctune_plot_draw", &error));
   if (draw == nullptr) throw WriteError("cannot write " + path + ": the plotter could not be loaded: " + error);
+  std::vector<mpctune_plot_run> runs;
+  for (const ScenarioResult& r : report.scenarios) {
+    const Trace& t = r.trace;
+    runs.push_back({r.scenario.name.c_str(), r.scenario.observer, t.t_s.size(), t.t_s.data(), t.output.data(),
+                    t.torque_Nm.data(), t.disturbance_Nm.data(), t.estimate_Nm.data()});
+  }
+  const mpctune_plot_figure figure{runs.data(), runs.size(), report.units == "rpm",
+                                   report.scenarios.front().trace.target.back(), report.band};
   // Created here, so that PLplot, which ends the process when it cannot open its file, can.
   StagedOutput out(path, "." + ext);
-  draw(out.temp_path(), ext == "svg" ? "svg" : "pngcairo", report);
+  draw(out.temp_path().c_str(), ext == "svg" ? "svg" : "pngcairo", &figure);
   if (!is_complete(out.temp_path(), ext)) {
     throw WriteError("cannot write " + path + ": the figure in " + out.temp_path() +
                      " came out incomplete (is the file system full?)");

@@ -1,14 +1,16 @@
-// The plotter, built as its own shared module and loaded by plot.cpp on first use: PLplot and
-// its dependencies cost every process about 4 ms of start-up (docs/performance.md).
+// The plotter, built as its own shared module and loaded by cli/plot.cpp on first use: PLplot
+// and its dependencies cost every process about 4 ms of start-up (docs/performance.md). Only
+// the C types of plot_abi.h cross its boundary.
 #include <plplot.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
-#include "mpctune/study/closed_loop.hpp"
+#include "plot_abi.h"
 
-namespace mpctune {
 namespace {
 
 // cmap0: 0 background, 1 axes and labels, then one colour per scenario.
@@ -23,6 +25,9 @@ struct Range {
     lo = std::min(lo, v);
     hi = std::max(hi, v);
   }
+  void add(const double* v, size_t size) {
+    for (size_t k = 0; k < size; ++k) add(v[k]);
+  }
   void pad() {
     const double margin = hi > lo ? 0.05 * (hi - lo) : std::max(1.0, 0.05 * std::abs(hi));
     lo -= margin;
@@ -30,10 +35,11 @@ struct Range {
   }
 };
 
-void line(const std::vector<double>& x, const std::vector<double>& y, int colour, int style) {
+/// One of a run's traces, `y`, against its time.
+void line(const mpctune_plot_run& run, const double* y, int colour, int style) {
   plcol0(colour);
   pllsty(style);
-  plline(static_cast<PLINT>(x.size()), x.data(), y.data());
+  plline(static_cast<PLINT>(run.samples), run.t_s, y);
   pllsty(1);
 }
 
@@ -53,13 +59,15 @@ void legend(const std::vector<std::string>& names, const std::vector<PLINT>& col
            nullptr);
 }
 
-/// Draws into `temp` with the PLplot device `device` ("svg" or "pngcairo").
-void draw(const std::string& temp, const char* device, const ClosedLoopReport& report) {
-  const auto& runs = report.scenarios;
-  const std::vector<double>& t = runs.front().trace.t_s;
+/// Draws into `file` with the PLplot device `device` ("svg" or "pngcairo").
+void draw(const char* file, const char* device, const mpctune_plot_figure& figure) {
+  const mpctune_plot_run* runs = figure.runs;
+  const size_t n = figure.run_count;
+  const double t0 = runs[0].t_s[0];
+  const double t1 = runs[0].t_s[runs[0].samples - 1];
 
   plsdev(device);
-  plsfnam(temp.c_str());
+  plsfnam(file);
   plspage(0.0, 0.0, 1000, 1100, 0, 0);
   plscol0(0, 255, 255, 255);
   plscol0(1, 30, 30, 30);
@@ -72,62 +80,62 @@ void draw(const std::string& temp, const char* device, const ClosedLoopReport& r
 
   std::vector<std::string> names;
   std::vector<PLINT> colours, solid;
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    names.push_back(runs[i].scenario.name);
+  for (size_t i = 0; i < n; ++i) {
+    names.push_back(runs[i].name);
     colours.push_back(2 + static_cast<PLINT>(i % kColours));
     solid.push_back(1);
   }
-  const bool rpm = report.units == "rpm";
-  const double target = runs.front().trace.target.back();
+  const double target = figure.target;
+  const double band = figure.band;
 
   // 1. Speed and target with the settling band.
   Range speed;
-  for (const auto& r : runs) for (double y : r.trace.output) speed.add(y);
-  speed.add(target + report.band);
-  speed.add(target - report.band);
+  for (size_t i = 0; i < n; ++i) speed.add(runs[i].output, runs[i].samples);
+  speed.add(target + band);
+  speed.add(target - band);
   speed.pad();
   plcol0(1);
-  plenv(t.front(), t.back(), speed.lo, speed.hi, 0, 2);
-  pllab("time [s]", rpm ? "speed [rpm]" : "output", "speed and target; dashed: settling band");
+  plenv(t0, t1, speed.lo, speed.hi, 0, 2);
+  pllab("time [s]", figure.rpm ? "speed [rpm]" : "output", "speed and target; dashed: settling band");
   plcol0(1);
-  pljoin(t.front(), target, t.back(), target);
+  pljoin(t0, target, t1, target);
   pllsty(2);
-  pljoin(t.front(), target + report.band, t.back(), target + report.band);
-  pljoin(t.front(), target - report.band, t.back(), target - report.band);
+  pljoin(t0, target + band, t1, target + band);
+  pljoin(t0, target - band, t1, target - band);
   pllsty(1);
-  for (std::size_t i = 0; i < runs.size(); ++i) line(t, runs[i].trace.output, colours[i], 1);
+  for (size_t i = 0; i < n; ++i) line(runs[i], runs[i].output, colours[i], 1);
   legend(names, colours, solid);
 
   // 2. Applied torque.
   Range torque;
-  for (const auto& r : runs) for (double u : r.trace.torque_Nm) torque.add(u);
+  for (size_t i = 0; i < n; ++i) torque.add(runs[i].torque_Nm, runs[i].samples);
   torque.pad();
   plcol0(1);
-  plenv(t.front(), t.back(), torque.lo, torque.hi, 0, 2);
+  plenv(t0, t1, torque.lo, torque.hi, 0, 2);
   pllab("time [s]", "torque [N m]", "applied motor torque");
-  for (std::size_t i = 0; i < runs.size(); ++i) line(t, runs[i].trace.torque_Nm, colours[i], 1);
+  for (size_t i = 0; i < n; ++i) line(runs[i], runs[i].torque_Nm, colours[i], 1);
   legend(names, colours, solid);
 
   // 3. Disturbance (solid) and the observer's estimate (dashed).
   Range dist;
   std::vector<std::string> dist_names;
   std::vector<PLINT> dist_colours, dist_styles;
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    for (double d : runs[i].trace.disturbance_Nm) dist.add(d);
-    for (double d : runs[i].trace.estimate_Nm) dist.add(d);
+  for (size_t i = 0; i < n; ++i) {
+    dist.add(runs[i].disturbance_Nm, runs[i].samples);
+    dist.add(runs[i].estimate_Nm, runs[i].samples);
   }
   dist.pad();
   plcol0(1);
-  plenv(t.front(), t.back(), dist.lo, dist.hi, 0, 2);
+  plenv(t0, t1, dist.lo, dist.hi, 0, 2);
   pllab("time [s]", "torque [N m]", "disturbance (solid) and observer estimate (dashed)");
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    line(t, runs[i].trace.disturbance_Nm, colours[i], 1);
-    dist_names.push_back(runs[i].scenario.name + " d");
+  for (size_t i = 0; i < n; ++i) {
+    line(runs[i], runs[i].disturbance_Nm, colours[i], 1);
+    dist_names.push_back(names[i] + " d");
     dist_colours.push_back(colours[i]);
     dist_styles.push_back(1);
-    if (runs[i].scenario.observer) {
-      line(t, runs[i].trace.estimate_Nm, colours[i], 2);
-      dist_names.push_back(runs[i].scenario.name + " estimate");
+    if (runs[i].observer) {
+      line(runs[i], runs[i].estimate_Nm, colours[i], 2);
+      dist_names.push_back(names[i] + " estimate");
       dist_colours.push_back(colours[i]);
       dist_styles.push_back(2);
     }
@@ -137,9 +145,17 @@ void draw(const std::string& temp, const char* device, const ClosedLoopReport& r
 }
 
 }  // namespace
-}  // namespace mpctune
 
-extern "C" __attribute__((visibility("default"))) void mpctune_draw_plot(
-    const std::string& temp, const char* device, const mpctune::ClosedLoopReport& report) {
-  mpctune::draw(temp, device, report);
+extern "C" __attribute__((visibility("default"))) unsigned mpctune_plot_abi_version(void) {
+  return MPCTUNE_PLOT_ABI_VERSION;
+}
+
+// No exception leaves the module: a figure cut short is found incomplete by the program.
+extern "C" __attribute__((visibility("default"))) void mpctune_plot_draw(const char* file, const char* device,
+                                                                         const mpctune_plot_figure* figure) {
+  if (figure->run_count == 0 || figure->runs[0].samples == 0) return;
+  try {
+    draw(file, device, *figure);
+  } catch (...) {
+  }
 }

@@ -19,6 +19,24 @@ target_include_directories(mpctune_tuner_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(mpctune_tuner_tests PRIVATE mpctune::tuner GTest::gtest_main)
 gtest_discover_tests(mpctune_tuner_tests DISCOVERY_TIMEOUT 60)
 
+# The module loader and the modules' ABI versions, with a module of the wrong version (built as C
+# from the two ABI headers).
+add_library(mpctune_wrong_abi_module MODULE unit/wrong_abi_module.c)
+target_include_directories(mpctune_wrong_abi_module PRIVATE ${PROJECT_SOURCE_DIR}/tuner/src ${PROJECT_SOURCE_DIR}/plot)
+set_target_properties(mpctune_wrong_abi_module PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/wrong_abi
+  C_VISIBILITY_PRESET hidden)
+add_executable(mpctune_module_tests unit/module_test.cpp)
+target_include_directories(mpctune_module_tests PRIVATE ${PROJECT_SOURCE_DIR}/tuner/src ${PROJECT_SOURCE_DIR}/plot)
+target_link_libraries(mpctune_module_tests PRIVATE mpctune_module_loader GTest::gtest_main)
+target_compile_definitions(mpctune_module_tests PRIVATE
+  MPCTUNE_IPOPT_MODULE_NAME="$<TARGET_FILE_NAME:mpctune_ipopt>"
+  MPCTUNE_PLOT_MODULE_NAME="$<TARGET_FILE_NAME:mpctune_plot>"
+  MPCTUNE_WRONG_ABI_DIR="$<TARGET_FILE_DIR:mpctune_wrong_abi_module>"
+  MPCTUNE_WRONG_ABI_NAME="$<TARGET_FILE_NAME:mpctune_wrong_abi_module>")
+add_dependencies(mpctune_module_tests mpctune_ipopt mpctune_plot mpctune_wrong_abi_module)
+gtest_discover_tests(mpctune_module_tests DISCOVERY_TIMEOUT 60)
+
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 add_executable(mpctune_cli_tests cli/cli_test.cpp)
 target_link_libraries(mpctune_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)

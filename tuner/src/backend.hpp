@@ -7,6 +7,8 @@
 
 #include <Eigen/Dense>
 
+#include "ipopt_abi.h"
+
 namespace mpctune::tuner_detail {
 
 /// min f(x)  s.t.  c(x) = 0 (equalities),  c(x) <= 0 (inequalities),  lower <= x <= upper.
@@ -31,12 +33,13 @@ struct Settings {
   double tolerance = 1e-12;
 };
 
+/// With the values of the Ipopt module's C ABI (ipopt_abi.h), which returns them.
 enum class Outcome {
-  kConverged,       ///< the solver reports a (local) optimum
-  kIterationLimit,  ///< iteration or evaluation limit reached
-  kInfeasible,      ///< the solver reports the constraints infeasible
-  kNumerical,       ///< NaN/Inf met, or a numerical breakdown (round-off, restoration failure)
-  kFailed,          ///< anything else
+  kConverged = MPCTUNE_IPOPT_CONVERGED,            ///< the solver reports a (local) optimum
+  kIterationLimit = MPCTUNE_IPOPT_ITERATION_LIMIT,  ///< iteration or evaluation limit reached
+  kInfeasible = MPCTUNE_IPOPT_INFEASIBLE,          ///< the solver reports the constraints infeasible
+  kNumerical = MPCTUNE_IPOPT_NUMERICAL,  ///< NaN/Inf met, or a numerical breakdown (round-off, restoration failure)
+  kFailed = MPCTUNE_IPOPT_FAILED,        ///< anything else
 };
 
 struct Solution {
