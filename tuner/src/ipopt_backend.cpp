@@ -40,11 +40,16 @@ int constraints(void* user, const double* x, double* c, double* jacobian) {
     const Problem& p = problem_of(user);
     const int m = p.equalities + p.inequalities;
     Eigen::VectorXd values(m);
-    Eigen::MatrixXd jac(m, p.size());
-    p.constraints(vector_of(p, x), &values, jacobian ? &jac : nullptr);
-    if (values.size() != m || jac.rows() != m || jac.cols() != p.size()) return false;
+    if (jacobian == nullptr) {
+      p.constraints(vector_of(p, x), &values, nullptr);
+    } else {
+      Eigen::MatrixXd jac(m, p.size());
+      p.constraints(vector_of(p, x), &values, &jac);
+      if (jac.rows() != m || jac.cols() != p.size()) return false;
+      Eigen::Map<RowMajorMatrix>(jacobian, m, p.size()) = jac;
+    }
+    if (values.size() != m) return false;
     Eigen::Map<Eigen::VectorXd>(c, m) = values;
-    if (jacobian) Eigen::Map<RowMajorMatrix>(jacobian, m, p.size()) = jac;
     return true;
   });
 }
