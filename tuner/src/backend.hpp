@@ -33,13 +33,14 @@ struct Settings {
   double tolerance = 1e-12;
 };
 
-/// With the values of the Ipopt module's C ABI (ipopt_abi.h), which returns them.
+/// The values are those of the Ipopt module's C ABI (ipopt_abi.h), which returns them.
 enum class Outcome {
   kConverged = MPCTUNE_IPOPT_CONVERGED,            ///< the solver reports a (local) optimum
   kIterationLimit = MPCTUNE_IPOPT_ITERATION_LIMIT,  ///< iteration or evaluation limit reached
   kInfeasible = MPCTUNE_IPOPT_INFEASIBLE,          ///< the solver reports the constraints infeasible
-  kNumerical = MPCTUNE_IPOPT_NUMERICAL,  ///< NaN/Inf met, or a numerical breakdown (round-off, restoration failure)
-  kFailed = MPCTUNE_IPOPT_FAILED,        ///< anything else
+  kNumerical = MPCTUNE_IPOPT_NUMERICAL,            ///< NaN/Inf met, or a numerical breakdown
+                                                   ///< (round-off, restoration failure)
+  kFailed = MPCTUNE_IPOPT_FAILED,                  ///< anything else
 };
 
 struct Solution {

@@ -11,7 +11,7 @@ extern "C" {
 
 #define MPCTUNE_IPOPT_ABI_VERSION 1u
 
-/* What a solve ended in: the values of backend.hpp's Outcome. */
+/* What a solve ended in (backend.hpp's Outcome takes these values). */
 enum {
   MPCTUNE_IPOPT_CONVERGED = 0,
   MPCTUNE_IPOPT_ITERATION_LIMIT = 1,
