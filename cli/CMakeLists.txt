@@ -1,20 +1,20 @@
 # The mpctune program: argv, files, the text, JSON and CSV reports, figures, and exit codes.
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
+find_package(fmt CONFIG REQUIRED)
 
 # The reports (text, JSON, CSV) and reading the config: the program's, and the Python module's.
 add_library(mpctune_report STATIC input.cpp report.cpp)
 target_include_directories(mpctune_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mpctune_report PUBLIC mpctune::study nlohmann_json::nlohmann_json)
+# {fmt} header-only: the shared libfmt.so cost every run 5 % more start-up (docs/performance.md).
+target_link_libraries(mpctune_report PUBLIC mpctune::study nlohmann_json::nlohmann_json PRIVATE fmt::fmt-header-only)
 set_target_properties(mpctune_report PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(mpctune_cli main.cpp output.cpp plot.cpp sweep.cpp)
 set_target_properties(mpctune_cli PROPERTIES OUTPUT_NAME mpctune EXPORT_NAME mpctune)
-target_link_libraries(mpctune_cli PRIVATE mpctune_report CLI11::CLI11)
-target_compile_definitions(mpctune_cli PRIVATE
-  MPCTUNE_PLOT_MODULE_NAME="$<TARGET_FILE_NAME:mpctune_plot>"
-  MPCTUNE_MODULE_BUILD_DIR="${CMAKE_BINARY_DIR}/lib"
-  MPCTUNE_MODULE_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/mpctune")
+target_link_libraries(mpctune_cli PRIVATE mpctune_report CLI11::CLI11 mpctune_module_loader)
+target_include_directories(mpctune_cli PRIVATE ${PROJECT_SOURCE_DIR}/plot)  # plot_abi.h
+target_compile_definitions(mpctune_cli PRIVATE MPCTUNE_PLOT_MODULE_NAME="$<TARGET_FILE_NAME:mpctune_plot>")
 add_dependencies(mpctune_cli mpctune_plot)
 # What --version names: the versions of the libraries this build was made with.
 find_package(NLopt CONFIG REQUIRED)
