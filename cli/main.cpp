@@ -272,6 +272,7 @@ int run(int argc, char** argv) {
   try {
     check_outputs(o);
     if (report.command == "sweep") {
+      report.config_file = config_name(sweep_options.config);
       if (sweep_options.csv == "-" && sweep_options.json == "-") {
         throw Error(ErrorKind::kInvalidInput, "--json, --csv", "both as - (standard output)", "at most one");
       }
@@ -286,7 +287,18 @@ int run(int argc, char** argv) {
     return report.exit_code;
   } catch (const Error& e) {
     std::cerr << "mpctune: error: " << e.what() << "\n";
-    return e.kind() == ErrorKind::kInfeasible ? kInfeasible : kInvalidInput;
+    const int code = e.kind() == ErrorKind::kInfeasible ? kInfeasible : kInvalidInput;
+    // The one output of a refused command: the error as JSON, where --json asks for it.
+    const std::string& json = report.command == "sweep" ? sweep_options.json : o.json;
+    if (!json.empty()) {
+      try {
+        write_output(json, error_json(report, e, code).dump(2) + "\n");
+      } catch (const WriteError& w) {
+        std::cerr << "mpctune: error: " << w.what() << "\n";
+        return kOutputFailed;
+      }
+    }
+    return code;
   } catch (const WriteError& e) {
     std::cerr << "mpctune: error: " << e.what() << "\n";
     return kOutputFailed;

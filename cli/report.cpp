@@ -237,6 +237,23 @@ Json to_json(const Report& r) {
   return j;
 }
 
+Json error_json(const Report& r, const Error& e, int exit_code) {
+  Json j;
+  j["tool"] = {{"name", "mpctune"}, {"version", MPCTUNE_VERSION}};
+  j["command"] = r.command;
+  j["config"] = r.config_file.empty() ? Json(nullptr) : Json(r.config_file);
+  j["exit_code"] = exit_code;
+  j["verdict"] = "error";
+  j["error"] = {{"kind", e.kind() == ErrorKind::kInfeasible ? "infeasible" : "invalid_input"},
+                {"field", e.field().empty() ? Json(nullptr) : Json(e.field())},
+                {"value", e.value().empty() ? Json(nullptr) : Json(e.value())},
+                {"expected", e.expected().empty() ? Json(nullptr) : Json(e.expected())},
+                {"file", e.file().empty() ? Json(nullptr) : Json(e.file())},
+                {"line", e.line() > 0 ? Json(e.line()) : Json(nullptr)},
+                {"message", e.what()}};
+  return j;
+}
+
 std::string to_text(const Report& r) {
   std::string out = fmt::format("mpctune {} {}", MPCTUNE_VERSION, r.command);
   if (r.config) out += fmt::format(": {} ({})", r.config->name, r.config_file);

@@ -33,6 +33,10 @@ struct Report : Study {
 int exit_code(Verdict verdict);
 
 nlohmann::ordered_json to_json(const Report& report);
+/// The JSON of a command that stopped on invalid input (or an infeasible request raised as an
+/// error): what the command was, and the error's kind, field, value, expected, file, line and
+/// message.
+nlohmann::ordered_json error_json(const Report& report, const Error& error, int exit_code);
 std::string to_text(const Report& report);
 /// The traces as the long-format CSV of docs/design.md §4.
 std::string to_csv(const ClosedLoopReport& report);

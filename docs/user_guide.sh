@@ -98,8 +98,15 @@ EOF
 cat <<'EOF'
 ```
 
-The same input gives the same bytes, in any locale, and nothing is written when the input is
-invalid (exit 2).
+The same input gives the same bytes, in any locale. When the input is invalid (exit 2) nothing
+is written but, with `--json`, the error as data:
+
+```
+$ mpctune design examples/hdct_1to3_upshift.yaml --set plant.inertia=-1 --json - | python3 -c 'import json,sys; print(json.dumps(json.load(sys.stdin)["error"]))'
+EOF
+{ "$D" design examples/hdct_1to3_upshift.yaml --set plant.inertia=-1 --json - 2>/dev/null || true; } | python3 -c 'import json,sys; print(json.dumps(json.load(sys.stdin)["error"]))'
+cat <<'EOF'
+```
 
 ### How outputs are written
 

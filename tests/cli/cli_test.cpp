@@ -455,7 +455,7 @@ TEST(Cli, HelpVersionAndMistypedCommands) {
 }
 
 // --set KEY=VALUE gives the same run as a file that holds the value; its mistakes are placed
-// at --set, with the key, and nothing is written.
+// at --set, with the key, and only the JSON error is written.
 TEST(Cli, SetOverridesAConfigKey) {
   const fs::path dir = scratch_dir();
   std::string text = slurp(kSource / "examples/hdct_1to3_upshift.yaml");
@@ -487,7 +487,8 @@ TEST(Cli, SetOverridesAConfigKey) {
                                 "' --set " + bad.set);
     EXPECT_EQ(r.exit_code, 2) << bad.set;
     EXPECT_EQ(r.err.rfind(bad.message, 0), 0u) << bad.set << "\n" << r.err;
-    EXPECT_FALSE(fs::exists(dir / "out.json")) << bad.set;
+    const auto error = nlohmann::json::parse(slurp(dir / "out.json"))["error"];
+    EXPECT_TRUE(error["file"] == "--set" || error["field"] == "--set") << bad.set << "\n" << error.dump();
   }
 }
 
@@ -557,21 +558,35 @@ TEST(Cli, UnwritableJsonExits6) {
   EXPECT_NE(r.err.find("/nonexistent/dir/out.json"), std::string::npos) << r.err;
 }
 
-// Invalid input writes nothing, whatever the command and whatever outputs were asked for.
-TEST(Cli, BadInputWritesNothing) {
+// Invalid input writes nothing but, where --json asks for it, the error as JSON (its kind,
+// field, value, expected, file, line and the message of standard error), whatever the command
+// and whatever other outputs were asked for.
+TEST(Cli, BadInputWritesOnlyTheJsonError) {
   const fs::path dir = scratch_dir() / "bad_outputs";
-  fs::create_directories(dir);
   for (const char* command : {"design", "tune", "verify", "sim"}) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const bool design = std::string(command) == "design";  // it takes --json only
     const RunResult r = mpctune(std::string(command) + " tests/bad_configs/95_observer_gain_unstable.yaml --json '" +
-                                (dir / "r.json").string() + "' --csv '" + (dir / "r.csv").string() +
-                                "' --plot '" + (dir / "r.png").string() + "'");
-    if (std::string(command) == "design") continue;  // design takes --json only: a usage error
+                                (dir / "r.json").string() + "'" +
+                                (design ? "" : " --csv '" + (dir / "r.csv").string() + "' --plot '" + (dir / "r.png").string() + "'") +
+                                (std::string(command) == "tune" ? " --header '" + (dir / "r.h").string() + "'" : ""));
     EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.err;
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1) << command;
+    const auto j = nlohmann::json::parse(slurp(dir / "r.json"));
+    EXPECT_EQ(j["command"], command);
+    EXPECT_EQ(j["exit_code"], 2);
+    EXPECT_EQ(j["verdict"], "error");
+    EXPECT_EQ(j["error"]["kind"], "invalid_input");
+    EXPECT_EQ(j["error"]["field"], "observer.gain");
+    EXPECT_EQ(j["error"]["value"].get<std::string>().rfind("L E_d = 2.08", 0), 0u) << j.dump();  // the corpus's fragment
+    EXPECT_NE(j["error"]["message"].get<std::string>().find(j["error"]["value"].get<std::string>() + "; expected " +
+                                                            j["error"]["expected"].get<std::string>()),
+              std::string::npos);
+    EXPECT_EQ(j["error"]["file"], "tests/bad_configs/95_observer_gain_unstable.yaml");
+    EXPECT_EQ(j["error"]["line"], 13);
+    EXPECT_EQ("mpctune: error: " + j["error"]["message"].get<std::string>() + "\n", r.err);
   }
-  const RunResult design = mpctune("design tests/bad_configs/95_observer_gain_unstable.yaml --json '" +
-                                   (dir / "r.json").string() + "'");
-  EXPECT_EQ(design.exit_code, 2) << design.err;
-  EXPECT_TRUE(fs::is_empty(dir));
 }
 
 // The header of every example equals its golden copy byte for byte (regenerate: make golden).
