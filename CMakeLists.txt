@@ -47,6 +47,25 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/mpctuneConfigVersio
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mpctuneConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/mpctuneConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mpctune)
 
+# A Debian package of the installed tree (make package): the program, its modules, the
+# libraries and headers, the runtime's sources, the CMake package, the Python module, the bash
+# completion and the man page, under /usr. Its dependencies are named, not probed, so that the
+# same sources give the same control file.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME mpctune)
+set(CPACK_PACKAGE_VENDOR "mpctune")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "mpctune developers <mpctune@localhost>")
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS
+    "libc6, libstdc++6, libyaml-cpp0.7, libnlopt0, coinor-libipopt1v5, libplplot17, plplot-driver-cairo")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3-numpy")
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "cmake, python3-matplotlib")
+set(CPACK_SOURCE_DATE_EPOCH ${MPCTUNE_VERSION_EPOCH})
+include(CPack)
+
 option(MPCTUNE_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ON)
 option(MPCTUNE_BUILD_FUZZERS "Build the libFuzzer harness in fuzz/ (clang; the fuzz preset)" OFF)
 

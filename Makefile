@@ -9,6 +9,7 @@
 #               new inputs go to build/fuzz/corpus, findings to build/fuzz/findings
 #   make bench  tuning latency, beside GNU Octave and scipy (docs/performance.md)
 #   make golden rewrite the golden gain headers in tests/golden/ from the examples
+#   make package build the Debian package build/default/mpctune_VERSION_ARCH.deb (CPack)
 
 PACKAGES := cmake ninja-build g++ pkg-config libeigen3-dev libyaml-cpp-dev libcli11-dev \
             libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libfmt-dev coinor-libipopt-dev \
@@ -22,7 +23,7 @@ DEMO_OUT := build/default/demo
 FUZZ_SECONDS ?= 600
 FUZZ_DIRS := ../../fuzz/regressions ../../examples ../../tests/bad_configs
 
-.PHONY: all deps bench-deps install-missing demo test test-sanitize test-fuzz fuzz bench golden clean
+.PHONY: all deps bench-deps install-missing demo test test-sanitize test-fuzz fuzz bench golden package clean
 all: demo
 
 deps:
@@ -91,6 +92,12 @@ golden: deps
 	for f in examples/*.yaml; do \
 	  ./build/ci/cli/mpctune tune $$f --header tests/golden/$$(basename $$f .yaml).h > /dev/null || exit 1; \
 	done
+
+package: deps
+	cmake --preset default
+	cmake --build --preset default
+	cd build/default && cpack -G DEB
+	@echo "wrote $$(ls build/default/mpctune_*.deb)"
 
 clean:
 	rm -rf build

@@ -73,6 +73,10 @@ if(TARGET mpctune_python)
                        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MPCTUNE=$<TARGET_FILE:mpctune_cli>")
 endif()
 
+# The Debian package (make package) unpacked and run.
+add_test(NAME package.deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(package.deb PROPERTIES RUN_SERIAL TRUE)
+
 # The bash completion and the man page, generated at build time from the program's help.
 add_test(NAME cli.man_and_completion
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/man_and_completion.sh ${PROJECT_BINARY_DIR}/cli ${PROJECT_SOURCE_DIR})
