@@ -10,7 +10,7 @@
 #   make bench  tuning latency, beside GNU Octave and scipy (docs/performance.md)
 #   make golden rewrite the golden gain headers in tests/golden/ from the examples
 
-PACKAGES := cmake ninja-build g++ pkg-config libeigen3-dev libyaml-cpp-dev libcli11-dev \
+PACKAGES := cmake ninja-build g++ pkg-config libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev \
             libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev coinor-libipopt-dev \
             libnlopt-dev libplplot-dev plplot-driver-cairo clang libclang-rt-14-dev cppcheck \
             libblas3 liblapack3 libopenblas0-pthread python3

@@ -2,6 +2,7 @@
 #include <benchmark/benchmark.h>
 
 #include "mpctune/core/simulation.hpp"
+#include "mpctune/study/closed_loop.hpp"
 #include "mpctune/tuner/tuner.hpp"
 #include "mpctune/core/units.hpp"
 
@@ -76,7 +77,8 @@ void BM_HorizonSearch(benchmark::State& state) {
 BENCHMARK(BM_HorizonSearch)->Unit(benchmark::kMicrosecond);
 
 // Simulation throughput: the paper's scenario set (nominal, disturbed, with the observer),
-// 2 s at T = 10 ms with 20 RK4 substeps; items = simulated samples.
+// 2 s at T = 10 ms with 20 RK4 substeps, the MPC the float runtime as in tune; items = simulated
+// samples.
 void BM_PaperScenarios(benchmark::State& state) {
   const Design d = design(paper_inputs());
   ClosedLoopSetup s;
@@ -98,7 +100,7 @@ void BM_PaperScenarios(benchmark::State& state) {
   std::int64_t samples = 0;
   for (auto _ : state) {
     for (const Scenario* sc : {&nominal, &disturbed, &compensated}) {
-      const Trace t = simulate(s, *sc);
+      const Trace t = simulate(s, *sc, *make_controller(s, *sc, true));
       samples += static_cast<std::int64_t>(t.t_s.size());
       benchmark::DoNotOptimize(t.output.data());
     }

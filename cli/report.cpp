@@ -191,11 +191,7 @@ Json to_json(const Report& r) {
     h["written"] = !r.header_text.empty();
     h["float_check"] = nullptr;
     if (r.float_check) {
-      const ScenarioResult& nominal = r.float_check->closed_loop.scenarios.front();
-      h["float_check"] = {{"pole_distance", r.float_check->pole_distance},
-                          {"nominal_overshoot", nominal.metrics.overshoot},
-                          {"nominal_settling_time_s", optional_json(nominal.metrics.settling_time_s)},
-                          {"pass", r.float_check->closed_loop.failure.empty()}};
+      h["float_check"] = {{"pole_distance", r.float_check->pole_distance}, {"pass", r.float_check->pass}};
     }
     j["header"] = h;
   }
@@ -323,13 +319,7 @@ std::string to_text(const Report& r) {
     }
   }
   if (r.float_check) {
-    const ScenarioResult& nominal = r.float_check->closed_loop.scenarios.front();
-    const ScenarioResult& exact = r.closed_loop->scenarios.front();
-    line(out, "float gains", "poles within " + readable(r.float_check->pole_distance, 3) +
-                                 " of the request; nominal overshoot " + readable(nominal.metrics.overshoot, 6) +
-                                 " (double: " + readable(exact.metrics.overshoot, 6) + "), settling " +
-                                 (nominal.metrics.settling_time_s ? readable(*nominal.metrics.settling_time_s, 4) + " s"
-                                                                  : std::string("never")));
+    line(out, "float gains", "poles within " + readable(r.float_check->pole_distance, 3) + " of the request");
   }
   out += "\n";
   line(out, "verdict", r.failure.empty() ? "pass" : "fail (exit " + std::to_string(r.exit_code) +

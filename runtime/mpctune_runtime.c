@@ -33,7 +33,7 @@ int mpctune_start(const mpctune_params* p, mpctune_state* s, const mpctune_real*
                   mpctune_real torque_Nm) {
   int result = -1;
   s->n = 0;
-  if ((p->n >= 1) && (p->n <= MPCTUNE_RT_MAX_N)) {
+  if ((p->format == MPCTUNE_RT_FORMAT) && (p->n >= 1) && (p->n <= MPCTUNE_RT_MAX_N)) {
     int i;
     for (i = 0; i < p->n; ++i) {
       s->x_prev[i] = x[i];

@@ -7,11 +7,16 @@ add_executable(mpctune_core_tests
   unit/octave_reference_test.cpp
   unit/paper_test.cpp
   unit/plant_test.cpp
-  unit/poles_test.cpp
-  unit/simulation_test.cpp)
+  unit/poles_test.cpp)
 target_include_directories(mpctune_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mpctune_core_tests PRIVATE mpctune::core GTest::gtest_main)
 gtest_discover_tests(mpctune_core_tests DISCOVERY_TIMEOUT 60)
+
+# The closed-loop simulation with the controllers of mpctune::study (the MPC is the C runtime).
+add_executable(mpctune_simulation_tests unit/simulation_test.cpp)
+target_include_directories(mpctune_simulation_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mpctune_simulation_tests PRIVATE mpctune::study GTest::gtest_main)
+gtest_discover_tests(mpctune_simulation_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(mpctune_tuner_tests unit/tuner_test.cpp)
 target_include_directories(mpctune_tuner_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
@@ -62,11 +67,28 @@ add_test(NAME codegen.misra_refuses_a_violation
 set_tests_properties(codegen.misra_refuses_a_violation PROPERTIES
                      PASS_REGULAR_EXPRESSION "misra-c2012-[0-9.]+.*FAIL int_gain[.]h")
 
-# Software in the loop: the reference C runtime against the C++ simulation, float and double.
+# P_PARAMS fills every array it initializes (MISRA C:2012 rule 9.3): a golden header whose
+# P_PARAMS lacks one zero must be refused.
+add_test(NAME codegen.misra_refuses_a_partial_array
+         COMMAND bash -c "dir=$(mktemp -d) && sed 's/0.0545527898f, 0.0f, /0.0545527898f, /' \
+                 ${CMAKE_CURRENT_SOURCE_DIR}/golden/hdct_1to3_upshift.h > $dir/short.h && \
+                 ! cmp -s ${CMAKE_CURRENT_SOURCE_DIR}/golden/hdct_1to3_upshift.h $dir/short.h && \
+                 bash ${CMAKE_CURRENT_SOURCE_DIR}/codegen/misra_check.sh $dir/short.h; rm -rf $dir")
+set_tests_properties(codegen.misra_refuses_a_partial_array PROPERTIES
+                     PASS_REGULAR_EXPRESSION "misra-c2012-9[.]3.*FAIL short[.]h")
+
+# A header and a runtime of different scalar types do not compile together.
+add_test(NAME codegen.scalar_mismatch_refused
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/codegen/scalar_mismatch.sh
+                 ${CMAKE_CURRENT_SOURCE_DIR}/golden/hdct_1to3_upshift.h ${CMAKE_CURRENT_SOURCE_DIR}/golden/paper_fig5.h)
+
+# Software in the loop: the C runtime with a golden header's P_PARAMS against an independent
+# reference of the law, and against the study's own closed loop, float and double.
 foreach(scalar float double)
   add_executable(mpctune_sil_${scalar} codegen/sil_test.cpp)
   target_include_directories(mpctune_sil_${scalar} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(mpctune_sil_${scalar} PRIVATE mpctune::runtime mpctune::core GTest::gtest_main)
+  target_link_libraries(mpctune_sil_${scalar} PRIVATE mpctune::runtime mpctune::study GTest::gtest_main)
+  target_compile_definitions(mpctune_sil_${scalar} PRIVATE MPCTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(scalar STREQUAL "double")
     target_compile_definitions(mpctune_sil_${scalar} PRIVATE MPCTUNE_RT_DOUBLE)
   endif()

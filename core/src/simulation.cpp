@@ -116,18 +116,32 @@ void validate(const ClosedLoopSetup& s, const Scenario& sc) {
   true_plant(s, sc, where);
 }
 
-Trace simulate(const ClosedLoopSetup& s, const Scenario& sc) {
+PiController::PiController(const PiGains& gains, double sample_time_s, std::optional<double> torque_limit_Nm)
+    : gains_(gains), sample_time_s_(sample_time_s), torque_limit_Nm_(torque_limit_Nm) {}
+
+void PiController::start(const Eigen::VectorXd&, double) { integral_ = 0.0; }
+
+double PiController::step(double w, const Eigen::VectorXd&, double y) {
+  const double e = w - y;
+  const double candidate = integral_ + e * sample_time_s_;
+  const double u = gains_.kp * e + gains_.ki * candidate;
+  if (torque_limit_Nm_ && std::abs(u) > *torque_limit_Nm_) {
+    return std::clamp(u, -*torque_limit_Nm_, *torque_limit_Nm_);  // hold the integral
+  }
+  integral_ = candidate;
+  return u;
+}
+
+Trace simulate(const ClosedLoopSetup& s, const Scenario& sc, Controller& controller) {
   validate(s, sc);
   const std::string where = "simulation.scenarios." + sc.name;
   const double T = s.discrete.sample_time_s;
-  const Eigen::RowVectorXd L = sc.observer_gain ? *sc.observer_gain
-                               : s.observer_gain ? *s.observer_gain
-                                                 : Eigen::RowVectorXd::Zero(s.plant.order());
   const ContinuousPlant plant = true_plant(s, sc, where);
   const Eigen::Index n = plant.A.rows();
 
   // The state starts at the steady state for the initial output, [A B; C 0] [x; u] = [0; y0];
-  // the torque does not (u_(-1) = 0 below), so the start is not an equilibrium (docs/theory.md §10).
+  // the torque does not (start(x_0, 0) below), so the start is not an equilibrium
+  // (docs/theory.md §10).
   Eigen::MatrixXd steady = Eigen::MatrixXd::Zero(n + 1, n + 1);
   steady.topLeftCorner(n, n) = plant.A;
   steady.topRightCorner(n, 1) = plant.B;
@@ -137,8 +151,6 @@ Trace simulate(const ClosedLoopSetup& s, const Scenario& sc) {
   Eigen::VectorXd x = steady.colPivHouseholderQr().solve(rhs).head(n);
 
   const Eigen::VectorXd C_pinv = s.plant.C.transpose() / s.plant.C.squaredNorm();
-  const double bd2 = s.discrete.Bd.squaredNorm();
-  const double compensation = bd2 > 0.0 ? s.discrete.Bd.dot(s.discrete.Ed) / bd2 : 0.0;  // B_d^+ E_d
   const int samples = static_cast<int>(std::lround(s.duration_s / T));
   const double w = s.target_output;
   const double h = T / s.substeps;
@@ -150,51 +162,19 @@ Trace simulate(const ClosedLoopSetup& s, const Scenario& sc) {
     v->reserve(reserve);
   }
   Eigen::VectorXd k1(n), k2(n), k3(n), k4(n), stage(n);
-  Eigen::VectorXd x_meas_prev;
-  double u = 0.0;         // the incremental law's own output, u_(k-1) = 0 at the start
-  double integral = 0.0;  // PI
-  double z = 0.0;         // observer state
   for (int k = 0; k <= samples; ++k) {
     const double t = k * T;
     const double y = plant.C.dot(x);
     const double y_meas = y + (sc.noise_std > 0.0 ? sc.noise_std * noise.next() : 0.0);
     const Eigen::VectorXd x_meas = x + C_pinv * (y_meas - y);
-    if (k == 0) {
-      x_meas_prev = x_meas;  // x_(-1) = x_0
-      z = L.dot(x_meas);  // z_0 = L x_0
-    }
-    double applied = 0.0, d_hat = 0.0;
-    if (sc.pi) {
-      const double e = w - y_meas;
-      const double candidate = integral + e * T;
-      applied = sc.pi->kp * e + sc.pi->ki * candidate;
-      if (sc.torque_limit_Nm && std::abs(applied) > *sc.torque_limit_Nm) {
-        applied = std::clamp(applied, -*sc.torque_limit_Nm, *sc.torque_limit_Nm);  // hold the integral
-      } else {
-        integral = candidate;
-      }
-    } else {
-      Eigen::VectorXd xt(n + 1);
-      xt << x_meas - x_meas_prev, y_meas;
-      u += s.gain.Ky * w - s.gain.Kx.dot(xt);  // eq. 12
-      if (sc.observer) d_hat = L.dot(x_meas) - z;
-      applied = u - compensation * d_hat;
-      if (sc.torque_limit_Nm && std::abs(applied) > *sc.torque_limit_Nm) {
-        applied = std::clamp(applied, -*sc.torque_limit_Nm, *sc.torque_limit_Nm);
-        u = applied + compensation * d_hat;  // anti-windup: the integrator follows the clip
-      }
-      if (sc.observer) {  // eq. 18, with the applied torque as its u_k
-        z += L.dot(s.discrete.Ad * x_meas + s.discrete.Bd * applied + s.discrete.Ed * d_hat) -
-             L.dot(x_meas);
-      }
-    }
+    if (k == 0) controller.start(x_meas, 0.0);  // x_(-1) = x_0, u_(-1) = 0: de-energized
+    const double applied = controller.step(w, x_meas, y_meas);
     tr.t_s.push_back(t);
     tr.output.push_back(y);
     tr.target.push_back(w);
     tr.torque_Nm.push_back(applied);
     tr.disturbance_Nm.push_back(sc.disturbance.at(t));
-    tr.estimate_Nm.push_back(d_hat);
-    x_meas_prev = x_meas;
+    tr.estimate_Nm.push_back(controller.estimate());
     if (k == samples) break;
     // RK4 over [t, t + T] with the torque held and d(t) in continuous time, in buffers
     // allocated once (this loop is most of a tune run's time).

@@ -8,9 +8,7 @@
 #include "mpctune_runtime.h"
 
 int main(void) {
-  static const mpctune_params params = {HDCT_SYNC_N,  HDCT_SYNC_KX, HDCT_SYNC_KY,
-                                        HDCT_SYNC_AD, HDCT_SYNC_BD, HDCT_SYNC_ED,
-                                        HDCT_SYNC_OBSERVER_GAIN, 1, 60.0f};
+  static const mpctune_params params = HDCT_SYNC_PARAMS(60.0f); /* a 60 N m motor */
   const double J = 0.0192, b = 0.0011, rpm = 3.14159265358979323846 / 30.0;
   const float target = (float)(3058.0 * 10.318 / 27.806 * rpm);
   double speed = 3058.0 * rpm;

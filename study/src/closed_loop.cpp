@@ -2,10 +2,12 @@
 
 #include <cmath>
 
+#include "mpctune/codegen/header.hpp"
 #include "mpctune/core/error.hpp"
 #include "mpctune/core/shift.hpp"
 #include "mpctune/core/text.hpp"
 #include "mpctune/core/units.hpp"
+#include "runtime_mpc.hpp"
 
 namespace mpctune {
 namespace {
@@ -27,7 +29,9 @@ std::optional<Eigen::RowVectorXd> observer_gain(const Config& c, const DiscreteP
   return std::nullopt;
 }
 
-ClosedLoopSetup make_setup(const Config& c, const Design& d, const MpcGain& gain) {
+}  // namespace
+
+ClosedLoopSetup closed_loop_setup(const Config& c, const Design& d, const MpcGain& gain) {
   ClosedLoopSetup setup;
   setup.plant = c.design.plant;
   if (c.shaft) {
@@ -49,16 +53,29 @@ ClosedLoopSetup make_setup(const Config& c, const Design& d, const MpcGain& gain
   return setup;
 }
 
-}  // namespace
+std::unique_ptr<Controller> make_controller(const ClosedLoopSetup& s, const Scenario& sc, bool float_scalar) {
+  validate(s, sc);  // an observer run has its L, a PI run no observer
+  if (sc.pi) return std::make_unique<PiController>(*sc.pi, s.discrete.sample_time_s, sc.torque_limit_Nm);
+  const auto emitted = [float_scalar](double v) { return emitted_value(v, float_scalar); };
+  RuntimeMpcValues v;
+  v.kx = s.gain.Kx.unaryExpr(emitted);
+  v.ky = emitted(s.gain.Ky);
+  v.ad = s.discrete.Ad.unaryExpr(emitted);
+  v.bd = s.discrete.Bd.unaryExpr(emitted);
+  v.ed = s.discrete.Ed.unaryExpr(emitted);
+  if (sc.observer) v.observer_gain = (sc.observer_gain ? *sc.observer_gain : *s.observer_gain).unaryExpr(emitted);
+  if (sc.torque_limit_Nm) v.torque_limit_Nm = emitted(*sc.torque_limit_Nm);
+  return float_scalar ? runtime_float::make_runtime_mpc(v) : runtime_double::make_runtime_mpc(v);
+}
 
 void validate_closed_loop(const Config& c, const Design& d) {
-  const ClosedLoopSetup setup = make_setup(c, d, {d.ackermann.K, d.ackermann.Ky});
+  const ClosedLoopSetup setup = closed_loop_setup(c, d, {d.ackermann.K, d.ackermann.Ky});
   for (const Scenario& scenario : scenarios_to_run(c)) validate(setup, scenario);
 }
 
 ClosedLoopReport run_closed_loop(const Config& c, const Design& d, const MpcGain& gain) {
   ClosedLoopReport report;
-  const ClosedLoopSetup setup = make_setup(c, d, gain);
+  const ClosedLoopSetup setup = closed_loop_setup(c, d, gain);
   report.observer_gain = setup.observer_gain;
   if (setup.observer_gain) report.observer_contraction = observer_contraction(d.discrete, *setup.observer_gain);
   const double scale = c.shift ? 1.0 / kRadPerSecPerRpm : 1.0;  // display units per output unit
@@ -72,7 +89,7 @@ ClosedLoopReport run_closed_loop(const Config& c, const Design& d, const MpcGain
   for (const Scenario& scenario : scenarios_to_run(c)) {
     ScenarioResult r;
     r.scenario = scenario;
-    r.trace = simulate(setup, scenario);
+    r.trace = simulate(setup, scenario, *make_controller(setup, scenario, c.header_float));
     for (double& y : r.trace.output) y *= scale;
     for (double& w : r.trace.target) w *= scale;
     r.metrics = step_metrics(r.trace, setup.initial_output * scale, band, c.sync_tolerance_rpm);

@@ -109,24 +109,21 @@ Study run_study(StudyCommand command, const Config& c, bool want_header) {
     study.verdict = Verdict::kVerificationFailed;
     study.failure = study.closed_loop->failure;
   }
-  if (!want_header || !study.failure.empty()) return study;  // a header only when all passed
-  if (c.header_float) {  // the ECU runs float gains: check them, not just the doubles
-    const Eigen::RowVectorXd kx = study.mpc->gain.Kx.cast<float>().cast<double>();
-    const MpcGain rounded{kx, static_cast<double>(static_cast<float>(study.mpc->gain.Ky))};
+  // The closed loop above ran the float controller already; what the float check adds is the
+  // poles of the gains as the header emits them.
+  if (judged && c.header_float && study.mpc) {
+    const Eigen::RowVectorXd kx = study.mpc->gain.Kx.unaryExpr([](double v) { return emitted_value(v, true); });
     Study::FloatCheck check;
-    check.pole_distance = max_pole_distance(study.design->requested_poles,
-                                            closed_loop_poles(study.design->model, kx));
-    check.closed_loop = run_closed_loop(c, *study.design, rounded);
+    check.pole_distance = max_pole_distance(study.design->requested_poles, closed_loop_poles(study.design->model, kx));
+    check.pass = check.pole_distance <= c.pole_tolerance;
     study.float_check = check;
-    if (!(check.pole_distance <= c.pole_tolerance) || !check.closed_loop.failure.empty()) {
+    if (!check.pass && study.failure.empty()) {
       study.verdict = Verdict::kVerificationFailed;
-      study.failure = "with the gains rounded to float: " +
-                      (check.closed_loop.failure.empty()
-                           ? "the poles move " + readable(check.pole_distance, 3) + " from the request"
-                           : check.closed_loop.failure);
-      return study;
+      study.failure = "with the gains rounded to float: the poles move " + readable(check.pole_distance, 3) +
+                      " from the request";
     }
   }
+  if (!want_header || !study.failure.empty()) return study;  // a header only when all passed
   study.artifact = make_artifact(c, *study.design, *study.mpc, *study.closed_loop);
   return study;
 }

@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # Compiles a generated gain header with gcc and clang as C89, C99, C11 and C++17 under strict
-# warnings, in a translation unit that uses only a few of its symbols (docs/design.md §6).
+# warnings: in a translation unit that uses only a few of its symbols (docs/design.md §6), and
+# in one that initializes the reference runtime's parameters with its P_PARAMS, with the
+# runtime in the header's scalar (MPCTUNE_RT_DOUBLE for a double header).
 # Usage: compile_matrix.sh HEADER      (prefix and scalar type are read from the header)
 set -euo pipefail
 header=$(realpath "$1")
+runtime=$(cd "$(dirname "$0")/../../runtime" && pwd)
 prefix=$(sed -n 's/^#define \([A-Z0-9_]*\)_KX .*/\1/p' "$header")
 scalar=$(grep -q '^ \* scalar       float' "$header" && echo float || echo double)
 [ -n "$prefix" ] || { echo "no ${prefix}_KX in $header"; exit 1; }
@@ -17,18 +20,30 @@ $scalar ${prefix,,}_first_move($scalar w, $scalar dx, $scalar y) {
   return ${prefix}_KY * w - (kx[0] * dx + kx[${prefix}_NX - 1] * y);
 }
 UNIT
+limit=$([ "$scalar" = float ] && echo 60.0f || echo 60.0)
+cat > "$dir/params.c" <<UNIT
+#include "mpctune_runtime.h"
+#include "$(basename "$header")"
+extern const mpctune_params ${prefix,,}_params;
+const mpctune_params ${prefix,,}_params = ${prefix}_PARAMS($limit);
+UNIT
 cp "$header" "$dir/"
 cp "$dir/unit.c" "$dir/unit.cpp"
+cp "$dir/params.c" "$dir/params.cpp"
 warnings="-Wall -Wextra -Wpedantic -Werror -Wconversion -Wdouble-promotion -Wshadow"
+runtime_flags="-I$runtime $([ "$scalar" = double ] && echo -DMPCTUNE_RT_DOUBLE || true)"
 status=0
-for cc in gcc clang; do
-  for std in c89 c99 c11; do
-    if "$cc" -std=$std $warnings -c "$dir/unit.c" -o "$dir/unit.o"; then echo "ok   $cc -std=$std";
-    else echo "FAIL $cc -std=$std"; status=1; fi
+for unit in unit params; do
+  flags=$([ $unit = params ] && echo "$runtime_flags" || true)
+  for cc in gcc clang; do
+    for std in c89 c99 c11; do
+      if "$cc" -std=$std $warnings $flags -c "$dir/$unit.c" -o "$dir/$unit.o"; then echo "ok   $cc -std=$std $unit";
+      else echo "FAIL $cc -std=$std $unit"; status=1; fi
+    done
   done
-done
-for cxx in g++ clang++; do
-  if "$cxx" -std=c++17 $warnings -Wold-style-cast -c "$dir/unit.cpp" -o "$dir/unit.o"; then echo "ok   $cxx -std=c++17";
-  else echo "FAIL $cxx -std=c++17"; status=1; fi
+  for cxx in g++ clang++; do
+    if "$cxx" -std=c++17 $warnings -Wold-style-cast $flags -c "$dir/$unit.cpp" -o "$dir/$unit.o"; then echo "ok   $cxx -std=c++17 $unit";
+    else echo "FAIL $cxx -std=c++17 $unit"; status=1; fi
+  done
 done
 exit $status

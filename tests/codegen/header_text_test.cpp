@@ -65,6 +65,83 @@ std::vector<Token> tokenize(const std::string& text, std::vector<std::string>* p
   return tokens;
 }
 
+/// MPCTUNE_RT_MAX_N of the runtime (runtime/mpctune_runtime.h), the size P_PARAMS fills to.
+long runtime_max_n() {
+  std::ifstream in(fs::path(MPCTUNE_SOURCE_DIR) / "runtime/mpctune_runtime.h");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("#define MPCTUNE_RT_MAX_N ", 0) == 0) return std::stol(line.substr(25));
+  }
+  return -1;
+}
+
+/// P_PARAMS(torque_limit_Nm) must be the runtime's mpctune_params in order: the format and
+/// scalar tag, P_N, P_KX, P_KY, P_AD, P_BD, P_ED, P_OBSERVER_GAIN (zeros without an observer),
+/// each array followed by zeros to the runtime's size, the observer flag (1 with an observer)
+/// and the torque limit, the parameter in parentheses.
+template <class CheckValue, class Problem>
+void params_problems(const std::string& name, const std::vector<Token>& value, const std::string& prefix,
+                     const std::map<std::string, std::vector<Token>>& macros, long format, bool is_float,
+                     const CheckValue& check_value, const Problem& problem) {
+  std::size_t at = 0;
+  const auto fail = [&](const std::string& what) {
+    problem(at < value.size() ? value[at] : value.back(), name + ": " + what);
+    return false;
+  };
+  const auto expect = [&](const std::string& text) {
+    if (at < value.size() && value[at].text == text) return ++at, true;
+    return fail("expected " + text + " at entry " + std::to_string(at) + ", found " +
+                (at < value.size() ? value[at].text : "the end"));
+  };
+  const auto numbers_of = [&](const std::string& macro) {
+    std::vector<std::string> out;
+    const auto it = macros.find(prefix + "_" + macro);
+    if (it != macros.end()) {
+      const std::vector<Token>& v = it->second;
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        if (v[i].kind == Token::kNumber) out.push_back((i > 0 && v[i - 1].text == "-" ? "-" : "") + v[i].text);
+      }
+    }
+    return out;
+  };
+  // A {...} group: `macro`'s literals, then zeros, `size` in all.
+  const auto group = [&](const std::string& macro, long size, bool present) {
+    if (!expect("{")) return false;
+    const std::vector<std::string> own = present ? numbers_of(macro) : std::vector<std::string>{};
+    long count = 0;
+    while (at < value.size() && value[at].text != "}") {
+      const bool minus = value[at].text == "-" && at + 1 < value.size();
+      if (minus) ++at;
+      const Token& t = value[at];
+      if (t.kind != Token::kNumber) return fail("expected a number in " + macro + "'s entries, found " + t.text);
+      check_value(name, t);
+      const std::string signed_text = (minus ? "-" : "") + t.text;
+      const std::size_t i = static_cast<std::size_t>(count);
+      if (i < own.size() ? signed_text != own[i] : std::stod(t.text) != 0.0) {
+        return fail(macro + " entry " + std::to_string(count) + " is " + signed_text + "; expected " +
+                    (i < own.size() ? own[i] + ", as in " + prefix + "_" + macro : std::string("a zero")));
+      }
+      ++count;
+      if (at + 1 < value.size() && value[at + 1].text == ",") ++at;
+      ++at;
+    }
+    if (count != size) return fail(macro + ": " + std::to_string(count) + " entries; the runtime holds " + std::to_string(size));
+    return expect("}");
+  };
+  const long max_n = runtime_max_n();
+  const bool observer = macros.count(prefix + "_OBSERVER_GAIN") > 0;
+  const std::string tag = "MPCTUNE_RT_FORMAT_" + std::to_string(format) + (is_float ? "_FLOAT" : "_DOUBLE");
+  const std::string flag = observer ? "1" : "0";
+  for (const char* t : {"(", "torque_limit_Nm", ")", "{"}) if (!expect(t)) return;
+  if (!expect(tag) || !expect(",") || !expect(prefix + "_N") || !expect(",") || !group("KX", max_n + 1, true) ||
+      !expect(",") || !expect(prefix + "_KY") || !expect(",") || !group("AD", max_n * max_n, true) || !expect(",") ||
+      !group("BD", max_n, true) || !expect(",") || !group("ED", max_n, true) || !expect(",") ||
+      !group("OBSERVER_GAIN", max_n, observer) || !expect(",") || !expect(flag) || !expect(",")) {
+    return;
+  }
+  for (const char* t : {"(", "torque_limit_Nm", ")", "}"}) if (!expect(t)) return;
+  if (at != value.size()) fail("more after the closing brace");
+}
+
 /// Every rule broken by a header's text, as "line N: what"; empty for a good header.
 std::vector<std::string> header_problems(const std::string& text) {
   std::vector<std::string> problems;
@@ -108,25 +185,34 @@ std::vector<std::string> header_problems(const std::string& text) {
     const auto it = macros.find(prefix + "_" + macro);
     return it == macros.end() || it->second.size() != 1 ? -1 : std::stol(it->second[0].text);
   };
-  const long n = size_of("N");
+  const long n = size_of("N"), format = size_of("FORMAT");
   const std::map<std::string, long> sizes = {{"KX", size_of("NX")}, {"AD", n * n}, {"BD", n}, {"ED", n}, {"CD", n},
                                              {"OBSERVER_GAIN", n}, {"Q", size_of("NP")}, {"R", size_of("NC")}};
+  // A value literal: floating, with an f exactly in a float header.
+  const auto check_value = [&](const std::string& name, const Token& t) {
+    if (t.text.find_first_of(".eE") == std::string::npos) {
+      problem(t, name + ": " + t.text + " is an integer literal; expected a floating literal");
+    } else if (is_float != (t.text.back() == 'f')) {
+      problem(t, name + ": " + t.text + (is_float ? " lacks the f of a float header" : " carries an f in a double header"));
+    }
+  };
   for (const auto& [name, value] : macros) {
     if (name.rfind(prefix + "_", 0) != 0) continue;  // the include guard
     const std::string key = name.substr(prefix.size() + 1);
-    const bool size_macro = key == "N" || key == "NX" || key == "NP" || key == "NC";
+    if (key == "PARAMS") {
+      params_problems(name, value, prefix, macros, format, is_float, check_value, problem);
+      continue;
+    }
+    const bool size_macro = key == "FORMAT" || key == "N" || key == "NX" || key == "NP" || key == "NC";
     long elements = 0;
     for (const Token& t : value) {
       if (t.kind != Token::kNumber) continue;
       ++elements;
       const bool floating = t.text.find_first_of(".eE") != std::string::npos;
-      const bool suffix_f = t.text.back() == 'f';
       if (size_macro && (floating || !std::isdigit(static_cast<unsigned char>(t.text.back())))) {
         problem(t, name + ": size " + t.text + " is not a plain integer");
-      } else if (!size_macro && !floating) {
-        problem(t, name + ": " + t.text + " is an integer literal; expected a floating literal");
-      } else if (!size_macro && is_float != suffix_f) {
-        problem(t, name + ": " + t.text + (is_float ? " lacks the f of a float header" : " carries an f in a double header"));
+      } else if (!size_macro) {
+        check_value(name, t);
       }
     }
     if (!value.empty() && value[0].text == "{") {
@@ -171,6 +257,7 @@ TEST(HeaderText, GoldenHeadersFollowTheRules) {
 TEST(HeaderText, EachRuleCatchesItsViolation) {
   const std::string bad =
       "/* X_H: gains\n * scalar       float\n */\n"
+      "#define X_FORMAT 2.0\n"
       "#define X_N 2 // two states\n"
       "#define X_NX 3\n#define X_NP 2\n#define X_NC 1\n"
       "#define X_KY 0.5\n"
@@ -180,14 +267,44 @@ TEST(HeaderText, EachRuleCatchesItsViolation) {
       "extern const float x_q[];\n"
       "/* " + std::string(520, 'x') + " */\n";
   const std::string found = join(header_problems(bad));
-  for (const char* expected : {"line 4: a // comment", "X_KY: 0.5 lacks the f", "X_KX: 2 elements; its size macros give 3",
+  for (const char* expected : {"X_FORMAT: size 2.0 is not a plain integer", "line 5: a // comment", "X_KY: 0.5 lacks the f", "X_KX: 2 elements; its size macros give 3",
                                "X_AD: 1 is an integer literal", "X_A_VERY_LONG_NAME_FOR_A_SINGLE_GAIN is longer than 31",
-                               "line 12: an array without an explicit size", "line 13: 526 characters, more than C90's 509"}) {
+                               "line 13: an array without an explicit size", "line 14: 526 characters, more than C90's 509"}) {
     EXPECT_NE(found.find(expected), std::string::npos) << "missing: " << expected << "\nfound:\n" << found;
   }
   std::string as_double = bad;
   as_double.replace(as_double.find("float"), 5, "double");
   EXPECT_NE(join(header_problems(as_double)).find("X_KX: 1.0f carries an f in a double header"), std::string::npos);
+}
+
+// P_PARAMS against the header's other macros and the runtime's sizes: a golden header with
+// one thing wrong at a time.
+TEST(HeaderText, ParamsRuleCatchesEachMismatch) {
+  const std::string golden = slurp(fs::path(MPCTUNE_SOURCE_DIR) / "tests/golden/hdct_1to3_upshift.h");
+  ASSERT_EQ(join(header_problems(golden)), "");
+  const std::size_t line = golden.find("#define HDCT_SYNC_PARAMS(");
+  ASSERT_NE(line, std::string::npos);
+  const auto with = [&](const std::string& from, const std::string& to) {
+    std::string text = golden;
+    const std::size_t at = text.find(from, line);
+    EXPECT_NE(at, std::string::npos) << from;
+    return join(header_problems(text.replace(at, from.size(), to)));
+  };
+  const std::string ky = "0.0545527898f";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {with("MPCTUNE_RT_FORMAT_2_FLOAT", "MPCTUNE_RT_FORMAT_2_DOUBLE"), "expected MPCTUNE_RT_FORMAT_2_FLOAT"},
+      {with("0.319257766f", "0.319257767f"), "KX entry 0 is 0.319257767f; expected 0.319257766f, as in HDCT_SYNC_KX"},
+      {with(ky + ", 0.0f, ", ky + ", 0.5f, "), "KX entry 2 is 0.5f; expected a zero"},
+      {with(ky + ", 0.0f, ", ky + ", "), "KX: 12 entries; the runtime holds 13"},
+      {with("0.999427259f, 0.0f, ", "0.999427259f, 0.0f, 0.0f, "), "AD: 145 entries; the runtime holds 144"},
+      {with("2.0f, 0.0f", "2.0, 0.0f"), "HDCT_SYNC_PARAMS: 2.0 lacks the f of a float header"},
+      {with(" }, 1, (torque_limit_Nm)", " }, 0, (torque_limit_Nm)"), "expected 1 at entry"},
+      {with(", (torque_limit_Nm) }", " }"), "expected , at entry"},
+  };
+  for (const auto& [found, expected] : cases) {
+    EXPECT_NE(found.find("HDCT_SYNC_PARAMS: "), std::string::npos) << found;
+    EXPECT_NE(found.find(expected), std::string::npos) << "missing: " << expected << "\nfound:\n" << found;
+  }
 }
 
 }  // namespace

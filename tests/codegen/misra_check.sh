@@ -1,23 +1,37 @@
 #!/usr/bin/env bash
 # cppcheck's MISRA C:2012 addon on the reference runtime (float and double) and on generated
 # gain headers, each header in a translation unit that uses every macro it defines, as an ECU's
-# calibration file would. Any finding fails; the justified ones are suppressed in misra.supp
-# beside this script, each with its rule and reason in docs/header.md ("MISRA").
+# calibration file would, P_PARAMS with the runtime in the header's scalar. Any finding fails,
+# advisory or not; the justified ones are suppressed in misra.supp beside this script, each
+# with its rule and reason in docs/header.md ("MISRA").
 # Usage: misra_check.sh HEADER...     (MISRA_KEEP=DIR keeps the generated units in DIR)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-runtime=$(cd "$here/../../runtime" && pwd)
 dir=${MISRA_KEEP:-$(mktemp -d)}
 [ -n "${MISRA_KEEP:-}" ] || trap 'rm -rf "$dir"' EXIT
-misra() {  # files... ; prints findings, fails on any
-  cppcheck --addon=misra --std=c99 --language=c --enable=style --inline-suppr -q \
-    --suppressions-list="$here/misra.supp" --error-exitcode=1 --template='{file}:{line}: {id}: {message}' "$@"
+# A copy of the runtime: cppcheck writes its dump files beside the sources it checks, and two
+# runs of this script at once (ctest -j) must not share them.
+runtime="$dir/runtime"
+mkdir -p "$runtime"
+cp "$here/../../runtime/mpctune_runtime.h" "$here/../../runtime/mpctune_runtime.c" "$runtime/"
+# misra [-D/-U MPCTUNE_RT_DOUBLE] [FILE...]: cppcheck on the runtime with FILEs, as one program.
+# Without -D or -U, every configuration of the runtime, float and MPCTUNE_RT_DOUBLE, in one run
+# (so that rule 2.5 sees the macros each configuration uses); a header's unit is checked with
+# the runtime in its own scalar. Prints the findings and fails on any.
+misra() {
+  local out findings
+  out=$(cppcheck --addon=misra --std=c99 --language=c --enable=style --inline-suppr \
+    --suppressions-list="$here/misra.supp" --template='{file}:{line}: {id}: {message}' \
+    -I"$runtime" -I"$dir" "$@" "$runtime/mpctune_runtime.c" 2>&1)
+  findings=$(grep -E '^[^ ]+:[0-9]+: ' <<< "$out" || true)
+  [ -z "$findings" ] || { echo "$findings"; return 1; }
+  if [ $# -eq 0 ] && ! grep -q "^Checking .*mpctune_runtime.c: MPCTUNE_RT_DOUBLE" <<< "$out"; then
+    echo "$out"; echo "the runtime's double configuration was not checked"; return 1
+  fi
 }
 status=0
-for define in "" "-DMPCTUNE_RT_DOUBLE"; do
-  if misra $define -I"$runtime" "$runtime/mpctune_runtime.c"; then echo "ok   runtime ${define:-float}";
-  else echo "FAIL runtime ${define:-float}"; status=1; fi
-done
+if misra; then echo "ok   runtime, float and MPCTUNE_RT_DOUBLE";
+else echo "FAIL runtime"; status=1; fi
 for header in "$@"; do
   name=$(basename "$header")
   prefix=$(sed -n 's/^#define \([A-Z0-9_]*\)_KX .*/\1/p' "$header")
@@ -25,13 +39,16 @@ for header in "$@"; do
   [ -n "$prefix" ] || { echo "FAIL $name: no _KX macro"; status=1; continue; }
   cp "$header" "$dir/"
   {
+    echo "#include \"mpctune_runtime.h\""
     echo "#include \"$name\""
-    echo "extern const int ${prefix,,}_sizes[4];"
-    echo "const int ${prefix,,}_sizes[4] = {${prefix}_N, ${prefix}_NX, ${prefix}_NP, ${prefix}_NC};"
+    echo "extern const int ${prefix,,}_sizes[5];"
+    echo "const int ${prefix,,}_sizes[5] = {${prefix}_FORMAT, ${prefix}_N, ${prefix}_NX, ${prefix}_NP, ${prefix}_NC};"
+    echo "extern const mpctune_params ${prefix,,}_params;"
+    echo "const mpctune_params ${prefix,,}_params = ${prefix}_PARAMS($([ "$scalar" = float ] && echo 60.0f || echo 60.0));"
     # Every value macro as a const object of the scalar type; an array sized by its count (that
     # the count matches the size macros is checked by the test Header.EmittedTextRules).
     grep "^#define ${prefix}_[A-Z_]* " "$header" | while read -r _ macro value; do
-      case "$macro" in ${prefix}_N|${prefix}_NX|${prefix}_NP|${prefix}_NC) continue ;; esac
+      case "$macro" in ${prefix}_FORMAT|${prefix}_N|${prefix}_NX|${prefix}_NP|${prefix}_NC) continue ;; esac
       size=""
       if [ "${value:0:1}" = "{" ]; then size="[$(( $(tr -cd , <<< "$value" | wc -c) + 1 ))]"; fi
       object=$(tr 'A-Z' 'a-z' <<< "$macro")
@@ -39,7 +56,7 @@ for header in "$@"; do
       echo "const $scalar $object$size = $macro;"
     done
   } > "$dir/${name%.h}_use.c"
-  if misra -I"$dir" "$dir/${name%.h}_use.c"; then echo "ok   $name";
+  if misra "$([ "$scalar" = float ] && echo -U || echo -D)MPCTUNE_RT_DOUBLE" "$dir/${name%.h}_use.c"; then echo "ok   $name";
   else echo "FAIL $name"; status=1; fi
 done
 exit $status

@@ -1,88 +1,153 @@
-// Software in the loop: the reference C runtime (examples/ecu) drives the plant sample by
-// sample and gives the same speeds and torques as the C++ closed-loop simulation: to 1e-12
-// (relative to the step and the peak torque) with a double header, 1e-5 with a float one.
-// Built twice, with MPCTUNE_RT_DOUBLE and without.
+// Software in the loop. The shipped C runtime (runtime/mpctune_runtime.c), initialized by a
+// golden header's P_PARAMS, drives the simulated plant (core's simulate()), and
+//  * gives the speeds, torques and estimates of an independent reference implementation of the
+//    control law (ZFormReference below: eq. 12 and the observer of eq. 18 in its z-form, as
+//    docs/design.md §2.9 writes them, in double with the header's values): to 1e-12 with a
+//    double header, to kTolerance with a float one (why that bound: see kTolerance);
+//  * gives bit for bit the closed loop mpctune's own study simulates for the golden header's
+//    example, so the verdict judges the header's values in the header's arithmetic.
+// Built twice, with MPCTUNE_RT_DOUBLE and paper_fig5.h, and in float with hdct_1to3_upshift.h.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
+#include <type_traits>
 
 extern "C" {
 #include "mpctune_runtime.h"
 }
-#include "mpctune/core/design.hpp"
+#include "mpctune/config/config.hpp"
 #include "mpctune/core/simulation.hpp"
 #include "mpctune/core/units.hpp"
+#include "mpctune/study/closed_loop.hpp"
+#include "mpctune/study/study.hpp"
 
 #ifdef MPCTUNE_RT_DOUBLE
 #include "golden/paper_fig5.h"
 #define G(x) PAPER_FIG5_##x
+constexpr const char* kExample = "examples/paper_fig5.yaml";
+/// Both sides compute in double, in a different order (the z-form subtracts L x and z, each
+/// about 640 N m at 3000 rpm with L = 2, where the runtime adds small changes): what remains is
+/// rounding, a few units of 1e-16 per step relative to those terms.
 constexpr double kTolerance = 1e-12;
 #else
 #include "golden/hdct_1to3_upshift.h"
 #define G(x) HDCT_SYNC_##x
+constexpr const char* kExample = "examples/hdct_1to3_upshift.yaml";
+/// The runtime computes in float, the reference in double, both with the header's float values:
+/// the difference is float's arithmetic alone, and mostly its reading of the speed. At 320
+/// rad/s floats are 2^-15 = 3.1e-5 rad/s apart, so the measured change x_k - x_(k-1) is off by
+/// up to 3.1e-5 rad/s. The observer multiplies that by L = 2 and the compensation passes it to
+/// the torque: up to 6e-5 N m in a sample, 1.7e-6 of the 36 N m peak torque, 4e-6 of the 15 N m
+/// of the limited run (K_x's share, 0.32 times as much, and the rounding of the law's terms,
+/// about 1e-6 N m, are smaller). The errors do not add up from sample to sample: the
+/// observer's error contracts by |1 - L E_d| = 0.04 per sample and the closed loop is stable.
+/// The bound is 2.5 times the largest (measured: at most 3.2e-6, the limited run's estimate).
 constexpr double kTolerance = 1e-5;
 #endif
-
 
 namespace mpctune {
 namespace {
 
+constexpr bool kFloatRuntime = std::is_same_v<mpctune_real, float>;
 
-mpctune_params params(bool observer, mpctune_real torque_limit) {
-  mpctune_params p = {G(N), G(KX), G(KY), G(AD), G(BD), G(ED), G(OBSERVER_GAIN), observer ? 1 : 0, torque_limit};
-  return p;
+/// The golden header's parameters, as an ECU initializes them (no torque limit).
+const mpctune_params kGolden = G(PARAMS)(MPCTUNE_RT_ZERO);
+
+/// A row of the header's values (a {...} macro) as doubles.
+template <std::size_t N>
+Eigen::RowVectorXd row(const mpctune_real (&values)[N]) {
+  return Eigen::Map<const Eigen::Matrix<mpctune_real, 1, Eigen::Dynamic>>(values, static_cast<Eigen::Index>(N)).template cast<double>();
 }
 
-/// The C++ simulation with the header's own numbers (as the ECU sees them).
-Trace reference(const Scenario& scenario) {
-  const mpctune_real kx[] = G(KX), l[] = G(OBSERVER_GAIN);
-  ClosedLoopSetup s;
-  s.plant = make_shaft(0.0192, 0.0011);
-  s.inertia_kgm2 = 0.0192;
-  s.damping_Nms = 0.0011;
-  // The observer's model is the header's A_d, B_d, E_d, rounded as the ECU has them.
-  const mpctune_real ad[] = G(AD), bd[] = G(BD), ed[] = G(ED);
-  s.discrete = discretize(s.plant, 0.01);
-  s.discrete.Ad(0, 0) = static_cast<double>(ad[0]);
-  s.discrete.Bd(0) = static_cast<double>(bd[0]);
-  s.discrete.Ed(0) = static_cast<double>(ed[0]);
-  s.gain.Kx = Eigen::RowVector2d(static_cast<double>(kx[0]), static_cast<double>(kx[1]));
-  s.gain.Ky = static_cast<double>(G(KY));
-  s.observer_gain = Eigen::RowVectorXd::Constant(1, static_cast<double>(l[0]));
-  s.initial_output = 3058.0 * kRadPerSecPerRpm;
-  s.target_output = s.initial_output * 10.318 / 27.806;
-  s.duration_s = 2.0;
-  return simulate(s, scenario);
-}
-
-/// The runtime in the loop: it drives the shaft (J w' = u - b w + d, RK4 with 20 steps per
-/// sample, the torque held), sample by sample, as the C++ simulation does with its own law.
-void expect_same_closed_loop(const Scenario& scenario, mpctune_real torque_limit) {
-  const Trace tr = reference(scenario);
-  const mpctune_params p = params(scenario.observer, torque_limit);
-  const double J = 0.0192, b = 0.0011, T = 0.01, h = T / 20;
-  double w_speed = tr.output[0];
-  mpctune_state state;
-  const mpctune_real x0[] = {static_cast<mpctune_real>(w_speed)};
-  mpctune_start(&p, &state, x0, 0);  // the motor is de-energized at the start (docs/design.md §2.10)
-  double peak = 0.0;
-  for (double u : tr.torque_Nm) peak = std::max(peak, std::abs(u));
-  const double step = std::abs(tr.target[0] - tr.output[0]);
-  for (std::size_t k = 0; k < tr.output.size(); ++k) {
-    const mpctune_real y = static_cast<mpctune_real>(w_speed);
-    const mpctune_real x[] = {y};
-    const double u = static_cast<double>(mpctune_step(&p, &state, static_cast<mpctune_real>(tr.target[k]), x, y));
-    ASSERT_NEAR(w_speed, tr.output[k], kTolerance * step) << scenario.name << " speed, k = " << k;
-    ASSERT_NEAR(u, tr.torque_Nm[k], kTolerance * peak) << scenario.name << " torque, k = " << k;
-    const double t = static_cast<double>(k) * T;
-    auto f = [&](double tau, double speed) { return (u - b * speed + scenario.disturbance.at(tau)) / J; };
-    for (int j = 0; j < 20; ++j) {
-      const double tau = t + j * h;
-      const double k1 = f(tau, w_speed), k2 = f(tau + h / 2, w_speed + h / 2 * k1),
-                   k3 = f(tau + h / 2, w_speed + h / 2 * k2), k4 = f(tau + h, w_speed + h * k3);
-      w_speed += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+/// The runtime with the golden header's P_PARAMS, as the scenario runs it: the observer on or
+/// off, the scenario's own L if it has one, its torque limit.
+class GoldenRuntime final : public Controller {
+ public:
+  explicit GoldenRuntime(const Scenario& sc) : p_(kGolden) {
+    p_.use_observer = sc.observer ? 1 : 0;
+    if (sc.observer_gain) {
+      for (Eigen::Index i = 0; i < sc.observer_gain->size(); ++i) p_.observer_gain[i] = static_cast<mpctune_real>((*sc.observer_gain)(i));
     }
+    p_.torque_limit_Nm = static_cast<mpctune_real>(sc.torque_limit_Nm.value_or(0.0));
   }
+  void start(const Eigen::VectorXd& x, double torque_Nm) override {
+    ASSERT_EQ(mpctune_start(&p_, &s_, measured(x), static_cast<mpctune_real>(torque_Nm)), 0);
+  }
+  double step(double w, const Eigen::VectorXd& x, double y) override {
+    return static_cast<double>(mpctune_step(&p_, &s_, static_cast<mpctune_real>(w), measured(x), static_cast<mpctune_real>(y)));
+  }
+  double estimate() const override { return static_cast<double>(s_.estimate); }
+
+ private:
+  const mpctune_real* measured(const Eigen::VectorXd& x) {
+    for (Eigen::Index i = 0; i < x.size(); ++i) x_[i] = static_cast<mpctune_real>(x(i));
+    return x_;
+  }
+  mpctune_params p_;
+  mpctune_state s_{};
+  mpctune_real x_[MPCTUNE_RT_MAX_N] = {};
+};
+
+/// The reference: eq. 12 and the observer of eq. 18 in its z-form, in double, on the header's
+/// values, written from docs/design.md §2.9 and §2.10 and not from the runtime:
+///   du_k = Ky w - Kx [x_k - x_(k-1); y_k],  u_k = u_(k-1) + du_k,
+///   d_hat_k = L x_k - z_k,  z_(k+1) = z_k + L (Ad x_k + Bd u_k + Ed d_hat_k) - L x_k,  z_0 = L x_0,
+/// the applied torque u_k - Bd^+ Ed d_hat_k, clipped, with u_k set to the clip plus the
+/// compensation (anti-windup), and the applied torque as the u_k of eq. 18.
+class ZFormReference final : public Controller {
+ public:
+  explicit ZFormReference(const Scenario& sc) {
+    const mpctune_real kx[] = G(KX), ad[] = G(AD), bd[] = G(BD), ed[] = G(ED), l[] = G(OBSERVER_GAIN);
+    kx_ = row(kx);
+    ky_ = static_cast<double>(G(KY));
+    const Eigen::Index n = G(N);
+    ad_ = Eigen::Map<const Eigen::MatrixXd>(row(ad).data(), n, n).transpose();  // row-major
+    bd_ = row(bd).transpose();
+    ed_ = row(ed).transpose();
+    if (sc.observer) L_ = sc.observer_gain ? *sc.observer_gain : row(l);
+    else L_ = Eigen::RowVectorXd::Zero(n);
+    observer_ = sc.observer;
+    limit_ = sc.torque_limit_Nm;
+    compensation_ = bd_.dot(ed_) / bd_.squaredNorm();
+  }
+  void start(const Eigen::VectorXd& x, double torque_Nm) override {
+    x_prev_ = x;
+    u_ = torque_Nm;
+    z_ = L_.dot(x);
+  }
+  double step(double w, const Eigen::VectorXd& x, double y) override {
+    Eigen::VectorXd xt(x.size() + 1);
+    xt << x - x_prev_, y;
+    u_ += ky_ * w - kx_.dot(xt);
+    d_hat_ = observer_ ? L_.dot(x) - z_ : 0.0;
+    double applied = u_ - compensation_ * d_hat_;
+    if (limit_ && std::abs(applied) > *limit_) {
+      applied = std::clamp(applied, -*limit_, *limit_);
+      u_ = applied + compensation_ * d_hat_;
+    }
+    if (observer_) z_ += L_.dot(ad_ * x + bd_ * applied + ed_ * d_hat_) - L_.dot(x);
+    x_prev_ = x;
+    return applied;
+  }
+  double estimate() const override { return d_hat_; }
+
+ private:
+  Eigen::RowVectorXd kx_, L_;
+  double ky_ = 0.0, compensation_ = 0.0, u_ = 0.0, z_ = 0.0, d_hat_ = 0.0;
+  Eigen::MatrixXd ad_;
+  Eigen::VectorXd bd_, ed_, x_prev_;
+  bool observer_ = false;
+  std::optional<double> limit_;
+};
+
+Config example_config() {
+  std::ifstream in(std::string(MPCTUNE_SOURCE_DIR) + "/" + kExample, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return load_config(kExample, text.str()).config;
 }
 
 Scenario named(const char* name) {
@@ -91,41 +156,126 @@ Scenario named(const char* name) {
   return s;
 }
 
-TEST(SoftwareInTheLoop, Nominal) { expect_same_closed_loop(named("nominal"), 0); }
-
-TEST(SoftwareInTheLoop, DisturbanceWithObserver) {
-  Scenario s = named("compensated");
-  s.disturbance = Disturbance::paper();
-  s.observer = true;
-  expect_same_closed_loop(s, 0);
+/// The example's scenarios and two more: the paper's disturbance with the observer and a 15 N m
+/// torque limit, and the nominal run with measurement noise.
+std::vector<Scenario> scenarios(const Config& c) {
+  std::vector<Scenario> all = scenarios_to_run(c);
+  Scenario limited = named("limited");
+  limited.disturbance = Disturbance::paper();
+  limited.observer = true;
+  limited.torque_limit_Nm = 15.0;
+  Scenario noisy = named("noisy");
+  noisy.noise_std = 0.5;
+  noisy.noise_seed = 3;
+  all.push_back(limited);
+  all.push_back(noisy);
+  return all;
 }
 
-TEST(SoftwareInTheLoop, TorqueLimitWithAntiWindup) {
-  Scenario s = named("limited");
-  s.disturbance = Disturbance::paper();
-  s.observer = true;
-  s.torque_limit_Nm = 15.0;
-  expect_same_closed_loop(s, static_cast<mpctune_real>(15.0));
+/// The example's closed loop as the study sets it up (tune's gain; the plant, start and target).
+ClosedLoopSetup example_setup(const Config& c) {
+  const Study study = run_study(StudyCommand::kTune, c, false);
+  EXPECT_EQ(study.verdict, Verdict::kPass) << study.failure;
+  return closed_loop_setup(c, *study.design, study.mpc->gain);
 }
 
-// A plant order the state cannot hold is refused, and a refused state never drives a torque.
-TEST(SoftwareInTheLoop, RefusesAnOrderBeyondTheState) {
-  mpctune_params p = params(true, 0);
-  p.n = MPCTUNE_RT_MAX_N + 1;
-  mpctune_state state;
+TEST(SoftwareInTheLoop, RuntimeMatchesTheReferenceLaw) {
+  const Config c = example_config();
+  const ClosedLoopSetup setup = example_setup(c);
+  int limited_samples = 0;
+  for (const Scenario& sc : scenarios(c)) {
+    GoldenRuntime runtime(sc);
+    ZFormReference reference(sc);
+    const Trace a = simulate(setup, sc, runtime), b = simulate(setup, sc, reference);
+    ASSERT_EQ(a.t_s.size(), b.t_s.size()) << sc.name;
+    const double step = std::abs(setup.target_output - setup.initial_output);
+    double peak = 0.0, speed_error = 0.0, torque_error = 0.0, estimate_error = 0.0;
+    for (double u : b.torque_Nm) peak = std::max(peak, std::abs(u));
+    for (std::size_t k = 0; k < a.t_s.size(); ++k) {
+      speed_error = std::max(speed_error, std::abs(a.output[k] - b.output[k]) / step);
+      torque_error = std::max(torque_error, std::abs(a.torque_Nm[k] - b.torque_Nm[k]) / peak);
+      estimate_error = std::max(estimate_error, std::abs(a.estimate_Nm[k] - b.estimate_Nm[k]) / peak);
+      if (sc.torque_limit_Nm && std::abs(b.torque_Nm[k]) == *sc.torque_limit_Nm) ++limited_samples;
+    }
+    EXPECT_LE(speed_error, kTolerance) << sc.name;
+    EXPECT_LE(torque_error, kTolerance) << sc.name;
+    EXPECT_LE(estimate_error, kTolerance) << sc.name;
+    std::cout << sc.name << ": largest difference of speed " << speed_error << " (of the step), torque "
+              << torque_error << ", estimate " << estimate_error << " (of the peak torque)\n";
+  }
+  EXPECT_GT(limited_samples, 5) << "the torque limit should act for a while";
+}
+
+// The study's closed loop for the example (what tune judges and the header's banner reports)
+// is this runtime with this header's P_PARAMS, bit for bit.
+TEST(SoftwareInTheLoop, StudySimulatesTheHeaderAsWritten) {
+  Config c = example_config();
+  const std::vector<Scenario> all = scenarios(c);
+  c.scenarios = all;
+  const Study study = run_study(StudyCommand::kTune, c, true);
+  ASSERT_EQ(study.verdict, Verdict::kPass) << study.failure;
+  ASSERT_TRUE(study.artifact.has_value());
+  EXPECT_EQ(study.artifact->float_scalar, kFloatRuntime);
+  const ClosedLoopSetup setup = closed_loop_setup(c, *study.design, study.mpc->gain);
+  ASSERT_EQ(study.closed_loop->scenarios.size(), all.size());
+  for (const ScenarioResult& r : study.closed_loop->scenarios) {
+    GoldenRuntime runtime(r.scenario);
+    Trace golden = simulate(setup, r.scenario, runtime);
+    for (double& y : golden.output) y *= 1.0 / kRadPerSecPerRpm;  // as the study reports it
+    EXPECT_EQ(golden.torque_Nm, r.trace.torque_Nm) << r.scenario.name;
+    EXPECT_EQ(golden.estimate_Nm, r.trace.estimate_Nm) << r.scenario.name;
+    EXPECT_EQ(golden.output, r.trace.output) << r.scenario.name;
+  }
+  // And not the other scalar: the runtime in the other precision gives other torques.
+  const Scenario& nominal = study.closed_loop->scenarios.front().scenario;
+  EXPECT_NE(simulate(setup, nominal, *make_controller(setup, nominal, !kFloatRuntime)).torque_Nm,
+            study.closed_loop->scenarios.front().trace.torque_Nm);
+}
+
+// P_PARAMS holds the header's own values, then zeros to the runtime's sizes.
+TEST(SoftwareInTheLoop, ParamsHoldTheHeaderValues) {
+  const mpctune_real kx[] = G(KX), ad[] = G(AD), bd[] = G(BD), ed[] = G(ED), l[] = G(OBSERVER_GAIN);
+  const int n = G(N);
+  EXPECT_EQ(kGolden.format, MPCTUNE_RT_FORMAT);
+  EXPECT_EQ(G(FORMAT), MPCTUNE_RT_FORMAT_VERSION);
+  EXPECT_EQ(kGolden.n, n);
+  EXPECT_EQ(kGolden.ky, G(KY));
+  EXPECT_EQ(kGolden.use_observer, 1);
+  EXPECT_EQ(kGolden.torque_limit_Nm, MPCTUNE_RT_ZERO);
+  for (int i = 0; i <= MPCTUNE_RT_MAX_N; ++i) EXPECT_EQ(kGolden.kx[i], i <= n ? kx[i] : MPCTUNE_RT_ZERO) << i;
+  for (int i = 0; i < MPCTUNE_RT_MAX_N * MPCTUNE_RT_MAX_N; ++i) {
+    EXPECT_EQ(kGolden.ad[i], i < n * n ? ad[i] : MPCTUNE_RT_ZERO) << i;
+  }
+  for (int i = 0; i < MPCTUNE_RT_MAX_N; ++i) {
+    EXPECT_EQ(kGolden.bd[i], i < n ? bd[i] : MPCTUNE_RT_ZERO) << i;
+    EXPECT_EQ(kGolden.ed[i], i < n ? ed[i] : MPCTUNE_RT_ZERO) << i;
+    EXPECT_EQ(kGolden.observer_gain[i], i < n ? l[i] : MPCTUNE_RT_ZERO) << i;
+  }
+}
+
+// A plant order the state cannot hold, or parameters of another header format, are refused,
+// and a refused state never drives a torque.
+TEST(SoftwareInTheLoop, RefusesAnOrderBeyondTheStateAndAnotherFormat) {
   const mpctune_real x[1] = {100};
+  mpctune_state state;
+  mpctune_params p = kGolden;
+  ASSERT_EQ(mpctune_start(&p, &state, x, 0), 0);
+  p.n = MPCTUNE_RT_MAX_N + 1;
+  EXPECT_EQ(mpctune_start(&p, &state, x, 0), -1);
+  EXPECT_EQ(static_cast<double>(mpctune_step(&p, &state, 100, x, 100)), 0.0);
+  p = kGolden;
+  p.format = static_cast<mpctune_format>(MPCTUNE_RT_FORMAT_VERSION - 1);
   EXPECT_EQ(mpctune_start(&p, &state, x, 0), -1);
   EXPECT_EQ(static_cast<double>(mpctune_step(&p, &state, 100, x, 100)), 0.0);
 }
 
 // Bumpless start: started from a running motor, the first torque continues from it.
 TEST(SoftwareInTheLoop, BumplessStart) {
-  const mpctune_params p = params(true, 0);
   mpctune_state state;
   const mpctune_real speed = 100;
   const mpctune_real x[] = {speed};
-  mpctune_start(&p, &state, x, 5);
-  const double u = static_cast<double>(mpctune_step(&p, &state, speed, x, speed));
+  mpctune_start(&kGolden, &state, x, 5);
+  const double u = static_cast<double>(mpctune_step(&kGolden, &state, speed, x, speed));
   EXPECT_NEAR(u, 5.0, 1e-5);  // at the target, at rest: no kick
 }
 

@@ -16,6 +16,9 @@
 #ifndef HDCT_SYNC_GAINS_H
 #define HDCT_SYNC_GAINS_H
 
+/* Header format: the symbols below and their meaning (docs/header.md). */
+#define HDCT_SYNC_FORMAT 2
+
 /* Sizes: plant order, incremental state [dx; y], prediction and control horizons. */
 #define HDCT_SYNC_N 1
 #define HDCT_SYNC_NX 2
@@ -39,5 +42,12 @@
 
 /* Disturbance observer (eq. 18): d_k = L x_k - z_k; |1 - L ED| = 0.04137 (eq. 21). */
 #define HDCT_SYNC_OBSERVER_GAIN { 2.0f }
+
+/* The reference runtime's mpctune_params (runtime/mpctune_runtime.h), the observer on,
+ * each array filled with zeros to MPCTUNE_RT_MAX_N = 12, with the motor's torque limit in N m
+ * (0 for none): static const mpctune_params p = HDCT_SYNC_PARAMS(60.0f);
+ * Only a runtime of format 2 in float defines MPCTUNE_RT_FORMAT_2_FLOAT: with any other
+ * runtime this does not compile. */
+#define HDCT_SYNC_PARAMS(torque_limit_Nm) { MPCTUNE_RT_FORMAT_2_FLOAT, HDCT_SYNC_N, { 0.319257766f, 0.0545527898f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, HDCT_SYNC_KY, { 0.999427259f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.520684183f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.520684183f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 2.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, 1, (torque_limit_Nm) }
 
 #endif /* HDCT_SYNC_GAINS_H */

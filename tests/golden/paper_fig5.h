@@ -17,6 +17,9 @@
 #ifndef PAPER_FIG5_GAINS_H
 #define PAPER_FIG5_GAINS_H
 
+/* Header format: the symbols below and their meaning (docs/header.md). */
+#define PAPER_FIG5_FORMAT 2
+
 /* Sizes: plant order, incremental state [dx; y], prediction and control horizons. */
 #define PAPER_FIG5_N 1
 #define PAPER_FIG5_NX 2
@@ -40,5 +43,12 @@
 
 /* Disturbance observer (eq. 18): d_k = L x_k - z_k; |1 - L ED| = 0.04137 (eq. 21). */
 #define PAPER_FIG5_OBSERVER_GAIN { 2.0 }
+
+/* The reference runtime's mpctune_params (runtime/mpctune_runtime.h), the observer on,
+ * each array filled with zeros to MPCTUNE_RT_MAX_N = 12, with the motor's torque limit in N m
+ * (0 for none): static const mpctune_params p = PAPER_FIG5_PARAMS(60.0);
+ * Only a runtime of format 2 in double defines MPCTUNE_RT_FORMAT_2_DOUBLE: with any other
+ * runtime this does not compile. */
+#define PAPER_FIG5_PARAMS(torque_limit_Nm) { MPCTUNE_RT_FORMAT_2_DOUBLE, PAPER_FIG5_N, { 0.3192577576612653, 0.054552790982884597, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }, PAPER_FIG5_KY, { 0.99942724741874966, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }, { 0.52068416477313373, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }, { 0.52068416477313373, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }, { 2.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }, 1, (torque_limit_Nm) }
 
 #endif /* PAPER_FIG5_GAINS_H */

@@ -17,6 +17,9 @@
 #ifndef PAPER_FIG8_GAINS_H
 #define PAPER_FIG8_GAINS_H
 
+/* Header format: the symbols below and their meaning (docs/header.md). */
+#define PAPER_FIG8_FORMAT 2
+
 /* Sizes: plant order, incremental state [dx; y], prediction and control horizons. */
 #define PAPER_FIG8_N 1
 #define PAPER_FIG8_NX 2
@@ -40,5 +43,12 @@
 
 /* Disturbance observer (eq. 18): d_k = L x_k - z_k; |1 - L ED| = 0.04137 (eq. 21). */
 #define PAPER_FIG8_OBSERVER_GAIN { 2.0f }
+
+/* The reference runtime's mpctune_params (runtime/mpctune_runtime.h), the observer on,
+ * each array filled with zeros to MPCTUNE_RT_MAX_N = 12, with the motor's torque limit in N m
+ * (0 for none): static const mpctune_params p = PAPER_FIG8_PARAMS(60.0f);
+ * Only a runtime of format 2 in float defines MPCTUNE_RT_FORMAT_2_FLOAT: with any other
+ * runtime this does not compile. */
+#define PAPER_FIG8_PARAMS(torque_limit_Nm) { MPCTUNE_RT_FORMAT_2_FLOAT, PAPER_FIG8_N, { 0.319257766f, 0.0545527898f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, PAPER_FIG8_KY, { 0.999427259f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.520684183f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.520684183f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 2.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, 1, (torque_limit_Nm) }
 
 #endif /* PAPER_FIG8_GAINS_H */

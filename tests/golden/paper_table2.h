@@ -15,6 +15,9 @@
 #ifndef PAPER_TABLE2_GAINS_H
 #define PAPER_TABLE2_GAINS_H
 
+/* Header format: the symbols below and their meaning (docs/header.md). */
+#define PAPER_TABLE2_FORMAT 2
+
 /* Sizes: plant order, incremental state [dx; y], prediction and control horizons. */
 #define PAPER_TABLE2_N 1
 #define PAPER_TABLE2_NX 2
@@ -35,5 +38,12 @@
 /* The weights that give these gains. */
 #define PAPER_TABLE2_Q { 0.00228729285f, 0.00142323377f, 0.00125537231f, 0.00139015168f, 0.00212211534f, 0.0190418772f }
 #define PAPER_TABLE2_R { 1.0f }
+
+/* The reference runtime's mpctune_params (runtime/mpctune_runtime.h), the observer off,
+ * each array filled with zeros to MPCTUNE_RT_MAX_N = 12, with the motor's torque limit in N m
+ * (0 for none): static const mpctune_params p = PAPER_TABLE2_PARAMS(60.0f);
+ * Only a runtime of format 2 in float defines MPCTUNE_RT_FORMAT_2_FLOAT: with any other
+ * runtime this does not compile. */
+#define PAPER_TABLE2_PARAMS(torque_limit_Nm) { MPCTUNE_RT_FORMAT_2_FLOAT, PAPER_TABLE2_N, { 0.334320277f, 0.0598289184f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, PAPER_TABLE2_KY, { 0.999427259f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.520684183f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.520684183f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, 0, (torque_limit_Nm) }
 
 #endif /* PAPER_TABLE2_GAINS_H */

@@ -12,6 +12,7 @@
 #include "mpctune/core/error.hpp"
 #include "mpctune/core/metrics.hpp"
 #include "mpctune/core/units.hpp"
+#include "mpctune/study/closed_loop.hpp"
 #include "test_util.hpp"
 
 namespace mpctune {
@@ -20,6 +21,10 @@ namespace {
 constexpr double kJ = 0.0192, kB = 0.0011, kT = 0.01;
 const double kOmega0 = 3058.0 * kRadPerSecPerRpm;
 const double kOmegaT = kOmega0 * 10.318 / 27.806;
+
+/// One run with the scenario's controller: the MPC is the C runtime in double (make_controller),
+/// so that these checks of the law, the observer and the limit hold to double's precision.
+Trace run(const ClosedLoopSetup& s, const Scenario& sc) { return simulate(s, sc, *make_controller(s, sc, false)); }
 
 Scenario named(const char* name) {
   Scenario s;
@@ -50,7 +55,7 @@ ClosedLoopSetup paper_setup(std::optional<double> observer_gain = std::nullopt) 
 // the simulation equals the discrete recursion x_(k+1) = Ad x_k + Bd u_k with the same law.
 TEST(Simulation, NominalEqualsTheExactDiscreteRecursion) {
   const ClosedLoopSetup s = paper_setup();
-  const Trace tr = simulate(s, named("nominal"));
+  const Trace tr = run(s, named("nominal"));
   const double Ad = s.discrete.Ad(0, 0), Bd = s.discrete.Bd(0);
   double x = kOmega0, x_prev = kOmega0, u = 0.0;
   ASSERT_EQ(tr.output.size(), 101u);
@@ -83,7 +88,7 @@ TEST(Simulation, StepErrorLeavesTheEnvelopeButSettlesEarly) {
   const Design d = design(in);
   ClosedLoopSetup s = paper_setup();
   s.gain = {d.ackermann.K, d.ackermann.Ky};
-  const Trace tr = simulate(s, named("nominal"));
+  const Trace tr = run(s, named("nominal"));
   const double sigma = d.second_order->sigma, beta = spec.settling_band;
   std::vector<double> e, ratio;
   for (std::size_t k = 0; k < tr.output.size(); ++k) {
@@ -107,7 +112,7 @@ TEST(Simulation, StepErrorLeavesTheEnvelopeButSettlesEarly) {
   EXPECT_NEAR(*m.settling_time_s, 0.32, 1e-9);
   EXPECT_NEAR(m.overshoot, 0.15052, 1e-5);
 
-  const StepMetrics paper = step_metrics(simulate(paper_setup(), named("paper")), kOmega0, beta, std::nullopt);
+  const StepMetrics paper = step_metrics(run(paper_setup(), named("paper")), kOmega0, beta, std::nullopt);
   ASSERT_TRUE(paper.settling_time_s.has_value());
   EXPECT_NEAR(*paper.settling_time_s, 0.30, 1e-9);
 
@@ -139,7 +144,7 @@ TEST(Observer, ErrorRecursionOnAConstantDisturbance) {
   Scenario sc = named("constant");
   sc.disturbance.constant = 1.5;
   sc.observer = true;
-  const Trace tr = simulate(s, sc);
+  const Trace tr = run(s, sc);
   const double a = 1.0 - L * s.discrete.Ed(0);
   for (std::size_t k = 0; k < 60; ++k) {
     const double e = 1.5 - tr.estimate_Nm[k];
@@ -157,7 +162,7 @@ TEST(Observer, ErrorOnASlowRampApproachesEquation20) {
     Scenario sc = named("ramp");
     sc.disturbance.sines = {{0.5, 0.05, 0.0}};  // 0.5 sin(0.1 pi t): near t = 0 a ramp
     sc.observer = true;
-    const Trace tr = simulate(s, sc);
+    const Trace tr = run(s, sc);
     const std::size_t k = 80;  // transients gone, sine still nearly linear
     const double eps = tr.disturbance_Nm[k] - tr.disturbance_Nm[k - 1];
     const double bound = eps / (L * s.discrete.Ed(0));
@@ -265,7 +270,7 @@ TEST(Observer, SimulatedErrorStaysWithinTheBoundAndReachesIt) {
     Scenario sc = named(c.name);
     sc.disturbance = *c.d;
     sc.observer = true;
-    const Trace tr = simulate(s, sc);
+    const Trace tr = run(s, sc);
     const std::vector<double> seen = seen_disturbance(s, *c.d, tr.t_s.size());
     const double a = 1.0 - L.dot(s.discrete.Ed), scale = std::abs(seen[0]) + 1.0;
     double eps = 0.0, eps_samples = 0.0;
@@ -315,9 +320,9 @@ TEST(Simulation, SaturationDoesNotWindUp) {
   const ClosedLoopSetup s = paper_setup();
   Scenario limited = named("limited");
   limited.torque_limit_Nm = 10.0;
-  const Trace tr = simulate(s, limited);
+  const Trace tr = run(s, limited);
   for (double u : tr.torque_Nm) EXPECT_LE(std::abs(u), 10.0 + 1e-12);
-  const StepMetrics free_run = step_metrics(simulate(s, named("free")), kOmega0, 0.02, std::nullopt);
+  const StepMetrics free_run = step_metrics(run(s, named("free")), kOmega0, 0.02, std::nullopt);
   const StepMetrics clipped = step_metrics(tr, kOmega0, 0.02, std::nullopt);
   EXPECT_EQ(clipped.peak_torque_Nm, 10.0);
   EXPECT_LE(clipped.overshoot, free_run.overshoot + 1e-9);
@@ -327,16 +332,16 @@ TEST(Simulation, InvalidScenariosNameTheField) {
   const ClosedLoopSetup s = paper_setup();
   Scenario obs = named("obs");
   obs.observer = true;
-  EXPECT_THROW(simulate(s, obs), Error);  // no observer gain
+  EXPECT_THROW(run(s, obs), Error);  // no observer gain
   Scenario lim = named("lim");
   lim.torque_limit_Nm = 0.0;
-  EXPECT_THROW(simulate(s, lim), Error);
+  EXPECT_THROW(run(s, lim), Error);
   ClosedLoopSetup model = s;
   model.inertia_kgm2.reset();
   Scenario mismatch = named("mismatch");
   mismatch.inertia_scale = 1.2;
   try {
-    simulate(model, mismatch);
+    run(model, mismatch);
     ADD_FAILURE();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("simulation.scenarios.mismatch.inertia_scale"), std::string::npos) << e.what();
@@ -348,10 +353,10 @@ TEST(Simulation, NoiseIsReproducibleBySeed) {
   Scenario a = named("a");
   a.noise_std = 1.0;
   a.noise_seed = 7;
-  const Trace t1 = simulate(s, a), t2 = simulate(s, a);
+  const Trace t1 = run(s, a), t2 = run(s, a);
   EXPECT_EQ(t1.output, t2.output);
   a.noise_seed = 8;
-  EXPECT_NE(simulate(s, a).output, t1.output);
+  EXPECT_NE(run(s, a).output, t1.output);
 }
 
 // Metrics on sampled analytic second-order step responses (eq. 14), unit step from 0.

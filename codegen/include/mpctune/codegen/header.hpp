@@ -1,6 +1,6 @@
 // mpctune::codegen: the C gain header of docs/design.md §6 (docs/header.md), rendered from a
-// typed artifact (what the study decided, not the config's YAML) by a template that reads like
-// its output, with literals that read back exactly and no timestamp or absolute path.
+// typed artifact (what the study decided, not the config's YAML) by a {fmt} template that reads
+// like its output, with literals that read back exactly and no timestamp or absolute path.
 #pragma once
 
 #include <optional>
@@ -57,12 +57,22 @@ inline constexpr std::size_t kMaxHeaderNameLength = 31 - sizeof("_OBSERVER_GAIN"
 /// Throws Error(kInvalidInput) naming `name` when it is longer than kMaxHeaderNameLength.
 void check_header_name(const std::string& name);
 
+/// The header's format version, P_FORMAT: 2 since the header carries P_FORMAT and P_PARAMS (the
+/// headers before had neither). The runtime reads one format (MPCTUNE_RT_FORMAT_VERSION); the
+/// study's build of the runtime checks at compile time that the two are equal.
+inline constexpr int kHeaderFormat = 2;
+
 /// FNV-1a 64 of `text` as 16 lower-case hex digits.
 std::string fingerprint(const std::string& text);
 
-/// A C literal of `value`: 9 significant digits and an f suffix for float, 17 digits for
-/// double, always with a decimal point or an exponent. Throws Error(kInvalidInput) naming
-/// header.scalar for NaN, Inf, or a value a float cannot hold.
+/// The value the header emits for `value`, as its literal reads back in the header's scalar:
+/// `value` rounded to the nearest float, or `value` itself for double. Throws
+/// Error(kInvalidInput) naming header.scalar for NaN, Inf, or a value a float cannot hold
+/// (beyond FLT_MAX, or nonzero below FLT_MIN).
+double emitted_value(double value, bool float_scalar);
+
+/// A C literal of emitted_value(value): 9 significant digits and an f suffix for float, 17
+/// digits for double (both read back exactly), always with a decimal point or an exponent.
 std::string c_literal(double value, bool float_scalar);
 
 /// The whole header text.

@@ -1,7 +1,8 @@
 // Closed-loop simulation (docs/design.md §2.9, §2.10, docs/theory.md §10): the
 // continuous plant integrated with fixed-step RK4, the torque held over each sample, and the
-// controller at the sample rate: the incremental MPC of eq. 12, optionally with the
-// disturbance observer of eq. 18, or a discrete PI baseline.
+// controller at the sample rate behind the Controller interface: the incremental MPC of eq. 12
+// with the disturbance observer of eq. 18 as the ECU runs it (the C runtime, provided by
+// mpctune::study), or the discrete PI baseline (PiController, here).
 #pragma once
 
 #include <cstdint>
@@ -51,12 +52,13 @@ struct Scenario {
   std::optional<PiGains> pi;              ///< the PI baseline instead of the MPC
 };
 
-/// What all scenarios of one design share.
+/// What all scenarios of one design share. simulate() uses the plant and the run's numbers;
+/// the gain and L are for the MPC controller that drives it.
 struct ClosedLoopSetup {
   ContinuousPlant plant;   ///< the design model
   std::optional<double> inertia_kgm2, damping_Nms;  ///< set for a shaft (enables mismatch)
   DiscretePlant discrete;  ///< the design model, discretized
-  MpcGain gain;
+  MpcGain gain;            ///< the MPC's gain
   std::optional<Eigen::RowVectorXd> observer_gain;  ///< L (1 x n), required by observer runs
   double initial_output = 0.0;  ///< y at t = 0 (omega_0 for a shift) [output units]
   double target_output = 1.0;   ///< w (omega_T for a shift)
@@ -76,6 +78,35 @@ struct Trace {
   std::optional<double> diverged_at_s;
 };
 
+/// What drives the plant in a run, at the sample rate. simulate() calls start() once, then
+/// step() at every sample k = 0, 1, ... with what the sensors measure.
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  /// Before sample 0: the measured state x_0 and the torque the motor applies then.
+  virtual void start(const Eigen::VectorXd& x, double torque_Nm) = 0;
+  /// Sample k: the target w, the measured state x_k and output y_k. Returns the torque applied
+  /// over [kT, (k+1)T), after the controller's own torque limit.
+  virtual double step(double w, const Eigen::VectorXd& x, double y) = 0;
+  /// The disturbance estimate d_hat_k of the last step [N m]; 0 without an observer.
+  virtual double estimate() const { return 0.0; }
+};
+
+/// The PI baseline u_k = kp e_k + ki T sum_(j <= k) e_j on e = w - y, in double. With a torque
+/// limit the torque is clipped and the sum holds while it is (conditional integration).
+class PiController final : public Controller {
+ public:
+  PiController(const PiGains& gains, double sample_time_s, std::optional<double> torque_limit_Nm);
+  void start(const Eigen::VectorXd& x, double torque_Nm) override;
+  double step(double w, const Eigen::VectorXd& x, double y) override;
+
+ private:
+  PiGains gains_;
+  double sample_time_s_;
+  std::optional<double> torque_limit_Nm_;
+  double integral_ = 0.0;  ///< T sum e_j
+};
+
 /// Most samples one run may have (duration_s / T).
 inline constexpr int kMaxSimulationSamples = 1000000;
 
@@ -83,11 +114,15 @@ inline constexpr int kMaxSimulationSamples = 1000000;
 /// scenarios of a config this way, whether or not it simulates.
 void validate(const ClosedLoopSetup& setup, const Scenario& scenario);
 
-/// Runs one scenario; a run whose state leaves the finite numbers ends there and says when
-/// (Trace::diverged_at_s): a result, not an error. Throws Error(kInvalidInput) naming the scenario's field for a mismatch
-/// on a non-shaft plant, an observer run without a gain, observer with PI, a non-positive
-/// torque limit, scale, duration or substeps.
-Trace simulate(const ClosedLoopSetup& setup, const Scenario& scenario);
+/// Runs one scenario with `controller` (the scenario's: its PI, or the MPC with or without the
+/// observer and with the scenario's torque limit, as the caller built it). The run starts at
+/// the steady state of the initial output with the motor de-energized, start(x_0, 0) (docs/design.md §2.10);
+/// the measured output carries the scenario's noise. A run whose state leaves the finite
+/// numbers ends there and says when (Trace::diverged_at_s): a result, not an error. Throws
+/// Error(kInvalidInput) naming the scenario's field for a mismatch on a non-shaft plant, an
+/// observer run without a gain, observer with PI, a non-positive torque limit, scale, duration
+/// or substeps.
+Trace simulate(const ClosedLoopSetup& setup, const Scenario& scenario, Controller& controller);
 
 /// The observer gain for a pole p of the error recursion (eq. 19): L = (1 - p) E_d^+.
 Eigen::RowVectorXd observer_gain_from_pole(const DiscretePlant& plant, double pole);

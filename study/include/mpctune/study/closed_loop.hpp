@@ -1,7 +1,10 @@
 // The closed-loop part of tune, verify and sim: the configured scenarios simulated with a
 // gain, their step metrics and the verdict on the nominal one (docs/design.md §1, §2.10, §2.11).
+// The MPC in these runs is the controller the ECU runs: the shipped C runtime, in the header's
+// scalar, with the values the header emits.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,11 +39,23 @@ struct ClosedLoopReport {
   std::string failure;  ///< why the nominal run misses the spec ("" when it meets it)
 };
 
+/// What every scenario of the config shares, with `gain` as the MPC's gain and the observer
+/// section's L.
+ClosedLoopSetup closed_loop_setup(const Config& config, const Design& design, const MpcGain& gain);
+
+/// The controller of one scenario: its PI baseline (PiController, in double), or else the MPC
+/// as the ECU runs it: runtime/mpctune_runtime.c compiled in float (`float_scalar`) or double,
+/// given the gain, A_d, B_d, E_d and L (the scenario's own, or the setup's, when the scenario
+/// runs the observer) as the header emits them (emitted_value), and the scenario's torque
+/// limit. Throws Error (header.scalar) for a value the scalar cannot hold.
+std::unique_ptr<Controller> make_controller(const ClosedLoopSetup& setup, const Scenario& scenario, bool float_scalar);
+
 /// The checks of the observer and every scenario, without simulating (for every command).
 void validate_closed_loop(const Config& config, const Design& design);
 
-/// Simulates every scenario of the config with `gain` and judges the nominal one against the
-/// transient spec (when the spec is one). Throws Error for invalid scenario or observer input.
+/// Simulates every scenario of the config with `gain`, the MPC in the config's header.scalar
+/// (make_controller), and judges the nominal one against the transient spec (when the spec is
+/// one). Throws Error for invalid scenario or observer input.
 ClosedLoopReport run_closed_loop(const Config& config, const Design& design, const MpcGain& gain);
 
 }  // namespace mpctune

@@ -42,11 +42,13 @@ struct Study {
   std::optional<Design> design;
   std::optional<MpcCheck> mpc;         ///< verify: the config's weights; tune: the tuner's
   std::optional<TunerResult> tuning;   ///< tune only
-  std::optional<ClosedLoopReport> closed_loop;  ///< tune, verify and sim
-  /// With a header of float scalars: the closed loop again with the gains rounded.
+  /// tune, verify and sim: the scenarios, the MPC in header.scalar as the ECU runs it
+  std::optional<ClosedLoopReport> closed_loop;
+  /// tune and verify with header.scalar: float: the poles of the gains as the header emits
+  /// them. (The closed loop itself runs the float controller: closed_loop.)
   struct FloatCheck {
     double pole_distance = 0.0;  ///< of eig(At - Bt float(Kx)) from the requested poles
-    ClosedLoopReport closed_loop;
+    bool pass = false;           ///< within verify.pole_tolerance
   };
   std::optional<FloatCheck> float_check;
   /// With `want_header` and a pass: what the gain header holds (codegen renders it).

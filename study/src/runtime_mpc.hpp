@@ -1,0 +1,36 @@
+// The MPC as the ECU runs it: runtime/mpctune_runtime.c, the source the ECU compiles, built into
+// mpctune::study twice, in float and in double (study/CMakeLists.txt renames its functions for
+// each), behind core's Controller interface. Private to the study layer.
+#pragma once
+
+#include <memory>
+#include <optional>
+
+#include <Eigen/Dense>
+
+#include "mpctune/core/simulation.hpp"
+
+namespace mpctune {
+
+/// What goes into the runtime's mpctune_params, as doubles that its scalar holds exactly: the
+/// values the gain header emits (emitted_value), so that converting them loses nothing.
+struct RuntimeMpcValues {
+  Eigen::RowVectorXd kx;  ///< n + 1
+  double ky = 0.0;
+  Eigen::MatrixXd ad;     ///< n x n
+  Eigen::VectorXd bd, ed; ///< n
+  std::optional<Eigen::RowVectorXd> observer_gain;  ///< L; unset: the observer is off
+  double torque_limit_Nm = 0.0;                     ///< 0: no limit
+};
+
+namespace runtime_float {
+/// The runtime compiled with float as its scalar.
+std::unique_ptr<Controller> make_runtime_mpc(const RuntimeMpcValues& values);
+}  // namespace runtime_float
+
+namespace runtime_double {
+/// The runtime compiled with MPCTUNE_RT_DOUBLE.
+std::unique_ptr<Controller> make_runtime_mpc(const RuntimeMpcValues& values);
+}  // namespace runtime_double
+
+}  // namespace mpctune
