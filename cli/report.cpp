@@ -319,7 +319,8 @@ std::string to_text(const Report& r) {
     }
   }
   if (r.float_check) {
-    line(out, "float gains", "poles within " + readable(r.float_check->pole_distance, 3) + " of the request");
+    line(out, "float gains", "poles within " + readable(r.float_check->pole_distance, 3) +
+                                 " of the request; the simulation ran them in float, as the ECU will");
   }
   out += "\n";
   line(out, "verdict", r.failure.empty() ? "pass" : "fail (exit " + std::to_string(r.exit_code) +

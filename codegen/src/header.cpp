@@ -1,8 +1,10 @@
 #include "mpctune/codegen/header.hpp"
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <vector>
 
 #include <fmt/format.h>
