@@ -269,13 +269,17 @@ int run(int argc, char** argv) {
 
   Report report;
   report.command = app.get_subcommands().front()->get_name();
+  bool outputs_checked = false;  // a usage error of the output options themselves writes nothing
   try {
     check_outputs(o);
+    outputs_checked = true;
     if (report.command == "sweep") {
       report.config_file = config_name(sweep_options.config);
+      outputs_checked = false;
       if (sweep_options.csv == "-" && sweep_options.json == "-") {
         throw Error(ErrorKind::kInvalidInput, "--json, --csv", "both as - (standard output)", "at most one");
       }
+      outputs_checked = true;
       return run_sweep_command(sweep_options);
     }
     if (report.command == "poles") {
@@ -290,7 +294,7 @@ int run(int argc, char** argv) {
     const int code = e.kind() == ErrorKind::kInfeasible ? kInfeasible : kInvalidInput;
     // The one output of a refused command: the error as JSON, where --json asks for it.
     const std::string& json = report.command == "sweep" ? sweep_options.json : o.json;
-    if (!json.empty()) {
+    if (!json.empty() && outputs_checked) {
       try {
         write_output(json, error_json(report, e, code).dump(2) + "\n");
       } catch (const WriteError& w) {

@@ -204,11 +204,7 @@ Json to_json(const Report& r) {
     h["written"] = !r.header_text.empty();
     h["float_check"] = nullptr;
     if (r.float_check) {
-      const ScenarioResult& nominal = r.float_check->closed_loop.scenarios.front();
-      h["float_check"] = {{"pole_distance", r.float_check->pole_distance},
-                          {"nominal_overshoot", nominal.metrics.overshoot},
-                          {"nominal_settling_time_s", optional_json(nominal.metrics.settling_time_s)},
-                          {"pass", r.float_check->closed_loop.failure.empty()}};
+      h["float_check"] = {{"pole_distance", r.float_check->pole_distance}, {"pass", r.float_check->pass}};
     }
     j["header"] = h;
   }
@@ -347,10 +343,8 @@ std::string to_text(const Report& r) {
     }
   }
   if (r.float_check) {
-    const StepMetrics& nominal = r.float_check->closed_loop.scenarios.front().metrics;
-    line(out, "float gains", "poles within {} of the request; nominal overshoot {} (double: {}), settling {}",
-         readable(r.float_check->pole_distance, 3), readable(nominal.overshoot, 6),
-         readable(r.closed_loop->scenarios.front().metrics.overshoot, 6), time_text(nominal.settling_time_s, 4));
+    line(out, "float gains", "poles within {} of the request; the simulation ran them in float, as the ECU will",
+         readable(r.float_check->pole_distance, 3));
   }
   out += "\n";
   line(out, "verdict", "{}", r.failure.empty() ? "pass" : fmt::format("fail (exit {}): {}", r.exit_code, r.failure));

@@ -260,7 +260,8 @@ TEST(Cli, MismatchAndNoiseScenarios) {
   EXPECT_EQ(a.out, b.out);
 }
 
-// Output options are checked before any work, so a bad one leaves nothing behind.
+// Output options are checked before any work, so a bad one leaves nothing behind (not even the
+// JSON error: the options themselves are what is wrong).
 TEST(Cli, BadOutputOptionsAreUsageErrors) {
   const fs::path json = scratch_dir() / "early.json";
   fs::remove(json);
