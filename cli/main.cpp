@@ -104,6 +104,16 @@ void run_poles_command(const Options& o, Report& report) {
   }
 }
 
+/// A figure's name must end in .svg or .png ("" is no figure).
+void check_figure_name(const std::string& plot) {
+  if (plot.empty()) return;
+  const auto dot = plot.rfind('.');
+  const std::string ext = dot == std::string::npos ? "" : plot.substr(dot + 1);
+  if (ext != "svg" && ext != "png") {
+    throw Error(ErrorKind::kInvalidInput, "--plot", "'" + plot + "'", "a file name ending in .svg or .png");
+  }
+}
+
 /// Usage checks on the output options, before any work: one stream on standard output, and a
 /// figure type we can draw.
 void check_outputs(const Options& o) {
@@ -112,13 +122,7 @@ void check_outputs(const Options& o) {
     throw Error(ErrorKind::kInvalidInput, "--json, --csv, --header", "more than one of them as - (standard output)",
                 "at most one");
   }
-  if (!o.plot.empty()) {
-    const auto dot = o.plot.rfind('.');
-    const std::string ext = dot == std::string::npos ? "" : o.plot.substr(dot + 1);
-    if (ext != "svg" && ext != "png") {
-      throw Error(ErrorKind::kInvalidInput, "--plot", "'" + o.plot + "'", "a file name ending in .svg or .png");
-    }
-  }
+  check_figure_name(o.plot);
 }
 
 void emit(const Options& o, const Report& report) {
@@ -230,6 +234,8 @@ int run(int argc, char** argv) {
   sweep->add_option("--jobs", sweep_options.jobs, "threads to run the points on (default: every core)")->type_name("INT");
   sweep->add_option("--csv", sweep_options.csv, "write the rows as CSV to FILE (- for stdout; the default)")->type_name("FILE");
   sweep->add_option("--json", sweep_options.json, "write the rows as JSON to FILE (- for stdout)")->type_name("FILE");
+  sweep->add_option("--plot", sweep_options.plot, "draw the feasibility map over the first two keys to FILE.svg or FILE.png")
+      ->type_name("FILE");
   sweep->add_flag("--quiet", sweep_options.quiet, "no progress line on a terminal");
   for (CLI::App* sub : app.get_subcommands({})) sub->footer(kExitCodeHelp);
   if (argc == 2 && std::string(argv[1]) == "--bash-completion") {  // for the build; not in --help
@@ -279,6 +285,7 @@ int run(int argc, char** argv) {
       if (sweep_options.csv == "-" && sweep_options.json == "-") {
         throw Error(ErrorKind::kInvalidInput, "--json, --csv", "both as - (standard output)", "at most one");
       }
+      check_figure_name(sweep_options.plot);
       outputs_checked = true;
       return run_sweep_command(sweep_options);
     }

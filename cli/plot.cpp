@@ -36,17 +36,36 @@ bool is_complete(const std::string& file, const std::string& ext) {
 
 }  // namespace
 
-void write_plot(const std::string& path, const ClosedLoopReport& report) {
+/// The plot module's function `name`, loaded on first use; throws WriteError for `path`.
+void* plot_function(const char* name, const std::string& path) {
+  std::string error;
+  void* f = load_module_symbol(MPCTUNE_PLOT_MODULE_NAME, module_folders(reinterpret_cast<const void*>(&write_plot)),
+                               {"mpctune_plot_abi_version", MPCTUNE_PLOT_ABI_VERSION}, name, &error);
+  if (f == nullptr) throw WriteError("cannot write " + path + ": the plotter could not be loaded: " + error);
+  return f;
+}
+
+/// Draws with `draw(file, device)` into a temporary file and commits it to `path` by
+/// write_output's rules, once the figure is complete.
+template <typename Draw>
+void write_figure(const std::string& path, Draw draw) {
   const auto dot = path.rfind('.');
   const std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
   if (ext != "svg" && ext != "png") {
     throw WriteError("cannot write " + path + ": expected a file name ending in .svg or .png");
   }
-  static std::string error;
-  static const auto draw = reinterpret_cast<decltype(&mpctune_plot_draw)>(load_module_symbol(
-      MPCTUNE_PLOT_MODULE_NAME, module_folders(reinterpret_cast<const void*>(&write_plot)),
-      {"mpctune_plot_abi_version", MPCTUNE_PLOT_ABI_VERSION}, "mpctune_plot_draw", &error));
-  if (draw == nullptr) throw WriteError("cannot write " + path + ": the plotter could not be loaded: " + error);
+  // Created here, so that PLplot, which ends the process when it cannot open its file, can.
+  StagedOutput out(path, "." + ext);
+  draw(out.temp_path().c_str(), ext == "svg" ? "svg" : "pngcairo");
+  if (!is_complete(out.temp_path(), ext)) {
+    throw WriteError("cannot write " + path + ": the figure in " + out.temp_path() +
+                     " came out incomplete (is the file system full?)");
+  }
+  out.commit();
+}
+
+void write_plot(const std::string& path, const ClosedLoopReport& report) {
+  const auto draw = reinterpret_cast<decltype(&mpctune_plot_draw)>(plot_function("mpctune_plot_draw", path));
   std::vector<mpctune_plot_run> runs;
   for (const ScenarioResult& r : report.scenarios) {
     const Trace& t = r.trace;
@@ -55,14 +74,14 @@ void write_plot(const std::string& path, const ClosedLoopReport& report) {
   }
   const mpctune_plot_figure figure{runs.data(), runs.size(), report.units == "rpm",
                                    report.scenarios.front().trace.target.back(), report.band};
-  // Created here, so that PLplot, which ends the process when it cannot open its file, can.
-  StagedOutput out(path, "." + ext);
-  draw(out.temp_path().c_str(), ext == "svg" ? "svg" : "pngcairo", &figure);
-  if (!is_complete(out.temp_path(), ext)) {
-    throw WriteError("cannot write " + path + ": the figure in " + out.temp_path() +
-                     " came out incomplete (is the file system full?)");
-  }
-  out.commit();
+  write_figure(path, [&](const char* file, const char* device) { draw(file, device, &figure); });
+}
+
+void write_map(const std::string& path, const FeasibilityMap& map) {
+  const auto draw = reinterpret_cast<decltype(&mpctune_plot_draw_map)>(plot_function("mpctune_plot_draw_map", path));
+  const mpctune_plot_map plain{map.title.c_str(), map.x_label.c_str(), map.y_label.c_str(), map.x.size(),
+                               map.x.data(), map.y.data(), map.exit_code.data(), map.horizon.data()};
+  write_figure(path, [&](const char* file, const char* device) { draw(file, device, &plain); });
 }
 
 }  // namespace mpctune::cli

@@ -17,6 +17,7 @@
 #include "mpctune/study/sweep.hpp"
 #include "input.hpp"
 #include "output.hpp"
+#include "plot.hpp"
 #include "report.hpp"
 
 namespace mpctune::cli {
@@ -110,6 +111,24 @@ int run_sweep_command(const SweepOptions& o) {
   std::size_t points = 1;
   for (const SweepAxis& a : axes) points *= static_cast<std::size_t>(a.count);
 
+  // The feasibility map over the first two keys: one cell per pair of their values (memory in
+  // the cells, not the points). With more keys, a cell holds several points: its exit code is
+  // the worst of them, its horizon the largest.
+  FeasibilityMap map;
+  std::size_t stride_x = points, stride_y = 1;
+  const std::size_t count_y = axes.size() > 1 ? static_cast<std::size_t>(axes[1].count) : 1;
+  if (!o.plot.empty()) {
+    stride_x = points / static_cast<std::size_t>(axes[0].count);
+    stride_y = stride_x / count_y;
+    const std::size_t cells = static_cast<std::size_t>(axes[0].count) * count_y;
+    map.title = "sweep of " + name;
+    map.x_label = axes[0].key;
+    map.y_label = axes.size() > 1 ? axes[1].key : "";
+    map.x.resize(cells);
+    map.y.resize(cells);
+    map.exit_code.assign(cells, 0);
+    map.horizon.assign(cells, 0);
+  }
   bool first = true;
   std::size_t passed = 0, rows = 0;
   auto last_progress = std::chrono::steady_clock::now();
@@ -152,6 +171,14 @@ int run_sweep_command(const SweepOptions& o) {
       j["reason"] = row.reason.empty() ? Json(nullptr) : Json(row.reason);
       json->out() << (row.index ? ",\n    " : "\n    ") << j.dump();
     }
+    if (!o.plot.empty()) {
+      const std::size_t ix = row.index / stride_x, iy = (row.index / stride_y) % count_y, cell = ix * count_y + iy;
+      map.x[cell] = std::stod(row.values[0]);
+      map.y[cell] = axes.size() > 1 ? std::stod(row.values[1]) : 0.0;
+      map.exit_code[cell] = std::max(map.exit_code[cell], code);
+      const std::optional<int> np = code == kSuccess ? row.prediction_horizon : row.min_prediction_horizon;
+      map.horizon[cell] = std::max(map.horizon[cell], np.value_or(0));
+    }
     const auto now = std::chrono::steady_clock::now();
     if (progress && (now - last_progress > std::chrono::milliseconds(100) || rows == points)) {
       last_progress = now;
@@ -160,6 +187,7 @@ int run_sweep_command(const SweepOptions& o) {
   });
   if (progress) std::cerr << "\n";
   if (json) json->out() << "\n  ],\n  \"points\": " << rows << ",\n  \"passed\": " << passed << "\n}\n";
+  if (!o.plot.empty()) write_map(o.plot, map);
   if (csv) csv->commit();
   if (json) json->commit();
   if (!rows_to_stdout && o.csv != "-" && o.json != "-") {

@@ -12,6 +12,7 @@ struct SweepOptions {
   std::vector<std::string> set;  ///< KEY=START:STOP:COUNT (swept) or KEY=VALUE (fixed), in order
   int jobs = 0;                  ///< 0: every core
   std::string csv, json;         ///< "" none, "-" standard output
+  std::string plot;              ///< "" none, else FILE.svg or FILE.png: the feasibility map
   bool quiet = false;
 };
 

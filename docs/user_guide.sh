@@ -154,7 +154,9 @@ run on every core (`--jobs N`), and the rows come in grid order, the last key fa
 are done; memory stays flat in the grid size. A point that fails is a row with its exit code
 and reason, and the sweep exits 0 whatever its points' verdicts. The rows go to standard output
 as CSV, or to `--csv FILE` and `--json FILE`; a progress line goes to standard error when it is
-a terminal (`--quiet` turns it off).
+a terminal (`--quiet` turns it off). `--plot FILE.png` (or `.svg`) draws the feasibility map over
+the first two keys: a blue dot for a pass, labelled with its Np, an orange cross for a failure,
+labelled with its exit code and, for exit 3, the Np that would reach the gain.
 
 ```
 $ mpctune sweep examples/hdct_1to3_upshift.yaml --set spec.overshoot=0.1:0.3:3 --set spec.settling_time_s=0.3:0.5:3 | cut -d, -f1-9

@@ -11,7 +11,7 @@
 extern "C" {
 #endif
 
-#define MPCTUNE_PLOT_ABI_VERSION 1u
+#define MPCTUNE_PLOT_ABI_VERSION 2u
 
 /* One simulated run: `samples` values in each array. */
 typedef struct mpctune_plot_run {
@@ -33,10 +33,24 @@ typedef struct mpctune_plot_figure {
   double band;
 } mpctune_plot_figure;
 
+/* A feasibility map of a sweep over two keys: one cell per pair of values. */
+typedef struct mpctune_plot_map {
+  const char* title;
+  const char* x_label; /* the first swept key */
+  const char* y_label; /* the second, or "" when only one was swept (one row) */
+  size_t cells;
+  const double* x;
+  const double* y;
+  const int* exit_code; /* 0 pass, else the worst point's exit code in the cell */
+  const int* horizon;   /* the prediction horizon, or the smallest one that reaches the gain; 0: none */
+} mpctune_plot_map;
+
 /* The module's exports, looked up by these names. mpctune_plot_draw draws `figure` into the
    file `file` with the PLplot device `device` ("svg" or "pngcairo"). */
 unsigned mpctune_plot_abi_version(void);
 void mpctune_plot_draw(const char* file, const char* device, const mpctune_plot_figure* figure);
+/* mpctune_plot_draw_map draws `map` the same way. */
+void mpctune_plot_draw_map(const char* file, const char* device, const mpctune_plot_map* map);
 
 #ifdef __cplusplus
 }

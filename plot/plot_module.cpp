@@ -144,7 +144,56 @@ void draw(const char* file, const char* device, const mpctune_plot_figure& figur
   plend();
 }
 
+/// The feasibility map: a filled circle per passing cell, a cross per failing one (blue and
+/// orange, which colour-blind readers tell apart), each labelled with its horizon.
+void draw_map(const std::string& file, const char* device, const mpctune_plot_map& map) {
+  plsdev(device);
+  plsfnam(file.c_str());
+  plspage(0.0, 0.0, 1000, 800, 0, 0);
+  plscol0(0, 255, 255, 255);
+  plscol0(1, 30, 30, 30);
+  plscol0(2, 0, 114, 178);   // pass: blue
+  plscol0(3, 230, 159, 0);   // fail: orange
+  plinit();
+  plschr(0.0, 0.85);
+  Range x, y;
+  x.add(map.x, map.cells);
+  y.add(map.y, map.cells);
+  x.pad();
+  y.pad();
+  plcol0(1);
+  plenv(x.lo, x.hi, y.lo, y.hi, 0, 0);
+  pllab(map.x_label, map.y_label, "");
+  plmtex("t", 2.0, 0.5, 0.5, map.title);
+  const bool labels = map.cells <= 400;
+  for (size_t i = 0; i < map.cells; ++i) {
+    const bool pass = map.exit_code[i] == 0;
+    PLFLT px = map.x[i], py = map.y[i];
+    plcol0(pass ? 2 : 3);
+    plssym(0.0, pass ? 1.6 : 1.4);
+    plpoin(1, &px, &py, pass ? 17 : 5);  // a filled circle, a cross
+    if (labels && (map.horizon[i] > 0 || !pass)) {
+      plcol0(1);
+      const std::string np = map.horizon[i] > 0 ? std::to_string(map.horizon[i]) : "";
+      const std::string text = pass ? np : "e" + std::to_string(map.exit_code[i]) + (np.empty() ? "" : " " + np);
+      plptex(px, py + 0.025 * (y.hi - y.lo), 0.0, 0.0, 0.5, text.c_str());
+    }
+  }
+  plcol0(1);
+  plmtex("t", 0.6, 0.5, 0.5, "dot: pass (its Np);  cross: fail (exit code; the Np that would reach the gain)");
+  plend();
+}
+
 }  // namespace
+
+extern "C" __attribute__((visibility("default"))) void mpctune_plot_draw_map(const char* file, const char* device,
+                                                                             const mpctune_plot_map* map) {
+  if (map->cells == 0) return;
+  try {
+    draw_map(file, device, *map);
+  } catch (...) {
+  }
+}
 
 extern "C" __attribute__((visibility("default"))) unsigned mpctune_plot_abi_version(void) {
   return MPCTUNE_PLOT_ABI_VERSION;

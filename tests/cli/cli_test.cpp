@@ -503,6 +503,9 @@ TEST(Cli, SweepRowsEqualSingleRuns) {
   EXPECT_EQ(one.out, "sweep of examples/hdct_1to3_upshift.yaml: 9 points, " +
                          std::to_string(nlohmann::json::parse(slurp(dir / "one.json"))["passed"].get<int>()) + " pass, " +
                          std::to_string(9 - nlohmann::json::parse(slurp(dir / "one.json"))["passed"].get<int>()) + " fail\n");
+  const RunResult map = mpctune(sweep + " --json '" + (dir / "map.json").string() + "' --plot '" + (dir / "map.png").string() + "'");
+  ASSERT_EQ(map.exit_code, 0) << map.err;
+  EXPECT_EQ(slurp(dir / "map.png").substr(1, 3), "PNG");  // the feasibility map
   const RunResult two = mpctune(sweep + " --jobs 2");
   ASSERT_EQ(two.exit_code, 0) << two.err;
   EXPECT_EQ(two.out, slurp(dir / "one.csv"));  // without --csv and --json the rows go to stdout

@@ -28,3 +28,11 @@ __attribute__((visibility("default"))) void mpctune_plot_draw(const char* file, 
   (void)figure;
   abort();
 }
+
+__attribute__((visibility("default"))) void mpctune_plot_draw_map(const char* file, const char* device,
+                                                                   const mpctune_plot_map* map) {
+  (void)file;
+  (void)device;
+  (void)map;
+  abort();
+}
