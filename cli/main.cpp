@@ -1,7 +1,10 @@
 // mpctune command line: one options struct per command, one exit path (docs/design.md §4).
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <chrono>
 #include <array>
 #include <optional>
 #include <vector>
@@ -33,8 +36,35 @@ struct Options {
   std::string plot;  // tune, verify, sim: .svg or .png
   std::string header;  // tune: the C gain header
   std::vector<std::string> set;  // --set KEY=VALUE, in order
+  bool quiet = false;    // no readable report and no progress line
+  bool verbose = false;  // every stage on standard error, with its time
   // poles
   std::string overshoot, settling_time, sample_time, band = "0.02", rule = "envelope";
+};
+
+/// What a long run is doing, on standard error: with --verbose every stage as a line with the
+/// time since the start; otherwise, on a terminal, one line rewritten in place once the run has
+/// taken a second, and cleared at the end. Never with --quiet, never into a file or pipe.
+class ProgressLine {
+ public:
+  explicit ProgressLine(const Options& o)
+      : verbose_(o.verbose && !o.quiet), terminal_(!o.quiet && ::isatty(STDERR_FILENO) == 1) {}
+  ~ProgressLine() {
+    if (shown_) std::cerr << "\r\033[K" << std::flush;
+  }
+  void operator()(const std::string& stage) {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (verbose_) {
+      std::cerr << "mpctune: " << readable(elapsed, 3) << " s: " << stage << "\n";
+    } else if (terminal_ && elapsed > 1.0) {
+      std::cerr << "\r\033[Kmpctune: " << stage << " ..." << std::flush;
+      shown_ = true;
+    }
+  }
+
+ private:
+  bool verbose_, terminal_, shown_ = false;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
 StudyCommand study_command(const std::string& name) {
@@ -53,7 +83,9 @@ void run_config_command(const Options& o, Report& report) {
   for (const std::string& item : o.set) overrides.push_back(parse_override(item));
   const LoadedConfig loaded = load_config(report.config_file, text, overrides);
   try {
-    static_cast<Study&>(report) = run_study(study_command(report.command), loaded.config, !o.header.empty());
+    ProgressLine progress(o);
+    static_cast<Study&>(report) = run_study(study_command(report.command), loaded.config, !o.header.empty(),
+                                            [&](const std::string& stage) { progress(stage); });
     report.exit_code = exit_code(report.verdict);
     if (report.artifact) {
       report.header_text = render_header(*report.artifact, {std::filesystem::path(report.config_file).filename().string(), text});
@@ -127,7 +159,7 @@ void check_outputs(const Options& o) {
 
 void emit(const Options& o, const Report& report) {
   // Standard output carries either the readable report or one machine-readable stream.
-  if (o.json != "-" && o.csv != "-" && o.header != "-") std::cout << to_text(report) << std::flush;
+  if (!o.quiet && o.json != "-" && o.csv != "-" && o.header != "-") std::cout << to_text(report) << std::flush;
   // The JSON report goes last, so that it never claims a success a later write failed.
   if (!report.header_text.empty()) write_output(o.header, report.header_text);
   if (!o.plot.empty() && report.closed_loop) write_plot(o.plot, *report.closed_loop);
@@ -198,7 +230,9 @@ int run(int argc, char** argv) {
       sub->add_option("CONFIG", o.config, "YAML configuration (- for standard input)")->required()->type_name("FILE");
     }
     sub->add_option("--json", o.json, "also write the report as JSON to FILE (- for stdout)")->type_name("FILE");
+    sub->add_flag("--quiet", o.quiet, "no readable report on standard output and no progress line");
     if (with_config) {
+      sub->add_flag("--verbose", o.verbose, "every stage on standard error, with the time it started");
       sub->add_option("--set", o.set, "use VALUE for the config key KEY (a path such as spec.overshoot); repeatable")
           ->type_name("KEY=VALUE")->take_all()->allow_extra_args(false);
     }

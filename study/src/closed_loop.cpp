@@ -73,7 +73,7 @@ void validate_closed_loop(const Config& c, const Design& d) {
   for (const Scenario& scenario : scenarios_to_run(c)) validate(setup, scenario);
 }
 
-ClosedLoopReport run_closed_loop(const Config& c, const Design& d, const MpcGain& gain) {
+ClosedLoopReport run_closed_loop(const Config& c, const Design& d, const MpcGain& gain, const Progress& progress) {
   ClosedLoopReport report;
   const ClosedLoopSetup setup = closed_loop_setup(c, d, gain);
   report.observer_gain = setup.observer_gain;
@@ -87,6 +87,7 @@ ClosedLoopReport run_closed_loop(const Config& c, const Design& d, const MpcGain
   report.band = band * std::abs(setup.target_output - setup.initial_output) * scale;
 
   for (const Scenario& scenario : scenarios_to_run(c)) {
+    report_progress(progress, "simulating the scenario " + scenario.name);
     ScenarioResult r;
     r.scenario = scenario;
     r.trace = simulate(setup, scenario, *make_controller(setup, scenario, c.header_float));

@@ -47,7 +47,7 @@ const char* to_string(StudyCommand command) {
   return "?";
 }
 
-Study run_study(StudyCommand command, const Config& c, bool want_header) {
+Study run_study(StudyCommand command, const Config& c, bool want_header, const Progress& progress) {
   Study study;
   study.config = c;
   study.sample_time_s = c.design.sample_time_s;
@@ -89,7 +89,7 @@ Study run_study(StudyCommand command, const Config& c, bool want_header) {
   study.second_order = study.design->second_order;
   study.poles = study.design->requested_poles;
   if (command == StudyCommand::kTune) {
-    study.tuning = tune_weights(*study.design, *c.prediction_horizon, c.control_horizon, c.tuner);
+    study.tuning = tune_weights(*study.design, *c.prediction_horizon, c.control_horizon, c.tuner, progress);
     study.mpc = study.tuning->check;
   } else {
     study.mpc = given;
@@ -111,7 +111,7 @@ Study run_study(StudyCommand command, const Config& c, bool want_header) {
   // exact MPC reproduces).
   const MpcGain gain = study.mpc ? study.mpc->gain
                                  : MpcGain{study.design->ackermann.K, study.design->ackermann.Ky};
-  study.closed_loop = run_closed_loop(c, *study.design, gain);
+  study.closed_loop = run_closed_loop(c, *study.design, gain, progress);
   if (judged && study.failure.empty() && !study.closed_loop->failure.empty()) {
     study.verdict = Verdict::kVerificationFailed;
     study.failure = study.closed_loop->failure;

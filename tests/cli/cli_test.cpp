@@ -542,6 +542,42 @@ TEST(Cli, SweepRowsEqualSingleRuns) {
   EXPECT_EQ(unknown.err.rfind("mpctune: error: --set: spec.overshot: got an unknown key", 0), 0u) << unknown.err;
 }
 
+// --quiet prints no report; --verbose names every stage on standard error; neither changes
+// what is written or the exit code.
+TEST(Cli, QuietAndVerbose) {
+  const RunResult plain = mpctune("tune examples/hdct_1to3_upshift.yaml --json -");
+  const RunResult quiet = mpctune("tune examples/hdct_1to3_upshift.yaml --quiet");
+  EXPECT_EQ(quiet.exit_code, 0);
+  EXPECT_EQ(quiet.out, "");
+  EXPECT_EQ(quiet.err, "");
+  const RunResult verbose = mpctune("tune examples/hdct_1to3_upshift.yaml --verbose --json -");
+  EXPECT_EQ(verbose.exit_code, 0);
+  EXPECT_EQ(verbose.out, plain.out);
+  for (const char* stage : {"s: tuning the weights at Np = 6\n", "s: simulating the scenario nominal\n",
+                            "s: simulating the scenario compensated\n"}) {
+    EXPECT_NE(verbose.err.find(stage), std::string::npos) << stage << "\n" << verbose.err;
+  }
+  std::istringstream lines(verbose.err);
+  for (std::string line; std::getline(lines, line);) EXPECT_EQ(line.rfind("mpctune: ", 0), 0u) << line;
+  EXPECT_EQ(plain.err, "");  // no progress line into a file
+  // On a terminal (script(1) gives one), a run of over a second shows its stage in one line,
+  // cleared before the report.
+  if (std::system("command -v script > /dev/null") == 0) {
+    const fs::path out = scratch_dir() / "pty.out";
+    const std::string command = "cd '" MPCTUNE_SOURCE_DIR "' && script -qec \"'" MPCTUNE_EXE
+                                "' sim examples/hdct_1to3_upshift.yaml --set simulation.duration_s=3000 --json /dev/null\" /dev/null > '" +
+                                out.string() + "'";
+    ASSERT_EQ(std::system(command.c_str()), 0);
+    const std::string screen = slurp(out);
+    EXPECT_NE(screen.find("\r\x1b[Kmpctune: simulating the scenario "), std::string::npos) << screen.substr(0, 300);
+    EXPECT_NE(screen.find("\r\x1b[Kmpctune 0.1.0 sim: hdct_sync"), std::string::npos) << screen.substr(0, 300);
+  }
+  const RunResult failing = mpctune("tune examples/hdct_1to3_upshift.yaml --quiet --set mpc.prediction_horizon=3");
+  EXPECT_EQ(failing.exit_code, 3);
+  EXPECT_EQ(failing.out, "");
+  EXPECT_EQ(failing.err.rfind("mpctune: fail: ", 0), 0u) << failing.err;  // the reason stays
+}
+
 // "-" reads the config from standard input: the same report as from the file, named <stdin>.
 TEST(Cli, ConfigFromStandardInput) {
   const RunResult file = mpctune("tune examples/hdct_1to3_upshift.yaml --json -");

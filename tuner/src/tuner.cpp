@@ -632,9 +632,10 @@ void validate(const TunerOptions& options) {
 }
 
 TunerResult tune_weights(const Design& design, int prediction_horizon, int control_horizon,
-                         const TunerOptions& options) {
+                         const TunerOptions& options, const Progress& progress) {
   validate(options);
   make_prediction(design.model, prediction_horizon, control_horizon);  // validates the horizons
+  report_progress(progress, "tuning the weights at Np = " + std::to_string(prediction_horizon));
   TunerResult t = solve_at(design, prediction_horizon, control_horizon, options, true);
   if (t.status == TunerStatus::kUnreachable && options.search_horizon) {
     t.horizon_searched = true;
@@ -643,7 +644,10 @@ TunerResult tune_weights(const Design& design, int prediction_horizon, int contr
     // horizon that falls just short costs a few small probes; "none up to 200" costs about
     // eight, the largest of them at 200. (Fuzzing found the older search, 200 first and every
     // probe to max_iterations, taking 14 s where this takes 0.9 s; docs/fuzzing.md.)
-    auto reaches = [&](int np) { return probe_reaches(design, np, control_horizon, options, t); };
+    auto reaches = [&](int np) {
+      report_progress(progress, "searching the smallest prediction horizon: trying Np = " + std::to_string(np));
+      return probe_reaches(design, np, control_horizon, options, t);
+    };
     int lo = prediction_horizon;  // unreachable
     for (int step = 1; lo < kMaxHorizonSearch; step *= 2) {
       const int hi = std::min(lo + step, kMaxHorizonSearch);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "mpctune/config/config.hpp"
+#include "mpctune/core/progress.hpp"
 #include "mpctune/core/design.hpp"
 #include "mpctune/core/metrics.hpp"
 #include "mpctune/core/simulation.hpp"
@@ -56,6 +57,7 @@ void validate_closed_loop(const Config& config, const Design& design);
 /// Simulates every scenario of the config with `gain`, the MPC in the config's header.scalar
 /// (make_controller), and judges the nominal one against the transient spec (when the spec is
 /// one). Throws Error for invalid scenario or observer input.
-ClosedLoopReport run_closed_loop(const Config& config, const Design& design, const MpcGain& gain);
+ClosedLoopReport run_closed_loop(const Config& config, const Design& design, const MpcGain& gain,
+                                 const Progress& progress = {});
 
 }  // namespace mpctune

@@ -61,6 +61,7 @@ struct Study {
 /// the verdict with its reason; `want_header` also checks the header's rules (name, float
 /// gains) and fills the artifact on a pass. Throws Error for invalid input, naming the config
 /// field (locate() in the config layer places it in the file).
-Study run_study(StudyCommand command, const Config& config, bool want_header);
+/// `progress` hears of each stage (the weights, the horizon search, each scenario).
+Study run_study(StudyCommand command, const Config& config, bool want_header, const Progress& progress = {});
 
 }  // namespace mpctune

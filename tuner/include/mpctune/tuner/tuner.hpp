@@ -10,6 +10,7 @@
 #include <Eigen/Dense>
 
 #include "mpctune/core/design.hpp"
+#include "mpctune/core/progress.hpp"
 
 namespace mpctune {
 
@@ -97,7 +98,8 @@ struct TunerResult {
 
 /// Finds Q (Np entries) and R (Nc entries) for the design's Ackermann gain.
 /// Throws Error(kInvalidInput) for invalid horizons or options; solver outcomes are results.
+/// `progress` hears of the solve and of every horizon the search tries.
 TunerResult tune_weights(const Design& design, int prediction_horizon, int control_horizon,
-                         const TunerOptions& options);
+                         const TunerOptions& options, const Progress& progress = {});
 
 }  // namespace mpctune
