@@ -162,7 +162,7 @@ void emit(const Options& o, const Report& report) {
   if (!o.quiet && o.json != "-" && o.csv != "-" && o.header != "-") std::cout << to_text(report) << std::flush;
   // The JSON report goes last, so that it never claims a success a later write failed.
   if (!report.header_text.empty()) write_output(o.header, report.header_text);
-  if (!o.plot.empty() && report.closed_loop) write_plot(o.plot, *report.closed_loop);
+  if (!o.plot.empty() && report.closed_loop) write_plot(o.plot, report);
   if (!o.csv.empty() && report.closed_loop) write_output(o.csv, to_csv(*report.closed_loop));
   if (!o.json.empty()) write_output(o.json, to_json(report).dump(2) + "\n");
   if (!report.failure.empty()) std::cerr << "mpctune: fail: " << report.failure << "\n";

@@ -4,10 +4,12 @@
 #include "plot.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <vector>
 
 #include "module.hpp"
+#include "mpctune/core/text.hpp"
 #include "output.hpp"
 #include "plot_abi.h"
 
@@ -64,16 +66,29 @@ void write_figure(const std::string& path, Draw draw) {
   out.commit();
 }
 
-void write_plot(const std::string& path, const ClosedLoopReport& report) {
+void write_plot(const std::string& path, const Report& report) {
   const auto draw = reinterpret_cast<decltype(&mpctune_plot_draw)>(plot_function("mpctune_plot_draw", path));
+  const ClosedLoopReport& closed_loop = *report.closed_loop;
   std::vector<mpctune_plot_run> runs;
-  for (const ScenarioResult& r : report.scenarios) {
+  for (const ScenarioResult& r : closed_loop.scenarios) {
     const Trace& t = r.trace;
     runs.push_back({r.scenario.name.c_str(), r.scenario.observer, t.t_s.size(), t.t_s.data(), t.output.data(),
-                    t.torque_Nm.data(), t.disturbance_Nm.data(), t.estimate_Nm.data()});
+                    t.torque_Nm.data(), t.disturbance_Nm.data(), t.estimate_Nm.data(),
+                    r.scenario.torque_limit_Nm.value_or(0.0)});
   }
-  const mpctune_plot_figure figure{runs.data(), runs.size(), report.units == "rpm",
-                                   report.scenarios.front().trace.target.back(), report.band};
+  const Trace& nominal = closed_loop.scenarios.front().trace;
+  const double target = nominal.target.back(), step = target - nominal.output.front();
+  std::string title = report.config ? report.config->name + " (" + report.config_file + ")" : report.config_file;
+  if (!report.poles.empty()) title += ": poles " + poles_text(report.poles, "+-");
+  if (report.mpc) title += ", Np = " + std::to_string(report.mpc->prediction_horizon);
+  if (report.command != "sim") title += report.failure.empty() ? ", pass" : ", fail";
+  mpctune_plot_figure figure{runs.data(), runs.size(), closed_loop.units == "rpm", target, closed_loop.band,
+                             title.c_str(), 0, 0.0, 0.0};
+  if (report.spec) {
+    figure.has_spec = 1;
+    figure.overshoot_level = target + (step < 0.0 ? -1.0 : 1.0) * report.spec->overshoot * std::abs(step);
+    figure.settling_time_s = report.spec->settling_time_s;
+  }
   write_figure(path, [&](const char* file, const char* device) { draw(file, device, &figure); });
 }
 

@@ -4,14 +4,16 @@
 #include <string>
 #include <vector>
 
-#include "mpctune/study/closed_loop.hpp"
+#include "report.hpp"
 
 namespace mpctune::cli {
 
-/// Draws speed and target (with the settling band), torque, and disturbance with its estimate,
-/// one line per scenario, into `path` (.svg or .png) by write_output's rules (output.hpp):
-/// atomically, or through a device or FIFO. Throws WriteError.
-void write_plot(const std::string& path, const ClosedLoopReport& report);
+/// Draws the closed loop of `report` (which has one), one line per scenario, into `path` (.svg or
+/// .png) by write_output's rules (output.hpp): atomically, or through a device or FIFO: the
+/// speed with its target, band and the spec's limits, the error zoomed, the torque with its
+/// limits, the disturbance and its estimate where there is one, under a title naming the config
+/// and the design. Throws WriteError.
+void write_plot(const std::string& path, const Report& report);
 
 /// A sweep's feasibility map over its first two keys: one cell per pair of their values.
 struct FeasibilityMap {

@@ -11,7 +11,7 @@
 extern "C" {
 #endif
 
-#define MPCTUNE_PLOT_ABI_VERSION 2u
+#define MPCTUNE_PLOT_ABI_VERSION 3u
 
 /* One simulated run: `samples` values in each array. */
 typedef struct mpctune_plot_run {
@@ -23,6 +23,7 @@ typedef struct mpctune_plot_run {
   const double* torque_Nm;
   const double* disturbance_Nm;
   const double* estimate_Nm;
+  double torque_limit_Nm; /* the run's |torque| limit, drawn as two lines; 0: none */
 } mpctune_plot_run;
 
 typedef struct mpctune_plot_figure {
@@ -31,6 +32,10 @@ typedef struct mpctune_plot_figure {
   int rpm;       /* nonzero: the output is a speed in rpm */
   double target; /* the output's target, drawn with the settling band around it */
   double band;
+  const char* title;        /* the config and the design: name, poles, Np, verdict */
+  int has_spec;             /* nonzero: the two limits below are drawn */
+  double overshoot_level;   /* the output the spec's overshoot allows at most (past the target) */
+  double settling_time_s;   /* the spec's settling time */
 } mpctune_plot_figure;
 
 /* A feasibility map of a sweep over two keys: one cell per pair of values. */

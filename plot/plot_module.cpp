@@ -13,9 +13,11 @@
 
 namespace {
 
-// cmap0: 0 background, 1 axes and labels, then one colour per scenario.
-constexpr int kScenarioColours[][3] = {{31, 119, 180}, {214, 39, 40},  {44, 160, 44}, {255, 127, 14},
-                                       {148, 103, 189}, {140, 86, 75}, {127, 127, 127}};
+// cmap0: 0 background, 1 axes and labels, then one colour per scenario: the Okabe-Ito palette,
+// which readers with any common colour-vision deficiency tell apart (blue, orange, bluish green,
+// vermillion, reddish purple, sky blue, yellow).
+constexpr int kScenarioColours[][3] = {{0, 114, 178}, {230, 159, 0},   {0, 158, 115}, {213, 94, 0},
+                                       {204, 121, 167}, {86, 180, 233}, {240, 228, 66}};
 constexpr int kColours = static_cast<int>(sizeof kScenarioColours / sizeof kScenarioColours[0]);
 
 struct Range {
@@ -53,28 +55,47 @@ void legend(const std::vector<std::string>& names, const std::vector<PLINT>& col
   const std::vector<PLFLT> widths(names.size(), 1.0);
   PLFLT width = 0.0, height = 0.0;
   pllegend(&width, &height, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-           PL_POSITION_RIGHT | PL_POSITION_TOP | PL_POSITION_INSIDE, 0.01, 0.02, 0.08, 0, 1, 1, 0, 0,
+           PL_POSITION_RIGHT | PL_POSITION_OUTSIDE, 0.02, 0.0, 0.05, 0, 1, 1, 0, 0,
            n, opts.data(), 1.0, 0.7, 1.8, 0.0, text_colours.data(), text.data(), nullptr, nullptr,
            nullptr, nullptr, colours.data(), styles.data(), widths.data(), nullptr, nullptr, nullptr,
            nullptr);
 }
 
-/// Draws into `file` with the PLplot device `device` ("svg" or "pngcairo").
+/// One panel: a viewport that leaves the right for the legend, its axes and labels.
+void panel(double x0, double x1, const Range& y, const char* ylabel, const char* title) {
+  pladv(0);
+  plvpor(0.10, 0.76, 0.16, 0.84);
+  plwind(x0, x1, y.lo, y.hi);
+  plcol0(1);
+  plbox("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
+  pllab("time [s]", ylabel, title);
+}
+
+/// Draws into `file` with the PLplot device `device` ("svg" or "pngcairo"): the speed with its
+/// target, band and the spec's limits; the error around the band, zoomed; the torque with its
+/// limits; and the disturbance with its estimate, only where a run has one.
 void draw(const char* file, const char* device, const mpctune_plot_figure& figure) {
   const mpctune_plot_run* runs = figure.runs;
   const size_t n = figure.run_count;
   const double t0 = runs[0].t_s[0];
   const double t1 = runs[0].t_s[runs[0].samples - 1];
+  bool disturbed = false;
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t k = 0; k < runs[i].samples && !disturbed; ++k) {
+      disturbed = runs[i].disturbance_Nm[k] != 0.0 || runs[i].estimate_Nm[k] != 0.0;
+    }
+  }
 
   plsdev(device);
   plsfnam(file);
-  plspage(0.0, 0.0, 1000, 1100, 0, 0);
+  plspage(0.0, 0.0, 1000, disturbed ? 1300 : 1000, 0, 0);
   plscol0(0, 255, 255, 255);
   plscol0(1, 30, 30, 30);
+  plscol0(15, 110, 110, 110);  // the spec's lines
   for (int i = 0; i < kColours; ++i) {
     plscol0(2 + i, kScenarioColours[i][0], kScenarioColours[i][1], kScenarioColours[i][2]);
   }
-  plssub(1, 3);
+  plssub(1, disturbed ? 4 : 3);
   plinit();
   plschr(0.0, 0.85);
 
@@ -87,60 +108,130 @@ void draw(const char* file, const char* device, const mpctune_plot_figure& figur
   }
   const double target = figure.target;
   const double band = figure.band;
+  const char* unit = figure.rpm ? "rpm" : "output units";
+  const auto vertical = [](double t, const Range& y) { pljoin(t, y.lo, t, y.hi); };
 
-  // 1. Speed and target with the settling band.
+  // 1. Speed: target (solid), settling band (dashed), the spec's overshoot limit and settling
+  //    time (dotted, grey).
   Range speed;
   for (size_t i = 0; i < n; ++i) speed.add(runs[i].output, runs[i].samples);
   speed.add(target + band);
   speed.add(target - band);
+  if (figure.has_spec) speed.add(figure.overshoot_level);
   speed.pad();
+  const std::string speed_label = figure.rpm ? "speed [rpm]" : "output y = C x [output units]";
+  panel(t0, t1, speed, speed_label.c_str(),
+        figure.has_spec ? "target, settling band (dashed), the spec's overshoot limit and settling time (grey)"
+                        : "target and settling band (dashed)");
   plcol0(1);
-  plenv(t0, t1, speed.lo, speed.hi, 0, 2);
-  pllab("time [s]", figure.rpm ? "speed [rpm]" : "output", "speed and target; dashed: settling band");
-  plcol0(1);
+  plmtex("t", 4.4, 0.5, 0.5, figure.title);
   pljoin(t0, target, t1, target);
   pllsty(2);
   pljoin(t0, target + band, t1, target + band);
   pljoin(t0, target - band, t1, target - band);
+  if (figure.has_spec) {
+    plcol0(15);
+    pllsty(3);
+    pljoin(t0, figure.overshoot_level, t1, figure.overshoot_level);
+    vertical(figure.settling_time_s, speed);
+  }
   pllsty(1);
   for (size_t i = 0; i < n; ++i) line(runs[i], runs[i].output, colours[i], 1);
-  legend(names, colours, solid);
-
-  // 2. Applied torque.
-  Range torque;
-  for (size_t i = 0; i < n; ++i) torque.add(runs[i].torque_Nm, runs[i].samples);
-  torque.pad();
-  plcol0(1);
-  plenv(t0, t1, torque.lo, torque.hi, 0, 2);
-  pllab("time [s]", "torque [N m]", "applied motor torque");
-  for (size_t i = 0; i < n; ++i) line(runs[i], runs[i].torque_Nm, colours[i], 1);
-  legend(names, colours, solid);
-
-  // 3. Disturbance (solid) and the observer's estimate (dashed).
-  Range dist;
-  std::vector<std::string> dist_names;
-  std::vector<PLINT> dist_colours, dist_styles;
-  for (size_t i = 0; i < n; ++i) {
-    dist.add(runs[i].disturbance_Nm, runs[i].samples);
-    dist.add(runs[i].estimate_Nm, runs[i].samples);
+  std::vector<std::string> speed_names = names;
+  std::vector<PLINT> speed_colours = colours, speed_styles = solid;
+  speed_names.push_back("target");
+  speed_colours.push_back(1);
+  speed_styles.push_back(1);
+  speed_names.push_back("band");
+  speed_colours.push_back(1);
+  speed_styles.push_back(2);
+  if (figure.has_spec) {
+    speed_names.push_back("spec limits");
+    speed_colours.push_back(15);
+    speed_styles.push_back(3);
   }
-  dist.pad();
-  plcol0(1);
-  plenv(t0, t1, dist.lo, dist.hi, 0, 2);
-  pllab("time [s]", "torque [N m]", "disturbance (solid) and observer estimate (dashed)");
+  legend(speed_names, speed_colours, speed_styles);
+
+  // 2. The error y - target, zoomed to four bands.
+  Range error;
+  error.add(-4.0 * band);
+  error.add(4.0 * band);
+  std::vector<double> e;
+  const std::string error_label = std::string("y - target [") + unit + "]";
+  panel(t0, t1, error, error_label.c_str(), "error around the settling band (dashed), zoomed");
+  pllsty(2);
+  pljoin(t0, band, t1, band);
+  pljoin(t0, -band, t1, -band);
+  pllsty(1);
+  pljoin(t0, 0.0, t1, 0.0);
+  if (figure.has_spec) {
+    plcol0(15);
+    pllsty(3);
+    vertical(figure.settling_time_s, error);
+    pllsty(1);
+  }
   for (size_t i = 0; i < n; ++i) {
-    line(runs[i], runs[i].disturbance_Nm, colours[i], 1);
-    dist_names.push_back(names[i] + " d");
-    dist_colours.push_back(colours[i]);
-    dist_styles.push_back(1);
-    if (runs[i].observer) {
-      line(runs[i], runs[i].estimate_Nm, colours[i], 2);
-      dist_names.push_back(names[i] + " estimate");
-      dist_colours.push_back(colours[i]);
-      dist_styles.push_back(2);
+    e.resize(runs[i].samples);
+    for (size_t k = 0; k < runs[i].samples; ++k) {
+      e[k] = std::clamp(runs[i].output[k] - target, error.lo, error.hi);  // clipped to the panel
+    }
+    line(runs[i], e.data(), colours[i], 1);
+  }
+  legend(names, colours, solid);
+
+  // 3. Applied torque, with each run's limit (dashed).
+  Range torque;
+  for (size_t i = 0; i < n; ++i) {
+    torque.add(runs[i].torque_Nm, runs[i].samples);
+    if (runs[i].torque_limit_Nm > 0.0) {
+      torque.add(runs[i].torque_limit_Nm);
+      torque.add(-runs[i].torque_limit_Nm);
     }
   }
-  legend(dist_names, dist_colours, dist_styles);
+  torque.pad();
+  panel(t0, t1, torque, "torque [N m]", "applied motor torque; dashed: a run's torque limit");
+  std::vector<std::string> torque_names = names;
+  std::vector<PLINT> torque_colours = colours, torque_styles = solid;
+  for (size_t i = 0; i < n; ++i) {
+    line(runs[i], runs[i].torque_Nm, colours[i], 1);
+    if (runs[i].torque_limit_Nm > 0.0) {
+      plcol0(colours[i]);
+      pllsty(2);
+      pljoin(t0, runs[i].torque_limit_Nm, t1, runs[i].torque_limit_Nm);
+      pljoin(t0, -runs[i].torque_limit_Nm, t1, -runs[i].torque_limit_Nm);
+      pllsty(1);
+      torque_names.push_back(names[i] + " limit");
+      torque_colours.push_back(colours[i]);
+      torque_styles.push_back(2);
+    }
+  }
+  legend(torque_names, torque_colours, torque_styles);
+
+  // 4. Disturbance (solid) and the observer's estimate (dashed), where there is one.
+  if (disturbed) {
+    Range dist;
+    std::vector<std::string> dist_names;
+    std::vector<PLINT> dist_colours, dist_styles;
+    for (size_t i = 0; i < n; ++i) {
+      dist.add(runs[i].disturbance_Nm, runs[i].samples);
+      dist.add(runs[i].estimate_Nm, runs[i].samples);
+    }
+    dist.pad();
+    panel(t0, t1, dist, "torque [N m]", "disturbance (solid) and observer estimate (dashed)");
+    for (size_t i = 0; i < n; ++i) {
+      line(runs[i], runs[i].disturbance_Nm, colours[i], 1);
+      dist_names.push_back(names[i] + " d");
+      dist_colours.push_back(colours[i]);
+      dist_styles.push_back(1);
+      if (runs[i].observer) {
+        line(runs[i], runs[i].estimate_Nm, colours[i], 2);
+        dist_names.push_back(names[i] + " estimate");
+        dist_colours.push_back(colours[i]);
+        dist_styles.push_back(2);
+      }
+    }
+    legend(dist_names, dist_colours, dist_styles);
+  }
   plend();
 }
 
