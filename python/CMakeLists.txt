@@ -1,5 +1,11 @@
 # The Python module `mpctune` (pybind11, Debian's pybind11-dev) over the library layers, for
 # Debian's python3. Without pybind11 the build goes on without the module.
+# Not in a sanitizer build: an instrumented module cannot be loaded into Debian's python3 (the
+# sanitizer runtime would have to come first); the libraries under it are tested there anyway.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  message(STATUS "a sanitizer build: no Python module")
+  return()
+endif()
 if(NOT DEFINED PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is built for (Debian's)")
 endif()

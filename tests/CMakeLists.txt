@@ -157,10 +157,13 @@ add_test(NAME docs.validation_page
                  bash ${PROJECT_SOURCE_DIR}/docs/validation.sh $<TARGET_FILE:mpctune_cli> \"$dir\" && \
                  diff -u ${PROJECT_SOURCE_DIR}/docs/validation.md \"$dir/validation.md\" && \
                  for f in ${PROJECT_SOURCE_DIR}/docs/figures/*.png; do cmp \"$f\" \"$dir/figures/$(basename \"$f\")\" || exit 1; done")
-add_test(NAME docs.user_guide_page
-         COMMAND bash -c "file=$(mktemp) && trap 'rm -f \"$file\"' EXIT && \
-                 bash ${PROJECT_SOURCE_DIR}/docs/user_guide.sh $<TARGET_FILE:mpctune_cli> \"$file\" && \
-                 diff -u ${PROJECT_SOURCE_DIR}/docs/user_guide.md \"$file\"")
+# (Its Python section needs the module, which a sanitizer build does not make.)
+if(TARGET mpctune_python)
+  add_test(NAME docs.user_guide_page
+           COMMAND bash -c "file=$(mktemp) && trap 'rm -f \"$file\"' EXIT && \
+                   bash ${PROJECT_SOURCE_DIR}/docs/user_guide.sh $<TARGET_FILE:mpctune_cli> \"$file\" && \
+                   diff -u ${PROJECT_SOURCE_DIR}/docs/user_guide.md \"$file\"")
+endif()
 # tests/reference/theory_checks.txt is the output of the script beside it (plain Python 3).
 add_test(NAME docs.theory_checks_output
          COMMAND bash -c "diff -u ${PROJECT_SOURCE_DIR}/tests/reference/theory_checks.txt <(python3 ${PROJECT_SOURCE_DIR}/tests/reference/theory_checks.py)")

@@ -25,7 +25,10 @@ after=$(sed -n 's/^#define HDCT_SYNC_KX //p' "$header")
 "$work/ecu/ecu_demo"
 echo "consumer built, header regenerated after the config changed: KX $before -> $after"
 # examples/study: a C++ program on the installed libraries (mpctune::study and below).
-cmake -S "$source/examples/study" -B "$work/study" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" > /dev/null
+# With the build's own C++ flags: the libraries of a sanitizer build need its runtime.
+cxx_flags=$(sed -n 's/^CMAKE_CXX_FLAGS:STRING=//p' "$build/CMakeCache.txt")
+cmake -S "$source/examples/study" -B "$work/study" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" \
+      -DCMAKE_CXX_FLAGS="$cxx_flags" > /dev/null
 cmake --build "$work/study" > "$work/build3.log" || { cat "$work/build3.log"; exit 1; }
 "$work/study/study_example" "$source/examples/hdct_1to3_upshift.yaml" | tee "$work/study.out"
 [ "$(grep -c '^overshoot limit .*: pass, Np ' "$work/study.out")" -ge 1 ] || { echo "the study example passed no design"; exit 1; }
