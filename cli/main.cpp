@@ -67,10 +67,11 @@ class ProgressLine {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
+/// The study command a subcommand names (CLI11 has accepted only these names).
 StudyCommand study_command(const std::string& name) {
-  if (name == "design") return StudyCommand::kDesign;
-  if (name == "tune") return StudyCommand::kTune;
-  if (name == "verify") return StudyCommand::kVerify;
+  for (StudyCommand c : {StudyCommand::kDesign, StudyCommand::kTune, StudyCommand::kVerify}) {
+    if (name == to_string(c)) return c;
+  }
   return StudyCommand::kSim;
 }
 
@@ -138,10 +139,7 @@ void run_poles_command(const Options& o, Report& report) {
 
 /// A figure's name must end in .svg or .png ("" is no figure).
 void check_figure_name(const std::string& plot) {
-  if (plot.empty()) return;
-  const auto dot = plot.rfind('.');
-  const std::string ext = dot == std::string::npos ? "" : plot.substr(dot + 1);
-  if (ext != "svg" && ext != "png") {
+  if (!plot.empty() && figure_format(plot).empty()) {
     throw Error(ErrorKind::kInvalidInput, "--plot", "'" + plot + "'", "a file name ending in .svg or .png");
   }
 }
@@ -332,7 +330,7 @@ int run(int argc, char** argv) {
     return report.exit_code;
   } catch (const Error& e) {
     std::cerr << "mpctune: error: " << e.what() << "\n";
-    const int code = e.kind() == ErrorKind::kInfeasible ? kInfeasible : kInvalidInput;
+    const int code = exit_code(e);
     // The one output of a refused command: the error as JSON, where --json asks for it.
     const std::string& json = report.command == "sweep" ? sweep_options.json : o.json;
     if (!json.empty() && outputs_checked) {

@@ -38,6 +38,12 @@ bool is_complete(const std::string& file, const std::string& ext) {
 
 }  // namespace
 
+std::string figure_format(const std::string& path) {
+  const auto dot = path.rfind('.');
+  const std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
+  return ext == "svg" || ext == "png" ? ext : "";
+}
+
 /// The plot module's function `name`, loaded on first use; throws WriteError for `path`.
 void* plot_function(const char* name, const std::string& path) {
   std::string error;
@@ -51,11 +57,8 @@ void* plot_function(const char* name, const std::string& path) {
 /// write_output's rules, once the figure is complete.
 template <typename Draw>
 void write_figure(const std::string& path, Draw draw) {
-  const auto dot = path.rfind('.');
-  const std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
-  if (ext != "svg" && ext != "png") {
-    throw WriteError("cannot write " + path + ": expected a file name ending in .svg or .png");
-  }
+  const std::string ext = figure_format(path);
+  if (ext.empty()) throw WriteError("cannot write " + path + ": expected a file name ending in .svg or .png");
   // Created here, so that PLplot, which ends the process when it cannot open its file, can.
   StagedOutput out(path, "." + ext);
   draw(out.temp_path().c_str(), ext == "svg" ? "svg" : "pngcairo");

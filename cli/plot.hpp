@@ -8,6 +8,9 @@
 
 namespace mpctune::cli {
 
+/// "svg" or "png" for a figure's file name that ends in one of them, else "" (what mpctune can draw).
+std::string figure_format(const std::string& path);
+
 /// Draws the closed loop of `report` (which has one), one line per scenario, into `path` (.svg or
 /// .png) by write_output's rules (output.hpp): atomically, or through a device or FIFO: the
 /// speed with its target, band and the spec's limits, the error zoomed, the torque with its

@@ -95,6 +95,24 @@ int exit_code(Verdict verdict) {
   return kInternal;
 }
 
+int exit_code(const Error& error) {
+  return error.kind() == ErrorKind::kInfeasible ? kInfeasible : kInvalidInput;
+}
+
+Json sweep_row_json(const std::vector<std::string>& keys, const SweepRow& row, int exit_code) {
+  Json j;
+  for (std::size_t a = 0; a < keys.size(); ++a) j[keys[a]] = std::stod(row.values[a]);
+  j["verdict"] = exit_code == kSuccess ? "pass" : "fail";
+  j["exit_code"] = exit_code;
+  j["prediction_horizon"] = optional_json(row.prediction_horizon);
+  j["min_prediction_horizon"] = optional_json(row.min_prediction_horizon);
+  j["overshoot"] = optional_json(row.overshoot);
+  j["settling_time_s"] = optional_json(row.settling_time_s);
+  j["peak_torque_Nm"] = optional_json(row.peak_torque_Nm);
+  j["reason"] = row.reason.empty() ? Json(nullptr) : Json(row.reason);
+  return j;
+}
+
 Json to_json(const Report& r) {
   Json j;
   j["tool"] = {{"name", "mpctune"}, {"version", MPCTUNE_VERSION}};

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mpctune/study/study.hpp"
+#include "mpctune/study/sweep.hpp"
 
 namespace mpctune::cli {
 
@@ -31,6 +32,8 @@ struct Report : Study {
 
 /// The exit code of a verdict.
 int exit_code(Verdict verdict);
+/// The exit code of an error: 3 for an infeasible request, 2 for invalid input.
+int exit_code(const Error& error);
 
 nlohmann::ordered_json to_json(const Report& report);
 /// The JSON of a command that stopped on invalid input (or an infeasible request raised as an
@@ -38,6 +41,9 @@ nlohmann::ordered_json to_json(const Report& report);
 /// message.
 nlohmann::ordered_json error_json(const Report& report, const Error& error, int exit_code);
 std::string to_text(const Report& report);
+/// One row of a sweep as JSON: the swept keys' values (`keys`, in order), then the verdict, the
+/// exit code, the horizons, the nominal metrics and the reason.
+nlohmann::ordered_json sweep_row_json(const std::vector<std::string>& keys, const SweepRow& row, int exit_code);
 /// The traces as the long-format CSV of docs/design.md §4.
 std::string to_csv(const ClosedLoopReport& report);
 

@@ -59,7 +59,7 @@ class Sink {
 
 int row_exit_code(const SweepRow& row) {
   if (row.verdict) return exit_code(*row.verdict);
-  if (row.error) return row.error->kind() == ErrorKind::kInfeasible ? kInfeasible : kInvalidInput;
+  if (row.error) return exit_code(*row.error);
   return kInternal;
 }
 
@@ -80,10 +80,6 @@ std::string csv_optional(const std::optional<T>& v) {
   }
 }
 
-template <typename T>
-Json json_optional(const std::optional<T>& v) {
-  return v ? Json(*v) : Json(nullptr);
-}
 
 }  // namespace
 
@@ -129,6 +125,8 @@ int run_sweep_command(const SweepOptions& o) {
     map.exit_code.assign(cells, 0);
     map.horizon.assign(cells, 0);
   }
+  std::vector<std::string> keys;
+  for (const SweepAxis& a : axes) keys.push_back(a.key);
   bool first = true;
   std::size_t passed = 0, rows = 0;
   auto last_progress = std::chrono::steady_clock::now();
@@ -139,10 +137,8 @@ int run_sweep_command(const SweepOptions& o) {
         csv->out() << "verdict,exit_code,prediction_horizon,min_prediction_horizon,overshoot,settling_time_s,peak_torque_Nm,reason\n";
       }
       if (json) {
-        Json keys = Json::array();
-        for (const SweepAxis& a : axes) keys.push_back(a.key);
         json->out() << "{\n  \"tool\": " << Json({{"name", "mpctune"}, {"version", MPCTUNE_VERSION}}).dump()
-                    << ",\n  \"command\": \"sweep\",\n  \"config\": " << Json(name).dump() << ",\n  \"keys\": " << keys.dump()
+                    << ",\n  \"command\": \"sweep\",\n  \"config\": " << Json(name).dump() << ",\n  \"keys\": " << Json(keys).dump()
                     << ",\n  \"rows\": [";
       }
       first = false;
@@ -159,17 +155,7 @@ int run_sweep_command(const SweepOptions& o) {
                  << csv_field(row.reason) << "\n";
     }
     if (json) {
-      Json j;
-      for (std::size_t a = 0; a < axes.size(); ++a) j[axes[a].key] = std::stod(row.values[a]);
-      j["verdict"] = verdict;
-      j["exit_code"] = code;
-      j["prediction_horizon"] = json_optional(row.prediction_horizon);
-      j["min_prediction_horizon"] = json_optional(row.min_prediction_horizon);
-      j["overshoot"] = json_optional(row.overshoot);
-      j["settling_time_s"] = json_optional(row.settling_time_s);
-      j["peak_torque_Nm"] = json_optional(row.peak_torque_Nm);
-      j["reason"] = row.reason.empty() ? Json(nullptr) : Json(row.reason);
-      json->out() << (row.index ? ",\n    " : "\n    ") << j.dump();
+      json->out() << (row.index ? ",\n    " : "\n    ") << sweep_row_json(keys, row, code).dump();
     }
     if (!o.plot.empty()) {
       const std::size_t ix = row.index / stride_x, iy = (row.index / stride_y) % count_y, cell = ix * count_y + iy;
