@@ -171,7 +171,10 @@ would; for exit 5, what the closed loop missed.
 
 ## 7. From Python
 
-`import mpctune` (the module is built beside the program and installed with it) runs the same
+`import mpctune` (built by `make test`, or alone with `cmake --build --preset default --target
+mpctune_python` into `build/default/python`, which then goes on `PYTHONPATH`; the package of
+`make package` puts it where Debian's `python3` looks, `/usr/lib/python3/dist-packages`, and
+`cmake --install` into `PREFIX/lib/python3/dist-packages`) runs the same
 studies in-process: `load_config` takes a path or a dict, with `set=` as `--set`; `design`,
 `tune`, `verify` and `simulate` return the JSON report of the command as a dict, with the
 simulated traces as numpy arrays under `traces`; invalid input raises `mpctune.Error`, which
