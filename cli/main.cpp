@@ -148,6 +148,11 @@ void run_poles_command(const Options& o, Report& report) {
   spec.settling_time_s = option_number(o.settling_time, "--settling-time");
   spec.settling_band = option_number(o.band, "--band");
   const auto rule = settling_rule_from_string(o.rule);
+  if (rule == SettlingRule::kClosedLoop) {
+    throw Error(ErrorKind::kInvalidInput, "--rule", "'" + o.rule + "'",
+                "envelope, damped_envelope or classic: the closed_loop rule predicts a plant's step, which "
+                "poles has not (mpctune design CONFIG shows its poles)");
+  }
   if (!rule) {
     throw Error(ErrorKind::kInvalidInput, "--rule", "'" + o.rule + "'", "envelope, damped_envelope or classic");
   }

@@ -171,6 +171,14 @@ Json to_json(const Report& r) {
   spec["omega_n"] = r.second_order ? Json(r.second_order->omega_n) : Json(nullptr);
   spec["omega_d"] = r.second_order ? Json(r.second_order->omega_d) : Json(nullptr);
   spec["poles"] = poles_json(r.poles);
+  spec["closed_loop"] = nullptr;
+  if (r.design && r.design->closed_loop) {
+    const ClosedLoopChoice& c = *r.design->closed_loop;
+    spec["closed_loop"] = {{"margin", c.margin}, {"designs_meeting", c.meeting}, {"predicted_steps", c.evaluations},
+                           {"predicted_overshoot", c.chosen.predicted.overshoot},
+                           {"predicted_settling_time_s", optional_json(c.chosen.predicted.settling_time_s)},
+                           {"predicted_peak_torque_Nm", c.chosen.predicted.peak_torque_Nm}, {"why", c.why}};
+  }
   j["spec"] = spec;
 
   j["ackermann"] = nullptr;
@@ -320,6 +328,14 @@ std::vector<ReportLine> report_lines(const Report& r) {
     line(out, "", "zeta {}, sigma {} 1/s, omega_n {} rad/s, omega_d {} rad/s", readable(s.zeta),
          readable(s.sigma), readable(s.omega_n), readable(s.omega_d));
   }
+  if (r.design && r.design->closed_loop) {
+    const ClosedLoopChoice& c = *r.design->closed_loop;
+    line(out, "chosen", "{}", c.why);
+    line(out, "", "predicted nominal step: overshoot {}, {}, peak {} N m ({} predicted steps{})",
+         readable(c.chosen.predicted.overshoot), settling_text(c.chosen.predicted.settling_time_s, 4),
+         readable(c.chosen.predicted.peak_torque_Nm), c.evaluations,
+         c.margin > 0.0 ? fmt::format(", spec.margin {} kept as slack", readable(c.margin)) : std::string());
+  }
   if (!r.poles.empty()) line(out, "poles", "{}", poles_text(r.poles));
   if (r.design) {
     const AckermannResult& a = r.design->ackermann;
@@ -339,7 +355,12 @@ std::vector<ReportLine> report_lines(const Report& r) {
   }
   if (r.mpc) {
     const MpcCheck& m = *r.mpc;
-    if (r.config && r.config->auto_prediction_horizon && r.command == "tune") {
+    if (r.config && r.config->auto_prediction_horizon && r.command == "tune" && r.design && r.design->closed_loop &&
+        m.control_horizon == 1) {
+      line(out, "horizon", "Np = {} by mpc.prediction_horizon: auto, the smallest at which the closed_loop rule finds a "
+           "design that meets the spec and that diagonal weights realize{}", m.prediction_horizon,
+           m.prediction_horizon > 1 ? fmt::format(" (at Np = {} its search finds none)", m.prediction_horizon - 1) : "");
+    } else if (r.config && r.config->auto_prediction_horizon && r.command == "tune") {
       line(out, "horizon", "Np = {} by mpc.prediction_horizon: auto, the smallest from Nc = {} at which the weights "
            "reproduce the gain ({})", m.prediction_horizon, m.control_horizon,
            m.prediction_horizon == m.control_horizon
@@ -390,6 +411,13 @@ std::vector<ReportLine> report_lines(const Report& r) {
            "and for at least the last {} % of the run", readable(a.overshoot + a.overshoot_tolerance), readable(a.overshoot),
            readable(a.overshoot_tolerance), readable(a.settling_time_s + a.settling_tolerance_s),
            readable(a.settling_time_s), readable(a.settling_tolerance_s), readable(100 * kSettledShare));
+      const StepMetrics& m = cl.scenarios.front().metrics;
+      if (!cl.scenarios.front().trace.diverged_at_s && m.settling_time_s) {
+        const double overshoot = a.overshoot - m.overshoot, settling = a.settling_time_s - *m.settling_time_s;
+        line(out, "slack", "on the nominal run, the spec less the measured: overshoot {}, settling time {} s{}",
+             readable(overshoot), readable(settling),
+             overshoot < 0.0 || settling < 0.0 ? " (negative: beyond the spec, inside the tolerance above)" : "");
+      }
     }
   }
   if (r.float_check) {

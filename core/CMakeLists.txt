@@ -3,6 +3,7 @@
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/mpctune/core/version.hpp @ONLY)
 add_library(mpctune_core STATIC
   src/ackermann.cpp
+  src/closed_loop_rule.cpp
   src/design.cpp
   src/error.cpp
   src/metrics.cpp

@@ -262,10 +262,10 @@ void read_shift(YamlReader& r, const Node& node, Config& c) {
 
 void read_spec(YamlReader& r, const Node& node, Config& c) {
   r.expect_mapping(node, "spec", {"overshoot", "settling_time_s", "settling_band", "settling_band_rpm",
-                                  "settling_rule", "poles", "extra_poles"});
+                                  "settling_rule", "margin", "poles", "extra_poles"});
   if (YamlReader::has(node, "poles")) {
     for (const char* other : {"overshoot", "settling_time_s", "settling_band", "settling_band_rpm",
-                              "settling_rule", "extra_poles"}) {
+                              "settling_rule", "margin", "extra_poles"}) {
       if (YamlReader::has(node, other)) {
         r.fail_at(std::string("spec.") + other, "it together with spec.poles",
                   "either poles (all of them, given directly) or a transient spec (overshoot, "
@@ -276,6 +276,7 @@ void read_spec(YamlReader& r, const Node& node, Config& c) {
     return;
   }
   TransientSpec spec;
+  spec.rule = SettlingRule::kClosedLoop;  // the default of a config (docs/config.md)
   spec.overshoot = r.number(YamlReader::child(node, "overshoot"), "spec.overshoot");
   spec.settling_time_s = r.number(YamlReader::child(node, "settling_time_s"), "spec.settling_time_s");
   if (YamlReader::has(node, "settling_band") && YamlReader::has(node, "settling_band_rpm")) {
@@ -296,7 +297,18 @@ void read_spec(YamlReader& r, const Node& node, Config& c) {
   }
   if (YamlReader::has(node, "settling_rule")) {
     spec.rule = choice(r, node, "settling_rule", "spec.settling_rule", settling_rule_from_string,
-                       "envelope, damped_envelope or classic");
+                       "closed_loop, envelope, damped_envelope or classic");
+  }
+  if (YamlReader::has(node, "margin")) {
+    const Node margin = YamlReader::child(node, "margin");
+    c.design.margin = r.number(margin, "spec.margin");
+    if (spec.rule != SettlingRule::kClosedLoop) {
+      r.fail(margin, "spec.margin", format_number(c.design.margin) + " with settling_rule: " + to_string(spec.rule),
+             "settling_rule: closed_loop (a formula rule has no prediction to keep slack in)");
+    }
+    if (!(c.design.margin >= 0.0 && c.design.margin < 0.5)) {
+      r.fail(margin, "spec.margin", format_number(c.design.margin), "a share of each requirement in [0, 0.5)");
+    }
   }
   if (YamlReader::has(node, "extra_poles")) {
     c.design.extra_poles = read_poles(r, YamlReader::child(node, "extra_poles"), "spec.extra_poles");

@@ -1,6 +1,9 @@
 #include "mpctune/core/design.hpp"
 
 #include <algorithm>
+#include <cmath>
+
+#include "mpctune/core/error.hpp"
 
 namespace mpctune {
 
@@ -10,8 +13,21 @@ Design design(const DesignInputs& inputs) {
   d.model = make_incremental(d.discrete);
   if (const auto* spec = std::get_if<TransientSpec>(&inputs.spec)) {
     d.second_order = second_order_from_spec(*spec);
-    d.requested_poles = desired_poles(d.discrete, dominant_poles(*d.second_order, inputs.sample_time_s),
-                                      inputs.extra_poles);
+    if (spec->rule == SettlingRule::kClosedLoop) {
+      if (!inputs.nominal) throw_invalid("spec.settling_rule", "closed_loop without a nominal step", "a shift or a step: section");
+      d.closed_loop = closed_loop_choice(inputs.plant, d.discrete, *spec, inputs.margin, *inputs.nominal,
+                                         inputs.extra_poles, inputs.realizable);
+      const ClosedLoopCandidate& c = d.closed_loop->chosen;
+      SecondOrder& so = *d.second_order;
+      so.zeta = c.zeta;
+      so.omega_n = c.omega_n;
+      so.sigma = c.zeta * c.omega_n;
+      so.omega_d = c.omega_n * std::sqrt(std::max(0.0, 1.0 - c.zeta * c.zeta));
+      d.requested_poles = c.poles;
+    } else {
+      d.requested_poles = desired_poles(d.discrete, dominant_poles(*d.second_order, inputs.sample_time_s),
+                                        inputs.extra_poles);
+    }
   } else {
     d.requested_poles = std::get<Poles>(inputs.spec);
   }

@@ -25,6 +25,7 @@ bool descending(const Pole& a, const Pole& b) {
 
 const char* to_string(SettlingRule rule) {
   switch (rule) {
+    case SettlingRule::kClosedLoop: return "closed_loop";
     case SettlingRule::kEnvelope: return "envelope";
     case SettlingRule::kDampedEnvelope: return "damped_envelope";
     case SettlingRule::kClassic: return "classic";
@@ -34,7 +35,7 @@ const char* to_string(SettlingRule rule) {
 
 std::optional<SettlingRule> settling_rule_from_string(const std::string& text) {
   for (SettlingRule rule :
-       {SettlingRule::kEnvelope, SettlingRule::kDampedEnvelope, SettlingRule::kClassic}) {
+       {SettlingRule::kClosedLoop, SettlingRule::kEnvelope, SettlingRule::kDampedEnvelope, SettlingRule::kClassic}) {
     if (text == to_string(rule)) return rule;
   }
   return std::nullopt;
@@ -62,6 +63,7 @@ SecondOrder second_order_from_spec(const TransientSpec& spec) {
     so.zeta = -l / std::sqrt(kPi * kPi + l * l);
   }
   switch (spec.rule) {
+    case SettlingRule::kClosedLoop:
     case SettlingRule::kEnvelope:
       so.sigma = -std::log(spec.settling_band) / spec.settling_time_s;
       break;

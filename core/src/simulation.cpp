@@ -91,12 +91,16 @@ void validate_observer_gain(const DiscretePlant& plant, const Eigen::RowVectorXd
   }
 }
 
+void validate_duration(double duration_s, double T) {
+  require(std::isfinite(duration_s) && duration_s >= T && duration_s / T <= kMaxSimulationSamples,
+          "simulation.duration_s", format_number(duration_s),
+          "a duration from one sample time to " + std::to_string(kMaxSimulationSamples) + " samples [s]");
+}
+
 void validate(const ClosedLoopSetup& s, const Scenario& sc) {
   const std::string where = "simulation.scenarios." + sc.name;
   const double T = s.discrete.sample_time_s;
-  require(std::isfinite(s.duration_s) && s.duration_s >= T && s.duration_s / T <= kMaxSimulationSamples,
-          "simulation.duration_s", format_number(s.duration_s),
-          "a duration from one sample time to " + std::to_string(kMaxSimulationSamples) + " samples [s]");
+  validate_duration(s.duration_s, T);
   require(s.substeps >= 1 && s.substeps <= kMaxSubsteps, "simulation.substeps", std::to_string(s.substeps),
           "an integer in [1, " + std::to_string(kMaxSubsteps) + "]");
   if (sc.torque_limit_Nm) {
@@ -133,6 +137,17 @@ double PiController::step(double w, const Eigen::VectorXd&, double y) {
   return u;
 }
 
+Eigen::VectorXd initial_state(const ContinuousPlant& plant, double initial_output) {
+  const Eigen::Index n = plant.A.rows();
+  Eigen::MatrixXd steady = Eigen::MatrixXd::Zero(n + 1, n + 1);
+  steady.topLeftCorner(n, n) = plant.A;
+  steady.topRightCorner(n, 1) = plant.B;
+  steady.bottomLeftCorner(1, n) = plant.C;
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n + 1);
+  rhs(n) = initial_output;
+  return steady.colPivHouseholderQr().solve(rhs).head(n);
+}
+
 Trace simulate(const ClosedLoopSetup& s, const Scenario& sc, Controller& controller) {
   validate(s, sc);
   const std::string where = "simulation.scenarios." + sc.name;
@@ -140,16 +155,7 @@ Trace simulate(const ClosedLoopSetup& s, const Scenario& sc, Controller& control
   const ContinuousPlant plant = true_plant(s, sc, where);
   const Eigen::Index n = plant.A.rows();
 
-  // The state starts at the steady state for the initial output, [A B; C 0] [x; u] = [0; y0];
-  // the torque does not (start(x_0, 0) below), so the start is not an equilibrium
-  // (docs/theory.md §10).
-  Eigen::MatrixXd steady = Eigen::MatrixXd::Zero(n + 1, n + 1);
-  steady.topLeftCorner(n, n) = plant.A;
-  steady.topRightCorner(n, 1) = plant.B;
-  steady.bottomLeftCorner(1, n) = plant.C;
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n + 1);
-  rhs(n) = s.initial_output;
-  Eigen::VectorXd x = steady.colPivHouseholderQr().solve(rhs).head(n);
+  Eigen::VectorXd x = initial_state(plant, s.initial_output);
 
   const Eigen::VectorXd C_pinv = s.plant.C.transpose() / s.plant.C.squaredNorm();
   const int samples = static_cast<int>(std::lround(s.duration_s / T));

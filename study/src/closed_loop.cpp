@@ -7,6 +7,7 @@
 #include "mpctune/core/shift.hpp"
 #include "mpctune/core/text.hpp"
 #include "mpctune/core/units.hpp"
+#include "mpctune/tuner/tuner.hpp"
 #include "runtime_mpc.hpp"
 
 namespace mpctune {
@@ -31,6 +32,36 @@ std::optional<Eigen::RowVectorXd> observer_gain(const Config& c, const DiscreteP
 
 }  // namespace
 
+NominalStep nominal_step(const Config& c) {
+  NominalStep step;
+  step.duration_s = c.duration_s;
+  if (c.shift) {
+    step.initial_output = c.shift->motor_speed_rpm * kRadPerSecPerRpm;
+    step.target_output = target_speed_rpm(*c.shift) * kRadPerSecPerRpm;
+  } else {
+    step.initial_output = c.step_initial.value_or(0.0);
+    step.target_output = c.step_target.value_or(1.0);
+  }
+  step.torque_limit_Nm = scenarios_to_run(c).front().torque_limit_Nm;
+  return step;
+}
+
+DesignInputs design_inputs(const Config& c, std::optional<int> prediction_horizon) {
+  DesignInputs inputs = c.design;
+  const auto* spec = std::get_if<TransientSpec>(&c.design.spec);
+  if (!spec || spec->rule != SettlingRule::kClosedLoop) return inputs;
+  inputs.nominal = nominal_step(c);
+  // At N_c = 1 mpctune's simplex decides which gains diagonal weights reach; at N_c > 1 there
+  // is no such test, and the tuner has the last word on the least aggressive design.
+  if (c.control_horizon == 1 && prediction_horizon) {
+    const int np = *prediction_horizon;
+    inputs.realizable = [np](const IncrementalModel& model, const Eigen::RowVectorXd& K) {
+      return realizes_gain(model, K, np);
+    };
+  }
+  return inputs;
+}
+
 ClosedLoopSetup closed_loop_setup(const Config& c, const Design& d, const MpcGain& gain) {
   ClosedLoopSetup setup;
   setup.plant = c.design.plant;
@@ -41,15 +72,11 @@ ClosedLoopSetup closed_loop_setup(const Config& c, const Design& d, const MpcGai
   setup.discrete = d.discrete;
   setup.gain = gain;
   setup.observer_gain = observer_gain(c, d.discrete);
-  setup.duration_s = c.duration_s;
+  const NominalStep step = nominal_step(c);
+  setup.duration_s = step.duration_s;
   setup.substeps = c.substeps;
-  if (c.shift) {
-    setup.initial_output = c.shift->motor_speed_rpm * kRadPerSecPerRpm;
-    setup.target_output = target_speed_rpm(*c.shift) * kRadPerSecPerRpm;
-  } else {
-    setup.initial_output = c.step_initial.value_or(0.0);
-    setup.target_output = c.step_target.value_or(1.0);
-  }
+  setup.initial_output = step.initial_output;
+  setup.target_output = step.target_output;
   return setup;
 }
 

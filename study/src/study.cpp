@@ -3,6 +3,7 @@
 
 #include "mpctune/core/error.hpp"
 #include "mpctune/core/text.hpp"
+#include "mpctune/study/closed_loop.hpp"
 
 namespace mpctune {
 namespace {
@@ -39,6 +40,46 @@ GainArtifact make_artifact(const Config& c, const Design& design, const MpcCheck
   return a;
 }
 
+/// The design. With the closed_loop rule, mpc.prediction_horizon: auto and N_c = 1: the design
+/// at the smallest Np at which diagonal weights realize one that meets the spec (`*auto_np`).
+Design design_of(const Config& c, std::optional<int>* auto_np) {
+  const auto* spec = std::get_if<TransientSpec>(&c.design.spec);
+  if (!(spec && spec->rule == SettlingRule::kClosedLoop && c.control_horizon == 1 &&
+        (c.auto_prediction_horizon || c.prediction_horizon))) {
+    return design(design_inputs(c, c.prediction_horizon));
+  }
+  const Design any = design(design_inputs(c, std::nullopt));  // a spec no design meets is refused here
+  const auto smallest = [&c]() {
+    return smallest_horizon(0, [&c](int np) {
+    try {
+      design(design_inputs(c, np));
+      return true;
+    } catch (const Error& e) {
+      if (e.kind() != ErrorKind::kInfeasible) throw;
+      return false;
+    }
+    });
+  };
+  if (c.prediction_horizon) {
+    try {
+      return design(design_inputs(c, c.prediction_horizon));
+    } catch (const Error& e) {
+      if (e.kind() != ErrorKind::kInfeasible || e.field() != "mpc.prediction_horizon") throw;
+      const std::optional<int> np = smallest();
+      throw_infeasible("mpc.prediction_horizon", e.message() + " (Np = " + std::to_string(*c.prediction_horizon) +
+                       ", N_c = 1); " + (np ? "the smallest that realizes one is Np = " + std::to_string(*np) +
+                       " (mpc.prediction_horizon: auto finds it)" : "nor does any up to " + std::to_string(kMaxHorizonSearch)));
+    }
+  }
+  *auto_np = smallest();
+  if (!*auto_np) {
+    throw_infeasible("mpc.prediction_horizon", std::to_string(any.closed_loop->meeting) + " designs meet the spec, and "
+                     "no diagonal weights realize any of them at any prediction horizon up to " +
+                     std::to_string(kMaxHorizonSearch));
+  }
+  return design(design_inputs(c, *auto_np));
+}
+
 }  // namespace
 
 const char* to_string(StudyCommand command) {
@@ -61,7 +102,7 @@ Study run_study(StudyCommand command, const Config& c, bool want_header, const P
   // What a command needs of the file comes after, and an infeasible design last.
   std::optional<Error> infeasible;
   try {
-    study.design = design(c.design);
+    study.design = design_of(c, &study.auto_prediction_horizon);
   } catch (const Error& e) {
     if (e.kind() != ErrorKind::kInfeasible) throw;
     infeasible = e;
@@ -99,7 +140,8 @@ Study run_study(StudyCommand command, const Config& c, bool want_header, const P
   if (command == StudyCommand::kTune) {
     // auto: from Np = Nc; where that is out of reach the tuner's search names the smallest Np
     // that reaches the gain (at Nc = 1 each smaller one ruled out by a Farkas certificate).
-    const int np = c.prediction_horizon.value_or(c.control_horizon);
+    // With the closed_loop rule at N_c = 1 the design already found the smallest such Np.
+    const int np = c.prediction_horizon.value_or(study.auto_prediction_horizon.value_or(c.control_horizon));
     study.tuning = tune_weights(*study.design, np, c.control_horizon, c.tuner, progress);
     if (c.auto_prediction_horizon && study.tuning->status == TunerStatus::kUnreachable &&
         study.tuning->min_prediction_horizon) {

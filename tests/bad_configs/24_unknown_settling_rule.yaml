@@ -1,4 +1,4 @@
-# expect: exit=2 message="spec.settling_rule: got 'exponential'; expected envelope, damped_envelope or classic"
+# expect: exit=2 message="spec.settling_rule: got 'exponential'; expected closed_loop, envelope, damped_envelope or classic"
 # spec.settling_rule is not one of the known rules.
 name: bad_config
 plant:

@@ -9,3 +9,4 @@ spec:
   overshoot: 0.15
   settling_time_s: 0.02
   settling_band: 0.02
+  settling_rule: envelope   # the formula's limit (the closed_loop rule meets this spec)

@@ -632,6 +632,34 @@ void validate(const TunerOptions& options) {
   }
 }
 
+// Step up 1, 2, 4, ... past lo until `reaches` holds, then bisect the last step. A horizon that falls
+/// just short costs a few small probes; "none up to 200" costs about eight, the largest of them
+/// at 200. (Fuzzing found the older search, 200 first and every probe to max_iterations, taking
+/// 14 s where this takes 0.9 s; docs/fuzzing.md.)
+std::optional<int> smallest_horizon(int lo, const std::function<bool(int)>& reaches) {
+  for (int step = 1; lo < kMaxHorizonSearch; step *= 2) {
+    const int hi = std::min(lo + step, kMaxHorizonSearch);
+    if (reaches(hi)) {
+      int top = hi;
+      while (top - lo > 1) {
+        const int mid = lo + (top - lo) / 2;
+        (reaches(mid) ? top : lo) = mid;
+      }
+      return top;
+    }
+    lo = hi;
+  }
+  return std::nullopt;
+}
+
+bool realizes_gain(const IncrementalModel& model, const Eigen::RowVectorXd& K, int prediction_horizon) {
+  Design d;
+  d.model = model;
+  d.ackermann.K = K;
+  const MatchingMap map(d, prediction_horizon, 1, 1.0);
+  return tuner_detail::find_feasible(map.M(), map.b(), 50 * map.size()).feasible;
+}
+
 TunerResult tune_weights(const Design& design, int prediction_horizon, int control_horizon,
                          const TunerOptions& options, const Progress& progress) {
   validate(options);
@@ -640,29 +668,10 @@ TunerResult tune_weights(const Design& design, int prediction_horizon, int contr
   TunerResult t = solve_at(design, prediction_horizon, control_horizon, options, true);
   if (t.status == TunerStatus::kUnreachable && options.search_horizon) {
     t.horizon_searched = true;
-    // Reachable sets grow with Np (a zero weight on the new step keeps every old gain), so
-    // step up 1, 2, 4, ... past Np until the gain is reached, then bisect the last step. A
-    // horizon that falls just short costs a few small probes; "none up to 200" costs about
-    // eight, the largest of them at 200. (Fuzzing found the older search, 200 first and every
-    // probe to max_iterations, taking 14 s where this takes 0.9 s; docs/fuzzing.md.)
-    auto reaches = [&](int np) {
+    t.min_prediction_horizon = smallest_horizon(prediction_horizon, [&](int np) {
       report_progress(progress, "searching the smallest prediction horizon: trying Np = " + std::to_string(np));
       return probe_reaches(design, np, control_horizon, options, t);
-    };
-    int lo = prediction_horizon;  // unreachable
-    for (int step = 1; lo < kMaxHorizonSearch; step *= 2) {
-      const int hi = std::min(lo + step, kMaxHorizonSearch);
-      if (reaches(hi)) {
-        int top = hi;
-        while (top - lo > 1) {
-          const int mid = lo + (top - lo) / 2;
-          (reaches(mid) ? top : lo) = mid;
-        }
-        t.min_prediction_horizon = top;
-        break;
-      }
-      lo = hi;
-    }
+    });
   }
   t.message = describe(t, prediction_horizon);
   return t;

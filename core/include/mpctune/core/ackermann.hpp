@@ -26,6 +26,23 @@ struct AckermannResult {
   double placement_error = 0.0;   ///< max distance between closed_loop_poles and the request
 };
 
+/// Ackermann's formula split in two: the part that depends on the model only (the row
+/// e_(n+1)^T C^-1 and the controllability check), made once, and the gain for a pole set, cheap
+/// enough to evaluate for every candidate of a pole search (closed_loop_rule.hpp).
+class PolePlacer {
+ public:
+  /// Throws Error(kInfeasible) when the model is not controllable (the rank test above).
+  explicit PolePlacer(const IncrementalModel& model);
+  /// K = e_(n+1)^T C^-1 phi(At) for model.size() poles closed under conjugation (unchecked).
+  Eigen::RowVectorXd gain(const Poles& poles) const;
+  double controllability_condition() const { return condition_; }
+
+ private:
+  Eigen::MatrixXd At_;
+  Eigen::RowVectorXd row_;  ///< e_(n+1)^T C^-1
+  double condition_ = 0.0;
+};
+
 /// Places the poles of At - Bt K at `poles` (model.size() of them, validated by
 /// validate_poles). Throws Error(kInvalidInput) for a wrong count or invalid poles,
 /// Error(kInfeasible) when the model is not controllable (rank test above, the message

@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 
 #include "mpctune/core/ackermann.hpp"
+#include "mpctune/core/closed_loop_rule.hpp"
 #include "mpctune/core/mpc.hpp"
 #include "mpctune/core/plant.hpp"
 #include "mpctune/core/poles.hpp"
@@ -21,6 +22,10 @@ struct DesignInputs {
   std::variant<TransientSpec, Poles> spec;
   /// With a TransientSpec: the n - 1 extra poles, or std::nullopt for the "plant" policy.
   std::optional<Poles> extra_poles;
+  /// The closed_loop rule's inputs (a TransientSpec with that rule needs `nominal`):
+  std::optional<NominalStep> nominal;  ///< the step it predicts
+  double margin = 0.0;                 ///< spec.margin
+  GainTest realizable;                 ///< which gains the controller realizes (empty: all)
 };
 
 struct Design {
@@ -28,6 +33,7 @@ struct Design {
   IncrementalModel model;
   std::optional<SecondOrder> second_order;  ///< set when the spec was a TransientSpec
   Poles requested_poles;                    ///< the n + 1 poles asked of At - Bt K
+  std::optional<ClosedLoopChoice> closed_loop;  ///< set by the closed_loop rule
   AckermannResult ackermann;
 };
 

@@ -30,6 +30,7 @@ class Error : public std::exception {
   const std::string& field() const noexcept { return field_; }
   const std::string& value() const noexcept { return value_; }        ///< "" for about()
   const std::string& expected() const noexcept { return expected_; }  ///< "" for about()
+  const std::string& message() const noexcept { return message_; }    ///< about()'s message
   const std::string& file() const noexcept { return file_; }          ///< "" until placed
   int line() const noexcept { return line_; }  ///< 1-based; 0 when unplaced or for the whole file
 

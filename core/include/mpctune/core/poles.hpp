@@ -19,12 +19,15 @@ using Poles = std::vector<Pole>;
 
 /// How the settling time t_s and the band beta give the decay rate sigma = zeta omega_n.
 enum class SettlingRule {
-  kEnvelope,        ///< sigma = -ln(beta) / t_s (default)
+  /// The poles whose predicted nominal step meets the spec with no tolerance
+  /// (closed_loop_rule.hpp; the default of a config). Here, for a seed: sigma as kEnvelope.
+  kClosedLoop,
+  kEnvelope,        ///< sigma = -ln(beta) / t_s
   kDampedEnvelope,  ///< sigma = -ln(beta sqrt(1 - zeta^2)) / t_s (needs zeta < 1)
   kClassic,         ///< sigma = 4 / t_s (textbook 2 % rule; beta unused)
 };
 
-/// "envelope", "damped_envelope", "classic".
+/// "closed_loop", "envelope", "damped_envelope", "classic".
 const char* to_string(SettlingRule rule);
 /// Inverse of to_string; std::nullopt for any other text.
 std::optional<SettlingRule> settling_rule_from_string(const std::string& text);
@@ -34,7 +37,7 @@ struct TransientSpec {
   double overshoot = 0.0;        ///< delta, a fraction in [0, 1); 0 means zeta = 1
   double settling_time_s = 0.0;  ///< t_s > 0 [s]
   double settling_band = 0.02;   ///< beta, a fraction of the step in (0, 1)
-  SettlingRule rule = SettlingRule::kEnvelope;
+  SettlingRule rule = SettlingRule::kEnvelope;  ///< a config's default is kClosedLoop
 };
 
 /// The continuous second-order system that meets a TransientSpec.

@@ -112,9 +112,18 @@ inline constexpr int kMaxSimulationSamples = 1000000;
 /// Most RK4 steps per sample (ClosedLoopSetup::substeps is in [1, kMaxSubsteps]).
 inline constexpr int kMaxSubsteps = 10000;
 
+/// Throws Error(kInvalidInput) naming simulation.duration_s unless a run of duration_s at the
+/// sample time T has from 1 to kMaxSimulationSamples samples.
+void validate_duration(double duration_s, double T);
+
 /// The checks simulate() makes before running, on their own: every command validates the
 /// scenarios of a config this way, whether or not it simulates.
 void validate(const ClosedLoopSetup& setup, const Scenario& scenario);
+
+/// The state every run starts from: the steady state of `plant` at the output y0, from
+/// [A B; C 0] [x; u] = [0; y0]. The controller starts de-energized (u_(-1) = 0), so this is not
+/// an equilibrium of the run unless A x = 0 (docs/theory.md §10).
+Eigen::VectorXd initial_state(const ContinuousPlant& plant, double initial_output);
 
 /// Runs one scenario with `controller` (the scenario's: its PI, or the MPC with or without the
 /// observer and with the scenario's torque limit, as the caller built it). The run starts at

@@ -47,6 +47,14 @@ struct ClosedLoopReport {
   std::optional<Allowed> allowed;
 };
 
+/// The step the nominal scenario runs (its start, target, length and torque limit): what the
+/// closed_loop rule predicts.
+NominalStep nominal_step(const Config& config);
+
+/// The design inputs of the config with what the closed_loop rule needs: the nominal step and,
+/// at N_c = 1 with a `prediction_horizon`, the test of which gains the MPC realizes there.
+DesignInputs design_inputs(const Config& config, std::optional<int> prediction_horizon);
+
 /// What every scenario of the config shares, with `gain` as the MPC's gain and the observer
 /// section's L.
 ClosedLoopSetup closed_loop_setup(const Config& config, const Design& design, const MpcGain& gain);

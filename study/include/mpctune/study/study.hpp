@@ -39,6 +39,9 @@ struct Study {
   std::optional<SecondOrder> second_order;
   Poles poles;                         ///< requested closed-loop poles (all n + 1 with a plant)
   std::optional<double> sample_time_s;
+  /// closed_loop rule with mpc.prediction_horizon: auto at N_c = 1: the smallest Np at which
+  /// the MPC realizes a design that meets the spec (the design and the tuner use it).
+  std::optional<int> auto_prediction_horizon;
   std::optional<Design> design;
   std::optional<MpcCheck> mpc;         ///< verify: the config's weights; tune: the tuner's
   std::optional<TunerResult> tuning;   ///< tune only

@@ -3,6 +3,7 @@
 // The solvers (Ipopt, NLopt) stay behind this header.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -95,6 +96,16 @@ struct TunerResult {
   int search_probes = 0;      ///< horizons the search tried
   int search_iterations = 0;  ///< backend iterations over all of them (0 at N_c = 1)
 };
+
+/// Whether diagonal weights with N_c = 1 reproduce the gain K on `model` at Np: mpctune's
+/// simplex decides (a Farkas certificate when they do not).
+bool realizes_gain(const IncrementalModel& model, const Eigen::RowVectorXd& K, int prediction_horizon);
+
+/// The smallest Np in (lo, kMaxHorizonSearch] for which `reaches(Np)` holds, where it does not
+/// hold at lo; std::nullopt when none does. `reaches` must be monotone in Np, as reachable
+/// gains are (a zero weight on a new step keeps every old gain): the answer's Np - 1 then rules
+/// out every smaller one.
+std::optional<int> smallest_horizon(int lo, const std::function<bool(int)>& reaches);
 
 /// Finds Q (Np entries) and R (Nc entries) for the design's Ackermann gain.
 /// Throws Error(kInvalidInput) for invalid horizons or options; solver outcomes are results.

@@ -1,0 +1,73 @@
+// The closed-loop settling rule (docs/theory.md §5): the dominant pole pair chosen so that the
+// nominal step, predicted exactly as the judged run goes, meets the spec with no tolerance;
+// among the pairs that do, the least aggressive one.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "mpctune/core/metrics.hpp"
+#include "mpctune/core/plant.hpp"
+#include "mpctune/core/poles.hpp"
+
+namespace mpctune {
+
+/// What the nominal scenario runs: the rule predicts this step.
+struct NominalStep {
+  double initial_output = 0.0;  ///< y at t = 0 [output units]
+  double target_output = 1.0;   ///< w
+  double duration_s = 2.0;      ///< the run's length (a settled response stays to its end)
+  std::optional<double> torque_limit_Nm;  ///< the nominal run's limit, with anti-windup
+};
+
+/// The prediction covers what separates it from the judged run (gains rounded to float, RK4
+/// against the exact zero-order hold): the rule asks of the prediction an overshoot this much
+/// below the spec's and a band this much narrower, both as fractions of the step.
+inline constexpr double kPredictionGuard = 1e-5;
+
+/// The nominal step with the gain K (Kx = K, Ky = its last entry) on the exact discrete plant,
+/// as the runtime runs it: the state starts at initial_state(plant, y0) with x_(-1) = x_0 and
+/// u_(-1) = 0, and u_k = u_(k-1) + Ky w - K [x_k - x_(k-1); y_k], limited as the runtime
+/// limits it. At the samples this is the judged run without its rounding and integration error.
+Trace predict_step(const ContinuousPlant& plant, const DiscretePlant& discrete, const Eigen::RowVectorXd& K,
+                   const NominalStep& run);
+
+/// One design that meets the spec in prediction.
+struct ClosedLoopCandidate {
+  double zeta = 0.0;     ///< of the continuous pair the dominant poles map from (> 1: two real poles)
+  double omega_n = 0.0;  ///< [rad/s]
+  std::array<Pole, 2> dominant;
+  Poles poles;           ///< all n + 1: the dominant pair, then the extra poles
+  Eigen::RowVectorXd K;  ///< the gain that places them
+  StepMetrics predicted; ///< of predict_step
+};
+
+/// Whether the controller realizes the gain K on `model` (the MPC's weights reach only some
+/// gains: docs/theory.md §9).
+using GainTest = std::function<bool(const IncrementalModel& model, const Eigen::RowVectorXd& K)>;
+
+struct ClosedLoopChoice {
+  ClosedLoopCandidate chosen;
+  int meeting = 0;      ///< how many of the searched lines of damping had a design that meets the spec
+  int evaluations = 0;  ///< predicted steps
+  double margin = 0.0;  ///< spec.margin: the share of each requirement kept as slack
+  std::string why;      ///< the choice in words
+};
+
+/// The search: for each damping ratio on a fixed list (and the spec's own), the smallest
+/// natural frequency whose predicted step meets overshoot <= delta (1 - margin) - guard and
+/// settles by t_s (1 - margin) in the band beta - guard; then, of those designs, the one with the
+/// smallest peak torque. With `realizable`, only designs the controller realizes count (on each
+/// line the smallest frequency that meets the spec and is realized). The extra poles are
+/// `extra_poles` or the plant's (desired_poles). Throws Error(kInfeasible) naming the
+/// requirement when no design meets the spec, with the best the loop can do in words.
+ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const DiscretePlant& discrete,
+                                    const TransientSpec& spec, double margin, const NominalStep& run,
+                                    const std::optional<Poles>& extra_poles, const GainTest& realizable);
+
+}  // namespace mpctune

@@ -1,0 +1,224 @@
+#include "mpctune/core/closed_loop_rule.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "mpctune/core/ackermann.hpp"
+#include "mpctune/core/error.hpp"
+#include "mpctune/core/text.hpp"
+#include "mpctune/core/units.hpp"
+
+namespace mpctune {
+namespace {
+
+/// The damping ratios searched, besides the spec's own: under 1 a complex pair, 1 a double real
+/// pole, over 1 two real poles (for a spec whose overshoot the sampled loop exceeds otherwise).
+constexpr double kDampingLines[] = {0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.25, 1.6, 2.0};
+/// Steps of the natural frequency while looking for the first design that meets the spec.
+constexpr double kFrequencyStep = 1.2;
+/// The bisection stops when the bracket is this narrow (relative).
+constexpr double kFrequencyPrecision = 1e-6;
+/// No pole of a searched pair lies closer to the origin than this (a real pole there is dead
+/// beat, which only an explicit poles list asks for).
+constexpr double kSmallestPole = 1e-3;
+
+/// The decay rate of the slower continuous pole per unit omega_n.
+double slow_decay(double zeta) { return zeta <= 1.0 ? zeta : zeta - std::sqrt(zeta * zeta - 1.0); }
+
+std::array<Pole, 2> pair_at(double zeta, double omega_n, double T) {
+  if (zeta < 1.0) {
+    const Pole z = std::exp(Pole(-zeta * omega_n, omega_n * std::sqrt(1.0 - zeta * zeta)) * T);
+    return {z, std::conj(z)};
+  }
+  const double root = std::sqrt(zeta * zeta - 1.0);
+  return {Pole(std::exp((-zeta + root) * omega_n * T), 0.0), Pole(std::exp((-zeta - root) * omega_n * T), 0.0)};
+}
+
+/// The largest omega_n searched on a line: omega_d T below pi/2 (the poles in the right half of
+/// the z-plane), and no pole closer to the origin than kSmallestPole.
+double largest_frequency(double zeta, double T) {
+  const double fast = zeta < 1.0 ? zeta : zeta + std::sqrt(zeta * zeta - 1.0);
+  double w = -std::log(kSmallestPole) / (fast * T);
+  if (zeta < 1.0) w = std::min(w, (kPi / 2) / (T * std::sqrt(1.0 - zeta * zeta)) * (1.0 - 1e-9));
+  return w;
+}
+
+std::string count_of(long n, const char* noun) { return std::to_string(n) + " " + noun + (n == 1 ? "" : "s"); }
+
+}  // namespace
+
+Trace predict_step(const ContinuousPlant& plant, const DiscretePlant& d, const Eigen::RowVectorXd& K,
+                   const NominalStep& run) {
+  const Eigen::Index n = d.Ad.rows();
+  const double T = d.sample_time_s;
+  const int samples = static_cast<int>(std::lround(run.duration_s / T));
+  const double w = run.target_output;
+  const double ky = K(n);
+  Eigen::VectorXd x = initial_state(plant, run.initial_output);
+  Eigen::VectorXd previous = x, next(n);
+  double u = 0.0;
+  Trace tr;
+  const auto reserve = static_cast<std::size_t>(samples) + 1;
+  for (auto* v : {&tr.t_s, &tr.output, &tr.target, &tr.torque_Nm, &tr.disturbance_Nm, &tr.estimate_Nm}) {
+    v->reserve(reserve);
+  }
+  for (int k = 0; k <= samples; ++k) {
+    const double y = d.Cd.dot(x);
+    double du = ky * w - K(n) * y;
+    for (Eigen::Index r = 0; r < n; ++r) du -= K(r) * (x(r) - previous(r));
+    u += du;
+    if (run.torque_limit_Nm && std::abs(u) > *run.torque_limit_Nm) {
+      u = u > 0.0 ? *run.torque_limit_Nm : -*run.torque_limit_Nm;
+    }
+    tr.t_s.push_back(k * T);
+    tr.output.push_back(y);
+    tr.target.push_back(w);
+    tr.torque_Nm.push_back(u);
+    tr.disturbance_Nm.push_back(0.0);
+    tr.estimate_Nm.push_back(0.0);
+    if (k == samples) break;
+    next.noalias() = d.Ad * x;
+    next += d.Bd * u;
+    previous = x;
+    x = next;
+    if (!x.allFinite()) {
+      tr.diverged_at_s = (k + 1) * T;
+      break;
+    }
+  }
+  return tr;
+}
+
+ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const DiscretePlant& d, const TransientSpec& spec,
+                                    double margin, const NominalStep& run, const std::optional<Poles>& extra_poles,
+                                    const GainTest& realizable) {
+  if (!std::isfinite(margin) || margin < 0.0 || margin >= 0.5) {
+    throw_invalid("spec.margin", format_number(margin), "a share of each requirement in [0, 0.5)");
+  }
+  const SecondOrder formula = second_order_from_spec(spec);  // checks the spec's numbers
+  const double T = d.sample_time_s;
+  validate_duration(run.duration_s, T);
+  const IncrementalModel model = make_incremental(d);
+  const PolePlacer placer(model);
+  Poles extra = desired_poles(d, {Pole(0.5, 0.0), Pole(0.5, 0.0)}, extra_poles);
+  extra.erase(extra.begin(), extra.begin() + 2);
+
+  const double allowed_overshoot = std::max(0.0, spec.overshoot * (1.0 - margin) - kPredictionGuard);
+  const double allowed_settling = spec.settling_time_s * (1.0 - margin);
+  const double band = spec.settling_band - kPredictionGuard;
+  if (!(band > 0.0)) {
+    throw_invalid("spec.settling_band", format_number(spec.settling_band),
+                  "a band wider than " + readable(kPredictionGuard) + " of the step for the closed_loop rule");
+  }
+
+  ClosedLoopChoice choice;
+  choice.margin = margin;
+  std::optional<double> least_overshoot, fewest_settling;  // for the refusal's words
+  bool line_unrealized = false;  // the current line has a design that meets the spec, not realized
+  int unrealized = 0;            // lines with such designs and none realized
+  auto evaluate = [&](double zeta, double omega_n) {
+    ClosedLoopCandidate c;
+    c.zeta = zeta;
+    c.omega_n = omega_n;
+    c.dominant = pair_at(zeta, omega_n, T);
+    c.poles = {c.dominant[0], c.dominant[1]};
+    c.poles.insert(c.poles.end(), extra.begin(), extra.end());
+    c.K = placer.gain(c.poles);
+    const Trace tr = predict_step(plant, d, c.K, run);
+    ++choice.evaluations;
+    bool meets = false;
+    if (!tr.diverged_at_s && c.K.allFinite()) {
+      c.predicted = step_metrics(tr, run.initial_output, band, std::nullopt);
+      const auto& ts = c.predicted.settling_time_s;
+      least_overshoot = std::min(least_overshoot.value_or(HUGE_VAL), c.predicted.overshoot);
+      if (c.predicted.overshoot <= allowed_overshoot && ts) fewest_settling = std::min(fewest_settling.value_or(HUGE_VAL), *ts);
+      meets = c.predicted.overshoot <= allowed_overshoot && ts && *ts <= allowed_settling;
+      if (meets && realizable && !realizable(model, c.K)) {
+        meets = false;
+        line_unrealized = true;
+      }
+    }
+    return std::make_pair(meets, c);
+  };
+
+  std::vector<double> lines(std::begin(kDampingLines), std::end(kDampingLines));
+  lines.push_back(formula.zeta);
+  std::sort(lines.begin(), lines.end());
+  lines.erase(std::unique(lines.begin(), lines.end()), lines.end());
+  std::vector<ClosedLoopCandidate> found;
+  for (const double zeta : lines) {
+    const double top = largest_frequency(zeta, T);
+    double w = std::min(top, 0.5 * -std::log(spec.settling_band) / (slow_decay(zeta) * spec.settling_time_s));
+    std::optional<double> fail, pass;
+    std::optional<ClosedLoopCandidate> best;
+    line_unrealized = false;
+    // Up from half the envelope formula's frequency to the first design that meets the spec.
+    while (!pass) {
+      auto [meets, c] = evaluate(zeta, w);
+      if (meets) {
+        pass = w;
+        best = c;
+      } else {
+        fail = w;
+        if (w >= top) break;
+        w = std::min(top, w * kFrequencyStep);
+      }
+    }
+    if (!pass) {
+      unrealized += line_unrealized ? 1 : 0;
+      continue;
+    }
+    // Down while it still meets (when the first try already did), then bisect the bracket.
+    for (int k = 0; !fail && k < 60; ++k) {
+      auto [meets, c] = evaluate(zeta, *pass / kFrequencyStep);
+      if (meets) {
+        pass = *pass / kFrequencyStep;
+        best = c;
+      } else {
+        fail = *pass / kFrequencyStep;
+      }
+    }
+    while (fail && *pass / *fail - 1.0 > kFrequencyPrecision) {
+      const double mid = std::sqrt(*pass * *fail);
+      auto [meets, c] = evaluate(zeta, mid);
+      if (meets) {
+        pass = mid;
+        best = c;
+      } else {
+        fail = mid;
+      }
+    }
+    found.push_back(*best);
+  }
+
+  const std::string samples = format_number(spec.settling_time_s / T, kMessageDigits);
+  const std::string overshoot = readable(spec.overshoot * (1.0 - margin));
+  if (found.empty() && unrealized > 0) {
+    throw_infeasible("mpc.prediction_horizon", "designs that meet the spec exist on " + std::to_string(unrealized) +
+                     " of the " + std::to_string(lines.size()) + " damping ratios searched, and diagonal weights "
+                     "realize none of them at this prediction horizon");
+  }
+  if (found.empty()) {
+    if (!fewest_settling) {
+      throw_infeasible("spec.overshoot", "no dominant pole pair of this loop keeps the overshoot of the nominal step at or below " +
+                       overshoot + " and settles within the run; the least overshoot found is " +
+                       readable(least_overshoot.value_or(HUGE_VAL)) + "; expected a larger overshoot or a longer run");
+    }
+    throw_infeasible("spec.settling_time_s", "a settling time of " + format_number(spec.settling_time_s) + " s is " +
+                     samples + " samples at T = " + format_number(T) + " s; with an overshoot of at most " +
+                     overshoot + " this loop settles in no fewer than " + count_of(std::lround(*fewest_settling / T), "sample") + " (" +
+                     readable(*fewest_settling) + " s); expected a longer settling time or a larger overshoot");
+  }
+  choice.meeting = static_cast<int>(found.size());
+  choice.chosen = *std::min_element(found.begin(), found.end(), [](const ClosedLoopCandidate& a, const ClosedLoopCandidate& b) {
+    if (a.predicted.peak_torque_Nm != b.predicted.peak_torque_Nm) return a.predicted.peak_torque_Nm < b.predicted.peak_torque_Nm;
+    return a.omega_n < b.omega_n;
+  });
+  const std::string realized = realizable ? " and that the MPC realizes" : "";
+  choice.why = found.size() == 1 ? "the only design found that meets the spec" + realized
+                                 : "the least aggressive (smallest peak torque) of " + std::to_string(found.size()) +
+                                       " designs that meet the spec" + realized + ", the slowest on each damping ratio searched";
+  return choice;
+}
+
+}  // namespace mpctune
