@@ -103,7 +103,9 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
   Poles extra = desired_poles(d, {Pole(0.5, 0.0), Pole(0.5, 0.0)}, extra_poles);
   extra.erase(extra.begin(), extra.begin() + 2);
 
-  const double allowed_overshoot = std::max(0.0, spec.overshoot * (1.0 - margin) - kPredictionGuard);
+  // Of the signed peak max_k sign (y_k - w) / |step|, which is negative for a response that stays
+  // below the target: an overshoot of 0 then asks it to stay at least the guard below.
+  const double allowed_overshoot = spec.overshoot * (1.0 - margin) - kPredictionGuard;
   const double allowed_settling = spec.settling_time_s * (1.0 - margin);
   const double band = spec.settling_band - kPredictionGuard;
   if (!(band > 0.0)) {
@@ -129,10 +131,13 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
     bool meets = false;
     if (!tr.diverged_at_s && c.K.allFinite()) {
       c.predicted = step_metrics(tr, run.initial_output, band, std::nullopt);
+      const double step = run.target_output - run.initial_output, sign = step > 0.0 ? 1.0 : -1.0;
+      double peak = -HUGE_VAL;
+      for (const double y : tr.output) peak = std::max(peak, sign * (y - run.target_output) / std::abs(step));
       const auto& ts = c.predicted.settling_time_s;
       least_overshoot = std::min(least_overshoot.value_or(HUGE_VAL), c.predicted.overshoot);
-      if (c.predicted.overshoot <= allowed_overshoot && ts) fewest_settling = std::min(fewest_settling.value_or(HUGE_VAL), *ts);
-      meets = c.predicted.overshoot <= allowed_overshoot && ts && *ts <= allowed_settling;
+      if (peak <= allowed_overshoot && ts) fewest_settling = std::min(fewest_settling.value_or(HUGE_VAL), *ts);
+      meets = peak <= allowed_overshoot && ts && *ts <= allowed_settling;
       if (meets && realizable && !realizable(model, c.K)) {
         meets = false;
         line_unrealized = true;

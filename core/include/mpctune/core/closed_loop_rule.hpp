@@ -60,7 +60,8 @@ struct ClosedLoopChoice {
 };
 
 /// The search: for each damping ratio on a fixed list (and the spec's own), the smallest
-/// natural frequency whose predicted step meets overshoot <= delta (1 - margin) - guard and
+/// natural frequency whose predicted step has a signed peak max sign (y - w) / |step| <=
+/// delta (1 - margin) - guard (so with delta = 0 it stays the guard below the target) and
 /// settles by t_s (1 - margin) in the band beta - guard; then, of those designs, the one with the
 /// smallest peak torque. With `realizable`, only designs the controller realizes count (on each
 /// line the smallest frequency that meets the spec and is realized). The extra poles are
