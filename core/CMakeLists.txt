@@ -4,6 +4,7 @@ configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/mpctune/core/v
 add_library(mpctune_core STATIC
   src/ackermann.cpp
   src/design.cpp
+  src/margins.cpp
   src/error.cpp
   src/metrics.cpp
   src/mpc.cpp

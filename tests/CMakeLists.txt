@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(mpctune_core_tests
   unit/ackermann_test.cpp
   unit/mpc_test.cpp
+  unit/margins_test.cpp
   unit/octave_reference_test.cpp
   unit/paper_test.cpp
   unit/plant_test.cpp
