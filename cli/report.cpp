@@ -88,6 +88,72 @@ void line(std::vector<ReportLine>& out, std::string_view label, fmt::format_stri
   out.push_back({std::string(label), fmt::format(text, std::forward<Args>(args)...)});
 }
 
+/// The robustness: section's results as the JSON report's `robustness` object (docs/design.md
+/// §4): the options, the counts, the order statistics, the inertia search and the margins; an
+/// infinite margin (no crossing) is null.
+Json robustness_json(const RobustnessReport& r) {
+  const RobustnessOptions& o = r.options;
+  const auto stats = [](const std::optional<RobustStatistics>& st) {
+    if (!st) return Json(nullptr);
+    return Json{{"worst_overshoot", st->worst_overshoot}, {"p95_overshoot", st->p95_overshoot},
+                {"worst_settling_time_s", optional_json(st->worst_settling_time_s)},
+                {"p95_settling_time_s", optional_json(st->p95_settling_time_s)}, {"unsettled", st->unsettled}};
+  };
+  const StabilityMargins& m = r.margins;
+  return {{"samples", o.samples}, {"seed", o.seed}, {"inertia", o.inertia}, {"damping", o.damping},
+          {"delay_samples", o.delay_samples}, {"noise_std", o.noise_std}, {"scalar", r.float_scalar ? "float" : "double"},
+          {"require", o.require}, {"samples_passed", r.samples_passed},
+          {"pass_fraction", o.samples > 0 ? Json(double(r.samples_passed) / o.samples) : Json(nullptr)},
+          {"corners", r.corners.size()}, {"corners_passed", r.corners_passed},
+          {"sample_statistics", stats(r.sample_statistics)}, {"all_statistics", stats(r.all_statistics)},
+          {"inertia_error_below", optional_json(r.inertia_error_below)},
+          {"inertia_error_above", optional_json(r.inertia_error_above)},
+          {"gain_margin_db", optional_json(m.gain_margin_db)}, {"phase_crossover_rad_s", optional_json(m.phase_crossover_rad_s)},
+          {"phase_margin_deg", optional_json(m.phase_margin_deg)}, {"gain_crossover_rad_s", optional_json(m.gain_crossover_rad_s)},
+          {"delay_margin_s", optional_json(m.delay_margin_s)}, {"pass", r.failure.empty()},
+          {"failure", r.failure.empty() ? Json(nullptr) : Json(r.failure)}};
+}
+
+/// "20.9 dB (at 314 rad/s)", or "infinite (no crossing)".
+std::string margin_text(const std::optional<double>& margin, const std::string& unit, const std::optional<double>& w) {
+  if (!margin) return "infinite (no crossing)";
+  return fmt::format("{}{} (at {} rad/s)", readable(*margin, 4), unit, readable(*w, 4));
+}
+
+/// The readable report's robustness block.
+void robustness_lines(std::vector<ReportLine>& out, const RobustnessReport& r) {
+  const RobustnessOptions& o = r.options;
+  std::string what = fmt::format("{} samples (seed {}) of J +-{} %, b +-{} %", o.samples, o.seed,
+                                 readable(100 * o.inertia, 4), readable(100 * o.damping, 4));
+  if (o.delay_samples) what += ", the torque one sample late";
+  if (o.noise_std > 0) what += fmt::format(", noise {}", readable(o.noise_std, 4));
+  what += fmt::format(", in {}", r.float_scalar ? "float" : "double");
+  if (o.samples > 0) {
+    what += fmt::format(": {} of {} ({} %) meet the spec", r.samples_passed, o.samples,
+                        readable(100.0 * r.samples_passed / o.samples, 4));
+  }
+  line(out, "robustness", "{}", what);
+  if (!r.corners.empty()) line(out, "", "corners of the box: {} of {} meet the spec", r.corners_passed, r.corners.size());
+  const auto stats = [&](const char* of, const std::optional<RobustStatistics>& st) {
+    if (!st) return;
+    line(out, "", "{}: overshoot worst {}, 95th percentile {}; settling worst {}, 95th percentile {}", of,
+         readable(st->worst_overshoot, 4), readable(st->p95_overshoot, 4), time_text(st->worst_settling_time_s, 4),
+         time_text(st->p95_settling_time_s, 4));
+  };
+  stats("samples", r.sample_statistics);
+  stats("samples and corners", r.all_statistics);
+  if (r.inertia_error_below && *r.inertia_error_below == 0.0 && *r.inertia_error_above == 0.0) {
+    line(out, "", "inertia: the nominal J itself misses the spec in these runs' conditions (delay, scalar)");
+  } else if (r.inertia_error_below) {
+    line(out, "", "inertia meeting the spec from -{} % to +{} % of J (searched up to 90 %, without noise)",
+         readable(100 * *r.inertia_error_below, 4), readable(100 * *r.inertia_error_above, 4));
+  }
+  const StabilityMargins& m = r.margins;
+  line(out, "margins", "gain {}, phase {}, delay {} (the loop broken at the plant input, observer off)",
+       margin_text(m.gain_margin_db, " dB", m.phase_crossover_rad_s), margin_text(m.phase_margin_deg, " deg", m.gain_crossover_rad_s),
+       m.delay_margin_s ? fmt::format("{} s", readable(*m.delay_margin_s, 4)) : std::string("infinite (no crossing)"));
+}
+
 }  // namespace
 
 int exit_code(Verdict verdict) {
@@ -256,6 +322,7 @@ Json to_json(const Report& r) {
                        {"settling_time_allowed_s", cl.allowed ? Json(cl.allowed->settling_time_s + cl.allowed->settling_tolerance_s) : Json(nullptr)},
                        {"scenarios", scenarios}};
   }
+  j["robustness"] = r.robustness ? robustness_json(*r.robustness) : Json(nullptr);
   return j;
 }
 
@@ -392,6 +459,7 @@ std::vector<ReportLine> report_lines(const Report& r) {
            readable(a.settling_time_s), readable(a.settling_tolerance_s), readable(100 * kSettledShare));
     }
   }
+  if (r.robustness) robustness_lines(out, *r.robustness);
   if (r.float_check) {
     line(out, "float gains", "poles within {} of the request; the simulation ran them in float, as the ECU will",
          readable(r.float_check->pole_distance, 3));

@@ -353,13 +353,54 @@ void read_weights(YamlReader& r, const Node& node, Config& c) {
   }
 }
 
+/// A fraction of the nominal value in [0, 1), for robustness.inertia and robustness.damping.
+double fraction(YamlReader& r, const Node& map, const char* key, const std::string& path) {
+  const double v = r.number(YamlReader::child(map, key), path);
+  if (!(v >= 0.0 && v < 1.0)) r.fail(YamlReader::child(map, key), path, format_number(v), "a fraction in [0, 1)");
+  return v;
+}
+
+void read_robustness(YamlReader& r, const Node& node, Config& c) {
+  r.expect_mapping(node, "robustness", {"samples", "seed", "inertia", "damping", "delay_samples", "noise_std",
+                                        "float32", "corners", "require"});
+  RobustnessOptions o;
+  if (YamlReader::has(node, "samples")) {
+    const Node n = YamlReader::child(node, "samples");
+    o.samples = r.integer(n, "robustness.samples");
+    if (o.samples < 0) r.fail(n, "robustness.samples", std::to_string(o.samples), "an integer >= 0");
+  }
+  if (YamlReader::has(node, "seed")) o.seed = r.uint32(YamlReader::child(node, "seed"), "robustness.seed");
+  for (const char* key : {"inertia", "damping"}) {
+    if (!YamlReader::has(node, key)) continue;
+    const std::string path = std::string("robustness.") + key;
+    const double v = fraction(r, node, key, path);
+    if (v != 0.0 && !c.shaft) {
+      r.fail(YamlReader::child(node, key), path, format_number(v) + " with a model (A, B, C, E)",
+             "0, or a shaft plant (plant.inertia and plant.damping, which it varies)");
+    }
+    (key[0] == 'i' ? o.inertia : o.damping) = v;
+  }
+  if (YamlReader::has(node, "delay_samples")) {
+    const Node n = YamlReader::child(node, "delay_samples");
+    o.delay_samples = r.integer(n, "robustness.delay_samples");
+    if (o.delay_samples != 0 && o.delay_samples != 1) {
+      r.fail(n, "robustness.delay_samples", std::to_string(o.delay_samples), "0 or 1 (samples of computation delay)");
+    }
+  }
+  if (YamlReader::has(node, "noise_std")) o.noise_std = non_negative(r, node, "noise_std", "robustness.noise_std");
+  if (YamlReader::has(node, "float32")) o.float32 = r.boolean(YamlReader::child(node, "float32"), "robustness.float32");
+  if (YamlReader::has(node, "corners")) o.corners = r.boolean(YamlReader::child(node, "corners"), "robustness.corners");
+  if (YamlReader::has(node, "require")) o.require = r.boolean(YamlReader::child(node, "require"), "robustness.require");
+  c.robustness = o;
+}
+
 Config parse_config(const std::string& text, const std::vector<Override>& overrides, YamlReader& r) {
   Node root = r.parse(text);
   if (root.IsMap()) {
     for (const Override& o : overrides) r.apply(root, o);
   }
   r.expect_mapping(root, "", {"name", "plant", "spec", "mpc", "tuner", "weights", "verify", "shift",
-                              "observer", "step", "simulation", "header"});
+                              "observer", "step", "simulation", "header", "robustness"});
   Config c;
   c.header_section = kDefaultCalibrationSection;
   const Node name = YamlReader::child(root, "name");
@@ -442,6 +483,7 @@ Config parse_config(const std::string& text, const std::vector<Override>& overri
     }
   }
   if (!c.header_prefix_given) c.header_prefix = upper_case(c.name);
+  if (YamlReader::has(root, "robustness")) read_robustness(r, YamlReader::child(root, "robustness"), c);
   return c;
 }
 

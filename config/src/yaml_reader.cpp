@@ -4,6 +4,7 @@
 #include <cctype>
 #include <charconv>
 #include <climits>
+#include <cstdint>
 #include <cmath>
 #include <sstream>
 
@@ -459,8 +460,8 @@ double YamlReader::number(const YAML::Node& node, const std::string& path) {
   return *value;
 }
 
-int YamlReader::integer(const YAML::Node& node, const std::string& path) {
-  const char* what = "a whole number such as 6";
+long long YamlReader::whole(const YAML::Node& node, const std::string& path, const char* what, long long lowest,
+                           long long highest) {
   const std::string text = scalar_text(node, path, what);
   if (!is_whole(text) || has_leading_zero(text)) {
     const bool octal = is_whole(text);
@@ -470,10 +471,18 @@ int YamlReader::integer(const YAML::Node& node, const std::string& path) {
   const char* begin = text.c_str() + (text[0] == '+' ? 1 : 0);
   long long value = 0;
   const auto result = std::from_chars(begin, text.c_str() + text.size(), value);
-  if (result.ec != std::errc() || value < INT_MIN || value > INT_MAX) {
-    fail(node, path, quoted(text) + " (too large)", what);
+  if (result.ec != std::errc() || value < lowest || value > highest) {
+    fail(node, path, quoted(text) + (result.ec != std::errc() || value > highest ? " (too large)" : " (too small)"), what);
   }
-  return static_cast<int>(value);
+  return value;
+}
+
+int YamlReader::integer(const YAML::Node& node, const std::string& path) {
+  return static_cast<int>(whole(node, path, "a whole number such as 6", INT_MIN, INT_MAX));
+}
+
+std::uint32_t YamlReader::uint32(const YAML::Node& node, const std::string& path) {
+  return static_cast<std::uint32_t>(whole(node, path, "a whole number in [0, 4294967295]", 0, UINT32_MAX));
 }
 
 bool YamlReader::boolean(const YAML::Node& node, const std::string& path) {

@@ -4,6 +4,7 @@
 // mpctune::Error of kind kInvalidInput about its key path, placed at its file and line.
 #pragma once
 
+#include <cstdint>
 #include <initializer_list>
 #include <map>
 #include <optional>
@@ -38,6 +39,8 @@ class YamlReader {
   double number(const YAML::Node& node, const std::string& path);
   /// A plain decimal integer within int range.
   int integer(const YAML::Node& node, const std::string& path);
+  /// A plain decimal integer in [0, 2^32 - 1] (a seed).
+  std::uint32_t uint32(const YAML::Node& node, const std::string& path);
   /// true or false, plain (not yes/no/on/off, which YAML 1.1 also reads as booleans).
   bool boolean(const YAML::Node& node, const std::string& path);
   /// A plain or quoted string scalar.
@@ -60,6 +63,9 @@ class YamlReader {
 
  private:
   std::string scalar_text(const YAML::Node& node, const std::string& path, const char* what);
+  /// A plain decimal integer in [lowest, highest]; `what` is the expected text.
+  long long whole(const YAML::Node& node, const std::string& path, const char* what, long long lowest,
+                  long long highest);
   void record(const std::string& path, const YAML::Node& node);
 
   SourceMap source_;

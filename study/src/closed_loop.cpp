@@ -70,6 +70,26 @@ std::unique_ptr<Controller> make_controller(const ClosedLoopSetup& s, const Scen
   return float_scalar ? runtime_float::make_runtime_mpc(v) : runtime_double::make_runtime_mpc(v);
 }
 
+ScenarioResult run_scenario(const Config& c, const ClosedLoopSetup& setup, const Scenario& scenario,
+                            Controller& controller, const std::optional<ClosedLoopReport::Allowed>& allowed) {
+  const double scale = c.shift ? 1.0 / kRadPerSecPerRpm : 1.0;  // display units per output unit
+  const auto* spec = std::get_if<TransientSpec>(&c.design.spec);
+  ScenarioResult r;
+  r.scenario = scenario;
+  r.trace = simulate(setup, scenario, controller);
+  for (double& y : r.trace.output) y *= scale;
+  for (double& w : r.trace.target) w *= scale;
+  r.metrics = step_metrics(r.trace, setup.initial_output * scale, spec ? spec->settling_band : 0.02, c.sync_tolerance_rpm);
+  if (r.trace.diverged_at_s) {
+    r.meets_spec = false;
+  } else if (allowed) {
+    r.meets_spec = r.metrics.overshoot <= allowed->overshoot + allowed->overshoot_tolerance &&
+                   r.metrics.settling_time_s.has_value() &&
+                   *r.metrics.settling_time_s <= allowed->settling_time_s + allowed->settling_tolerance_s;
+  }
+  return r;
+}
+
 void validate_closed_loop(const Config& c, const Design& d) {
   const ClosedLoopSetup setup = closed_loop_setup(c, d, {d.ackermann.K, d.ackermann.Ky});
   for (const Scenario& scenario : scenarios_to_run(c)) validate(setup, scenario);
@@ -93,19 +113,8 @@ ClosedLoopReport run_closed_loop(const Config& c, const Design& d, const MpcGain
 
   for (const Scenario& scenario : scenarios_to_run(c)) {
     report_progress(progress, "simulating the scenario " + scenario.name);
-    ScenarioResult r;
-    r.scenario = scenario;
-    r.trace = simulate(setup, scenario, *make_controller(setup, scenario, c.header_float, c.header_calibration));
-    for (double& y : r.trace.output) y *= scale;
-    for (double& w : r.trace.target) w *= scale;
-    r.metrics = step_metrics(r.trace, setup.initial_output * scale, band, c.sync_tolerance_rpm);
-    if (r.trace.diverged_at_s) {
-      r.meets_spec = false;
-    } else if (const auto& a = report.allowed) {
-      r.meets_spec = r.metrics.overshoot <= a->overshoot + a->overshoot_tolerance &&
-                     r.metrics.settling_time_s.has_value() &&
-                     *r.metrics.settling_time_s <= a->settling_time_s + a->settling_tolerance_s;
-    }
+    ScenarioResult r = run_scenario(c, setup, scenario, *make_controller(setup, scenario, c.header_float, c.header_calibration),
+                                    report.allowed);
     if (scenario.observer) {
       double eps = 0.0;
       for (std::size_t k = 1; k < r.trace.disturbance_Nm.size(); ++k) {

@@ -146,6 +146,13 @@ Study run_study(StudyCommand command, const Config& c, bool want_header, const P
                       " from the request";
     }
   }
+  if (c.robustness) {
+    study.robustness = run_robustness(c, *study.design, gain, *study.closed_loop, progress);
+    if (judged && c.robustness->require && study.failure.empty() && !study.robustness->failure.empty()) {
+      study.verdict = Verdict::kVerificationFailed;
+      study.failure = study.robustness->failure + " (robustness.require)";
+    }
+  }
   if (!want_header || !study.failure.empty()) return study;  // a header only when all passed
   study.artifact = make_artifact(c, *study.design, *study.mpc, *study.closed_loop);
   return study;

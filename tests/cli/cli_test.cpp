@@ -1272,3 +1272,32 @@ TEST(Cli, AutoPredictionHorizonIsTheSmallestThatReaches) {
   EXPECT_NE(weights.err.find("--set: mpc.prediction_horizon: got auto with a weights: section"), std::string::npos)
       << weights.err;
 }
+
+// robustness: {require: true}: a design whose robust spec fails is a failed verification (exit
+// 5) with the reason in words, and no header is written; without require the same study is a
+// report only, and the header is written. The JSON carries the margins (null only without a
+// crossing) and the counts.
+TEST(Cli, RobustnessRequireFailsAndWritesNoHeader) {
+  const fs::path header = scratch_dir() / "robust_require.h";
+  fs::remove(header);
+  const std::string box = "--set 'robustness={samples: 30, inertia: 0.4, damping: 0.5}'";
+  const RunResult strict = mpctune("tune examples/hdct_1to3_upshift.yaml " + box +
+                                   " --set robustness.require=true --header '" + header.string() + "' --json -");
+  EXPECT_EQ(strict.exit_code, 5) << strict.err;
+  EXPECT_FALSE(fs::exists(header));
+  EXPECT_NE(strict.err.find("mpctune: fail: the robustness study misses the spec"), std::string::npos) << strict.err;
+  const nlohmann::json j = nlohmann::json::parse(strict.out);
+  EXPECT_EQ(j["verdict"], "fail");
+  const auto& r = j["robustness"];
+  EXPECT_EQ(r["samples"], 30);
+  EXPECT_LT(r["samples_passed"].get<int>() + r["corners_passed"].get<int>(), 30 + 4);
+  EXPECT_EQ(r["pass"], false);
+  for (const char* key : {"gain_margin_db", "phase_margin_deg", "delay_margin_s"}) EXPECT_TRUE(r[key].is_number()) << key;
+
+  const RunResult loose = mpctune("tune examples/hdct_1to3_upshift.yaml " + box + " --header '" + header.string() + "'");
+  EXPECT_EQ(loose.exit_code, 0) << loose.err;
+  EXPECT_TRUE(fs::exists(header));
+  EXPECT_NE(loose.out.find("robustness   30 samples (seed 1)"), std::string::npos) << loose.out;
+  EXPECT_NE(loose.out.find("margins      gain "), std::string::npos) << loose.out;
+  fs::remove(header);
+}

@@ -3,6 +3,7 @@
 // this header.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -17,6 +18,20 @@
 #include "mpctune/tuner/tuner.hpp"
 
 namespace mpctune {
+
+/// The robustness: section (docs/config.md, docs/design.md §2.12): what tune, verify and sim
+/// check beyond the nominal plant.
+struct RobustnessOptions {
+  int samples = 100;           ///< Monte Carlo samples (0: the corners and the margins only)
+  std::uint32_t seed = 1;      ///< the samples' random numbers follow from (seed, sample index)
+  double inertia = 0.0;        ///< J varies uniformly in [1 - inertia, 1 + inertia] J, in [0, 1)
+  double damping = 0.0;        ///< b likewise, in [0, 1)
+  int delay_samples = 0;       ///< 0 or 1: the torque applied one sample late
+  double noise_std = 0.0;      ///< measurement noise on y (output units, rad/s for the shaft)
+  bool float32 = false;        ///< run the samples' controller in float whatever header.scalar
+  bool corners = true;         ///< also run the 2^k corners of the inertia/damping box
+  bool require = false;        ///< tune and verify fail (exit 5) unless every run meets the spec
+};
 
 struct Config {
   std::string name;            ///< C identifier, at most 31 characters
@@ -52,6 +67,7 @@ struct Config {
   bool header_prefix_given = false;
   bool header_calibration = false;  ///< header.storage: calibration (else define, the default)
   std::string header_section;       ///< header.section (calibration only; kDefaultCalibrationSection)
+  std::optional<RobustnessOptions> robustness;  ///< the robustness: section, when present
 };
 
 /// The scenarios to run: the configured ones, or nominal, the paper's disturbance, and (with

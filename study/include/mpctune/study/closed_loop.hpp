@@ -61,6 +61,12 @@ ClosedLoopSetup closed_loop_setup(const Config& config, const Design& design, co
 std::unique_ptr<Controller> make_controller(const ClosedLoopSetup& setup, const Scenario& scenario, bool float_scalar,
                                             bool calibration = false);
 
+/// One run of `scenario` driven by `controller`: the trace in the report's units (rpm with a
+/// shift), its step metrics (the spec's band, or 0.02 with poles given), and whether it meets
+/// `allowed` (false for a diverged run; unset without `allowed` when it did not diverge).
+ScenarioResult run_scenario(const Config& config, const ClosedLoopSetup& setup, const Scenario& scenario,
+                            Controller& controller, const std::optional<ClosedLoopReport::Allowed>& allowed);
+
 /// The checks of the observer and every scenario, without simulating (for every command).
 void validate_closed_loop(const Config& config, const Design& design);
 

@@ -11,6 +11,7 @@
 #include "mpctune/config/config.hpp"
 #include "mpctune/core/design.hpp"
 #include "mpctune/study/closed_loop.hpp"
+#include "mpctune/study/robustness.hpp"
 #include "mpctune/tuner/tuner.hpp"
 
 namespace mpctune {
@@ -51,6 +52,9 @@ struct Study {
     bool pass = false;           ///< within verify.pole_tolerance
   };
   std::optional<FloatCheck> float_check;
+  /// tune, verify and sim with a robustness: section: after the closed loop (a failure there
+  /// fails tune and verify only with robustness.require).
+  std::optional<RobustnessReport> robustness;
   /// With `want_header` and a pass: what the gain header holds (codegen renders it).
   std::optional<GainArtifact> artifact;
   Verdict verdict = Verdict::kPass;
