@@ -104,7 +104,7 @@ Json robustness_json(const RobustnessReport& r) {
           {"delay_samples", o.delay_samples}, {"noise_std", o.noise_std}, {"scalar", r.float_scalar ? "float" : "double"},
           {"require", o.require}, {"samples_passed", r.samples_passed},
           {"pass_fraction", o.samples > 0 ? Json(double(r.samples_passed) / o.samples) : Json(nullptr)},
-          {"corners", r.corners.size()}, {"corners_passed", r.corners_passed},
+          {"corners_run", r.corners.size()}, {"corners_passed", r.corners_passed},
           {"sample_statistics", stats(r.sample_statistics)}, {"all_statistics", stats(r.all_statistics)},
           {"inertia_error_below", optional_json(r.inertia_error_below)},
           {"inertia_error_above", optional_json(r.inertia_error_above)},
@@ -123,7 +123,7 @@ std::string margin_text(const std::optional<double>& margin, const std::string& 
 /// The readable report's robustness block.
 void robustness_lines(std::vector<ReportLine>& out, const RobustnessReport& r) {
   const RobustnessOptions& o = r.options;
-  std::string what = fmt::format("{} samples (seed {}) of J +-{} %, b +-{} %", o.samples, o.seed,
+  std::string what = fmt::format("{} samples (seed {}) of J ±{} %, b ±{} %", o.samples, o.seed,
                                  readable(100 * o.inertia, 4), readable(100 * o.damping, 4));
   if (o.delay_samples) what += ", the torque one sample late";
   if (o.noise_std > 0) what += fmt::format(", noise {}", readable(o.noise_std, 4));

@@ -192,6 +192,11 @@ add_test(NAME docs.calibration_page
          COMMAND bash -c "file=$(mktemp) && trap 'rm -f \"$file\"' EXIT && \
                  bash ${PROJECT_SOURCE_DIR}/docs/calibration.sh $<TARGET_FILE:mpctune_cli> \"$file\" && \
                  diff -u ${PROJECT_SOURCE_DIR}/docs/calibration.md \"$file\"")
+# docs/robustness.md is what its script prints from real runs of examples/robustness_study.yaml.
+add_test(NAME docs.robustness_page
+         COMMAND bash -c "file=$(mktemp) && trap 'rm -f \"$file\"' EXIT && \
+                 bash ${PROJECT_SOURCE_DIR}/docs/robustness.sh $<TARGET_FILE:mpctune_cli> \"$file\" && \
+                 diff -u ${PROJECT_SOURCE_DIR}/docs/robustness.md \"$file\"")
 # tests/reference/theory_checks.txt is the output of the script beside it (plain Python 3).
 add_test(NAME docs.theory_checks_output
          COMMAND bash -c "diff -u ${PROJECT_SOURCE_DIR}/tests/reference/theory_checks.txt <(python3 ${PROJECT_SOURCE_DIR}/tests/reference/theory_checks.py)")

@@ -150,7 +150,7 @@ Study run_study(StudyCommand command, const Config& c, bool want_header, const P
     study.robustness = run_robustness(c, *study.design, gain, *study.closed_loop, progress);
     if (judged && c.robustness->require && study.failure.empty() && !study.robustness->failure.empty()) {
       study.verdict = Verdict::kVerificationFailed;
-      study.failure = study.robustness->failure + " (robustness.require)";
+      study.failure = "robustness.require: " + study.robustness->failure;
     }
   }
   if (!want_header || !study.failure.empty()) return study;  // a header only when all passed

@@ -811,7 +811,7 @@ TEST(Header, GoldenCopies) {
         << name << ": the header differs from tests/golden/" << name << ".h (make golden regenerates)";
     ++compared;
   }
-  EXPECT_EQ(compared, 5);
+  EXPECT_EQ(compared, 6);
 }
 
 // Two runs give the same bytes, also in a German locale.
@@ -1285,7 +1285,7 @@ TEST(Cli, RobustnessRequireFailsAndWritesNoHeader) {
                                    " --set robustness.require=true --header '" + header.string() + "' --json -");
   EXPECT_EQ(strict.exit_code, 5) << strict.err;
   EXPECT_FALSE(fs::exists(header));
-  EXPECT_NE(strict.err.find("mpctune: fail: the robustness study misses the spec"), std::string::npos) << strict.err;
+  EXPECT_NE(strict.err.find("mpctune: fail: robustness.require: the robustness study misses the spec"), std::string::npos) << strict.err;
   const nlohmann::json j = nlohmann::json::parse(strict.out);
   EXPECT_EQ(j["verdict"], "fail");
   const auto& r = j["robustness"];

@@ -299,7 +299,7 @@ TEST(HeaderText, GoldenHeadersFollowTheRules) {
     doubles += text.find(" * scalar       double") != std::string::npos;
     ++checked;
   }
-  EXPECT_EQ(checked, 5);
+  EXPECT_EQ(checked, 6);
   EXPECT_GE(doubles, 1) << "the golden set should hold a double header too";
 }
 
