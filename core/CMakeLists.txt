@@ -5,6 +5,7 @@ add_library(mpctune_core STATIC
   src/ackermann.cpp
   src/closed_loop_rule.cpp
   src/design.cpp
+  src/margins.cpp
   src/error.cpp
   src/metrics.cpp
   src/mpc.cpp

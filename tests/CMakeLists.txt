@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(mpctune_core_tests
   unit/ackermann_test.cpp
   unit/mpc_test.cpp
+  unit/margins_test.cpp
   unit/octave_reference_test.cpp
   unit/paper_test.cpp
   unit/plant_test.cpp
@@ -25,7 +26,7 @@ target_link_libraries(mpctune_tuner_tests PRIVATE mpctune::tuner GTest::gtest_ma
 gtest_discover_tests(mpctune_tuner_tests DISCOVERY_TIMEOUT 60)
 
 # The layers as a program uses them: errors as data, placed by field; the study on a typed config.
-add_executable(mpctune_study_tests unit/study_test.cpp unit/spec_grid_test.cpp)
+add_executable(mpctune_study_tests unit/study_test.cpp unit/spec_grid_test.cpp unit/robustness_test.cpp)
 target_link_libraries(mpctune_study_tests PRIVATE mpctune::study GTest::gtest_main)
 gtest_discover_tests(mpctune_study_tests DISCOVERY_TIMEOUT 60)
 
@@ -191,6 +192,11 @@ add_test(NAME docs.calibration_page
          COMMAND bash -c "file=$(mktemp) && trap 'rm -f \"$file\"' EXIT && \
                  bash ${PROJECT_SOURCE_DIR}/docs/calibration.sh $<TARGET_FILE:mpctune_cli> \"$file\" && \
                  diff -u ${PROJECT_SOURCE_DIR}/docs/calibration.md \"$file\"")
+# docs/robustness.md is what its script prints from real runs of examples/robustness_study.yaml.
+add_test(NAME docs.robustness_page
+         COMMAND bash -c "file=$(mktemp) && trap 'rm -f \"$file\"' EXIT && \
+                 bash ${PROJECT_SOURCE_DIR}/docs/robustness.sh $<TARGET_FILE:mpctune_cli> \"$file\" && \
+                 diff -u ${PROJECT_SOURCE_DIR}/docs/robustness.md \"$file\"")
 # tests/reference/theory_checks.txt is the output of the script beside it (plain Python 3).
 add_test(NAME docs.theory_checks_output
          COMMAND bash -c "diff -u ${PROJECT_SOURCE_DIR}/tests/reference/theory_checks.txt <(python3 ${PROJECT_SOURCE_DIR}/tests/reference/theory_checks.py)")
