@@ -17,7 +17,7 @@ constexpr double kDampingLines[] = {0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0,
 /// Steps of the natural frequency while looking for the first design that meets the spec.
 constexpr double kFrequencyStep = 1.2;
 /// The bisection stops when the bracket is this narrow (relative).
-constexpr double kFrequencyPrecision = 1e-6;
+constexpr double kFrequencyPrecision = 1e-4;
 /// No pole of a searched pair lies closer to the origin than this (a real pole there is dead
 /// beat, which only an explicit poles list asks for).
 constexpr double kSmallestPole = 1e-3;
@@ -49,40 +49,57 @@ std::string count_of(long n, const char* noun) { return std::to_string(n) + " " 
 
 Trace predict_step(const ContinuousPlant& plant, const DiscretePlant& d, const Eigen::RowVectorXd& K,
                    const NominalStep& run) {
-  const Eigen::Index n = d.Ad.rows();
+  // Plain loops over copies of the matrices: this runs for every candidate of the search, and
+  // Eigen's dynamic-size products cost more than the arithmetic at n = 1.
+  const std::size_t n = static_cast<std::size_t>(d.Ad.rows());
   const double T = d.sample_time_s;
-  const int samples = static_cast<int>(std::lround(run.duration_s / T));
+  const std::size_t samples = static_cast<std::size_t>(std::lround(run.duration_s / T));
   const double w = run.target_output;
-  const double ky = K(n);
-  Eigen::VectorXd x = initial_state(plant, run.initial_output);
-  Eigen::VectorXd previous = x, next(n);
-  double u = 0.0;
-  Trace tr;
-  const auto reserve = static_cast<std::size_t>(samples) + 1;
-  for (auto* v : {&tr.t_s, &tr.output, &tr.target, &tr.torque_Nm, &tr.disturbance_Nm, &tr.estimate_Nm}) {
-    v->reserve(reserve);
+  std::vector<double> ad(n * n), bd(n), cd(n), k(n), x(n), previous(n), next(n);
+  for (std::size_t r = 0; r < n; ++r) {
+    for (std::size_t c = 0; c < n; ++c) ad[r * n + c] = d.Ad(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c));
+    bd[r] = d.Bd(static_cast<Eigen::Index>(r));
+    cd[r] = d.Cd(static_cast<Eigen::Index>(r));
+    k[r] = K(static_cast<Eigen::Index>(r));
   }
-  for (int k = 0; k <= samples; ++k) {
-    const double y = d.Cd.dot(x);
-    double du = ky * w - K(n) * y;
-    for (Eigen::Index r = 0; r < n; ++r) du -= K(r) * (x(r) - previous(r));
+  const double ky = K(static_cast<Eigen::Index>(n));
+  const Eigen::VectorXd x0 = initial_state(plant, run.initial_output);
+  for (std::size_t r = 0; r < n; ++r) x[r] = previous[r] = x0(static_cast<Eigen::Index>(r));
+  Trace tr;
+  tr.t_s.resize(samples + 1);
+  tr.output.resize(samples + 1);
+  tr.target.assign(samples + 1, w);
+  tr.torque_Nm.resize(samples + 1);
+  tr.disturbance_Nm.assign(samples + 1, 0.0);
+  tr.estimate_Nm.assign(samples + 1, 0.0);
+  double u = 0.0;
+  for (std::size_t step = 0; step <= samples; ++step) {
+    double y = 0.0;
+    for (std::size_t r = 0; r < n; ++r) y += cd[r] * x[r];
+    double du = ky * w - ky * y;
+    for (std::size_t r = 0; r < n; ++r) du -= k[r] * (x[r] - previous[r]);
     u += du;
     if (run.torque_limit_Nm && std::abs(u) > *run.torque_limit_Nm) {
       u = u > 0.0 ? *run.torque_limit_Nm : -*run.torque_limit_Nm;
     }
-    tr.t_s.push_back(k * T);
-    tr.output.push_back(y);
-    tr.target.push_back(w);
-    tr.torque_Nm.push_back(u);
-    tr.disturbance_Nm.push_back(0.0);
-    tr.estimate_Nm.push_back(0.0);
-    if (k == samples) break;
-    next.noalias() = d.Ad * x;
-    next += d.Bd * u;
-    previous = x;
-    x = next;
-    if (!x.allFinite()) {
-      tr.diverged_at_s = (k + 1) * T;
+    tr.t_s[step] = static_cast<double>(step) * T;
+    tr.output[step] = y;
+    tr.torque_Nm[step] = u;
+    if (step == samples) break;
+    bool finite = true;
+    for (std::size_t r = 0; r < n; ++r) {
+      double v = bd[r] * u;
+      for (std::size_t c = 0; c < n; ++c) v += ad[r * n + c] * x[c];
+      next[r] = v;
+      finite = finite && std::isfinite(v);
+    }
+    previous.swap(x);
+    x.swap(next);
+    if (!finite) {
+      tr.diverged_at_s = static_cast<double>(step + 1) * T;
+      for (auto* v : {&tr.t_s, &tr.output, &tr.target, &tr.torque_Nm, &tr.disturbance_Nm, &tr.estimate_Nm}) {
+        v->resize(step + 1);
+      }
       break;
     }
   }
@@ -151,10 +168,12 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
   std::sort(lines.begin(), lines.end());
   lines.erase(std::unique(lines.begin(), lines.end()), lines.end());
   std::vector<ClosedLoopCandidate> found;
+  double best_peak = HUGE_VAL;  // the least peak torque of the designs found so far
   for (const double zeta : lines) {
     const double top = largest_frequency(zeta, T);
     double w = std::min(top, 0.5 * -std::log(spec.settling_band) / (slow_decay(zeta) * spec.settling_time_s));
     std::optional<double> fail, pass;
+    double fail_peak = 0.0;  // the peak torque at `fail`
     std::optional<ClosedLoopCandidate> best;
     line_unrealized = false;
     // Up from half the envelope formula's frequency to the first design that meets the spec.
@@ -165,6 +184,7 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
         best = c;
       } else {
         fail = w;
+        fail_peak = c.predicted.peak_torque_Nm;
         if (w >= top) break;
         w = std::min(top, w * kFrequencyStep);
       }
@@ -181,9 +201,13 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
         best = c;
       } else {
         fail = *pass / kFrequencyStep;
+        fail_peak = c.predicted.peak_torque_Nm;
       }
     }
-    while (fail && *pass / *fail - 1.0 > kFrequencyPrecision) {
+    // The peak torque grows with omega_n along a line, so the failing end of the bracket bounds
+    // the line's best from below: a line that cannot beat the best so far is left there.
+    double floor_peak = fail_peak;
+    while (fail && *pass / *fail - 1.0 > kFrequencyPrecision && floor_peak < best_peak) {
       const double mid = std::sqrt(*pass * *fail);
       auto [meets, c] = evaluate(zeta, mid);
       if (meets) {
@@ -191,8 +215,10 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
         best = c;
       } else {
         fail = mid;
+        floor_peak = c.predicted.peak_torque_Nm;
       }
     }
+    best_peak = std::min(best_peak, best->predicted.peak_torque_Nm);
     found.push_back(*best);
   }
 
@@ -220,9 +246,8 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
     return a.omega_n < b.omega_n;
   });
   const std::string realized = realizable ? " and that the MPC realizes" : "";
-  choice.why = found.size() == 1 ? "the only design found that meets the spec" + realized
-                                 : "the least aggressive (smallest peak torque) of " + std::to_string(found.size()) +
-                                       " designs that meet the spec" + realized + ", the slowest on each damping ratio searched";
+  choice.why = "the least aggressive (smallest peak torque) design that meets the spec" + realized + ", over the " +
+               std::to_string(found.size()) + " of " + std::to_string(lines.size()) + " damping ratios searched that have one";
   return choice;
 }
 

@@ -89,7 +89,7 @@ TEST(SpecGrid, EverySpecPassesWithNoToleranceOrNoDesignMeetsIt) {
   int passed = 0, refused = 0;
   for (const PlantCase& p : kPlants) {
     const double T = p.sample_time_s;
-    for (const double overshoot : {0.05, 0.15, 0.3}) {  // 0: see docs/theory.md §5 (rounding)
+    for (const double overshoot : {0.05, 0.15, 0.3}) {  // 0: see docs/theory.md §4, the closed-loop rule
       for (const int samples : {5, 20, 100}) {
         for (const double band : {0.01, 0.05}) {
           const double ts = samples * T;

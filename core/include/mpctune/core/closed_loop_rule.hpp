@@ -1,4 +1,4 @@
-// The closed-loop settling rule (docs/theory.md §5): the dominant pole pair chosen so that the
+// The closed-loop settling rule (docs/theory.md §4, "The closed-loop rule"): the dominant pole pair chosen so that the
 // nominal step, predicted exactly as the judged run goes, meets the spec with no tolerance;
 // among the pairs that do, the least aggressive one.
 #pragma once
