@@ -173,5 +173,40 @@ TEST(Robustness, RequireFailsTheVerdictAndWithholdsTheHeader) {
   EXPECT_EQ(study_of("{samples: 10, inertia: 0.01, require: true}").verdict, Verdict::kPass);
 }
 
+// float32 runs the controller in float under a double header: the unperturbed corner then
+// differs from the nominal run (in double) only by float's rounding.
+TEST(Robustness, Float32RunsTheControllerInFloat) {
+  const std::string header = "header: {scalar: double}\n";
+  const Study in_double = study_of("{samples: 0}", header);
+  const Study in_float = study_of("{samples: 0, float32: true}", header);
+  EXPECT_FALSE(in_double.robustness->float_scalar);
+  EXPECT_TRUE(in_float.robustness->float_scalar);
+  const double nominal = in_double.closed_loop->scenarios.front().metrics.iae;
+  EXPECT_EQ(in_double.robustness->corners[0].metrics.iae, nominal);
+  EXPECT_NE(in_float.robustness->corners[0].metrics.iae, nominal);
+  EXPECT_NEAR(in_float.robustness->corners[0].metrics.iae, nominal, 1e-4 * nominal);
+}
+
+// verify runs the study too, and require fails it; a model plant runs it without the inertia
+// search, with the margins.
+TEST(Robustness, VerifyAndModelPlants) {
+  const std::string weights = "weights: {Q: [0.000688872242, 0.000430162676, 0.000381656864, 0.000427533523, "
+                              "0.000674662704, 0.0196786802], R: 1}\n";
+  const Study verify = study_of("{samples: 20, inertia: 0.3, require: true}", weights, StudyCommand::kVerify);
+  EXPECT_EQ(verify.verdict, Verdict::kVerificationFailed) << verify.failure;
+  const LoadedConfig model = load_config("model.yaml", R"(name: model
+plant: {A: [[-0.0573]], B: [52.08], C: [1], sample_time_s: 0.01}
+spec: {overshoot: 0.15, settling_time_s: 0.4}
+mpc: {prediction_horizon: 6}
+robustness: {samples: 5, noise_std: 0.001}
+)");
+  const Study s = run_study(StudyCommand::kTune, model.config, false);
+  ASSERT_TRUE(s.robustness.has_value());
+  EXPECT_FALSE(s.robustness->inertia_error_above.has_value());
+  EXPECT_TRUE(s.robustness->margins.phase_margin_deg.has_value());
+  EXPECT_EQ(s.robustness->samples.size(), 5u);
+  EXPECT_EQ(s.robustness->samples[0].inertia_scale, 1.0);
+}
+
 }  // namespace
 }  // namespace mpctune
