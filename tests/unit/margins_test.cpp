@@ -39,10 +39,12 @@ Eigen::RowVectorXd gain_of(const MarginCase& c) {
 }
 
 /// Octave's margin finds each crossing as a root of a polynomial of degree 2(n + 1) built from
-/// the loop's transfer function (ss2tf, then conv), near the unit circle; for these loops its
-/// roots carry about 1e-13 of relative error, and mpctune bisects to the last bit of w. 1e-9
-/// relative leaves room for the conditioning of the fourth-order loop without hiding a wrong
-/// crossing (the next grid point is 0.3 % away).
+/// the loop's transfer function (ss2tf, then conv) near the unit circle, a root finder whose
+/// error grows with the coefficients' conditioning; mpctune bisects to the last bit of w. On
+/// these loops the two agree to 6e-11 relative at worst (the fourth-order loop's gain
+/// crossover; the shaft's crossovers to 1e-12, the gain margins at the Nyquist frequency to
+/// 1e-15). 1e-9 leaves room for that conditioning without hiding a wrong crossing (the next
+/// grid point is 0.3 % away in w).
 constexpr double kRelative = 1e-9;
 
 void expect_near_relative(const std::optional<double>& got, double want, const char* what, const std::string& name) {
