@@ -15,9 +15,9 @@ namespace {
 /// pole, over 1 two real poles (for a spec whose overshoot the sampled loop exceeds otherwise).
 constexpr double kDampingLines[] = {0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.25, 1.6, 2.0};
 /// Steps of the natural frequency while looking for the first design that meets the spec.
-constexpr double kFrequencyStep = 1.2;
+constexpr double kFrequencyStep = 1.5;
 /// The bisection stops when the bracket is this narrow (relative).
-constexpr double kFrequencyPrecision = 1e-4;
+constexpr double kFrequencyPrecision = 1e-3;
 /// No pole of a searched pair lies closer to the origin than this (a real pole there is dead
 /// beat, which only an explicit poles list asks for).
 constexpr double kSmallestPole = 1e-3;
@@ -47,8 +47,8 @@ std::string count_of(long n, const char* noun) { return std::to_string(n) + " " 
 
 }  // namespace
 
-Trace predict_step(const ContinuousPlant& plant, const DiscretePlant& d, const Eigen::RowVectorXd& K,
-                   const NominalStep& run) {
+Trace predict_step(const DiscretePlant& d, const Eigen::VectorXd& x0, const Eigen::RowVectorXd& K,
+                   const NominalStep& run, std::optional<double> stop_above) {
   // Plain loops over copies of the matrices: this runs for every candidate of the search, and
   // Eigen's dynamic-size products cost more than the arithmetic at n = 1.
   const std::size_t n = static_cast<std::size_t>(d.Ad.rows());
@@ -63,7 +63,7 @@ Trace predict_step(const ContinuousPlant& plant, const DiscretePlant& d, const E
     k[r] = K(static_cast<Eigen::Index>(r));
   }
   const double ky = K(static_cast<Eigen::Index>(n));
-  const Eigen::VectorXd x0 = initial_state(plant, run.initial_output);
+  const double sign = w >= run.initial_output ? 1.0 : -1.0, size = std::abs(w - run.initial_output);
   for (std::size_t r = 0; r < n; ++r) x[r] = previous[r] = x0(static_cast<Eigen::Index>(r));
   Trace tr;
   tr.t_s.resize(samples + 1);
@@ -85,6 +85,13 @@ Trace predict_step(const ContinuousPlant& plant, const DiscretePlant& d, const E
     tr.t_s[step] = static_cast<double>(step) * T;
     tr.output[step] = y;
     tr.torque_Nm[step] = u;
+    if (stop_above && sign * (y - w) > *stop_above * size) {
+      for (auto* v : {&tr.t_s, &tr.output, &tr.target, &tr.torque_Nm, &tr.disturbance_Nm, &tr.estimate_Nm}) {
+        v->resize(step + 1);
+      }
+      tr.stopped_early = true;
+      break;
+    }
     if (step == samples) break;
     bool finite = true;
     for (std::size_t r = 0; r < n; ++r) {
@@ -117,6 +124,7 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
   validate_duration(run.duration_s, T);
   const IncrementalModel model = make_incremental(d);
   const PolePlacer placer(model);
+  const Eigen::VectorXd x0 = initial_state(plant, run.initial_output);
   Poles extra = desired_poles(d, {Pole(0.5, 0.0), Pole(0.5, 0.0)}, extra_poles);
   extra.erase(extra.begin(), extra.begin() + 2);
 
@@ -143,10 +151,13 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
     c.poles = {c.dominant[0], c.dominant[1]};
     c.poles.insert(c.poles.end(), extra.begin(), extra.end());
     c.K = placer.gain(c.poles);
-    const Trace tr = predict_step(plant, d, c.K, run);
+    // A run whose overshoot already passes the allowed one has failed: it stops there.
+    const Trace tr = predict_step(d, x0, c.K, run, allowed_overshoot);
     ++choice.evaluations;
     bool meets = false;
-    if (!tr.diverged_at_s && c.K.allFinite()) {
+    if (tr.stopped_early) {
+      c.predicted = step_metrics(tr, run.initial_output, band, std::nullopt);  // a lower bound of the peak torque
+    } else if (!tr.diverged_at_s && c.K.allFinite()) {
       c.predicted = step_metrics(tr, run.initial_output, band, std::nullopt);
       const double step = run.target_output - run.initial_output, sign = step > 0.0 ? 1.0 : -1.0;
       double peak = -HUGE_VAL;
@@ -163,10 +174,11 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
     return std::make_pair(meets, c);
   };
 
-  std::vector<double> lines(std::begin(kDampingLines), std::end(kDampingLines));
-  lines.push_back(formula.zeta);
-  std::sort(lines.begin(), lines.end());
-  lines.erase(std::unique(lines.begin(), lines.end()), lines.end());
+  // The spec's own damping first: its design is usually a good bound for the others.
+  std::vector<double> lines{formula.zeta};
+  for (const double zeta : kDampingLines) {
+    if (zeta != formula.zeta) lines.push_back(zeta);
+  }
   std::vector<ClosedLoopCandidate> found;
   double best_peak = HUGE_VAL;  // the least peak torque of the designs found so far
   for (const double zeta : lines) {
@@ -185,7 +197,7 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
       } else {
         fail = w;
         fail_peak = c.predicted.peak_torque_Nm;
-        if (w >= top) break;
+        if (w >= top || fail_peak >= best_peak) break;  // the rest of the line costs more torque
         w = std::min(top, w * kFrequencyStep);
       }
     }
@@ -232,8 +244,9 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
   if (found.empty()) {
     if (!fewest_settling) {
       throw_infeasible("spec.overshoot", "no dominant pole pair of this loop keeps the overshoot of the nominal step at or below " +
-                       overshoot + " and settles within the run; the least overshoot found is " +
-                       readable(least_overshoot.value_or(HUGE_VAL)) + "; expected a larger overshoot or a longer run");
+                       overshoot + " and settles within the run" +
+                       (least_overshoot ? "; the least overshoot found is " + readable(*least_overshoot) : std::string()) +
+                       "; expected a larger overshoot or a longer run");
     }
     throw_infeasible("spec.settling_time_s", "a settling time of " + format_number(spec.settling_time_s) + " s is " +
                      samples + " samples at T = " + format_number(T) + " s; with an overshoot of at most " +

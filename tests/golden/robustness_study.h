@@ -5,10 +5,10 @@
  * plant        shaft, J = 0.0192 kg m^2, b = 0.0011 N m s/rad
  * sample time  0.01 s
  * spec         overshoot 0.15 of the step, settling 0.4 s within 0.0259975 of the step (50 rpm), rule closed_loop
- * poles        0.875243 +- 0.141639i
- * mpc          Np = 6, Nc = 1, Q = diag(2.17347e-06, 1.35919e-06, 1.20886e-06, 1.36073e-06, 2.17835e-06, 0.0278797), R = diag(1)
- * residual     ||Kx - K_ackermann||_inf = 1.11e-16
- * simulated    nominal: overshoot 0.09531 of the step, settling 0.29 s, peak torque 38.53 N m
+ * poles        0.875208 +- 0.141673i
+ * mpc          Np = 6, Nc = 1, Q = diag(1.32027e-05, 8.25624e-06, 7.34284e-06, 8.26489e-06, 1.32288e-05, 0.027875), R = diag(1)
+ * residual     ||Kx - K_ackermann||_inf = 1.39e-17
+ * simulated    nominal: overshoot 0.09531 of the step, settling 0.29 s, peak torque 38.54 N m
  * scalar       float (9 significant digits)
  */
 #ifndef HDCT_SYNC_GAINS_H
@@ -32,8 +32,8 @@
  * an upshift, where the motor slows down to the target).
  * SAMPLE_TIME_S in s; KY in N m per rad/s; KX in N m per rad/s. */
 #define HDCT_SYNC_SAMPLE_TIME_S 0.00999999978f
-#define HDCT_SYNC_KY 0.0684210062f
-#define HDCT_SYNC_KX { 0.409681648f, 0.0684210062f }
+#define HDCT_SYNC_KY 0.0684566423f
+#define HDCT_SYNC_KX { 0.40978241f, 0.0684566423f }
 
 /* Discrete plant (eq. 5): x_(k+1) = AD x_k + BD u_k + ED d_k, y_k = CD x_k; AD row-major.
  * AD in rad/s per rad/s (over one sample); BD and ED in rad/s per N m of
@@ -45,7 +45,7 @@
 
 /* The weights that give these gains: Q on the squared predicted error (rad/s)^2, R on
  * the squared torque steps (N m)^2; only their ratio matters. */
-#define HDCT_SYNC_Q { 2.17347315e-06f, 1.35919493e-06f, 1.20885909e-06f, 1.36073106e-06f, 2.17834622e-06f, 0.0278796665f }
+#define HDCT_SYNC_Q { 1.32026771e-05f, 8.2562392e-06f, 7.34284276e-06f, 8.26488667e-06f, 1.32287787e-05f, 0.0278750248f }
 #define HDCT_SYNC_R { 1.0f }
 
 /* The reference runtime's mpctune_params (runtime/mpctune_runtime.h), the observer off,
@@ -53,6 +53,6 @@
  * (0 for none): static const mpctune_params p = HDCT_SYNC_PARAMS(60.0f);
  * Only a runtime of format 2 in float defines MPCTUNE_RT_FORMAT_2_FLOAT: with any other
  * runtime this does not compile. */
-#define HDCT_SYNC_PARAMS(torque_limit_Nm) { MPCTUNE_RT_FORMAT_2_FLOAT, HDCT_SYNC_N, { 0.409681648f, 0.0684210062f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, HDCT_SYNC_KY, { 0.999427259f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.520684183f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.520684183f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, 0, (torque_limit_Nm) }
+#define HDCT_SYNC_PARAMS(torque_limit_Nm) { MPCTUNE_RT_FORMAT_2_FLOAT, HDCT_SYNC_N, { 0.40978241f, 0.0684566423f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, HDCT_SYNC_KY, { 0.999427259f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.520684183f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.520684183f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, 0, (torque_limit_Nm) }
 
 #endif /* HDCT_SYNC_GAINS_H */

@@ -31,11 +31,13 @@ struct NominalStep {
 inline constexpr double kPredictionGuard = 1e-5;
 
 /// The nominal step with the gain K (Kx = K, Ky = its last entry) on the exact discrete plant,
-/// as the runtime runs it: the state starts at initial_state(plant, y0) with x_(-1) = x_0 and
-/// u_(-1) = 0, and u_k = u_(k-1) + Ky w - K [x_k - x_(k-1); y_k], limited as the runtime
+/// as the runtime runs it: the state starts at x0 (the run's initial_state(plant, y0)) with
+/// x_(-1) = x_0 and u_(-1) = 0, and u_k = u_(k-1) + Ky w - K [x_k - x_(k-1); y_k], limited as the runtime
 /// limits it. At the samples this is the judged run without its rounding and integration error.
-Trace predict_step(const ContinuousPlant& plant, const DiscretePlant& discrete, const Eigen::RowVectorXd& K,
-                   const NominalStep& run);
+/// With `stop_above`, the run ends at the first sample whose signed excursion beyond w exceeds
+/// that share of the step (Trace::stopped_early): the search needs no more of a run that failed.
+Trace predict_step(const DiscretePlant& discrete, const Eigen::VectorXd& x0, const Eigen::RowVectorXd& K,
+                   const NominalStep& run, std::optional<double> stop_above = std::nullopt);
 
 /// One design that meets the spec in prediction.
 struct ClosedLoopCandidate {

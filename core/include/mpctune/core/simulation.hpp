@@ -76,6 +76,8 @@ struct Trace {
   std::vector<double> estimate_Nm;     ///< observer estimate d_hat_k (0 without an observer)
   /// Set when the state stopped being finite; the trace ends at the last finite sample.
   std::optional<double> diverged_at_s;
+  /// A prediction that stopped once it had failed (predict_step's stop_above).
+  bool stopped_early = false;
 };
 
 /// What drives the plant in a run, at the sample rate. simulate() calls start() once, then
