@@ -195,6 +195,13 @@ Poles read_poles(YamlReader& r, const Node& node, const std::string& path) {
   return poles;
 }
 
+const std::initializer_list<const char*> kShiftKeys = {"motor_speed_rpm", "from_ratio", "to_ratio", "sync_tolerance_rpm"};
+const std::initializer_list<const char*> kSpecKeys = {"overshoot", "settling_time_s", "settling_band", "settling_band_rpm",
+                                                       "settling_rule", "margin", "poles", "extra_poles"};
+const std::initializer_list<const char*> kMpcKeys = {"prediction_horizon", "control_horizon"};
+/// What a schedule point may give of the plant: a shaft's inertia and damping.
+const std::initializer_list<const char*> kPointPlantKeys = {"inertia", "damping"};
+
 void read_plant(YamlReader& r, const Node& node, Config& c) {
   r.expect_mapping(node, "plant", {"inertia", "damping", "A", "B", "C", "E", "sample_time_s"});
   const bool shaft = YamlReader::has(node, "inertia") || YamlReader::has(node, "damping");
@@ -244,7 +251,7 @@ void read_plant(YamlReader& r, const Node& node, Config& c) {
 }
 
 void read_shift(YamlReader& r, const Node& node, Config& c) {
-  r.expect_mapping(node, "shift", {"motor_speed_rpm", "from_ratio", "to_ratio", "sync_tolerance_rpm"});
+  r.expect_mapping(node, "shift", kShiftKeys);
   GearShift s;
   s.motor_speed_rpm = r.number(YamlReader::child(node, "motor_speed_rpm"), "shift.motor_speed_rpm");
   s.from_ratio = r.number(YamlReader::child(node, "from_ratio"), "shift.from_ratio");
@@ -261,8 +268,7 @@ void read_shift(YamlReader& r, const Node& node, Config& c) {
 }
 
 void read_spec(YamlReader& r, const Node& node, Config& c) {
-  r.expect_mapping(node, "spec", {"overshoot", "settling_time_s", "settling_band", "settling_band_rpm",
-                                  "settling_rule", "margin", "poles", "extra_poles"});
+  r.expect_mapping(node, "spec", kSpecKeys);
   if (YamlReader::has(node, "poles")) {
     for (const char* other : {"overshoot", "settling_time_s", "settling_band", "settling_band_rpm",
                               "settling_rule", "margin", "extra_poles"}) {
@@ -317,7 +323,7 @@ void read_spec(YamlReader& r, const Node& node, Config& c) {
 }
 
 void read_mpc(YamlReader& r, const Node& node, Config& c) {
-  r.expect_mapping(node, "mpc", {"prediction_horizon", "control_horizon"});
+  r.expect_mapping(node, "mpc", kMpcKeys);
   const Node np = YamlReader::child(node, "prediction_horizon");
   if (np.IsScalar() && np.Scalar() == "auto") {
     c.auto_prediction_horizon = true;
@@ -406,13 +412,10 @@ void read_robustness(YamlReader& r, const Node& node, Config& c) {
   c.robustness = o;
 }
 
-Config parse_config(const std::string& text, const std::vector<Override>& overrides, YamlReader& r) {
-  Node root = r.parse(text);
-  if (root.IsMap()) {
-    for (const Override& o : overrides) r.apply(root, o);
-  }
+/// Every section but the schedule, from a top level already checked to be a mapping of these keys.
+Config read_design(const Node& root, YamlReader& r) {
   r.expect_mapping(root, "", {"name", "plant", "spec", "mpc", "tuner", "weights", "verify", "shift",
-                              "observer", "step", "simulation", "header", "robustness"});
+                              "observer", "step", "simulation", "header", "robustness", "schedule"});
   Config c;
   c.header_section = kDefaultCalibrationSection;
   const Node name = YamlReader::child(root, "name");
@@ -499,6 +502,126 @@ Config parse_config(const std::string& text, const std::vector<Override>& overri
   return c;
 }
 
+/// A key a schedule point gives in place of the top level's: the top level's key `key` of the
+/// same section is not inherited when the point gives it, or a key it goes with only one of
+/// (spec.poles against a transient spec; settling_band against settling_band_rpm).
+bool displaced(const std::string& section, const std::string& key, const Node& own) {
+  if (YamlReader::has(own, key.c_str())) return true;
+  if (section != "spec") return false;
+  const auto gives_any_but = [&](const std::initializer_list<const char*> keys, const char* but) {
+    return std::any_of(keys.begin(), keys.end(), [&](const char* k) { return std::string(k) != but && YamlReader::has(own, k); });
+  };
+  if (key == "poles") return gives_any_but(kSpecKeys, "poles");
+  if (YamlReader::has(own, "poles")) return true;
+  if (key == "settling_band") return YamlReader::has(own, "settling_band_rpm");
+  if (key == "settling_band_rpm") return YamlReader::has(own, "settling_band");
+  return false;
+}
+
+/// The schedule: section. Each point is the top level with the point's keys of shift, plant,
+/// spec and mpc in place of the top level's, read by read_design like a file of its own; its
+/// keys' lines are the point's, the inherited ones' the top level's.
+std::vector<SchedulePoint> read_schedule(const Node& root, YamlReader& r, const Config& top) {
+  const Node list = YamlReader::child(root, "schedule");
+  r.expect_sequence(list, "schedule");
+  if (list.size() == 0) {
+    r.fail(list, "schedule", "an empty list", "one operating point or more, such as {name: up_1_3, shift: {...}}");
+  }
+  struct Section {
+    const char* name;
+    std::initializer_list<const char*> keys;
+  };
+  const Section sections[] = {{"shift", kShiftKeys}, {"plant", kPointPlantKeys}, {"spec", kSpecKeys}, {"mpc", kMpcKeys}};
+  std::vector<SchedulePoint> points;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    SchedulePoint p;
+    p.path = index_path("schedule", i);
+    const Node point = list[i];
+    r.expect_mapping(point, p.path, {"name", "shift", "plant", "spec", "mpc"});
+    const Node name = YamlReader::child(point, "name");
+    p.name = r.string(name, p.path + ".name");
+    if (!is_c_identifier(p.name) || p.name.size() > kMaxIdentifierLength) {
+      r.fail(name, p.path + ".name", quoted(p.name),
+             "a C identifier of at most " + std::to_string(kMaxIdentifierLength) + " characters (it names the point's "
+             "index macro)");
+    }
+    for (const SchedulePoint& q : points) {
+      if (upper_case(q.name) == upper_case(p.name)) {
+        r.fail(name, p.path + ".name", quoted(p.name) + " again" + (q.name == p.name ? "" : " (as " + quoted(q.name) + " in upper case)"),
+               "a name of its own for each point, also in upper case (it names the point's index macro)");
+      }
+    }
+    Node merged(YAML::NodeType::Map);
+    for (const auto& entry : root) {
+      const std::string key = entry.first.Scalar();
+      if (key != "schedule") merged[key] = entry.second;
+    }
+    SourceMap source(r.file());
+    std::vector<std::string> replaced;  // the point's keys, and the top level's keys they displace
+    for (const Section& section : sections) {
+      if (!YamlReader::has(point, section.name)) continue;
+      const std::string own_path = p.path + "." + section.name;
+      const Node own = YamlReader::child(point, section.name);
+      r.expect_mapping(own, own_path, section.keys);
+      if (std::string(section.name) == "plant" && !top.shaft) {
+        r.fail(own, own_path, "a plant for a model (A, B, C, E)",
+               "no plant: in a point of a model plant (a point may change a shaft's inertia and damping only)");
+      }
+      Node values(YAML::NodeType::Map);
+      const Node base = YamlReader::child(root, section.name);
+      if (base.IsMap()) {
+        for (const auto& entry : base) {
+          const std::string key = entry.first.Scalar();
+          if (!displaced(section.name, key, own)) values[key] = entry.second;
+          else replaced.push_back(std::string(section.name) + "." + key);
+        }
+      }
+      source.record(section.name, r.line_of(own_path));
+      for (const auto& entry : own) {
+        const std::string key = entry.first.Scalar();
+        values[key] = entry.second;
+        replaced.push_back(std::string(section.name) + "." + key);
+        source.record(replaced.back(), r.line_of(own_path + "." + key));
+      }
+      merged[section.name] = values;
+    }
+    const auto is_replaced = [&replaced](const std::string& path) {
+      return std::any_of(replaced.begin(), replaced.end(), [&](const std::string& key) { return key_path_within(path, key); });
+    };
+    for (const auto& [path, line] : r.source().lines()) {
+      if (!key_path_within(path, "schedule") && !is_replaced(path)) source.record(path, line);
+    }
+    const std::string own_prefix = p.path + ".";
+    for (const std::string& key : r.source().overrides()) {
+      if (key.rfind(own_prefix, 0) == 0) {
+        source.record_override(key.substr(own_prefix.size()));
+      } else if (!key_path_within(key, "schedule") && !is_replaced(key)) {
+        source.record_override(key);
+      }
+    }
+    YamlReader reader(source);
+    try {
+      p.config = read_design(merged, reader);
+    } catch (const Error& e) {
+      p.source = reader.source();
+      throw locate(e, p);
+    }
+    p.source = reader.source();
+    points.push_back(std::move(p));
+  }
+  return points;
+}
+
+Config parse_config(const std::string& text, const std::vector<Override>& overrides, YamlReader& r) {
+  Node root = r.parse(text);
+  if (root.IsMap()) {
+    for (const Override& o : overrides) r.apply(root, o);
+  }
+  Config c = read_design(root, r);
+  if (YamlReader::has(root, "schedule")) c.schedule = read_schedule(root, r, c);
+  return c;
+}
+
 }  // namespace
 
 LoadedConfig load_config(const std::string& file, const std::string& text, const std::vector<Override>& overrides) {
@@ -549,6 +672,11 @@ Error locate(const Error& error, const SourceMap& source) {
   if (!error.file().empty()) return error;  // placed by the reader
   if (source.overridden(error.field())) return error.at(kOverrideSource, 0);
   return error.at(source.file(), source.line_of(error.field()));
+}
+
+Error locate(const Error& error, const SchedulePoint& point) {
+  const Error placed = locate(error, point.source);
+  return placed.renamed(point.path + (placed.field().empty() ? "" : "." + placed.field()));
 }
 
 }  // namespace mpctune

@@ -385,13 +385,12 @@ int SourceMap::line_of(std::string path) const {
   return lines_.count("") ? lines_.at("") : 1;
 }
 
+bool key_path_within(const std::string& path, const std::string& key) {
+  return path.rfind(key, 0) == 0 && (path.size() == key.size() || path[key.size()] == '.' || path[key.size()] == '[');
+}
+
 bool SourceMap::overridden(const std::string& path) const {
-  for (const std::string& key : overrides_) {
-    if (path.rfind(key, 0) == 0 && (path.size() == key.size() || path[key.size()] == '.' || path[key.size()] == '[')) {
-      return true;
-    }
-  }
-  return false;
+  return std::any_of(overrides_.begin(), overrides_.end(), [&](const std::string& key) { return key_path_within(path, key); });
 }
 
 std::optional<int> SourceMap::recorded(const std::string& path) const {

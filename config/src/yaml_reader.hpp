@@ -20,6 +20,8 @@ namespace mpctune {
 class YamlReader {
  public:
   explicit YamlReader(std::string file) : source_(std::move(file)) {}
+  /// A reader that starts from `source`'s lines and overrides (a schedule point's).
+  explicit YamlReader(SourceMap source) : source_(std::move(source)) {}
 
   /// Parses exactly one YAML document from `text` (errors: syntax, empty, several documents).
   YAML::Node parse(const std::string& text);

@@ -33,6 +33,8 @@ struct RobustnessOptions {
   bool require = false;        ///< tune and verify fail (exit 5) unless every run meets the spec
 };
 
+struct SchedulePoint;
+
 struct Config {
   std::string name;            ///< C identifier, at most 31 characters
   DesignInputs design;         ///< plant, sample time and spec, ready for mpctune::design
@@ -68,6 +70,9 @@ struct Config {
   bool header_calibration = false;  ///< header.storage: calibration (else define, the default)
   std::string header_section;       ///< header.section (calibration only; kDefaultCalibrationSection)
   std::optional<RobustnessOptions> robustness;  ///< the robustness: section, when present
+  /// The schedule: section (docs/config.md), its points in the file's order; empty without one.
+  /// A point's own config has no schedule.
+  std::vector<SchedulePoint> schedule;
 };
 
 /// The scenarios to run: the configured ones, or nominal, the paper's disturbance, and (with
@@ -96,6 +101,10 @@ class SourceMap {
   /// The line of `path`, or of its nearest recorded parent; the first key's line if none.
   int line_of(std::string path) const;
   const std::string& file() const { return file_; }
+  /// The overridden key paths, in order.
+  const std::vector<std::string>& overrides() const { return overrides_; }
+  /// Every recorded key path with its line.
+  const std::map<std::string, int>& lines() const { return lines_; }
   void record(const std::string& path, int line) { lines_.emplace(path, line); }
   /// The line of `path` itself, if it was recorded.
   std::optional<int> recorded(const std::string& path) const;
@@ -106,8 +115,25 @@ class SourceMap {
   std::vector<std::string> overrides_;
 };
 
+/// True when the key path `path` is `key` or lies below it ("spec.poles[1]" within "spec.poles").
+bool key_path_within(const std::string& path, const std::string& key);
+
 /// Where an error about an overridden key is placed instead of a file and line.
 inline constexpr const char* kOverrideSource = "--set";
+
+/// One operating point of a schedule: the top-level config with the point's shift, plant
+/// (a shaft's inertia and damping), spec and mpc keys in place of the top level's, read by the
+/// same readers as a file holding those values at its top level would be.
+struct SchedulePoint {
+  std::string name;  ///< a C identifier, unique in the schedule (also in upper case)
+  std::string path;  ///< "schedule[i]": what the point's errors are about
+  Config config;     ///< the design of this point alone (its name and header are the top level's)
+  SourceMap source;  ///< the line of each of its keys: the point's own, or the inherited one's
+};
+
+/// Places an error about a field of a schedule point's config (one that the study raised) as
+/// locate() does with the point's SourceMap, about the field under the point ("schedule[1].spec.overshoot").
+Error locate(const Error& error, const SchedulePoint& point);
 
 struct LoadedConfig {
   Config config;
