@@ -200,4 +200,20 @@ Study run_study(StudyCommand command, const Config& c, bool want_header, const P
   return study;
 }
 
+std::vector<PointStudy> run_schedule(StudyCommand command, const Config& config, bool want_header,
+                                     const Progress& progress) {
+  std::vector<PointStudy> points;
+  for (const SchedulePoint& point : config.schedule) {
+    const Progress stage = [&](const std::string& what) {
+      report_progress(progress, point.name + ": " + what);
+    };
+    try {
+      points.push_back({point.name, run_study(command, point.config, want_header, stage)});
+    } catch (const Error& e) {
+      throw locate(e, point);
+    }
+  }
+  return points;
+}
+
 }  // namespace mpctune

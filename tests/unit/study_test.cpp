@@ -107,3 +107,134 @@ TEST(Study, RunsWithoutFilesAndGivesAVerdict) {
 
 }  // namespace
 }  // namespace mpctune
+
+namespace mpctune {
+namespace {
+
+// The top level of a schedule, and each point's values written at a top level of its own.
+const char* kScheduleTop = R"(name: sched_test
+plant:
+  inertia: 0.0192
+  damping: 0.0011
+  sample_time_s: 0.01
+shift: {motor_speed_rpm: 3058, from_ratio: 27.806, to_ratio: 10.318, sync_tolerance_rpm: 50}
+spec:
+  overshoot: 0.15
+  settling_time_s: 0.4
+  settling_band_rpm: 50
+  settling_rule: envelope
+mpc: {prediction_horizon: 6, control_horizon: 1}
+observer: {gain: 2.0}
+simulation:
+  scenarios:
+    - {name: nominal}
+    - {name: compensated, disturbance: paper, observer: true}
+)";
+
+std::string alone(const std::string& plant, const std::string& shift, const std::string& spec, const std::string& mpc) {
+  return "name: sched_test\nplant:\n" + plant + "  sample_time_s: 0.01\nshift: " + shift + "\nspec:\n" + spec + "mpc: " + mpc +
+         "\nobserver: {gain: 2.0}\nsimulation:\n  scenarios:\n    - {name: nominal}\n"
+         "    - {name: compensated, disturbance: paper, observer: true}\n";
+}
+
+void expect_same_bits(const Study& a, const Study& b, const std::string& name) {
+  SCOPED_TRACE(name);
+  EXPECT_EQ(a.verdict, b.verdict);
+  EXPECT_EQ(a.failure, b.failure);
+  ASSERT_EQ(a.poles.size(), b.poles.size());
+  for (std::size_t i = 0; i < a.poles.size(); ++i) EXPECT_EQ(a.poles[i], b.poles[i]);
+  ASSERT_EQ(a.mpc.has_value(), b.mpc.has_value());
+  if (a.mpc) {
+    EXPECT_EQ(a.mpc->prediction_horizon, b.mpc->prediction_horizon);
+    EXPECT_EQ(a.mpc->control_horizon, b.mpc->control_horizon);
+    EXPECT_TRUE(a.mpc->gain.Kx == b.mpc->gain.Kx) << a.mpc->gain.Kx << " vs " << b.mpc->gain.Kx;
+    EXPECT_EQ(a.mpc->gain.Ky, b.mpc->gain.Ky);
+    EXPECT_TRUE(a.mpc->q == b.mpc->q);
+    EXPECT_TRUE(a.mpc->r == b.mpc->r);
+    EXPECT_EQ(a.mpc->gain_residual, b.mpc->gain_residual);
+    EXPECT_EQ(a.mpc->pole_distance, b.mpc->pole_distance);
+  }
+  ASSERT_EQ(a.closed_loop.has_value(), b.closed_loop.has_value());
+  if (!a.closed_loop) return;
+  EXPECT_TRUE(a.closed_loop->observer_gain == b.closed_loop->observer_gain);
+  ASSERT_EQ(a.closed_loop->scenarios.size(), b.closed_loop->scenarios.size());
+  for (std::size_t i = 0; i < a.closed_loop->scenarios.size(); ++i) {
+    const ScenarioResult &x = a.closed_loop->scenarios[i], &y = b.closed_loop->scenarios[i];
+    EXPECT_EQ(x.scenario.name, y.scenario.name);
+    EXPECT_EQ(x.metrics.overshoot, y.metrics.overshoot);
+    EXPECT_EQ(x.metrics.settling_time_s, y.metrics.settling_time_s);
+    EXPECT_EQ(x.metrics.peak_torque_Nm, y.metrics.peak_torque_Nm);
+    EXPECT_EQ(x.metrics.iae, y.metrics.iae);
+    EXPECT_EQ(x.metrics.sync_time_s, y.metrics.sync_time_s);
+    EXPECT_EQ(x.meets_spec, y.meets_spec);
+    EXPECT_EQ(x.trace.output, y.trace.output);
+    EXPECT_EQ(x.trace.torque_Nm, y.trace.torque_Nm);
+    EXPECT_EQ(x.trace.estimate_Nm, y.trace.estimate_Nm);
+  }
+  ASSERT_EQ(a.artifact.has_value(), b.artifact.has_value());
+}
+
+// issue 13, item 5: each schedule point equals the same design run alone, bit for bit (the
+// gains, the weights, the simulated metrics and traces, the verdict), for tune and verify.
+TEST(Schedule, EachPointEqualsTheSameDesignRunAlone) {
+  const std::string text = std::string(kScheduleTop) + R"(schedule:
+  - {name: up_1_3}
+  - name: up_3_5
+    shift: {motor_speed_rpm: 4000, from_ratio: 10.318, to_ratio: 6.5}
+    plant: {inertia: 0.025}
+  - name: down_3_1
+    shift: {motor_speed_rpm: 1500, from_ratio: 10.318, to_ratio: 27.806}
+    spec: {settling_band: 0.02, overshoot: 0.1}
+    mpc: {prediction_horizon: 8}
+  - name: too_fast
+    spec: {settling_time_s: 0.05}
+)";
+  const std::vector<std::string> standalone = {
+      alone("  inertia: 0.0192\n  damping: 0.0011\n", "{motor_speed_rpm: 3058, from_ratio: 27.806, to_ratio: 10.318, sync_tolerance_rpm: 50}",
+            "  overshoot: 0.15\n  settling_time_s: 0.4\n  settling_band_rpm: 50\n  settling_rule: envelope\n",
+            "{prediction_horizon: 6, control_horizon: 1}"),
+      alone("  inertia: 0.025\n  damping: 0.0011\n", "{motor_speed_rpm: 4000, from_ratio: 10.318, to_ratio: 6.5, sync_tolerance_rpm: 50}",
+            "  overshoot: 0.15\n  settling_time_s: 0.4\n  settling_band_rpm: 50\n  settling_rule: envelope\n",
+            "{prediction_horizon: 6, control_horizon: 1}"),
+      alone("  inertia: 0.0192\n  damping: 0.0011\n", "{motor_speed_rpm: 1500, from_ratio: 10.318, to_ratio: 27.806, sync_tolerance_rpm: 50}",
+            "  overshoot: 0.1\n  settling_time_s: 0.4\n  settling_band: 0.02\n  settling_rule: envelope\n",
+            "{prediction_horizon: 8, control_horizon: 1}"),
+      alone("  inertia: 0.0192\n  damping: 0.0011\n", "{motor_speed_rpm: 3058, from_ratio: 27.806, to_ratio: 10.318, sync_tolerance_rpm: 50}",
+            "  overshoot: 0.15\n  settling_time_s: 0.05\n  settling_band_rpm: 50\n  settling_rule: envelope\n",
+            "{prediction_horizon: 6, control_horizon: 1}")};
+  const LoadedConfig loaded = load_config("schedule.yaml", text);
+  ASSERT_EQ(loaded.config.schedule.size(), standalone.size());
+  const std::vector<PointStudy> tuned = run_schedule(StudyCommand::kTune, loaded.config, true);
+  ASSERT_EQ(tuned.size(), standalone.size());
+  bool failed = false;
+  for (std::size_t i = 0; i < standalone.size(); ++i) {
+    const Config single = load_config("alone.yaml", standalone[i]).config;
+    EXPECT_EQ(tuned[i].name, loaded.config.schedule[i].name);
+    expect_same_bits(tuned[i].study, run_study(StudyCommand::kTune, single, true), tuned[i].name);
+    failed = failed || tuned[i].study.verdict != Verdict::kPass;
+    // verify with the weights tune found, given at the point and at the top level alike
+    if (!tuned[i].study.mpc || tuned[i].study.verdict != Verdict::kPass) continue;
+    std::string q;
+    for (Eigen::Index k = 0; k < tuned[i].study.mpc->q.size(); ++k) q += (k ? ", " : "") + format_number(tuned[i].study.mpc->q[k]);
+    const std::string weights = "weights: {Q: [" + q + "], R: " + format_number(tuned[i].study.mpc->r[0]) + "}\n";
+    const Config point_verify = load_config("schedule.yaml", text + weights).config.schedule[i].config;
+    expect_same_bits(run_study(StudyCommand::kVerify, point_verify, false),
+                     run_study(StudyCommand::kVerify, load_config("alone.yaml", standalone[i] + weights).config, false),
+                     tuned[i].name + " verify");
+  }
+  EXPECT_TRUE(failed) << "the schedule should hold a failing point too";
+}
+
+// An error the study finds at a point is placed at the key's line (here the inherited
+// observer gain's, which the point's lighter shaft makes unstable) and named under the point.
+TEST(Schedule, AStudyErrorOfAPointNamesThePointAndItsLine) {
+  const std::string text = std::string(kScheduleTop) + "schedule:\n  - {name: a}\n  - name: b\n    plant: {inertia: 0.005}\n";
+  const LoadedConfig loaded = load_config("schedule.yaml", text);
+  const Error e = error_of([&] { run_schedule(StudyCommand::kTune, loaded.config, false); });
+  EXPECT_EQ(e.file(), "schedule.yaml");
+  EXPECT_EQ(e.field(), "schedule[1].observer.gain") << e.what();
+  EXPECT_EQ(e.line(), 13) << e.what();
+}
+
+}  // namespace
+}  // namespace mpctune

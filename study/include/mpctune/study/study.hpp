@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "mpctune/codegen/header.hpp"
 #include "mpctune/config/config.hpp"
@@ -70,5 +71,19 @@ struct Study {
 /// field (locate() in the config layer places it in the file).
 /// `progress` hears of each stage (the weights, the horizon search, each scenario).
 Study run_study(StudyCommand command, const Config& config, bool want_header, const Progress& progress = {});
+
+/// One operating point of a schedule and what `command` came to on it.
+struct PointStudy {
+  std::string name;
+  Study study;
+};
+
+/// Runs `command` on every point of `config.schedule`, in its order: run_study on each point's
+/// own config, so each point's study is the one of the same design run alone. The schedule's
+/// verdict is the worst point's (the CLI's exit codes order the verdicts). An error about a
+/// point is placed at its key (locate with the point), named under it ("schedule[1].spec...").
+/// `progress` hears of each point's stages, after the point's name.
+std::vector<PointStudy> run_schedule(StudyCommand command, const Config& config, bool want_header,
+                                     const Progress& progress = {});
 
 }  // namespace mpctune
