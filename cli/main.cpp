@@ -97,6 +97,38 @@ void check_calibration_header(const std::string& header) {
   }
 }
 
+/// design, tune, verify and sim on a config with a schedule: every point through the study, a
+/// report per point, the worst point's verdict and exit code for the whole.
+void run_schedule_command(const Options& o, const LoadedConfig& loaded, Report& report) {
+  for (const auto& [option, value] : {std::pair{"--csv", o.csv}, {"--plot", o.plot}, {"--report", o.report},
+                                      {"--dcm", o.dcm}, {"--a2l", o.a2l}, {"--header", o.header}}) {
+    if (!value.empty()) {
+      throw Error(ErrorKind::kInvalidInput, option, quoted(value) + " with a schedule: section",
+                  "no " + std::string(option) + " for a schedule (the JSON report holds every point)");
+    }
+  }
+  ProgressLine progress(o);
+  const std::vector<PointStudy> points = run_schedule(study_command(report.command), loaded.config, false,
+                                                      [&](const std::string& stage) { progress(stage); });
+  report.config = loaded.config;
+  const Report* worst = nullptr;
+  for (const PointStudy& p : points) {
+    Report point;
+    static_cast<Study&>(point) = p.study;
+    point.command = report.command;
+    point.config_file = report.config_file;
+    point.point = p.name;
+    point.exit_code = exit_code(point.verdict);
+    report.schedule.push_back(std::move(point));
+  }
+  for (const Report& point : report.schedule) {
+    if (!worst || point.exit_code > worst->exit_code) worst = &point;
+  }
+  report.verdict = worst->verdict;
+  report.exit_code = worst->exit_code;
+  if (!worst->failure.empty()) report.failure = "schedule point " + worst->point + ": " + worst->failure;
+}
+
 /// design, tune, verify and sim: the config file, read once, through the study; an error the
 /// study finds is placed at its key's line.
 void run_config_command(const Options& o, Report& report) {
@@ -111,6 +143,10 @@ void run_config_command(const Options& o, Report& report) {
   if (!o.a2l.empty() && !loaded.config.header_calibration) {
     throw Error(ErrorKind::kInvalidInput, "--a2l", quoted(o.a2l) + " with header.storage: define",
                 "header.storage: calibration (an A2L describes the calibration struct, which has addresses)");
+  }
+  if (!loaded.config.schedule.empty()) {
+    run_schedule_command(o, loaded, report);
+    return;
   }
   try {
     ProgressLine progress(o);

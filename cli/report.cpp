@@ -331,6 +331,20 @@ Json to_json(const Report& r) {
                        {"scenarios", scenarios}};
   }
   j["robustness"] = r.robustness ? robustness_json(*r.robustness) : Json(nullptr);
+  if (!r.schedule.empty()) {
+    // Each point as a single design's report, its name first, without what the whole run shares.
+    Json points = Json::array();
+    for (const Report& point : r.schedule) {
+      Json entry;
+      entry["name"] = point.point;
+      const Json single = to_json(point);
+      for (const auto& [key, value] : single.items()) {
+        if (key != "tool" && key != "command" && key != "config" && key != "name") entry[key] = value;
+      }
+      points.push_back(entry);
+    }
+    j["schedule"] = points;
+  }
   return j;
 }
 
@@ -356,6 +370,10 @@ std::string report_title(const Report& r) {
   if (r.config) out += fmt::format(": {} ({})", r.config->name, r.config_file);
   return out;
 }
+
+namespace {
+std::string schedule_text(const Report& r);
+}  // namespace
 
 std::vector<ReportLine> report_lines(const Report& r) {
   std::vector<ReportLine> out;
@@ -497,6 +515,7 @@ std::vector<ReportLine> report_lines(const Report& r) {
 }
 
 std::string to_text(const Report& r) {
+  if (!r.schedule.empty()) return schedule_text(r);
   std::string out = report_title(r) + "\n\n";
   const std::vector<ReportLine> lines = report_lines(r);
   for (const ReportLine& l : lines) {
@@ -604,36 +623,79 @@ std::string compare_csv(const std::vector<Report>& reports) {
   return out;
 }
 
-std::string compare_text(const std::vector<Report>& reports, int exit_code) {
-  std::vector<std::vector<std::string>> table{
-      {"config", "name", "poles", "Np/Nc", "overshoot", "settling", "peak torque", "verdict", "R", "Q"}};
-  for (const Report& r : reports) {
-    const CompareRow row = compare_row(r);
-    std::string horizons = "-";
-    if (row.prediction_horizon) {
-      horizons = fmt::format("{}/{}", *row.prediction_horizon, *row.control_horizon);
-      if (r.verdict == Verdict::kInfeasible && row.min_prediction_horizon) {
-        horizons += fmt::format(", needs Np {}", *row.min_prediction_horizon);
-      }
+namespace {
+
+/// The design columns of a table row (compare, a schedule's points).
+const std::vector<std::string> kDesignColumns = {"poles", "Np/Nc", "overshoot", "settling", "peak torque", "verdict"};
+
+/// A report's cells under kDesignColumns: the requested poles, the horizons, the nominal run's
+/// metrics and the verdict, "-" for what did not run.
+std::vector<std::string> design_cells(const Report& r, const CompareRow& row) {
+  std::string horizons = "-";
+  if (row.prediction_horizon) {
+    horizons = fmt::format("{}/{}", *row.prediction_horizon, *row.control_horizon);
+    if (r.verdict == Verdict::kInfeasible && row.min_prediction_horizon) {
+      horizons += fmt::format(", needs Np {}", *row.min_prediction_horizon);
     }
-    table.push_back({r.config_file, r.config ? r.config->name : "", r.poles.empty() ? "-" : poles_text(r.poles, "+-"),
-                     horizons, row.simulated ? readable(*row.overshoot, 4) : "-",
-                     row.simulated ? (row.settling_time_s ? time_text(row.settling_time_s, 4) : kNotSettledText) : "-",
-                     row.simulated ? fmt::format("{} N m", readable(*row.peak_torque_Nm, 4)) : "-",
-                     r.failure.empty() ? "pass" : fmt::format("fail (exit {})", r.exit_code),
-                     row.r ? vector_text(*row.r, 4) : "-", row.q ? vector_text(*row.q, 4) : "-"});
   }
+  return {r.poles.empty() ? "-" : poles_text(r.poles, "+-"), horizons,
+          row.simulated ? readable(*row.overshoot, 4) : "-",
+          row.simulated ? (row.settling_time_s ? time_text(row.settling_time_s, 4) : kNotSettledText) : "-",
+          row.simulated ? fmt::format("{} N m", readable(*row.peak_torque_Nm, 4)) : "-",
+          r.failure.empty() ? "pass" : fmt::format("fail (exit {})", r.exit_code)};
+}
+
+/// The rows of `table` (its first the column names) as columns two spaces apart, the last unpadded.
+std::string table_text(const std::vector<std::vector<std::string>>& table) {
   std::vector<std::size_t> widths(table.front().size(), 0);
   for (const auto& cells : table) {
     for (std::size_t c = 0; c < cells.size(); ++c) widths[c] = std::max(widths[c], cells[c].size());
   }
-  std::string out = fmt::format("mpctune {} compare: {} configs, the nominal scenario of each\n\n", MPCTUNE_VERSION,
-                                reports.size());
-  for (const auto& cells : table) {  // the columns two spaces apart, the last (Q) unpadded
+  std::string out;
+  for (const auto& cells : table) {
     for (std::size_t c = 0; c + 1 < cells.size(); ++c) out += fmt::format("{:<{}}  ", cells[c], widths[c]);
     out += cells.back() + "\n";
   }
-  out += "\n";
+  return out;
+}
+
+/// A schedule's readable report: the title, a row per point, each failure, the verdict.
+std::string schedule_text(const Report& r) {
+  std::vector<std::vector<std::string>> table{{"point"}};
+  table.front().insert(table.front().end(), kDesignColumns.begin(), kDesignColumns.end());
+  for (const Report& point : r.schedule) {
+    table.push_back({point.point});
+    const std::vector<std::string> cells = design_cells(point, compare_row(point));
+    table.back().insert(table.back().end(), cells.begin(), cells.end());
+  }
+  std::string out = report_title(r) + "\n\n" +
+                    fmt::format("schedule: {} points, the nominal scenario of each\n\n", r.schedule.size()) +
+                    table_text(table) + "\n";
+  std::vector<ReportLine> lines;
+  for (const Report& point : r.schedule) {
+    if (!point.failure.empty()) line(lines, "fail", "{}: {}", point.point, point.failure);
+  }
+  line(lines, "verdict", "{}", r.failure.empty() ? "pass" : fmt::format("fail (exit {}, the worst point's)", r.exit_code));
+  for (const ReportLine& l : lines) out += labelled(l);
+  return out;
+}
+
+}  // namespace
+
+std::string compare_text(const std::vector<Report>& reports, int exit_code) {
+  std::vector<std::vector<std::string>> table{{"config", "name"}};
+  table.front().insert(table.front().end(), kDesignColumns.begin(), kDesignColumns.end());
+  table.front().insert(table.front().end(), {"R", "Q"});
+  for (const Report& r : reports) {
+    const CompareRow row = compare_row(r);
+    table.push_back({r.config_file, r.config ? r.config->name : ""});
+    const std::vector<std::string> cells = design_cells(r, row);
+    table.back().insert(table.back().end(), cells.begin(), cells.end());
+    table.back().insert(table.back().end(), {row.r ? vector_text(*row.r, 4) : "-", row.q ? vector_text(*row.q, 4) : "-"});
+  }
+  std::string out = fmt::format("mpctune {} compare: {} configs, the nominal scenario of each\n\n", MPCTUNE_VERSION,
+                                reports.size()) +
+                    table_text(table) + "\n";
   std::vector<ReportLine> lines;
   for (const Report& r : reports) {
     if (!r.failure.empty()) line(lines, "fail", "{}: {}", r.config_file, r.failure);

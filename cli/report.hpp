@@ -34,6 +34,10 @@ struct Report : Study {
   std::string dcm_text;          ///< tune --dcm: the calibratable values, on a pass
   std::string a2l_text;          ///< tune --a2l: their ASAP2 description, on a pass
   int exit_code = 0;
+  std::string point;            ///< a schedule point's report: the point's name
+  /// A config with a schedule: a report per point (each a single design's), in its order. The
+  /// report itself then holds the config, the worst point's verdict, reason and exit code.
+  std::vector<Report> schedule;
 };
 
 /// The exit code of a verdict.

@@ -1302,3 +1302,85 @@ TEST(Cli, RobustnessRequireFailsAndWritesNoHeader) {
   EXPECT_NE(loose.out.find("margins      gain "), std::string::npos) << loose.out;
   fs::remove(header);
 }
+
+namespace {
+
+const char* kScheduleConfig = R"(name: sched_cli
+plant: {inertia: 0.0192, damping: 0.0011, sample_time_s: 0.01}
+shift: {motor_speed_rpm: 3058, from_ratio: 27.806, to_ratio: 10.318}
+spec: {overshoot: 0.15, settling_time_s: 0.4, settling_band_rpm: 50, settling_rule: envelope}
+mpc: {prediction_horizon: auto}
+schedule:
+  - {name: up_1_3}
+  - name: up_3_5
+    shift: {motor_speed_rpm: 4000, from_ratio: 10.318, to_ratio: 6.5}
+    plant: {inertia: 0.025}
+  - name: down_3_1
+    shift: {motor_speed_rpm: 1500, from_ratio: 10.318, to_ratio: 27.806}
+    spec: {settling_band: 0.02, overshoot: 0.1}
+)";
+
+// A schedule's text report is a table of its points; its JSON has a schedule list whose entries
+// are the JSON of each point's design run alone (its name in place of the run's own keys).
+TEST(Cli, ScheduleReportsATableAndEachPointAsASingleDesign) {
+  const fs::path dir = scratch_dir();
+  std::ofstream(dir / "schedule.yaml") << kScheduleConfig;
+  const RunResult text = mpctune("tune '" + (dir / "schedule.yaml").string() + "'");
+  EXPECT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("schedule: 3 points, the nominal scenario of each\n\n"
+                          "point     poles                  Np/Nc  overshoot  settling  peak torque  verdict\n"
+                          "up_1_3    0.902395 +- 0.137397i  6/1    0.1505     0.32 s    36.53 N m    pass\n"),
+            std::string::npos)
+      << text.out;
+  EXPECT_NE(text.out.find("\nverdict      pass\n"), std::string::npos) << text.out;
+  const RunResult r = mpctune("tune '" + (dir / "schedule.yaml").string() + "' --json -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::ordered_json::parse(r.out);
+  EXPECT_EQ(j["verdict"], "pass");
+  ASSERT_EQ(j["schedule"].size(), 3u);
+  std::ofstream(dir / "up_3_5.yaml")
+      << "name: sched_cli\nplant: {inertia: 0.025, damping: 0.0011, sample_time_s: 0.01}\n"
+         "shift: {motor_speed_rpm: 4000, from_ratio: 10.318, to_ratio: 6.5}\n"
+         "spec: {overshoot: 0.15, settling_time_s: 0.4, settling_band_rpm: 50, settling_rule: envelope}\n"
+         "mpc: {prediction_horizon: auto}\n";
+  const RunResult alone = mpctune("tune '" + (dir / "up_3_5.yaml").string() + "' --json -");
+  ASSERT_EQ(alone.exit_code, 0) << alone.err;
+  auto single = nlohmann::ordered_json::parse(alone.out);
+  for (const char* key : {"tool", "command", "config", "name"}) single.erase(key);
+  auto entry = j["schedule"][1];
+  EXPECT_EQ(entry["name"], "up_3_5");
+  entry.erase("name");
+  EXPECT_EQ(entry, single);
+  for (const char* key : {"Kx", "Ky"}) EXPECT_FALSE(j["schedule"][2]["mpc"][key].is_null()) << key;
+  EXPECT_FALSE(j["schedule"][2]["weights"].is_null());
+  EXPECT_FALSE(j["schedule"][2]["simulation"].is_null());
+}
+
+// The schedule's verdict and exit code are the worst point's, and each failure is named.
+TEST(Cli, ScheduleExitsWithTheWorstPointsCode) {
+  const fs::path dir = scratch_dir();
+  std::ofstream(dir / "schedule_fail.yaml") << std::string(kScheduleConfig) +
+                                                   "  - {name: fixed_np, mpc: {prediction_horizon: 6}, shift: "
+                                                   "{motor_speed_rpm: 4000, from_ratio: 10.318, to_ratio: 6.5}, plant: {inertia: 0.025}}\n"
+                                                   "  - {name: misses, mpc: {prediction_horizon: 6}, shift: "
+                                                   "{motor_speed_rpm: 1500, from_ratio: 10.318, to_ratio: 27.806}}\n";
+  const RunResult r = mpctune("tune '" + (dir / "schedule_fail.yaml").string() + "' --json -");
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["schedule"].size(), 5u);
+  EXPECT_EQ(j["schedule"][3]["exit_code"], 3);
+  EXPECT_EQ(j["schedule"][4]["exit_code"], 5) << j["schedule"][4]["failure"];
+  EXPECT_EQ(r.exit_code, 5);
+  EXPECT_EQ(j["exit_code"], 5);
+  EXPECT_EQ(j["verdict"], "fail");
+  EXPECT_EQ(j["failure"].get<std::string>().rfind("schedule point misses: ", 0), 0u) << j["failure"];
+  const RunResult text = mpctune("tune '" + (dir / "schedule_fail.yaml").string() + "'");
+  EXPECT_NE(text.out.find("fail         fixed_np: no diagonal weights"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("verdict      fail (exit 5, the worst point's)"), std::string::npos) << text.out;
+  // What has no meaning per schedule yet is refused before any work, naming the option.
+  const RunResult csv = mpctune("sim '" + (dir / "schedule_fail.yaml").string() + "' --csv -");
+  EXPECT_EQ(csv.exit_code, 2);
+  EXPECT_NE(csv.err.find("mpctune: error: --csv: got '-' with a schedule: section"), std::string::npos) << csv.err;
+  EXPECT_TRUE(csv.out.empty()) << csv.out;
+}
+
+}  // namespace
