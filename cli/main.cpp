@@ -101,14 +101,29 @@ void check_calibration_header(const std::string& header) {
 /// report per point, the worst point's verdict and exit code for the whole.
 void run_schedule_command(const Options& o, const LoadedConfig& loaded, Report& report) {
   for (const auto& [option, value] : {std::pair{"--csv", o.csv}, {"--plot", o.plot}, {"--report", o.report},
-                                      {"--dcm", o.dcm}, {"--a2l", o.a2l}, {"--header", o.header}}) {
+                                      {"--dcm", o.dcm}, {"--a2l", o.a2l}}) {
     if (!value.empty()) {
       throw Error(ErrorKind::kInvalidInput, option, quoted(value) + " with a schedule: section",
                   "no " + std::string(option) + " for a schedule (the JSON report holds every point)");
     }
   }
+  if (!o.header.empty() && loaded.config.header_calibration) {
+    throw Error(ErrorKind::kInvalidInput, "header.storage", "calibration with a schedule: section",
+                "define (a schedule's header holds its tables as macros)");
+  }
+  if (!o.header.empty()) {  // every index macro P_POINT_<NAME> within C89's 31 characters
+    for (const SchedulePoint& p : loaded.config.schedule) {
+      const std::string macro = loaded.config.header_prefix + "_POINT_" + upper_case(p.name);
+      if (macro.size() > kMaxIdentifierLength) {
+        throw locate(Error(ErrorKind::kInvalidInput, p.path + ".name", quoted(p.name) + ", whose index macro " + macro + " has " +
+                           std::to_string(macro.size()) + " characters",
+                           "a name that keeps it within " + std::to_string(kMaxIdentifierLength) + " (or a shorter header.prefix)"),
+                     loaded.source);
+      }
+    }
+  }
   ProgressLine progress(o);
-  const std::vector<PointStudy> points = run_schedule(study_command(report.command), loaded.config, false,
+  const std::vector<PointStudy> points = run_schedule(study_command(report.command), loaded.config, !o.header.empty(),
                                                       [&](const std::string& stage) { progress(stage); });
   report.config = loaded.config;
   const Report* worst = nullptr;
@@ -127,6 +142,12 @@ void run_schedule_command(const Options& o, const LoadedConfig& loaded, Report& 
   report.verdict = worst->verdict;
   report.exit_code = worst->exit_code;
   if (!worst->failure.empty()) report.failure = "schedule point " + worst->point + ": " + worst->failure;
+  if (o.header.empty() || !report.failure.empty()) return;  // a header only when every point passed
+  std::vector<PointArtifact> artifacts;
+  for (const PointStudy& p : points) artifacts.push_back({p.name, *p.study.artifact});
+  report.header_text = render_schedule_header(
+      artifacts, {std::filesystem::path(report.config_file).filename().string(), report.config_text,
+                  std::filesystem::path(o.header).filename().string()});
 }
 
 /// design, tune, verify and sim: the config file, read once, through the study; an error the

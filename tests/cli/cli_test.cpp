@@ -812,7 +812,7 @@ TEST(Header, GoldenCopies) {
         << name << ": the header differs from tests/golden/" << name << ".h (make golden regenerates)";
     ++compared;
   }
-  EXPECT_EQ(compared, 7);
+  EXPECT_EQ(compared, 8);
 }
 
 // Two runs give the same bytes, also in a German locale.
@@ -1381,6 +1381,57 @@ TEST(Cli, ScheduleExitsWithTheWorstPointsCode) {
   EXPECT_EQ(csv.exit_code, 2);
   EXPECT_NE(csv.err.find("mpctune: error: --csv: got '-' with a schedule: section"), std::string::npos) << csv.err;
   EXPECT_TRUE(csv.out.empty()) << csv.out;
+}
+
+}  // namespace
+
+namespace {
+
+/// The text of `#define NAME ...` in `header` after the name, or "" without one.
+std::string macro_value(const std::string& header, const std::string& name) {
+  const std::size_t at = header.find("#define " + name + " ");
+  if (at == std::string::npos) return "";
+  const std::size_t begin = at + name.size() + 9;
+  return header.substr(begin, header.find('\n', begin) - begin);
+}
+
+// --header on a schedule: one header whose tables hold, at each point's index, the values the
+// same design run alone emits (bit for bit, as literals), and none when a point fails.
+TEST(Header, ScheduleTablesHoldEachPointAlone) {
+  const fs::path dir = scratch_dir();
+  const fs::path header = dir / "four_shift.h", single = dir / "down_5_3.h";
+  const RunResult r = mpctune("tune examples/four_shift_schedule.yaml --header '" + header.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string text = slurp(header);
+  EXPECT_EQ(macro_value(text, "FOUR_SHIFT_POINTS"), "4");
+  EXPECT_EQ(macro_value(text, "FOUR_SHIFT_POINT_DOWN_5_3"), "3");
+  // down_5_3 alone: its values at the top level (the rest of the file as it is).
+  const RunResult alone = mpctune("tune examples/four_shift_schedule.yaml --set shift.motor_speed_rpm=1800 "
+                                  "--set shift.from_ratio=6.2 --set shift.to_ratio=10.318 --set plant.inertia=0.0214 "
+                                  "--set spec.overshoot=0.1 --set 'schedule=[{name: x}]' --header '" + single.string() + "'");
+  ASSERT_EQ(alone.exit_code, 0) << alone.err;
+  const std::string one = slurp(single);
+  const std::string kx = macro_value(text, "FOUR_SHIFT_KX_TABLE"), ky = macro_value(text, "FOUR_SHIFT_KY_TABLE");
+  const std::string row = macro_value(one, "FOUR_SHIFT_KX_TABLE");  // "{ { ... } }": one point's table
+  EXPECT_NE(kx.find(", " + row.substr(2, row.size() - 4) + " }"), std::string::npos) << kx << "\n" << row;
+  EXPECT_NE(ky.find(", " + macro_value(one, "FOUR_SHIFT_KY_TABLE").substr(2)), std::string::npos) << ky << "\n" << one;
+  EXPECT_NE(macro_value(text, "FOUR_SHIFT_AD_TABLE").find(", " + macro_value(one, "FOUR_SHIFT_AD_TABLE").substr(2)),
+            std::string::npos);
+  // A failing point: no header, an existing file left as it was.
+  std::ofstream(dir / "failing.yaml") << slurp(kSource / "examples/four_shift_schedule.yaml")
+                                      << "  - {name: short_np, mpc: {prediction_horizon: 6}, shift: "
+                                         "{motor_speed_rpm: 1800, from_ratio: 6.2, to_ratio: 10.318}}\n";
+  std::ofstream(dir / "kept.h") << "kept";
+  const RunResult failed = mpctune("tune '" + (dir / "failing.yaml").string() + "' --header '" + (dir / "kept.h").string() + "'");
+  EXPECT_NE(failed.exit_code, 0);
+  EXPECT_EQ(slurp(dir / "kept.h"), "kept");
+  // An index macro beyond 31 characters is refused before any work, at the point's name.
+  const RunResult longer = mpctune("tune examples/four_shift_schedule.yaml --set header.prefix=FOUR_SHIFT_SCHEDU "
+                                   "--header '" + (dir / "long.h").string() + "'");
+  EXPECT_EQ(longer.exit_code, 2);
+  EXPECT_NE(longer.err.find("four_shift_schedule.yaml:36: schedule[2].name: got 'down_3_1', whose index macro "
+                            "FOUR_SHIFT_SCHEDU_POINT_DOWN_3_1 has 32 characters"), std::string::npos) << longer.err;
+  EXPECT_FALSE(fs::exists(dir / "long.h"));
 }
 
 }  // namespace

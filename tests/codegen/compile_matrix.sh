@@ -12,12 +12,29 @@ prefix=$(sed -n 's/^#define \([A-Z0-9_]*\)_KX .*/\1/p' "$header")
 # header.storage: calibration: no gain macros, but a struct declared here and defined in the .c
 calibration=$(sed -n 's/^extern const volatile mpctune_params \([A-Z0-9_]*\)_CALIBRATION;$/\1/p' "$header")
 prefix=${prefix:-$calibration}
+# A schedule's header (docs/header.md, "Schedules"): tables per point instead of P_KX.
+schedule=$(sed -n 's/^#define \([A-Z0-9_]*\)_KX_TABLE .*/\1/p' "$header")
+prefix=${prefix:-$schedule}
 scalar=$(grep -q '^ \* scalar       float' "$header" && echo float || echo double)
 [ -n "$prefix" ] || { echo "no _KX and no _CALIBRATION in $header"; exit 1; }
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 limit=$([ "$scalar" = float ] && echo 60.0f || echo 60.0)
-if [ -z "$calibration" ]; then
+if [ -n "$schedule" ]; then
+# A unit that takes one point's first move from the tables, and the same beside the runtime's header.
+cat > "$dir/unit.c" <<UNIT
+#include "$(basename "$header")"
+$scalar ${prefix,,}_first_move(unsigned int point, $scalar w, $scalar dx, $scalar y);
+$scalar ${prefix,,}_first_move(unsigned int point, $scalar w, $scalar dx, $scalar y) {
+  static const $scalar kx[${prefix}_POINTS][${prefix}_NX] = ${prefix}_KX_TABLE;
+  static const $scalar ky[${prefix}_POINTS] = ${prefix}_KY_TABLE;
+  static const $scalar ad[${prefix}_POINTS][${prefix}_N * ${prefix}_N] = ${prefix}_AD_TABLE;
+  return ky[point] * w - (kx[point][0] * dx + kx[point][${prefix}_NX - 1] * y) + 0.0${scalar:0:1} * ad[point][0];
+}
+UNIT
+{ echo '#include "mpctune_runtime.h"'; cat "$dir/unit.c"; } > "$dir/params.c"
+units="unit params"
+elif [ -z "$calibration" ]; then
 cat > "$dir/unit.c" <<UNIT
 #include "$(basename "$header")"
 $scalar ${prefix,,}_first_move($scalar w, $scalar dx, $scalar y);

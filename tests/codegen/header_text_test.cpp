@@ -177,9 +177,11 @@ std::vector<std::string> header_problems(const std::string& text) {
   }
   // The prefix is the name of the macro that ends in _KX, or with header.storage: calibration
   // (no gain macros) of the struct the header declares, P_CALIBRATION.
+  // A schedule's header (docs/header.md, "Schedules") has P_KX_TABLE instead of P_KX.
   std::string prefix;
   for (const auto& [name, value] : macros) {
     if (name.size() > 3 && name.compare(name.size() - 3, 3, "_KX") == 0) prefix = name.substr(0, name.size() - 3);
+    if (name.size() > 9 && name.compare(name.size() - 9, 9, "_KX_TABLE") == 0) prefix = name.substr(0, name.size() - 9);
   }
   const std::string suffix = "_CALIBRATION";
   for (std::size_t i = 0; prefix.empty() && i + 2 < tokens.size(); ++i) {
@@ -194,9 +196,12 @@ std::vector<std::string> header_problems(const std::string& text) {
     const auto it = macros.find(prefix + "_" + macro);
     return it == macros.end() || it->second.size() != 1 ? -1 : std::stol(it->second[0].text);
   };
-  const long n = size_of("N"), format = size_of("FORMAT");
+  const long n = size_of("N"), format = size_of("FORMAT"), points = size_of("POINTS");
   const std::map<std::string, long> sizes = {{"KX", size_of("NX")}, {"AD", n * n}, {"BD", n}, {"ED", n}, {"CD", n},
-                                             {"OBSERVER_GAIN", n}, {"Q", size_of("NP")}, {"R", size_of("NC")}};
+                                             {"OBSERVER_GAIN", n}, {"Q", size_of("NP")}, {"R", size_of("NC")},
+                                             {"KY_TABLE", points}, {"KX_TABLE", points * size_of("NX")},
+                                             {"AD_TABLE", points * n * n}, {"BD_TABLE", points * n},
+                                             {"ED_TABLE", points * n}, {"L_TABLE", points * n}};
   // A value literal: floating, with an f exactly in a float header.
   const auto check_value = [&](const std::string& name, const Token& t) {
     if (t.text.find_first_of(".eE") == std::string::npos) {
@@ -205,6 +210,24 @@ std::vector<std::string> header_problems(const std::string& text) {
       problem(t, name + ": " + t.text + (is_float ? " lacks the f of a float header" : " carries an f in a double header"));
     }
   };
+  // A schedule: one index macro P_POINT_<NAME> per point, numbering them 0 to POINTS - 1 once each.
+  std::vector<bool> indexed(points > 0 ? static_cast<std::size_t>(points) : 0, false);
+  long index_macros = 0;
+  for (const auto& [name, value] : macros) {
+    if (name.rfind(prefix + "_POINT_", 0) != 0) continue;
+    ++index_macros;
+    const long i = value.size() == 1 && value[0].kind == Token::kNumber ? std::stol(value[0].text) : -1;
+    if (i < 0 || i >= points || indexed[static_cast<std::size_t>(i)]) {
+      problems.push_back(name + ": index " + (value.empty() ? std::string("none") : value[0].text) + " is not a new one below " +
+                         prefix + "_POINTS");
+    } else {
+      indexed[static_cast<std::size_t>(i)] = true;
+    }
+  }
+  if (points >= 0 && index_macros != points) {
+    problems.push_back(std::to_string(index_macros) + " index macros " + prefix + "_POINT_*; " + prefix + "_POINTS is " +
+                       std::to_string(points));
+  }
   for (const auto& [name, value] : macros) {
     if (name.rfind(prefix + "_", 0) != 0) continue;  // the include guard
     const std::string key = name.substr(prefix.size() + 1);
@@ -212,7 +235,8 @@ std::vector<std::string> header_problems(const std::string& text) {
       params_problems(name, value, prefix, macros, format, is_float, check_value, problem);
       continue;
     }
-    const bool size_macro = key == "FORMAT" || key == "N" || key == "NX" || key == "NP" || key == "NC";
+    const bool size_macro = key == "FORMAT" || key == "N" || key == "NX" || key == "NP" || key == "NC" || key == "POINTS" ||
+                            key.rfind("POINT_", 0) == 0;
     long elements = 0;
     for (const Token& t : value) {
       if (t.kind != Token::kNumber) continue;
@@ -299,7 +323,7 @@ TEST(HeaderText, GoldenHeadersFollowTheRules) {
     doubles += text.find(" * scalar       double") != std::string::npos;
     ++checked;
   }
-  EXPECT_EQ(checked, 7);
+  EXPECT_EQ(checked, 8);
   EXPECT_GE(doubles, 1) << "the golden set should hold a double header too";
 }
 

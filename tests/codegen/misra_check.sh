@@ -40,6 +40,9 @@ for header in "$@"; do
   # header.storage: calibration: no gain macros; the struct is defined in FILE.c, checked with it.
   calibration=$(sed -n 's/^extern const volatile mpctune_params \([A-Z0-9_]*\)_CALIBRATION;$/\1/p' "$header")
   prefix=${prefix:-$calibration}
+  # A schedule's header (docs/header.md, "Schedules"): tables per point, checked as arrays below.
+  schedule=$(sed -n 's/^#define \([A-Z0-9_]*\)_KX_TABLE .*/\1/p' "$header")
+  prefix=${prefix:-$schedule}
   [ -n "$prefix" ] || { echo "FAIL $name: no _KX macro and no _CALIBRATION"; status=1; continue; }
   cp "$header" "$dir/"
   sources=("$dir/${name%.h}_use.c")
@@ -50,9 +53,30 @@ for header in "$@"; do
   {
     echo "#include \"mpctune_runtime.h\""
     echo "#include \"$name\""
+    if [ -n "$schedule" ]; then
+      echo "extern const int ${prefix,,}_sizes[4];"
+      echo "const int ${prefix,,}_sizes[4] = {${prefix}_FORMAT, ${prefix}_N, ${prefix}_NX, ${prefix}_POINTS};"
+      # Each table as an array of [POINTS][its entries per point], each index macro as an int.
+      points=$(sed -n "s/^#define ${prefix}_POINTS //p" "$header")
+      grep "^#define ${prefix}_[A-Z0-9_]* " "$header" | while read -r _ macro value; do
+        object=$(tr 'A-Z' 'a-z' <<< "$macro")
+        case "$macro" in
+          ${prefix}_FORMAT|${prefix}_N|${prefix}_NX|${prefix}_POINTS) continue ;;
+          ${prefix}_POINT_*) echo "extern const int $object;"; echo "const int $object = $macro;"; continue ;;
+          ${prefix}_KY_TABLE|${prefix}_CD) size="[$(( $(tr -cd , <<< "$value" | wc -c) + 1 ))]" ;;
+          ${prefix}_*_TABLE) size="[${prefix}_POINTS][$(( ($(tr -cd , <<< "$value" | wc -c) + 1) / points ))]" ;;
+          *) size="" ;;
+        esac
+        echo "extern const $scalar $object$size;"
+        echo "const $scalar $object$size = $macro;"
+      done
+    else
     echo "extern const int ${prefix,,}_sizes[5];"
     echo "const int ${prefix,,}_sizes[5] = {${prefix}_FORMAT, ${prefix}_N, ${prefix}_NX, ${prefix}_NP, ${prefix}_NC};"
-    if [ -n "$calibration" ]; then
+    fi
+    if [ -n "$schedule" ]; then
+      :
+    elif [ -n "$calibration" ]; then
       echo "extern void ${prefix,,}_load(mpctune_params* p);"
       echo "void ${prefix,,}_load(mpctune_params* p) {"
       echo "  mpctune_load(p, &${prefix}_CALIBRATION);"
@@ -63,7 +87,7 @@ for header in "$@"; do
     fi
     # Every value macro as a const object of the scalar type; an array sized by its count (that
     # the count matches the size macros is checked by the test Header.EmittedTextRules).
-    grep "^#define ${prefix}_[A-Z_]* " "$header" | while read -r _ macro value; do
+    [ -n "$schedule" ] || grep "^#define ${prefix}_[A-Z_]* " "$header" | while read -r _ macro value; do
       case "$macro" in ${prefix}_FORMAT|${prefix}_N|${prefix}_NX|${prefix}_NP|${prefix}_NC) continue ;; esac
       size=""
       if [ "${value:0:1}" = "{" ]; then size="[$(( $(tr -cd , <<< "$value" | wc -c) + 1 ))]"; fi

@@ -83,6 +83,18 @@ std::string c_literal(double value, bool float_scalar);
 /// The whole header text.
 std::string render_header(const GainArtifact& artifact, const HeaderSource& source);
 
+/// One point of a gain schedule: its name (a C identifier) and what its header would hold.
+struct PointArtifact {
+  std::string name;
+  GainArtifact artifact;
+};
+
+/// The header of a gain schedule (docs/header.md, "Schedules"): the sizes, P_POINTS and an
+/// index macro P_POINT_<NAME> per point, and per-point tables (P_KY_TABLE, P_KX_TABLE,
+/// P_AD_TABLE, P_BD_TABLE, P_ED_TABLE, and P_L_TABLE with an observer) in the points' order.
+/// The points share the prefix, the scalar, the sample time and the plant's order.
+std::string render_schedule_header(const std::vector<PointArtifact>& points, const HeaderSource& source);
+
 /// The source file that goes with a header of storage: calibration: FILE.h gives FILE.c (any
 /// other name gets .c appended).
 std::string calibration_source_name(const std::string& header_file);
