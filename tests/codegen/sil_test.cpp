@@ -328,5 +328,124 @@ TEST(SoftwareInTheLoop, BumplessStart) {
   EXPECT_NEAR(u, 5.0, 1e-5);  // at the target, at rest: no kick
 }
 
+#ifndef MPCTUNE_RT_DOUBLE
+// A gain schedule (examples/four_shift_schedule.yaml, its golden header): the runtime selects a
+// point at the start of each shift by copying that point's rows of the tables into its
+// mpctune_params (docs/header.md, "Schedules"), and mpctune_start continues from the torque
+// the motor applies.
+}  // namespace
+}  // namespace mpctune
+#include "golden/four_shift_schedule.h"
+namespace mpctune {
+namespace {
+
+const mpctune_real kScheduleKx[FOUR_SHIFT_POINTS][FOUR_SHIFT_NX] = FOUR_SHIFT_KX_TABLE;
+const mpctune_real kScheduleKy[FOUR_SHIFT_POINTS] = FOUR_SHIFT_KY_TABLE;
+const mpctune_real kScheduleAd[FOUR_SHIFT_POINTS][FOUR_SHIFT_N * FOUR_SHIFT_N] = FOUR_SHIFT_AD_TABLE;
+const mpctune_real kScheduleBd[FOUR_SHIFT_POINTS][FOUR_SHIFT_N] = FOUR_SHIFT_BD_TABLE;
+const mpctune_real kScheduleEd[FOUR_SHIFT_POINTS][FOUR_SHIFT_N] = FOUR_SHIFT_ED_TABLE;
+const mpctune_real kScheduleL[FOUR_SHIFT_POINTS][FOUR_SHIFT_N] = FOUR_SHIFT_L_TABLE;
+
+/// Point i's parameters, as docs/header.md shows the selection (the observer as `observer`).
+mpctune_params point_params(int i, bool observer) {
+  mpctune_params p{};
+  p.format = MPCTUNE_RT_FORMAT;
+  p.n = FOUR_SHIFT_N;
+  for (int k = 0; k < FOUR_SHIFT_NX; ++k) p.kx[k] = kScheduleKx[i][k];
+  p.ky = kScheduleKy[i];
+  for (int k = 0; k < FOUR_SHIFT_N * FOUR_SHIFT_N; ++k) p.ad[k] = kScheduleAd[i][k];
+  for (int k = 0; k < FOUR_SHIFT_N; ++k) {
+    p.bd[k] = kScheduleBd[i][k];
+    p.ed[k] = kScheduleEd[i][k];
+    p.observer_gain[k] = kScheduleL[i][k];
+  }
+  p.use_observer = observer ? 1 : 0;
+  return p;
+}
+
+Config schedule_config() {
+  const std::string file = "examples/four_shift_schedule.yaml";
+  std::ifstream in(std::string(MPCTUNE_SOURCE_DIR) + "/" + file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return load_config(file, text.str()).config;
+}
+
+// Each point's closed loop as the study verified it is the runtime with that point's rows of
+// the schedule header, bit for bit.
+TEST(SoftwareInTheLoop, ScheduleTablesHoldWhatEachPointVerified) {
+  const Config c = schedule_config();
+  const std::vector<PointStudy> points = run_schedule(StudyCommand::kTune, c, true);
+  ASSERT_EQ(points.size(), static_cast<std::size_t>(FOUR_SHIFT_POINTS));
+  EXPECT_EQ(points[FOUR_SHIFT_POINT_DOWN_5_3].name, "down_5_3");
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Study& study = points[i].study;
+    ASSERT_EQ(study.verdict, Verdict::kPass) << points[i].name << ": " << study.failure;
+    const ClosedLoopSetup setup = closed_loop_setup(c.schedule[i].config, *study.design, study.mpc->gain);
+    for (const ScenarioResult& r : study.closed_loop->scenarios) {
+      GoldenRuntime runtime(r.scenario, point_params(static_cast<int>(i), false));
+      Trace golden = simulate(setup, r.scenario, runtime);
+      for (double& y : golden.output) y *= 1.0 / kRadPerSecPerRpm;  // as the study reports it
+      EXPECT_EQ(golden.torque_Nm, r.trace.torque_Nm) << points[i].name << " " << r.scenario.name;
+      EXPECT_EQ(golden.output, r.trace.output) << points[i].name << " " << r.scenario.name;
+    }
+  }
+}
+
+/// One runtime state through a sequence of shifts: each start selects the shift's point and
+/// continues from the torque the previous shift left applied.
+class ScheduledRuntime final : public Controller {
+ public:
+  void select(int point, double applied_torque_Nm) {
+    p_ = point_params(point, false);
+    applied_ = applied_torque_Nm;
+  }
+  void start(const Eigen::VectorXd& x, double /*torque at a de-energized start*/) override {
+    x_[0] = static_cast<mpctune_real>(x(0));
+    ASSERT_EQ(mpctune_start(&p_, &s_, x_, static_cast<mpctune_real>(applied_)), 0);
+  }
+  double step(double w, const Eigen::VectorXd& x, double y) override {
+    x_[0] = static_cast<mpctune_real>(x(0));
+    return static_cast<double>(mpctune_step(&p_, &s_, static_cast<mpctune_real>(w), x_, static_cast<mpctune_real>(y)));
+  }
+  double estimate() const override { return static_cast<double>(s_.estimate); }
+  const mpctune_params& params() const { return p_; }
+
+ private:
+  mpctune_params p_{};
+  mpctune_state s_{};
+  mpctune_real x_[MPCTUNE_RT_MAX_N] = {};
+  double applied_ = 0.0;
+};
+
+// A sequence of shifts through one header and one runtime state: up 1-3, up 3-5, down 5-3,
+// down 3-1. At each start the torque continues from the applied one (the first step adds only
+// the law's first increment, Ky w - Kx [0; y], to it), and each shift settles at its target.
+TEST(SoftwareInTheLoop, ScheduleRunsASequenceOfShiftsWithoutABump) {
+  const Config c = schedule_config();
+  const std::vector<PointStudy> points = run_schedule(StudyCommand::kTune, c, false);
+  ScheduledRuntime runtime;
+  double applied = 0.0;
+  Scenario nominal;
+  nominal.name = "nominal";
+  for (int point : {FOUR_SHIFT_POINT_UP_1_3, FOUR_SHIFT_POINT_UP_3_5, FOUR_SHIFT_POINT_DOWN_5_3, FOUR_SHIFT_POINT_DOWN_3_1}) {
+    const std::size_t i = static_cast<std::size_t>(point);
+    const Study& study = points[i].study;
+    ASSERT_EQ(study.verdict, Verdict::kPass) << points[i].name;
+    const ClosedLoopSetup setup = closed_loop_setup(c.schedule[i].config, *study.design, study.mpc->gain);
+    runtime.select(point, applied);
+    const Trace trace = simulate(setup, nominal, runtime);
+    const mpctune_params& p = runtime.params();
+    const mpctune_real w = static_cast<mpctune_real>(setup.target_output), y = static_cast<mpctune_real>(setup.initial_output);
+    const mpctune_real first = static_cast<mpctune_real>(applied) + (p.ky * w - p.kx[FOUR_SHIFT_NX - 1] * y);
+    EXPECT_EQ(trace.torque_Nm.front(), static_cast<double>(first)) << points[i].name;
+    const StepMetrics m = step_metrics(trace, setup.initial_output, study.spec->settling_band, std::nullopt);
+    EXPECT_TRUE(m.settling_time_s.has_value()) << points[i].name << " does not settle after a start at " << applied << " N m";
+    applied = trace.torque_Nm.back();
+  }
+  EXPECT_NE(applied, 0.0) << "the sequence should carry a torque from shift to shift";
+}
+#endif
+
 }  // namespace
 }  // namespace mpctune
