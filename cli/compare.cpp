@@ -34,6 +34,7 @@ int run_compare_command(const CompareOptions& o) {
     reports[i].command = "tune";
     reports[i].config_file = config_name(o.configs[i]);
     loaded.push_back(load_config(reports[i].config_file, read_config_file(o.configs[i]), {}));
+    expect_no_schedule(loaded.back(), "compare");
   }
   if (!o.plot.empty()) {
     for (const LoadedConfig& c : loaded) {

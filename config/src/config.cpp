@@ -674,6 +674,14 @@ Error locate(const Error& error, const SourceMap& source) {
   return error.at(source.file(), source.line_of(error.field()));
 }
 
+void expect_no_schedule(const LoadedConfig& loaded, const std::string& command) {
+  if (loaded.config.schedule.empty()) return;
+  throw locate(Error(ErrorKind::kInvalidInput, "schedule", "a schedule of " + std::to_string(loaded.config.schedule.size()) +
+                     " points for " + command,
+                     "a config of one design (tune, verify, sim and design run every point of a schedule)"),
+               loaded.source);
+}
+
 Error locate(const Error& error, const SchedulePoint& point) {
   const Error placed = locate(error, point.source);
   return placed.renamed(point.path + (placed.field().empty() ? "" : "." + placed.field()));

@@ -98,7 +98,7 @@ void run_sweep(const std::string& file, const std::string& text, const std::vect
   }
   // The config with every axis at its start must load: a key that does not exist, or a file
   // that is wrong whatever the swept values, stops the sweep before it starts.
-  load_config(file, text, overrides_at(fixed, axes, values_at(axes, 0)));
+  expect_no_schedule(load_config(file, text, overrides_at(fixed, axes, values_at(axes, 0))), "sweep");
 
   // Workers take the next index; the calling thread hands rows on in order. A worker waits
   // while it is too far ahead of the rows handed on, so at most `window` rows are held.

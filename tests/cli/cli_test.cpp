@@ -1381,6 +1381,15 @@ TEST(Cli, ScheduleExitsWithTheWorstPointsCode) {
   EXPECT_EQ(csv.exit_code, 2);
   EXPECT_NE(csv.err.find("mpctune: error: --csv: got '-' with a schedule: section"), std::string::npos) << csv.err;
   EXPECT_TRUE(csv.out.empty()) << csv.out;
+  // compare and sweep run one design per config: a schedule is refused at its line.
+  for (const std::string& command : {std::string("compare examples/hdct_1to3_upshift.yaml"),
+                                     std::string("sweep --set spec.overshoot=0.1:0.2:2")}) {
+    const RunResult refused = mpctune(command.substr(0, command.find(' ')) + " '" + (dir / "schedule_fail.yaml").string() +
+                                      "'" + command.substr(command.find(' ')));
+    EXPECT_EQ(refused.exit_code, 2) << command << "\n" << refused.err;
+    EXPECT_NE(refused.err.find("schedule_fail.yaml:6: schedule: got a schedule of 5 points for "), std::string::npos)
+        << command << "\n" << refused.err;
+  }
 }
 
 }  // namespace

@@ -225,6 +225,30 @@ TEST(Schedule, EachPointEqualsTheSameDesignRunAlone) {
   EXPECT_TRUE(failed) << "the schedule should hold a failing point too";
 }
 
+// A point's spec in the other form replaces the top level's whole: poles over a transient spec
+// and a transient spec over poles; a band in one unit replaces the other.
+TEST(Schedule, ASpecInTheOtherFormReplacesTheTopLevels) {
+  const std::string text = std::string(kScheduleTop) + R"(schedule:
+  - {name: given, spec: {poles: [[0.8971, 0.1434], [0.8971, -0.1434]]}}
+  - {name: band, spec: {settling_band: 0.03}}
+)";
+  const LoadedConfig loaded = load_config("schedule.yaml", text);
+  const Config& given = loaded.config.schedule[0].config;
+  ASSERT_TRUE(std::holds_alternative<Poles>(given.design.spec));
+  EXPECT_EQ(std::get<Poles>(given.design.spec).size(), 2u);
+  EXPECT_EQ(loaded.config.schedule[0].source.line_of("spec.poles"), 19);
+  const Config& band = loaded.config.schedule[1].config;
+  EXPECT_EQ(std::get<TransientSpec>(band.design.spec).settling_band, 0.03);
+  EXPECT_FALSE(band.settling_band_rpm.has_value());
+  EXPECT_EQ(std::get<TransientSpec>(band.design.spec).overshoot, 0.15);  // inherited
+  const std::string back = std::string(kScheduleTop) + "schedule:\n  - {name: transient, spec: {overshoot: 0.1}}\n";
+  std::string poles_top = back;
+  poles_top.replace(poles_top.find("  overshoot: 0.15\n  settling_time_s: 0.4\n  settling_band_rpm: 50\n  settling_rule: envelope\n"),
+                    91, "  poles: [[0.8971, 0.1434], [0.8971, -0.1434]]\n");
+  const Error e = error_of([&] { load_config("schedule.yaml", poles_top); });  // a transient spec needs its settling time
+  EXPECT_EQ(e.field(), "schedule[0].spec.settling_time_s") << e.what();
+}
+
 // An error the study finds at a point is placed at the key's line (here the inherited
 // observer gain's, which the point's lighter shaft makes unstable) and named under the point.
 TEST(Schedule, AStudyErrorOfAPointNamesThePointAndItsLine) {

@@ -155,6 +155,10 @@ Override parse_override(const std::string& text);
 /// an error already placed stays.
 Error locate(const Error& error, const SourceMap& source);
 
+/// Refuses a config with a schedule: section for `command`, a command that runs one design per
+/// config (sweep, compare): an Error about `schedule`, placed at its line.
+void expect_no_schedule(const LoadedConfig& loaded, const std::string& command);
+
 /// Largest config file read, in bytes (docs/config.md).
 inline constexpr std::size_t kMaxConfigBytes = 1 << 20;
 
