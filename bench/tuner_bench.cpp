@@ -126,40 +126,30 @@ const std::string& demo_text() {
   return text;
 }
 
-// The whole chain of `mpctune tune` in-process on the demo config (design, weights, the three
-// scenarios in float, verdict), without reading or writing files: items = designs.
-/// The demo config with its formula rule (as shipped) or with the closed_loop rule.
-Config demo_config(bool closed_loop) {
+/// `command` on the demo config, with its formula rule (as shipped; range 0) or with the
+/// closed_loop rule (range 1): items = studies.
+void run_demo(benchmark::State& state, StudyCommand command) {
   std::vector<Override> set;
-  if (closed_loop) set.push_back({"spec.settling_rule", "closed_loop"});
-  return load_config("hdct_1to3_upshift.yaml", demo_text(), set).config;
-}
-
-// The design alone (discretization, the poles, Ackermann) of the demo config: items = designs.
-// With the closed_loop rule this is its whole search, each candidate's gain and predicted step,
-// and the simplex's test of which gains the MPC realizes at the demo's Np = 6.
-void BM_Design(benchmark::State& state) {
-  const Config config = demo_config(state.range(0) == 1);
+  if (state.range(0) == 1) set.push_back({"spec.settling_rule", "closed_loop"});
+  const Config config = load_config("hdct_1to3_upshift.yaml", demo_text(), set).config;
   for (auto _ : state) {
-    const Study study = run_study(StudyCommand::kDesign, config, false, Progress());
+    const Study study = run_study(command, config, false, Progress());
     if (study.verdict != Verdict::kPass) state.SkipWithError("not a pass");
     benchmark::DoNotOptimize(study.design->ackermann.K.data());
   }
   state.SetItemsProcessed(state.iterations());
   state.SetLabel(state.range(0) == 1 ? "closed_loop" : "envelope");
 }
+
+// The design alone (discretization, the poles, Ackermann) of the demo config: items = designs.
+// With the closed_loop rule this is its whole search, each candidate's gain and predicted step,
+// and the simplex's test of which gains the MPC realizes at the demo's Np = 6.
+void BM_Design(benchmark::State& state) { run_demo(state, StudyCommand::kDesign); }
 BENCHMARK(BM_Design)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
-void BM_TuneChain(benchmark::State& state) {
-  const Config config = demo_config(state.range(0) == 1);
-  for (auto _ : state) {
-    const Study study = run_study(StudyCommand::kTune, config, false, Progress());
-    if (study.verdict != Verdict::kPass) state.SkipWithError("not a pass");
-    benchmark::DoNotOptimize(study.mpc->gain.Kx.data());
-  }
-  state.SetItemsProcessed(state.iterations());
-  state.SetLabel(state.range(0) == 1 ? "closed_loop" : "envelope");
-}
+// The whole chain of `mpctune tune` in-process on the demo config (design, weights, the three
+// scenarios in float, verdict), without reading or writing files: items = designs.
+void BM_TuneChain(benchmark::State& state) { run_demo(state, StudyCommand::kTune); }
 BENCHMARK(BM_TuneChain)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 // A sweep of 100 points (overshoot 0.1-0.3 by settling time 0.3-0.5 s, 10 x 10) on the demo

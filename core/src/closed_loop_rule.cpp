@@ -188,47 +188,33 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
     double fail_peak = 0.0;  // the peak torque at `fail`
     std::optional<ClosedLoopCandidate> best;
     line_unrealized = false;
-    // Up from half the envelope formula's frequency to the first design that meets the spec.
-    while (!pass) {
-      auto [meets, c] = evaluate(zeta, w);
+    // One try at omega_n = at: it moves the passing or the failing end of the bracket.
+    const auto try_at = [&](double at) {
+      auto [meets, c] = evaluate(zeta, at);
       if (meets) {
-        pass = w;
+        pass = at;
         best = c;
       } else {
-        fail = w;
+        fail = at;
         fail_peak = c.predicted.peak_torque_Nm;
-        if (w >= top || fail_peak >= best_peak) break;  // the rest of the line costs more torque
-        w = std::min(top, w * kFrequencyStep);
       }
+      return meets;
+    };
+    // Up from half the envelope formula's frequency to the first design that meets the spec.
+    while (!try_at(w)) {
+      if (w >= top || fail_peak >= best_peak) break;  // the rest of the line costs more torque
+      w = std::min(top, w * kFrequencyStep);
     }
     if (!pass) {
       unrealized += line_unrealized ? 1 : 0;
       continue;
     }
     // Down while it still meets (when the first try already did), then bisect the bracket.
-    for (int k = 0; !fail && k < 60; ++k) {
-      auto [meets, c] = evaluate(zeta, *pass / kFrequencyStep);
-      if (meets) {
-        pass = *pass / kFrequencyStep;
-        best = c;
-      } else {
-        fail = *pass / kFrequencyStep;
-        fail_peak = c.predicted.peak_torque_Nm;
-      }
-    }
+    for (int k = 0; !fail && k < 60; ++k) try_at(*pass / kFrequencyStep);
     // The peak torque grows with omega_n along a line, so the failing end of the bracket bounds
     // the line's best from below: a line that cannot beat the best so far is left there.
-    double floor_peak = fail_peak;
-    while (fail && *pass / *fail - 1.0 > kFrequencyPrecision && floor_peak < best_peak) {
-      const double mid = std::sqrt(*pass * *fail);
-      auto [meets, c] = evaluate(zeta, mid);
-      if (meets) {
-        pass = mid;
-        best = c;
-      } else {
-        fail = mid;
-        floor_peak = c.predicted.peak_torque_Nm;
-      }
+    while (fail && *pass / *fail - 1.0 > kFrequencyPrecision && fail_peak < best_peak) {
+      try_at(std::sqrt(*pass * *fail));
     }
     best_peak = std::min(best_peak, best->predicted.peak_torque_Nm);
     found.push_back(*best);
