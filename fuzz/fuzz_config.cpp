@@ -20,7 +20,7 @@ namespace {
 // Inputs the harness leaves after the loader, to keep the fuzzer fast: long horizons (NLopt
 // takes seconds at Np = 200) and long simulations. The loader itself sees every input.
 constexpr int kMaxFuzzHorizon = 24;
-constexpr double kMaxFuzzSimulatedSamples = 2.0e4;  // duration / T * substeps, per scenario
+constexpr double kMaxFuzzSimulatedSamples = 2.0e4;  // duration / T, per scenario
 
 [[noreturn]] void finding(const char* what) {
   std::fprintf(stderr, "mpctune fuzz finding: %s\n", what);
@@ -30,7 +30,7 @@ constexpr double kMaxFuzzSimulatedSamples = 2.0e4;  // duration / T * substeps, 
 bool fast_enough(const mpctune::Config& c) {
   if (c.prediction_horizon && *c.prediction_horizon > kMaxFuzzHorizon) return false;
   if (c.tuner.max_iterations > 3000) return false;
-  const double samples = c.duration_s / c.design.sample_time_s * c.substeps;
+  const double samples = c.duration_s / c.design.sample_time_s;
   return samples <= kMaxFuzzSimulatedSamples;
 }
 

@@ -159,12 +159,10 @@ Scenario read_scenario(YamlReader& r, const Node& node, const std::string& at) {
 void read_simulation(YamlReader& r, const Node& node, Config& c) {
   r.expect_mapping(node, "simulation", {"duration_s", "substeps", "scenarios"});
   if (YamlReader::has(node, "duration_s")) c.duration_s = positive(r, node, "duration_s", "simulation.duration_s", " [s]");
-  if (YamlReader::has(node, "substeps")) {
+  if (YamlReader::has(node, "substeps")) {  // the RK4 of mpctune 0.1; the plant is now integrated exactly
     const Node n = YamlReader::child(node, "substeps");
-    c.substeps = r.integer(n, "simulation.substeps");
-    if (c.substeps < 1 || c.substeps > kMaxSubsteps) {
-      r.fail(n, "simulation.substeps", std::to_string(c.substeps), "an integer in [1, " + std::to_string(kMaxSubsteps) + "]");
-    }
+    r.fail(n, "simulation.substeps", describe(n),
+           "no substeps: the plant is integrated exactly over each sample (remove the key)");
   }
   if (YamlReader::has(node, "scenarios")) {
     const Node list = YamlReader::child(node, "scenarios");

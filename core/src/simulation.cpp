@@ -1,6 +1,7 @@
 #include "mpctune/core/simulation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -8,6 +9,8 @@
 #include "mpctune/core/error.hpp"
 #include "mpctune/core/text.hpp"
 #include "mpctune/core/units.hpp"
+
+#include <unsupported/Eigen/MatrixFunctions>
 
 namespace mpctune {
 namespace {
@@ -28,21 +31,103 @@ class Gaussian {
   std::mt19937 state_;
 };
 
-void require(bool ok, const std::string& field, const std::string& value, const std::string& expected) {
-  if (!ok) throw_invalid(field, value, expected);
-}
+/// "simulation.scenarios.NAME" and then `key`: the field an error in the scenario names.
+std::string field_of(const Scenario& sc, const char* key) { return "simulation.scenarios." + sc.name + key; }
 
-/// The plant the scenario runs: the design model, or the shaft with scaled J and b.
-ContinuousPlant true_plant(const ClosedLoopSetup& s, const Scenario& sc, const std::string& where) {
-  require(std::isfinite(sc.inertia_scale) && sc.inertia_scale > 0.0, where + ".inertia_scale",
-          format_number(sc.inertia_scale), "a factor > 0");
-  require(std::isfinite(sc.damping_scale) && sc.damping_scale >= 0.0, where + ".damping_scale",
-          format_number(sc.damping_scale), "a factor >= 0");
-  if (sc.inertia_scale == 1.0 && sc.damping_scale == 1.0) return s.plant;
-  require(s.inertia_kgm2.has_value(), where + (sc.inertia_scale != 1.0 ? ".inertia_scale" : ".damping_scale"),
-          "a mismatch on a model given as A, B, C, E", "a shaft plant (inertia, damping)");
+bool mismatched(const Scenario& sc) { return sc.inertia_scale != 1.0 || sc.damping_scale != 1.0; }
+
+/// The shaft with scaled J and b that a mismatched scenario runs (validate() checked it).
+ContinuousPlant scaled_plant(const ClosedLoopSetup& s, const Scenario& sc) {
   return make_shaft(*s.inertia_kgm2 * sc.inertia_scale, *s.damping_Nms * sc.damping_scale);
 }
+
+/// The plant over one sample, exactly: the torque held, and d(t) = c + sum a sin(omega t + phase)
+/// in continuous time. Each sine is the output of a harmonic oscillator g = a (sin, cos) of its
+/// phase, dg/dt = omega [[0, 1], [-1, 0]] g, so the plant and one oscillator form the linear
+/// system [x; g]' = [[A, E e_1'], [0, Omega]] [x; g], and expm(T [[A, E, 0], [0, 0, omega],
+/// [0, -omega, 0]]) = [[A_d, S, .], [0, R, .]] gives the sine's part of x over a sample (S g_k)
+/// and the oscillator's next state (R g_k). With the zero-order hold of discretize() for u and
+/// c: x_(k+1) = A_d x_k + B_d u_k + E_d c + sum_i S_i g_i,k, g_i,k+1 = R_i g_i,k.
+class ExactHold {
+ public:
+  /// `held` is discretize(plant, T).
+  ExactHold(const ContinuousPlant& plant, const DiscretePlant& held, const Disturbance& d)
+      : n_(static_cast<std::size_t>(plant.A.rows())), constant_(d.constant) {
+    const Eigen::Index n = plant.A.rows();
+    const double T = held.sample_time_s;
+    for (const Sine& sine : d.sines) {
+      const double omega = 2.0 * kPi * sine.frequency_hz;
+      Eigen::MatrixXd block = Eigen::MatrixXd::Zero(n + 2, n + 2);
+      block.topLeftCorner(n, n) = plant.A;
+      block.col(n).head(n) = plant.E;
+      block(n, n + 1) = omega;
+      block(n + 1, n) = -omega;
+      const Eigen::MatrixXd phi = (block * T).exp();
+      Oscillator o;
+      o.s.resize(2 * n_);
+      for (std::size_t i = 0; i < n_; ++i) {
+        o.s[2 * i] = phi(static_cast<Eigen::Index>(i), n);
+        o.s[2 * i + 1] = phi(static_cast<Eigen::Index>(i), n + 1);
+      }
+      o.r = {phi(n, n), phi(n, n + 1), phi(n + 1, n), phi(n + 1, n + 1)};
+      o.start = {sine.amplitude * std::sin(sine.phase_rad), sine.amplitude * std::cos(sine.phase_rad)};
+      oscillators_.push_back(std::move(o));
+    }
+    ad_.resize(n_ * n_);
+    forced_.resize(n_);
+    for (std::size_t r = 0; r < n_; ++r) {
+      const auto i = static_cast<Eigen::Index>(r);
+      for (std::size_t c = 0; c < n_; ++c) ad_[r * n_ + c] = held.Ad(i, static_cast<Eigen::Index>(c));
+      bd_.push_back(held.Bd(i));
+      forced_[r] = held.Ed(i) * constant_;
+    }
+  }
+
+  /// g at t = 0: (a sin phase, a cos phase) of each sine, in order.
+  std::vector<double> generator_start() const {
+    std::vector<double> g;
+    for (const Oscillator& o : oscillators_) g.insert(g.end(), o.start.begin(), o.start.end());
+    return g;
+  }
+
+  /// d(kT) from the oscillators' state at kT.
+  double disturbance(const std::vector<double>& g) const {
+    double d = constant_;
+    for (std::size_t i = 0; i < oscillators_.size(); ++i) d += g[2 * i];
+    return d;
+  }
+
+  /// next = x_(k+1) from x = x_k, the torque held over the sample and g = g_k; g becomes g_(k+1).
+  void step(const double* x, double u, std::vector<double>& g, double* next) const {
+    for (std::size_t r = 0; r < n_; ++r) {
+      double v = bd_[r] * u + forced_[r];
+      for (std::size_t c = 0; c < n_; ++c) v += ad_[r * n_ + c] * x[c];
+      for (std::size_t j = 0; j < oscillators_.size(); ++j) {
+        v += oscillators_[j].s[2 * r] * g[2 * j] + oscillators_[j].s[2 * r + 1] * g[2 * j + 1];
+      }
+      next[r] = v;
+    }
+    for (std::size_t j = 0; j < oscillators_.size(); ++j) {
+      const std::array<double, 4>& R = oscillators_[j].r;
+      const double g1 = g[2 * j], g2 = g[2 * j + 1];
+      g[2 * j] = R[0] * g1 + R[1] * g2;
+      g[2 * j + 1] = R[2] * g1 + R[3] * g2;
+    }
+  }
+
+ private:
+  struct Oscillator {
+    std::vector<double> s;          ///< S, n x 2, row-major
+    std::array<double, 4> r{};      ///< R, row-major
+    std::array<double, 2> start{};  ///< g at t = 0
+  };
+  std::size_t n_;
+  std::vector<double> ad_;      ///< A_d, row-major
+  std::vector<double> bd_;      ///< B_d
+  std::vector<double> forced_;  ///< E_d c
+  double constant_;
+  std::vector<Oscillator> oscillators_;
+};
 
 }  // namespace
 
@@ -92,33 +177,49 @@ void validate_observer_gain(const DiscretePlant& plant, const Eigen::RowVectorXd
 }
 
 void validate_duration(double duration_s, double T) {
-  require(std::isfinite(duration_s) && duration_s >= T && duration_s / T <= kMaxSimulationSamples,
-          "simulation.duration_s", format_number(duration_s),
-          "a duration from one sample time to " + std::to_string(kMaxSimulationSamples) + " samples [s]");
+  if (!(std::isfinite(duration_s) && duration_s >= T && duration_s / T <= kMaxSimulationSamples)) {
+    throw_invalid("simulation.duration_s", format_number(duration_s),
+                  "a duration from one sample time to " + std::to_string(kMaxSimulationSamples) + " samples [s]");
+  }
 }
 
 void validate(const ClosedLoopSetup& s, const Scenario& sc) {
-  const std::string where = "simulation.scenarios." + sc.name;
   const double T = s.discrete.sample_time_s;
   validate_duration(s.duration_s, T);
-  require(s.substeps >= 1 && s.substeps <= kMaxSubsteps, "simulation.substeps", std::to_string(s.substeps),
-          "an integer in [1, " + std::to_string(kMaxSubsteps) + "]");
   if (sc.torque_limit_Nm) {
-    require(std::isfinite(*sc.torque_limit_Nm) && *sc.torque_limit_Nm > 0.0, where + ".torque_limit_Nm",
-            format_number(*sc.torque_limit_Nm), "a limit > 0 [N m]");
+    if (!(std::isfinite(*sc.torque_limit_Nm) && *sc.torque_limit_Nm > 0.0)) {
+      throw_invalid(field_of(sc, ".torque_limit_Nm"), format_number(*sc.torque_limit_Nm), "a limit > 0 [N m]");
+    }
   }
-  require(std::isfinite(sc.noise_std) && sc.noise_std >= 0.0, where + ".noise_std",
-          format_number(sc.noise_std), "a standard deviation >= 0");
-  require(!(sc.observer && sc.pi), where + ".observer", "true with a PI controller",
-          "the observer with the MPC only");
-  require(!sc.observer || sc.observer_gain || s.observer_gain, where + ".observer", "true",
-          "an observer: section (gain or pole) or the scenario's observer_gain");
-  if (sc.observer) validate_observer_gain(s.discrete, sc.observer_gain ? *sc.observer_gain : *s.observer_gain, where + ".observer_gain");
+  if (!(std::isfinite(sc.noise_std) && sc.noise_std >= 0.0)) {
+    throw_invalid(field_of(sc, ".noise_std"), format_number(sc.noise_std), "a standard deviation >= 0");
+  }
+  if (sc.observer && sc.pi) {
+    throw_invalid(field_of(sc, ".observer"), "true with a PI controller", "the observer with the MPC only");
+  }
+  if (sc.observer && !sc.observer_gain && !s.observer_gain) {
+    throw_invalid(field_of(sc, ".observer"), "true", "an observer: section (gain or pole) or the scenario's observer_gain");
+  }
+  if (sc.observer) {
+    validate_observer_gain(s.discrete, sc.observer_gain ? *sc.observer_gain : *s.observer_gain,
+                           field_of(sc, ".observer_gain"));
+  }
   if (sc.pi) {
-    require(std::isfinite(sc.pi->kp) && std::isfinite(sc.pi->ki), where + ".controller.pi",
-            "kp " + format_number(sc.pi->kp) + ", ki " + format_number(sc.pi->ki), "finite gains");
+    if (!(std::isfinite(sc.pi->kp) && std::isfinite(sc.pi->ki))) {
+      throw_invalid(field_of(sc, ".controller.pi"), "kp " + format_number(sc.pi->kp) + ", ki " + format_number(sc.pi->ki),
+                    "finite gains");
+    }
   }
-  true_plant(s, sc, where);
+  if (!(std::isfinite(sc.inertia_scale) && sc.inertia_scale > 0.0)) {
+    throw_invalid(field_of(sc, ".inertia_scale"), format_number(sc.inertia_scale), "a factor > 0");
+  }
+  if (!(std::isfinite(sc.damping_scale) && sc.damping_scale >= 0.0)) {
+    throw_invalid(field_of(sc, ".damping_scale"), format_number(sc.damping_scale), "a factor >= 0");
+  }
+  if (mismatched(sc) && !s.inertia_kgm2) {
+    throw_invalid(field_of(sc, sc.inertia_scale != 1.0 ? ".inertia_scale" : ".damping_scale"),
+                  "a mismatch on a model given as A, B, C, E", "a shaft plant (inertia, damping)");
+  }
 }
 
 PiController::PiController(const PiGains& gains, double sample_time_s, std::optional<double> torque_limit_Nm)
@@ -150,62 +251,63 @@ Eigen::VectorXd initial_state(const ContinuousPlant& plant, double initial_outpu
 
 Trace simulate(const ClosedLoopSetup& s, const Scenario& sc, Controller& controller) {
   validate(s, sc);
-  const std::string where = "simulation.scenarios." + sc.name;
   const double T = s.discrete.sample_time_s;
-  const ContinuousPlant plant = true_plant(s, sc, where);
-  const Eigen::Index n = plant.A.rows();
+  // The plant the scenario runs: the design model, or the shaft with scaled J and b.
+  std::optional<ContinuousPlant> scaled;
+  std::optional<DiscretePlant> scaled_held;
+  if (mismatched(sc)) {
+    scaled = scaled_plant(s, sc);
+    scaled_held = discretize(*scaled, T);
+  }
+  const ContinuousPlant& plant = scaled ? *scaled : s.plant;
+  const auto n = static_cast<std::size_t>(plant.A.rows());
+  const ExactHold hold(plant, scaled ? *scaled_held : s.discrete, sc.disturbance);
 
   Eigen::VectorXd x = initial_state(plant, s.initial_output);
+  Eigen::VectorXd x_meas(x.size());  // x as the sensors see it, with noise
+  std::vector<double> next(n);
+  std::vector<double> g = hold.generator_start();
 
   const Eigen::VectorXd C_pinv = s.plant.C.transpose() / s.plant.C.squaredNorm();
   const int samples = static_cast<int>(std::lround(s.duration_s / T));
   const double w = s.target_output;
-  const double h = T / s.substeps;
-  Gaussian noise(sc.noise_seed);
+  std::optional<Gaussian> noise;
+  if (sc.noise_std > 0.0) noise.emplace(sc.noise_seed);
 
   Trace tr;
-  const auto reserve = static_cast<std::size_t>(samples) + 1;
-  for (auto* v : {&tr.t_s, &tr.output, &tr.target, &tr.torque_Nm, &tr.disturbance_Nm, &tr.estimate_Nm}) {
-    v->reserve(reserve);
-  }
-  Eigen::VectorXd k1(n), k2(n), k3(n), k4(n), stage(n);
+  const auto length = static_cast<std::size_t>(samples) + 1;  // less if the run diverges
+  const std::initializer_list<std::vector<double>*> columns = {&tr.t_s,       &tr.output,         &tr.target,
+                                                              &tr.torque_Nm, &tr.disturbance_Nm, &tr.estimate_Nm};
+  for (std::vector<double>* v : columns) v->resize(length);
+  const double* C = plant.C.data();
   for (int k = 0; k <= samples; ++k) {
-    const double t = k * T;
-    const double y = plant.C.dot(x);
-    const double y_meas = y + (sc.noise_std > 0.0 ? sc.noise_std * noise.next() : 0.0);
-    const Eigen::VectorXd x_meas = x + C_pinv * (y_meas - y);
-    if (k == 0) controller.start(x_meas, 0.0);  // x_(-1) = x_0, u_(-1) = 0: de-energized
-    const double applied = controller.step(w, x_meas, y_meas);
-    tr.t_s.push_back(t);
-    tr.output.push_back(y);
-    tr.target.push_back(w);
-    tr.torque_Nm.push_back(applied);
-    tr.disturbance_Nm.push_back(sc.disturbance.at(t));
-    tr.estimate_Nm.push_back(controller.estimate());
-    if (k == samples) break;
-    // RK4 over [t, t + T] with the torque held and d(t) in continuous time, in buffers
-    // allocated once (this loop is most of a tune run's time).
-    auto f = [&](double d, const Eigen::VectorXd& state, Eigen::VectorXd& out) {
-      out.noalias() = plant.A * state;
-      out += plant.B * applied + plant.E * d;
-    };
-    double d_start = sc.disturbance.at(t);  // each substep's end is the next one's start
-    for (int j = 0; j < s.substeps; ++j) {
-      const double tau = t + j * h;
-      const double d_mid = sc.disturbance.at(tau + h / 2);
-      const double d_end = sc.disturbance.at(tau + h);
-      f(d_start, x, k1);
-      stage = x + (h / 2) * k1;
-      f(d_mid, stage, k2);
-      stage = x + (h / 2) * k2;
-      f(d_mid, stage, k3);
-      stage = x + h * k3;
-      f(d_end, stage, k4);
-      x += (h / 6) * (k1 + 2 * k2 + 2 * k3 + k4);
-      d_start = d_end;
+    double y = 0.0;
+    for (std::size_t i = 0; i < n; ++i) y += C[i] * x(static_cast<Eigen::Index>(i));
+    double y_meas = y;
+    if (noise) {
+      y_meas += sc.noise_std * noise->next();
+      x_meas = x + C_pinv * (y_meas - y);
     }
-    if (!x.allFinite()) {
-      tr.diverged_at_s = t + T;
+    const Eigen::VectorXd& sensed = noise ? x_meas : x;
+    if (k == 0) controller.start(sensed, 0.0);  // x_(-1) = x_0, u_(-1) = 0: de-energized
+    const double applied = controller.step(w, sensed, y_meas);
+    const auto at = static_cast<std::size_t>(k);
+    tr.t_s[at] = k * T;
+    tr.output[at] = y;
+    tr.target[at] = w;
+    tr.torque_Nm[at] = applied;
+    tr.disturbance_Nm[at] = hold.disturbance(g);
+    tr.estimate_Nm[at] = controller.estimate();
+    if (k == samples) break;
+    hold.step(x.data(), applied, g, next.data());
+    bool finite = true;
+    for (std::size_t i = 0; i < n; ++i) {
+      x(static_cast<Eigen::Index>(i)) = next[i];
+      finite = finite && std::isfinite(next[i]);
+    }
+    if (!finite) {
+      tr.diverged_at_s = (k + 1) * T;
+      for (std::vector<double>* v : columns) v->resize(at + 1);
       break;
     }
   }

@@ -74,7 +74,6 @@ ClosedLoopSetup closed_loop_setup(const Config& c, const Design& d, const MpcGai
   setup.observer_gain = observer_gain(c, d.discrete);
   const NominalStep step = nominal_step(c);
   setup.duration_s = step.duration_s;
-  setup.substeps = c.substeps;
   setup.initial_output = step.initial_output;
   setup.target_output = step.target_output;
   return setup;

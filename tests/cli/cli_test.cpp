@@ -730,17 +730,18 @@ TEST(Cli, QuietAndVerbose) {
   std::istringstream lines(verbose.err);
   for (std::string line; std::getline(lines, line);) EXPECT_EQ(line.rfind("mpctune: ", 0), 0u) << line;
   EXPECT_EQ(plain.err, "");  // no progress line into a file
-  // On a terminal (script(1) gives one), a run of over a second shows its stage in one line,
-  // cleared before the report.
+  // On a terminal (script(1) gives one), a run of over a second (here 4000 Monte Carlo runs of
+  // 100 s) shows its stage in one line, cleared before the report.
   if (std::system("command -v script > /dev/null") == 0) {
     const fs::path out = scratch_dir() / "pty.out";
     const std::string command = "cd '" MPCTUNE_SOURCE_DIR "' && script -qec \"'" MPCTUNE_EXE
-                                "' sim examples/hdct_1to3_upshift.yaml --set simulation.duration_s=3000 --json /dev/null\" /dev/null > '" +
+                                "' sim examples/robustness_study.yaml --set simulation.duration_s=100 --set robustness.samples=4000 --json /dev/null\" /dev/null > '" +
                                 out.string() + "'";
     ASSERT_EQ(std::system(command.c_str()), 0);
     const std::string screen = slurp(out);
-    EXPECT_NE(screen.find("\r\x1b[Kmpctune: simulating the scenario "), std::string::npos) << screen.substr(0, 300);
-    EXPECT_NE(screen.find("\r\x1b[Kmpctune 0.1.0 sim: hdct_sync"), std::string::npos) << screen.substr(0, 300);
+    EXPECT_NE(screen.find("\r\x1b[Kmpctune: robustness: the largest inertia error"), std::string::npos)
+        << screen.substr(0, 300);
+    EXPECT_NE(screen.find("\r\x1b[Kmpctune 0.1.0 sim: "), std::string::npos) << screen.substr(0, 300);
   }
   const RunResult failing = mpctune("tune examples/hdct_1to3_upshift.yaml --quiet --set mpc.prediction_horizon=3");
   EXPECT_EQ(failing.exit_code, 3);

@@ -68,6 +68,38 @@ TEST(Simulation, NominalEqualsTheExactDiscreteRecursion) {
   }
 }
 
+// With the paper's disturbance (a constant and two sines) the run is the continuous plant
+// integrated exactly over each sample. The shaft J w' = -b w + u + d(t) has the closed form
+// w(t0 + T) = e^(-aT) w(t0) + (1/J) integral_0^T e^(-a(T-s)) (u + d(t0 + s)) ds, a = b/J, and
+// for d = A sin(omega t + phi) the integral is [e^(-a(T-s)) (a sin - omega cos)(omega (t0 + s)
+// + phi)] / (a^2 + omega^2) between 0 and T. Written here from that formula, with std::sin at
+// every sample, apart from the simulator's matrix exponentials and oscillator recurrence.
+TEST(Simulation, DisturbedRunIsTheContinuousPlantExactlyOverEachSample) {
+  ClosedLoopSetup s = paper_setup(2.0);
+  s.duration_s = 2.0;
+  Scenario sc = named("compensated");
+  sc.disturbance = Disturbance::paper();
+  sc.observer = true;
+  const Trace tr = run(s, sc);
+  const double a = kB / kJ, decay = std::exp(-a * kT);
+  ASSERT_EQ(tr.output.size(), 201u);
+  double w = tr.output[0];
+  double worst = 0.0;
+  for (std::size_t k = 0; k + 1 < tr.output.size(); ++k) {
+    const double t0 = static_cast<double>(k) * kT;
+    EXPECT_NEAR(tr.disturbance_Nm[k], sc.disturbance.at(t0), 1e-12) << "k = " << k;
+    double forced = (tr.torque_Nm[k] + sc.disturbance.constant) * (1.0 - decay) / a;
+    for (const Sine& sine : sc.disturbance.sines) {
+      const double omega = 2.0 * kPi * sine.frequency_hz;
+      auto part = [&](double t) { return a * std::sin(omega * t + sine.phase_rad) - omega * std::cos(omega * t + sine.phase_rad); };
+      forced += sine.amplitude * (part(t0 + kT) - decay * part(t0)) / (a * a + omega * omega);
+    }
+    w = decay * w + forced / kJ;
+    worst = std::max(worst, std::abs(tr.output[k + 1] - w) / std::abs(w));
+  }
+  EXPECT_LT(worst, 1e-13);
+}
+
 // The nominal shift of docs/validation.md (spec 15 %, 0.4 s, 50 rpm, envelope rule): the step
 // error does not stay below the envelope e^(-sigma t). It reaches 1.117 e^(-sigma t) at
 // 0.03 s and is above it again for a few samples after each extremum (0.21 to 0.26 s, ...);

@@ -59,7 +59,6 @@ struct Config {
   std::optional<double> observer_pole;              ///< observer.pole
   std::optional<double> step_initial, step_target;  ///< step: (models without a shift)
   double duration_s = 2.0;                          ///< simulation.duration_s
-  int substeps = 20;                                ///< simulation.substeps
   std::vector<Scenario> scenarios;                  ///< simulation.scenarios (see defaults)
   bool header_float = true;                         ///< header.scalar: float (default) or double
   /// header.prefix, or the name in upper case: the prefix of every emitted C symbol. A given

@@ -1,5 +1,6 @@
 // Closed-loop simulation (docs/design.md §2.9, §2.10, docs/theory.md §10): the
-// continuous plant integrated with fixed-step RK4, the torque held over each sample, and the
+// continuous plant integrated exactly over each sample (the torque held, the disturbance's
+// constant and sines in continuous time, by matrix exponentials), and the
 // controller at the sample rate behind the Controller interface: the incremental MPC of eq. 12
 // with the disturbance observer of eq. 18 as the ECU runs it (the C runtime, provided by
 // mpctune::study), or the discrete PI baseline (PiController, here).
@@ -63,7 +64,6 @@ struct ClosedLoopSetup {
   double initial_output = 0.0;  ///< y at t = 0 (omega_0 for a shift) [output units]
   double target_output = 1.0;   ///< w (omega_T for a shift)
   double duration_s = 2.0;
-  int substeps = 20;            ///< RK4 steps per sample
 };
 
 /// Samples k = 0 .. round(duration / T) at t = kT.
@@ -111,8 +111,6 @@ class PiController final : public Controller {
 
 /// Most samples one run may have (duration_s / T).
 inline constexpr int kMaxSimulationSamples = 1000000;
-/// Most RK4 steps per sample (ClosedLoopSetup::substeps is in [1, kMaxSubsteps]).
-inline constexpr int kMaxSubsteps = 10000;
 
 /// Throws Error(kInvalidInput) naming simulation.duration_s unless a run of duration_s at the
 /// sample time T has from 1 to kMaxSimulationSamples samples.
@@ -133,8 +131,8 @@ Eigen::VectorXd initial_state(const ContinuousPlant& plant, double initial_outpu
 /// the measured output carries the scenario's noise. A run whose state leaves the finite
 /// numbers ends there and says when (Trace::diverged_at_s): a result, not an error. Throws
 /// Error(kInvalidInput) naming the scenario's field for a mismatch on a non-shaft plant, an
-/// observer run without a gain, observer with PI, a non-positive torque limit, scale, duration
-/// or substeps.
+/// observer run without a gain, observer with PI, a non-positive torque limit, scale or
+/// duration.
 Trace simulate(const ClosedLoopSetup& setup, const Scenario& scenario, Controller& controller);
 
 /// The observer gain for a pole p of the error recursion (eq. 19): L = (1 - p) E_d^+.

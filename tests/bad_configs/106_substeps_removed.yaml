@@ -1,5 +1,5 @@
-# expect: exit=2 message="simulation.substeps: got 0"
-# At least one RK4 step per sample.
+# expect: exit=2 message="simulation.substeps: got '20'; expected no substeps"
+# The RK4 steps of version 0.1 are gone: the plant is integrated exactly over each sample.
 name: bad_config
 plant:
   inertia: 0.0192
@@ -10,4 +10,4 @@ spec:
   overshoot: 0.15
   settling_time_s: 0.4
   settling_band_rpm: 50
-simulation: {substeps: 0}
+simulation: {substeps: 20}
