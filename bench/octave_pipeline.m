@@ -1,17 +1,11 @@
 % The paper's case (Np = 6, Nc = 1) in GNU Octave, the same pipeline as `mpctune tune`:
-% c2d, acker, the analytic centre of the exact weights (sqp), the forward check.
+% c2d, acker, the analytic centre of the exact weights (sqp), the forward check (octave_design.m).
 % Usage: octave --no-gui --quiet bench/octave_pipeline.m [runs]   (prints q and us per run)
 1;
 pkg load control
-addpath(fullfile(fileparts(mfilename('fullpath')), '..', 'tests', 'reference'));
+addpath(fileparts(mfilename('fullpath')));
 function [q, resid] = pipeline()
-  Np = 6; r = 1;
-  [M, K, s, Sx] = paper_matching(Np, r);   % c2d, acker, the matching equations
-  beq = r * K';
-  q0 = r ./ (Np * s.^2);
-  q = sqp(q0, @(q) -sum(log(q)), @(q) M * q - beq, [], 1e-12 * ones(Np, 1), [], 3000, 1e-12);
-  Kx = (s' * diag(q) * Sx) / (s' * diag(q) * s + r);
-  resid = max(abs(Kx - K));
+  [~, ~, ~, q, ~, resid] = octave_design(0.0192, 0.0011, 0.01, [0.8971+0.1434i, 0.8971-0.1434i], 6, 1);
 end
 args = argv();
 runs = 20;

@@ -1,6 +1,7 @@
 """The paper's case (Np = 6, Nc = 1) in scipy, the same pipeline as `mpctune tune`:
 ZOH by expm, Ackermann's formula, the analytic centre of the exact weights (SLSQP, as NLopt),
-the forward check. Usage: /usr/bin/python3 bench/scipy_pipeline.py [runs]"""
+the forward check. Usage: /usr/bin/python3 bench/scipy_pipeline.py [runs]
+design() is also the design step of bench/scipy_chain.py (the whole chain)."""
 import sys
 import timeit
 
@@ -8,10 +9,12 @@ import numpy as np
 from scipy.linalg import expm
 from scipy.optimize import minimize
 
+PAPER_POLES = [0.8971 + 0.1434j, 0.8971 - 0.1434j]
 
-def pipeline():
-    J, b, T, Np, r = 0.0192, 0.0011, 0.01, 6, 1.0
-    poles = [0.8971 + 0.1434j, 0.8971 - 0.1434j]
+
+def design(J, b, T, poles, Np, r):
+    """The shaft J, b at T with the poles, Np, Nc = 1, R = r: (Ad, Bd, K, q, Kx, residual), Kx
+    the MPC's gain on [dx; y - w] by the forward map and residual ||Kx - K||_inf."""
     blk = expm(np.array([[-b / J, 1 / J], [0.0, 0.0]]) * T)
     Ad, Bd = blk[0, 0], blk[0, 1]
     At = np.array([[Ad, 0.0], [Ad, 1.0]])
@@ -32,12 +35,18 @@ def pipeline():
                    options={"ftol": 1e-15, "maxiter": 3000})
     q = res.x
     Kx = (s * q) @ Sx / (s @ (q * s) + r)
-    return q, np.max(np.abs(Kx - K))
+    return Ad, Bd, K, q, Kx, np.max(np.abs(Kx - K))
 
 
-runs = int(sys.argv[1]) if len(sys.argv) > 1 else 200
-q, resid = pipeline()
-us = timeit.timeit(pipeline, number=runs) / runs * 1e6
-print("scipy q = " + np.array2string(q, precision=6))
-print("scipy residual = %.3g" % resid)
-print("scipy us_per_run = %.0f" % us)
+def pipeline():
+    _, _, _, q, _, resid = design(0.0192, 0.0011, 0.01, PAPER_POLES, 6, 1.0)
+    return q, resid
+
+
+if __name__ == "__main__":
+    runs = int(sys.argv[1]) if len(sys.argv) > 1 else 200
+    q, resid = pipeline()
+    us = timeit.timeit(pipeline, number=runs) / runs * 1e6
+    print("scipy q = " + np.array2string(q, precision=6))
+    print("scipy residual = %.3g" % resid)
+    print("scipy us_per_run = %.0f" % us)
