@@ -1,5 +1,7 @@
 /* mpctune reference runtime controller (see mpctune_runtime.h). Written to pass cppcheck's
  * MISRA C:2012 addon without findings (docs/header.md, "MISRA"). */
+#include <stddef.h>
+
 #include "mpctune_runtime.h"
 
 static mpctune_real dot(const mpctune_real* a, const mpctune_real* b, int n) {
@@ -48,6 +50,37 @@ void mpctune_load(mpctune_params* p, const volatile mpctune_params* calibration)
   load_reals(p->observer_gain, calibration->observer_gain, MPCTUNE_RT_MAX_N);
   p->use_observer = calibration->use_observer;
   p->torque_limit_Nm = calibration->torque_limit_Nm;
+}
+
+/* Row `point` of a table of rows of `size` entries into to[0 .. size - 1], zeros after it up to
+ * `capacity`; all zeros without a table. */
+static void copy_row(mpctune_real* to, int capacity, const mpctune_real* table, int point,
+                     int size) {
+  int i;
+  for (i = 0; i < capacity; ++i) {
+    to[i] = ((table != NULL) && (i < size)) ? table[(point * size) + i] : MPCTUNE_RT_ZERO;
+  }
+}
+
+int mpctune_select(mpctune_params* p, int point, int points, int n,
+                   const mpctune_real* kx_table, const mpctune_real* ky_table,
+                   const mpctune_real* ad_table, const mpctune_real* bd_table,
+                   const mpctune_real* ed_table, const mpctune_real* l_table) {
+  int result = -1;
+  if ((point >= 0) && (point < points) && (n >= 1) && (n <= MPCTUNE_RT_MAX_N) &&
+      (kx_table != NULL) && (ky_table != NULL) && (ad_table != NULL) && (bd_table != NULL) &&
+      (ed_table != NULL)) {
+    p->format = MPCTUNE_RT_FORMAT;
+    p->n = n;
+    copy_row(p->kx, MPCTUNE_RT_MAX_N + 1, kx_table, point, n + 1);
+    p->ky = ky_table[point];
+    copy_row(p->ad, MPCTUNE_RT_MAX_N * MPCTUNE_RT_MAX_N, ad_table, point, n * n);
+    copy_row(p->bd, MPCTUNE_RT_MAX_N, bd_table, point, n);
+    copy_row(p->ed, MPCTUNE_RT_MAX_N, ed_table, point, n);
+    copy_row(p->observer_gain, MPCTUNE_RT_MAX_N, l_table, point, n);
+    result = 0;
+  }
+  return result;
 }
 
 int mpctune_start(const mpctune_params* p, mpctune_state* s, const mpctune_real* x,

@@ -11,7 +11,8 @@ foreach(scalar float double)
   target_link_libraries(${lib} PRIVATE mpctune::runtime mpctune::codegen mpctune::core)
   target_compile_definitions(${lib} PRIVATE mpctune_start=mpctune_${scalar}_start
                              mpctune_step=mpctune_${scalar}_step
-                             mpctune_load=mpctune_${scalar}_load $<$<STREQUAL:${scalar},double>:MPCTUNE_RT_DOUBLE>)
+                             mpctune_load=mpctune_${scalar}_load mpctune_select=mpctune_${scalar}_select
+                             $<$<STREQUAL:${scalar},double>:MPCTUNE_RT_DOUBLE>)
   set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endforeach()
 

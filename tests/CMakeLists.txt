@@ -100,6 +100,9 @@ foreach(header IN LISTS golden_headers)
   add_test(NAME codegen.compile_matrix.${name}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/codegen/compile_matrix.sh ${header})
 endforeach()
+# The reference runtime's own source, float and double, the same matrix.
+add_test(NAME codegen.compile_matrix.runtime
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/codegen/compile_matrix.sh --runtime)
 # header.storage: calibration: each header with its FILE.c.
 file(GLOB calibration_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/golden/calibration/*.h)
 foreach(header IN LISTS calibration_headers)

@@ -3,11 +3,35 @@
 # warnings: in a translation unit that uses only a few of its symbols (docs/design.md §6), and
 # in one that initializes the reference runtime's parameters with its P_PARAMS, with the
 # runtime in the header's scalar (MPCTUNE_RT_DOUBLE for a double header). A header of
-# header.storage: calibration: a unit that reads and loads its struct, and its FILE.c itself.
+# header.storage: calibration: a unit that reads and loads its struct, and its FILE.c itself. A
+# schedule's header: a unit that selects a point from its tables with mpctune_select.
 # Usage: compile_matrix.sh HEADER      (prefix and scalar type are read from the header)
+#        compile_matrix.sh --runtime   (the reference runtime's own source, float and double)
 set -euo pipefail
-header=$(realpath "$1")
 runtime=$(cd "$(dirname "$0")/../../runtime" && pwd)
+warnings="-Wall -Wextra -Wpedantic -Werror -Wconversion -Wdouble-promotion -Wshadow"
+if [ "$1" = --runtime ]; then
+  dir=$(mktemp -d)
+  trap 'rm -rf "$dir"' EXIT
+  cp "$runtime/mpctune_runtime.c" "$dir/runtime.cpp"
+  status=0
+  for scalar in "" -DMPCTUNE_RT_DOUBLE; do
+    for cc in gcc clang; do
+      for std in c89 c99 c11; do
+        if "$cc" -std=$std $warnings $scalar -I"$runtime" -c "$runtime/mpctune_runtime.c" -o "$dir/runtime.o"; then
+          echo "ok   $cc -std=$std runtime $scalar"
+        else echo "FAIL $cc -std=$std runtime $scalar"; status=1; fi
+      done
+    done
+    for cxx in g++ clang++; do
+      if "$cxx" -std=c++17 $warnings -Wold-style-cast $scalar -I"$runtime" -c "$dir/runtime.cpp" -o "$dir/runtime.o"; then
+        echo "ok   $cxx -std=c++17 runtime $scalar"
+      else echo "FAIL $cxx -std=c++17 runtime $scalar"; status=1; fi
+    done
+  done
+  exit $status
+fi
+header=$(realpath "$1")
 prefix=$(sed -n 's/^#define \([A-Z0-9_]*\)_KX .*/\1/p' "$header")
 # header.storage: calibration: no gain macros, but a struct declared here and defined in the .c
 calibration=$(sed -n 's/^extern const volatile mpctune_params \([A-Z0-9_]*\)_CALIBRATION;$/\1/p' "$header")
@@ -21,7 +45,29 @@ dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 limit=$([ "$scalar" = float ] && echo 60.0f || echo 60.0)
 if [ -n "$schedule" ]; then
-# A unit that takes one point's first move from the tables, and the same beside the runtime's header.
+# A unit that takes one point's first move from the tables, and one that selects a point with
+# the runtime's mpctune_select, as docs/header.md shows it (NULL for L without an observer).
+l="NULL"
+observer=""
+if grep -q "^#define ${prefix}_L_TABLE " "$header"; then
+  l="&l[0][0]"
+  observer="  static const $scalar l[${prefix}_POINTS][${prefix}_N] = ${prefix}_L_TABLE;"
+fi
+cat > "$dir/params.c" <<UNIT
+#include <stddef.h>
+#include "mpctune_runtime.h"
+#include "$(basename "$header")"
+int ${prefix,,}_select(mpctune_params* p, int point);
+int ${prefix,,}_select(mpctune_params* p, int point) {
+  static const $scalar kx[${prefix}_POINTS][${prefix}_NX] = ${prefix}_KX_TABLE;
+  static const $scalar ky[${prefix}_POINTS] = ${prefix}_KY_TABLE;
+  static const $scalar ad[${prefix}_POINTS][${prefix}_N * ${prefix}_N] = ${prefix}_AD_TABLE;
+  static const $scalar bd[${prefix}_POINTS][${prefix}_N] = ${prefix}_BD_TABLE;
+  static const $scalar ed[${prefix}_POINTS][${prefix}_N] = ${prefix}_ED_TABLE;
+$observer
+  return mpctune_select(p, point, ${prefix}_POINTS, ${prefix}_N, &kx[0][0], ky, &ad[0][0], &bd[0][0], &ed[0][0], $l);
+}
+UNIT
 cat > "$dir/unit.c" <<UNIT
 #include "$(basename "$header")"
 $scalar ${prefix,,}_first_move(unsigned int point, $scalar w, $scalar dx, $scalar y);
@@ -32,7 +78,6 @@ $scalar ${prefix,,}_first_move(unsigned int point, $scalar w, $scalar dx, $scala
   return ky[point] * w - (kx[point][0] * dx + kx[point][${prefix}_NX - 1] * y) + 0.0${scalar:0:1} * ad[point][0];
 }
 UNIT
-{ echo '#include "mpctune_runtime.h"'; cat "$dir/unit.c"; } > "$dir/params.c"
 units="unit params"
 elif [ -z "$calibration" ]; then
 cat > "$dir/unit.c" <<UNIT
@@ -67,7 +112,6 @@ fi
 cp "$header" "$dir/"
 cp "$dir/unit.c" "$dir/unit.cpp"
 cp "$dir/params.c" "$dir/params.cpp"
-warnings="-Wall -Wextra -Wpedantic -Werror -Wconversion -Wdouble-promotion -Wshadow"
 runtime_flags="-I$runtime $([ "$scalar" = double ] && echo -DMPCTUNE_RT_DOUBLE || true)"
 status=0
 for unit in $units; do

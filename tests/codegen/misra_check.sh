@@ -51,6 +51,7 @@ for header in "$@"; do
     sources+=("$dir/${name%.h}.c")
   fi
   {
+    [ -z "$schedule" ] || echo "#include <stddef.h>"
     echo "#include \"mpctune_runtime.h\""
     echo "#include \"$name\""
     if [ -n "$schedule" ]; then
@@ -58,6 +59,7 @@ for header in "$@"; do
       echo "const int ${prefix,,}_sizes[4] = {${prefix}_FORMAT, ${prefix}_N, ${prefix}_NX, ${prefix}_POINTS};"
       # Each table as an array of [POINTS][its entries per point], each index macro as an int.
       points=$(sed -n "s/^#define ${prefix}_POINTS //p" "$header")
+      : > "$dir/${name%.h}_tables"
       grep "^#define ${prefix}_[A-Z0-9_]* " "$header" | while read -r _ macro value; do
         object=$(tr 'A-Z' 'a-z' <<< "$macro")
         case "$macro" in
@@ -67,15 +69,26 @@ for header in "$@"; do
           ${prefix}_*_TABLE) size="[${prefix}_POINTS][$(( ($(tr -cd , <<< "$value" | wc -c) + 1) / points ))]" ;;
           *) size="" ;;
         esac
-        echo "extern const $scalar $object$size;"
-        echo "const $scalar $object$size = $macro;"
+        # The tables are read by mpctune_select below, in the one function that uses them (rule 8.9).
+        case "$macro" in
+          ${prefix}_*_TABLE) echo "  static const $scalar $object$size = $macro;" >> "$dir/${name%.h}_tables" ;;
+          *) echo "extern const $scalar $object$size;"; echo "const $scalar $object$size = $macro;" ;;
+        esac
       done
     else
     echo "extern const int ${prefix,,}_sizes[5];"
     echo "const int ${prefix,,}_sizes[5] = {${prefix}_FORMAT, ${prefix}_N, ${prefix}_NX, ${prefix}_NP, ${prefix}_NC};"
     fi
     if [ -n "$schedule" ]; then
-      :
+      # A point selected from the tables with the runtime's mpctune_select, as docs/header.md shows.
+      p=${prefix,,}
+      l=$(grep -q "^#define ${prefix}_L_TABLE " "$header" && echo "&${p}_l_table[0][0]" || echo NULL)
+      echo "extern int ${p}_select(mpctune_params* p, int point);"
+      echo "int ${p}_select(mpctune_params* p, int point) {"
+      cat "$dir/${name%.h}_tables"
+      echo "  return mpctune_select(p, point, ${prefix}_POINTS, ${prefix}_N, &${p}_kx_table[0][0], ${p}_ky_table,"
+      echo "                        &${p}_ad_table[0][0], &${p}_bd_table[0][0], &${p}_ed_table[0][0], $l);"
+      echo "}"
     elif [ -n "$calibration" ]; then
       echo "extern void ${prefix,,}_load(mpctune_params* p);"
       echo "void ${prefix,,}_load(mpctune_params* p) {"

@@ -330,9 +330,9 @@ TEST(SoftwareInTheLoop, BumplessStart) {
 
 #ifndef MPCTUNE_RT_DOUBLE
 // A gain schedule (examples/four_shift_schedule.yaml, its golden header): the runtime selects a
-// point at the start of each shift by copying that point's rows of the tables into its
-// mpctune_params (docs/header.md, "Schedules"), and mpctune_start continues from the torque
-// the motor applies.
+// point at the start of each shift with mpctune_select, which copies that point's rows of the
+// tables into its mpctune_params (docs/header.md, "Schedules"), and mpctune_start continues
+// from the torque the motor applies.
 }  // namespace
 }  // namespace mpctune
 #include "golden/four_shift_schedule.h"
@@ -346,21 +346,104 @@ const mpctune_real kScheduleBd[FOUR_SHIFT_POINTS][FOUR_SHIFT_N] = FOUR_SHIFT_BD_
 const mpctune_real kScheduleEd[FOUR_SHIFT_POINTS][FOUR_SHIFT_N] = FOUR_SHIFT_ED_TABLE;
 const mpctune_real kScheduleL[FOUR_SHIFT_POINTS][FOUR_SHIFT_N] = FOUR_SHIFT_L_TABLE;
 
-/// Point i's parameters, as docs/header.md shows the selection (the observer as `observer`).
+/// The runtime's selection of `point` into *p, with the golden schedule's tables.
+int select_point(mpctune_params* p, int point) {
+  return mpctune_select(p, point, FOUR_SHIFT_POINTS, FOUR_SHIFT_N, &kScheduleKx[0][0], kScheduleKy,
+                        &kScheduleAd[0][0], &kScheduleBd[0][0], &kScheduleEd[0][0], &kScheduleL[0][0]);
+}
+
+/// Point i's parameters as the runtime selects them (the observer as `observer`).
 mpctune_params point_params(int i, bool observer) {
   mpctune_params p{};
-  p.format = MPCTUNE_RT_FORMAT;
-  p.n = FOUR_SHIFT_N;
-  for (int k = 0; k < FOUR_SHIFT_NX; ++k) p.kx[k] = kScheduleKx[i][k];
-  p.ky = kScheduleKy[i];
-  for (int k = 0; k < FOUR_SHIFT_N * FOUR_SHIFT_N; ++k) p.ad[k] = kScheduleAd[i][k];
-  for (int k = 0; k < FOUR_SHIFT_N; ++k) {
-    p.bd[k] = kScheduleBd[i][k];
-    p.ed[k] = kScheduleEd[i][k];
-    p.observer_gain[k] = kScheduleL[i][k];
-  }
   p.use_observer = observer ? 1 : 0;
+  EXPECT_EQ(select_point(&p, i), 0) << i;
   return p;
+}
+
+/// Every field of a and b equal.
+bool same_params(const mpctune_params& a, const mpctune_params& b) {
+  return a.format == b.format && a.n == b.n && a.ky == b.ky && a.use_observer == b.use_observer &&
+         a.torque_limit_Nm == b.torque_limit_Nm && std::equal(std::begin(a.kx), std::end(a.kx), std::begin(b.kx)) &&
+         std::equal(std::begin(a.ad), std::end(a.ad), std::begin(b.ad)) &&
+         std::equal(std::begin(a.bd), std::end(a.bd), std::begin(b.bd)) &&
+         std::equal(std::begin(a.ed), std::end(a.ed), std::begin(b.ed)) &&
+         std::equal(std::begin(a.observer_gain), std::end(a.observer_gain), std::begin(b.observer_gain));
+}
+
+/// Parameters with every field set to something a selection must overwrite or keep.
+mpctune_params stale_params() {
+  mpctune_params p;
+  p.format = static_cast<mpctune_format>(MPCTUNE_RT_FORMAT_VERSION - 1);
+  p.n = 7;
+  std::fill(std::begin(p.kx), std::end(p.kx), mpctune_real{7});
+  p.ky = 7;
+  std::fill(std::begin(p.ad), std::end(p.ad), mpctune_real{7});
+  std::fill(std::begin(p.bd), std::end(p.bd), mpctune_real{7});
+  std::fill(std::begin(p.ed), std::end(p.ed), mpctune_real{7});
+  std::fill(std::begin(p.observer_gain), std::end(p.observer_gain), mpctune_real{7});
+  p.use_observer = 1;
+  p.torque_limit_Nm = 30;
+  return p;
+}
+
+// mpctune_select writes the point's rows, zeros after them to the runtime's sizes (as P_PARAMS
+// would), the format and the order; the application's observer switch and torque limit stay.
+// Without L (a schedule without an observer) the gain is all zero.
+TEST(SoftwareInTheLoop, ScheduleSelectCopiesThePointsRows) {
+  const int n = FOUR_SHIFT_N;
+  for (int i = 0; i < FOUR_SHIFT_POINTS; ++i) {
+    mpctune_params p = stale_params();
+    ASSERT_EQ(select_point(&p, i), 0) << i;
+    EXPECT_EQ(p.format, MPCTUNE_RT_FORMAT);
+    EXPECT_EQ(p.n, n);
+    EXPECT_EQ(p.ky, kScheduleKy[i]);
+    EXPECT_EQ(p.use_observer, 1);
+    EXPECT_EQ(p.torque_limit_Nm, mpctune_real{30});
+    for (int k = 0; k <= MPCTUNE_RT_MAX_N; ++k) EXPECT_EQ(p.kx[k], k <= n ? kScheduleKx[i][k] : MPCTUNE_RT_ZERO) << i << " " << k;
+    for (int k = 0; k < MPCTUNE_RT_MAX_N * MPCTUNE_RT_MAX_N; ++k) {
+      EXPECT_EQ(p.ad[k], k < n * n ? kScheduleAd[i][k] : MPCTUNE_RT_ZERO) << i << " " << k;
+    }
+    for (int k = 0; k < MPCTUNE_RT_MAX_N; ++k) {
+      EXPECT_EQ(p.bd[k], k < n ? kScheduleBd[i][k] : MPCTUNE_RT_ZERO) << i << " " << k;
+      EXPECT_EQ(p.ed[k], k < n ? kScheduleEd[i][k] : MPCTUNE_RT_ZERO) << i << " " << k;
+      EXPECT_EQ(p.observer_gain[k], k < n ? kScheduleL[i][k] : MPCTUNE_RT_ZERO) << i << " " << k;
+    }
+    ASSERT_EQ(mpctune_select(&p, i, FOUR_SHIFT_POINTS, n, &kScheduleKx[0][0], kScheduleKy, &kScheduleAd[0][0],
+                             &kScheduleBd[0][0], &kScheduleEd[0][0], nullptr), 0) << i;
+    EXPECT_TRUE(std::all_of(std::begin(p.observer_gain), std::end(p.observer_gain),
+                            [](mpctune_real v) { return v == MPCTUNE_RT_ZERO; })) << i;
+    EXPECT_EQ(p.use_observer, 1) << i;
+  }
+}
+
+// A point outside the tables, an order the runtime cannot hold, or a missing table (any but L)
+// is refused with -1, and the parameters stay as they were, field by field.
+TEST(SoftwareInTheLoop, ScheduleSelectRefusesABadIndexAndAMissingTable) {
+  const mpctune_real* kx = &kScheduleKx[0][0];
+  const mpctune_real* ad = &kScheduleAd[0][0];
+  const mpctune_real* bd = &kScheduleBd[0][0];
+  const mpctune_real* ed = &kScheduleEd[0][0];
+  const mpctune_real* l = &kScheduleL[0][0];
+  const int points = FOUR_SHIFT_POINTS, n = FOUR_SHIFT_N;
+  for (const mpctune_params& before : {stale_params(), point_params(FOUR_SHIFT_POINT_UP_3_5, true)}) {
+    mpctune_params p = before;
+    EXPECT_EQ(mpctune_select(&p, points, points, n, kx, kScheduleKy, ad, bd, ed, l), -1);
+    EXPECT_EQ(mpctune_select(&p, points + 1, points, n, kx, kScheduleKy, ad, bd, ed, l), -1);
+    EXPECT_EQ(mpctune_select(&p, -1, points, n, kx, kScheduleKy, ad, bd, ed, l), -1);
+    EXPECT_EQ(mpctune_select(&p, 0, 0, n, kx, kScheduleKy, ad, bd, ed, l), -1);
+    EXPECT_EQ(mpctune_select(&p, 0, points, 0, kx, kScheduleKy, ad, bd, ed, l), -1);
+    EXPECT_EQ(mpctune_select(&p, 0, points, MPCTUNE_RT_MAX_N + 1, kx, kScheduleKy, ad, bd, ed, l), -1);
+    EXPECT_EQ(mpctune_select(&p, 0, points, n, nullptr, kScheduleKy, ad, bd, ed, l), -1);
+    EXPECT_EQ(mpctune_select(&p, 0, points, n, kx, nullptr, ad, bd, ed, l), -1);
+    EXPECT_EQ(mpctune_select(&p, 0, points, n, kx, kScheduleKy, nullptr, bd, ed, l), -1);
+    EXPECT_EQ(mpctune_select(&p, 0, points, n, kx, kScheduleKy, ad, nullptr, ed, l), -1);
+    EXPECT_EQ(mpctune_select(&p, 0, points, n, kx, kScheduleKy, ad, bd, nullptr, l), -1);
+    EXPECT_TRUE(same_params(p, before)) << "a refused selection changed the parameters";
+  }
+  // The last point is still a point.
+  mpctune_params p = stale_params();
+  EXPECT_EQ(mpctune_select(&p, points - 1, points, n, kx, kScheduleKy, ad, bd, ed, l), 0);
+  EXPECT_EQ(p.ky, kScheduleKy[points - 1]);
 }
 
 Config schedule_config() {
@@ -392,12 +475,18 @@ TEST(SoftwareInTheLoop, ScheduleTablesHoldWhatEachPointVerified) {
   }
 }
 
-/// One runtime state through a sequence of shifts: each start selects the shift's point and
-/// continues from the torque the previous shift left applied.
+/// One runtime state and one mpctune_params through a sequence of shifts: each start selects
+/// the shift's point with mpctune_select and continues from the torque the previous shift left
+/// applied.
 class ScheduledRuntime final : public Controller {
  public:
+  /// The application's own settings, kept by every selection: no observer, no torque limit.
+  ScheduledRuntime() {
+    p_.use_observer = 0;
+    p_.torque_limit_Nm = 0;
+  }
   void select(int point, double applied_torque_Nm) {
-    p_ = point_params(point, false);
+    ASSERT_EQ(select_point(&p_, point), 0);
     applied_ = applied_torque_Nm;
   }
   void start(const Eigen::VectorXd& x, double /*torque at a de-energized start*/) override {
