@@ -19,6 +19,7 @@
 #include "mpctune/config/config.hpp"
 #include "mpctune/core/error.hpp"
 #include "mpctune/core/text.hpp"
+#include "mpctune/study/parallel.hpp"
 #include "mpctune/study/study.hpp"
 #include "a2l.hpp"
 #include "input.hpp"
@@ -43,6 +44,7 @@ struct Options {
   std::string dcm;     // tune: the calibration values as a DAMOS DCM file
   std::string a2l;     // tune: the ASAP2 description of the calibration struct
   std::vector<std::string> set;  // --set KEY=VALUE, in order
+  std::string jobs;  // tune, verify, sim: threads for the robustness study ("" = every core)
   bool quiet = false;    // no readable report and no progress line
   bool verbose = false;  // every stage on standard error, with its time
   // poles
@@ -99,7 +101,7 @@ void check_calibration_header(const std::string& header) {
 
 /// design, tune, verify and sim on a config with a schedule: every point through the study, a
 /// report per point, the worst point's verdict and exit code for the whole.
-void run_schedule_command(const Options& o, const LoadedConfig& loaded, Report& report) {
+void run_schedule_command(const Options& o, const LoadedConfig& loaded, Report& report, int jobs) {
   for (const auto& [option, value] : {std::pair{"--csv", o.csv}, {"--plot", o.plot}, {"--report", o.report},
                                       {"--dcm", o.dcm}, {"--a2l", o.a2l}}) {
     if (!value.empty()) {
@@ -124,7 +126,7 @@ void run_schedule_command(const Options& o, const LoadedConfig& loaded, Report& 
   }
   ProgressLine progress(o);
   const std::vector<PointStudy> points = run_schedule(study_command(report.command), loaded.config, !o.header.empty(),
-                                                      [&](const std::string& stage) { progress(stage); });
+                                                      [&](const std::string& stage) { progress(stage); }, jobs);
   report.config = loaded.config;
   const Report* worst = nullptr;
   for (const PointStudy& p : points) {
@@ -154,6 +156,7 @@ void run_schedule_command(const Options& o, const LoadedConfig& loaded, Report& 
 /// study finds is placed at its key's line.
 void run_config_command(const Options& o, Report& report) {
   report.config_file = config_name(o.config);
+  const int jobs = parse_jobs(o.jobs);
   const std::string text = read_config_file(o.config);
   report.config_text = text;
   report.overrides = o.set;
@@ -166,13 +169,13 @@ void run_config_command(const Options& o, Report& report) {
                 "header.storage: calibration (an A2L describes the calibration struct, which has addresses)");
   }
   if (!loaded.config.schedule.empty()) {
-    run_schedule_command(o, loaded, report);
+    run_schedule_command(o, loaded, report, jobs);
     return;
   }
   try {
     ProgressLine progress(o);
     static_cast<Study&>(report) = run_study(study_command(report.command), loaded.config, !o.header.empty() || !o.dcm.empty() || !o.a2l.empty(),
-                                            [&](const std::string& stage) { progress(stage); });
+                                            [&](const std::string& stage) { progress(stage); }, jobs);
     report.exit_code = exit_code(report.verdict);
     if (report.artifact) {
       const HeaderSource source{std::filesystem::path(report.config_file).filename().string(), text,
@@ -361,6 +364,8 @@ int run(int argc, char** argv) {
     sub->add_option("--plot", o.plot, "draw the simulated traces to FILE.svg or FILE.png")->type_name("FILE");
     sub->add_option("--report", o.report, "write a self-contained HTML report (config, design, figure, verdict) to FILE.html")
         ->type_name("FILE");
+    sub->add_option("--jobs", o.jobs, "threads to run the robustness: section's samples and corners on (default: every core)")
+        ->type_name("INT");
   };
   CLI::App* tune = app.add_subcommand("tune", "design, weights Q and R that reproduce the gain, closed-loop check");
   add_common(tune, true);

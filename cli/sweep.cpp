@@ -8,12 +8,12 @@
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "mpctune/core/error.hpp"
 #include "mpctune/core/version.hpp"
+#include "mpctune/study/parallel.hpp"
 #include "mpctune/study/sweep.hpp"
 #include "input.hpp"
 #include "output.hpp"
@@ -66,6 +66,7 @@ int row_exit_code(const SweepRow& row) {
 }  // namespace
 
 int run_sweep_command(const SweepOptions& o) {
+  const int jobs = parse_jobs(o.jobs);
   std::vector<Override> fixed;
   std::vector<SweepAxis> axes;
   for (const std::string& item : o.set) {
@@ -77,7 +78,6 @@ int run_sweep_command(const SweepOptions& o) {
       fixed.push_back(set);
     }
   }
-  const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const std::string name = config_name(o.config);
   const std::string text = read_config_file(o.config);
 

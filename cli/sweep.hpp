@@ -10,7 +10,7 @@ namespace mpctune::cli {
 struct SweepOptions {
   std::string config;
   std::vector<std::string> set;  ///< KEY=START:STOP:COUNT (swept) or KEY=VALUE (fixed), in order
-  int jobs = 0;                  ///< 0: every core
+  std::string jobs;              ///< as given; "" every core (parse_jobs)
   std::string csv, json;         ///< "" none, "-" standard output
   std::string plot;              ///< "" none, else FILE.svg or FILE.png: the feasibility map
   bool quiet = false;

@@ -58,14 +58,15 @@ is a worst settling time when a run did not settle (`unsettled` counts those run
 Each run's inertia, damping and noise follow from the seed and the run's index alone (mt19937
 seeded by `std::seed_seq{seed, index}`, both specified exactly by the C++ standard, and mapped
 to [0, 1) by hand), so the same config draws the same plants on every standard library, two
-runs give the same bytes, and the first 10 samples of a study of 200 are a study of 10
-(tests/unit/robustness_test.cpp checks the last two):
+runs give the same bytes, also on different numbers of threads (`--jobs N`, by default every
+core: the runs are kept in their order), and the first 10 samples of a study of 200 are a study
+of 10 (tests/unit/robustness_test.cpp checks the last three):
 
 ```
-$ for run in 1 2; do mpctune tune robustness_study.yaml --json - | sha256sum | cut -c1-16; done
+$ for jobs in 1 3; do mpctune tune robustness_study.yaml --jobs $jobs --json - | sha256sum | cut -c1-16; done
 MD
-"$D" tune robustness_study.yaml --json - | sha256sum | cut -c1-16
-"$D" tune robustness_study.yaml --json - | sha256sum | cut -c1-16
+"$D" tune robustness_study.yaml --jobs 1 --json - | sha256sum | cut -c1-16
+"$D" tune robustness_study.yaml --jobs 3 --json - | sha256sum | cut -c1-16
 echo '$ mpctune tune robustness_study.yaml --set robustness.seed=2 | grep "^robustness"'
 "$D" tune robustness_study.yaml --set robustness.seed=2 | grep "^robustness"
 cat <<'MD'

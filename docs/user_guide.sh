@@ -237,13 +237,19 @@ cat <<'EOF'
 `mpctune sweep` runs the whole chain of `tune` (design, weights, closed loop, verdict) at every
 point of a grid: each `--set KEY=START:STOP:COUNT` sweeps a key over COUNT evenly spaced values
 (rounded to 12 significant digits), and a plain `--set KEY=VALUE` holds one fixed. The points
-run on every core (`--jobs N`), and the rows come in grid order, the last key fastest, as they
+run on every core, or on N threads with `--jobs N` (a whole number from 1 to 1024; anything
+else, such as 0, -1 or a word, is exit 2), and the rows come in grid order, the last key fastest, as they
 are done; memory stays flat in the grid size. A point that fails is a row with its exit code
 and reason, and the sweep exits 0 whatever its points' verdicts. The rows go to standard output
 as CSV, or to `--csv FILE` and `--json FILE`; a progress line goes to standard error when it is
 a terminal (`--quiet` turns it off). `--plot FILE.png` (or `.svg`) draws the feasibility map over
 the first two keys: a blue dot for a pass, labelled with its Np, an orange cross for a failure,
 labelled with its exit code and, for exit 3, the Np that would reach the gain.
+
+`tune`, `verify` and `sim` take `--jobs N` as well: the Monte Carlo samples and the corners of a
+`robustness:` section (docs/robustness.md) run on every core, or on N threads. Each run draws its
+plant from the seed and its own number alone and the results are kept in run order, so the
+report, the JSON and the verdict are the same bytes whatever N is.
 
 ```
 $ mpctune sweep examples/hdct_1to3_upshift.yaml --set spec.overshoot=0.1:0.3:3 --set spec.settling_time_s=0.3:0.5:3 | cut -d, -f1-9

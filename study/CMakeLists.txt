@@ -15,7 +15,7 @@ foreach(scalar float double)
   set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endforeach()
 
-add_library(mpctune_study STATIC src/closed_loop.cpp src/robustness.cpp src/study.cpp src/sweep.cpp
+add_library(mpctune_study STATIC src/closed_loop.cpp src/parallel.cpp src/robustness.cpp src/study.cpp src/sweep.cpp
   $<TARGET_OBJECTS:mpctune_study_runtime_float> $<TARGET_OBJECTS:mpctune_study_runtime_double>)
 add_library(mpctune::study ALIAS mpctune_study)
 target_include_directories(mpctune_study PUBLIC

@@ -26,7 +26,7 @@ target_link_libraries(mpctune_tuner_tests PRIVATE mpctune::tuner GTest::gtest_ma
 gtest_discover_tests(mpctune_tuner_tests DISCOVERY_TIMEOUT 60)
 
 # The layers as a program uses them: errors as data, placed by field; the study on a typed config.
-add_executable(mpctune_study_tests unit/study_test.cpp unit/spec_grid_test.cpp unit/robustness_test.cpp)
+add_executable(mpctune_study_tests unit/study_test.cpp unit/spec_grid_test.cpp unit/robustness_test.cpp unit/parallel_test.cpp)
 target_link_libraries(mpctune_study_tests PRIVATE mpctune::study GTest::gtest_main)
 gtest_discover_tests(mpctune_study_tests DISCOVERY_TIMEOUT 60)
 

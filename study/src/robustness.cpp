@@ -3,10 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <memory>
 #include <random>
 
 #include "mpctune/core/text.hpp"
+#include "mpctune/study/parallel.hpp"
 
 namespace mpctune {
 namespace {
@@ -118,7 +120,8 @@ RobustRun perturbation(const RobustnessOptions& o, std::uint32_t run_index) {
 }
 
 RobustnessReport run_robustness(const Config& c, const Design& d, const MpcGain& gain, const ClosedLoopReport& nominal,
-                                const Progress& progress) {
+                                const Progress& progress, int jobs) {
+  check_jobs(jobs);
   RobustnessReport out;
   out.options = c.robustness.value_or(RobustnessOptions{});
   const RobustnessOptions& o = out.options;
@@ -127,25 +130,31 @@ RobustnessReport run_robustness(const Config& c, const Design& d, const MpcGain&
                       out.float_scalar, o.delay_samples};
   out.margins = stability_margins(d.model, gain.Kx, d.discrete.sample_time_s);
 
-  report_progress(progress, "robustness: " + std::to_string(o.samples) + " Monte Carlo samples");
-  for (int i = 0; i < o.samples; ++i) {
-    out.samples.push_back(runner.run(perturbation(o, static_cast<std::uint32_t>(i)), o.noise_std));
-    out.samples_passed += out.samples.back().meets_spec;
-  }
+  // The runs' perturbations, the samples' then the corners' (run k from (seed, k) alone), run
+  // on `jobs` threads and kept in that order, so nothing depends on the number of jobs.
+  std::vector<RobustRun> perturbed;
+  for (int i = 0; i < o.samples; ++i) perturbed.push_back(perturbation(o, static_cast<std::uint32_t>(i)));
   if (o.corners) {
     std::vector<double> inertia{1.0}, damping{1.0};
     if (o.inertia > 0.0) inertia = {1.0 - o.inertia, 1.0 + o.inertia};
     if (o.damping > 0.0) damping = {1.0 - o.damping, 1.0 + o.damping};
     for (double b : damping) {
       for (double j : inertia) {
-        RobustRun r = perturbation(o, static_cast<std::uint32_t>(o.samples + static_cast<int>(out.corners.size())));
+        RobustRun r = perturbation(o, static_cast<std::uint32_t>(perturbed.size()));
         r.inertia_scale = j;
         r.damping_scale = b;
-        out.corners.push_back(runner.run(r, o.noise_std));
-        out.corners_passed += out.corners.back().meets_spec;
+        perturbed.push_back(r);
       }
     }
   }
+  report_progress(progress, "robustness: " + std::to_string(o.samples) + " Monte Carlo samples");
+  std::vector<RobustRun> done =
+      map_in_order(perturbed.size(), jobs, [&](std::size_t k) { return runner.run(perturbed[k], o.noise_std); });
+  const auto first_corner = done.begin() + o.samples;
+  out.samples.assign(std::make_move_iterator(done.begin()), std::make_move_iterator(first_corner));
+  out.corners.assign(std::make_move_iterator(first_corner), std::make_move_iterator(done.end()));
+  for (const RobustRun& r : out.samples) out.samples_passed += r.meets_spec;
+  for (const RobustRun& r : out.corners) out.corners_passed += r.meets_spec;
   std::vector<const RobustRun*> runs;
   for (const RobustRun& r : out.samples) runs.push_back(&r);
   out.sample_statistics = statistics(runs);
@@ -153,8 +162,9 @@ RobustnessReport run_robustness(const Config& c, const Design& d, const MpcGain&
   out.all_statistics = statistics(runs);
   if (c.shaft) {
     report_progress(progress, "robustness: the largest inertia error");
-    out.inertia_error_below = runner.inertia_error(-1.0);
-    out.inertia_error_above = runner.inertia_error(1.0);
+    const std::vector<double> errors = map_in_order(2, jobs, [&](std::size_t side) { return runner.inertia_error(side ? 1.0 : -1.0); });
+    out.inertia_error_below = errors[0];
+    out.inertia_error_above = errors[1];
   }
   const int failed_samples = o.samples - out.samples_passed;
   const int failed_corners = static_cast<int>(out.corners.size()) - out.corners_passed;

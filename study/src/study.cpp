@@ -92,7 +92,7 @@ const char* to_string(StudyCommand command) {
   return "?";
 }
 
-Study run_study(StudyCommand command, const Config& c, bool want_header, const Progress& progress) {
+Study run_study(StudyCommand command, const Config& c, bool want_header, const Progress& progress, int jobs) {
   Study study;
   study.config = c;
   study.sample_time_s = c.design.sample_time_s;
@@ -189,7 +189,7 @@ Study run_study(StudyCommand command, const Config& c, bool want_header, const P
     }
   }
   if (c.robustness) {
-    study.robustness = run_robustness(c, *study.design, gain, *study.closed_loop, progress);
+    study.robustness = run_robustness(c, *study.design, gain, *study.closed_loop, progress, jobs);
     if (judged && c.robustness->require && study.failure.empty() && !study.robustness->failure.empty()) {
       study.verdict = Verdict::kVerificationFailed;
       study.failure = "robustness.require: " + study.robustness->failure;
@@ -201,14 +201,14 @@ Study run_study(StudyCommand command, const Config& c, bool want_header, const P
 }
 
 std::vector<PointStudy> run_schedule(StudyCommand command, const Config& config, bool want_header,
-                                     const Progress& progress) {
+                                     const Progress& progress, int jobs) {
   std::vector<PointStudy> points;
   for (const SchedulePoint& point : config.schedule) {
     const Progress stage = [&](const std::string& what) {
       report_progress(progress, point.name + ": " + what);
     };
     try {
-      points.push_back({point.name, run_study(command, point.config, want_header, stage)});
+      points.push_back({point.name, run_study(command, point.config, want_header, stage, jobs)});
     } catch (const Error& e) {
       throw locate(e, point);
     }

@@ -1,13 +1,9 @@
 #include "mpctune/study/sweep.hpp"
 
-#include <condition_variable>
-#include <map>
-#include <mutex>
-#include <thread>
-
 #include "mpctune/core/error.hpp"
 #include "mpctune/core/text.hpp"
 #include "mpctune/config/config.hpp"
+#include "mpctune/study/parallel.hpp"
 
 namespace mpctune {
 namespace {
@@ -87,7 +83,7 @@ SweepAxis parse_sweep_axis(const std::string& key, const std::string& range) {
 void run_sweep(const std::string& file, const std::string& text, const std::vector<Override>& fixed,
                const std::vector<SweepAxis>& axes, int jobs, const std::function<void(const SweepRow&)>& on_row) {
   if (axes.empty()) throw Error(ErrorKind::kInvalidInput, "--set", "no KEY=START:STOP:COUNT", "at least one swept key");
-  if (jobs < 1) throw Error(ErrorKind::kInvalidInput, "--jobs", std::to_string(jobs), "a number of threads >= 1");
+  check_jobs(jobs);
   std::size_t points = 1;
   for (const SweepAxis& axis : axes) {
     points *= static_cast<std::size_t>(axis.count);
@@ -100,55 +96,9 @@ void run_sweep(const std::string& file, const std::string& text, const std::vect
   // that is wrong whatever the swept values, stops the sweep before it starts.
   expect_no_schedule(load_config(file, text, overrides_at(fixed, axes, values_at(axes, 0))), "sweep");
 
-  // Workers take the next index; the calling thread hands rows on in order. A worker waits
-  // while it is too far ahead of the rows handed on, so at most `window` rows are held.
-  const std::size_t window = 4 * static_cast<std::size_t>(jobs);
-  std::mutex mutex;
-  std::condition_variable changed;
-  std::map<std::size_t, SweepRow> done;
-  std::size_t next_index = 0, next_out = 0;
-  auto work = [&] {
-    for (;;) {
-      std::size_t index;
-      {
-        std::unique_lock<std::mutex> lock(mutex);
-        changed.wait(lock, [&] { return next_index >= points || next_index < next_out + window; });
-        if (next_index >= points) return;
-        index = next_index++;
-      }
-      SweepRow row = run_point(file, text, fixed, axes, index);
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        done.emplace(index, std::move(row));
-      }
-      changed.notify_all();
-    }
-  };
-  std::vector<std::thread> threads;
-  for (int j = 0; j < jobs; ++j) threads.emplace_back(work);
-  try {
-    while (next_out < points) {
-      std::unique_lock<std::mutex> lock(mutex);
-      changed.wait(lock, [&] { return done.count(next_out) > 0; });
-      SweepRow row = std::move(done.at(next_out));
-      done.erase(next_out);
-      lock.unlock();
-      on_row(row);
-      lock.lock();
-      ++next_out;
-      lock.unlock();
-      changed.notify_all();
-    }
-  } catch (...) {  // on_row failed (an output that cannot be written): stop the workers
-    {
-      std::lock_guard<std::mutex> lock(mutex);
-      next_index = points;
-    }
-    changed.notify_all();
-    for (std::thread& t : threads) t.join();
-    throw;
-  }
-  for (std::thread& t : threads) t.join();
+  // The points on `jobs` threads, the rows handed on in grid order with at most 4 jobs held.
+  for_each_in_order(points, jobs, [&](std::size_t index) { return run_point(file, text, fixed, axes, index); },
+                    [&](std::size_t, const SweepRow& row) { on_row(row); });
 }
 
 }  // namespace mpctune

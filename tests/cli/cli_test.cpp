@@ -1303,6 +1303,53 @@ TEST(Cli, RobustnessRequireFailsAndWritesNoHeader) {
   fs::remove(header);
 }
 
+// The robustness study on --jobs 1, 2 and 3 writes the same bytes (the JSON report and the
+// readable one) for tune, verify and sim; another seed writes other numbers. A bad --jobs is
+// exit 2 naming the option and the value, for these commands and for sweep, with the JSON error.
+TEST(Cli, RobustnessIsTheSameOnAnyNumberOfJobs) {
+  const fs::path dir = scratch_dir();
+  const std::string weights = "--set 'weights={Q: [0.000688872242, 0.000430162676, 0.000381656864, 0.000427533523, "
+                              "0.000674662704, 0.0196786802], R: 1}'";
+  const std::string box = " --set 'robustness={samples: 24, seed: 5, inertia: 0.3, damping: 0.5, noise_std: 0.5}'";
+  for (const std::string command : {"tune", "verify", "sim"}) {
+    const std::string run = command + " examples/hdct_1to3_upshift.yaml" + (command == "tune" ? "" : " " + weights) + box;
+    std::string json, text;
+    for (const char* jobs : {"1", "2", "3"}) {
+      const fs::path file = dir / ("jobs" + std::string(jobs) + ".json");
+      const RunResult r = mpctune(run + " --jobs " + jobs + " --json '" + file.string() + "'");
+      ASSERT_LE(r.exit_code, 5) << command << " " << jobs << r.err;
+      const std::string written = slurp(file);
+      ASSERT_NE(written.find("\"robustness\": {"), std::string::npos) << command;
+      if (json.empty()) {
+        json = written;
+        text = r.out;
+        continue;
+      }
+      EXPECT_EQ(written, json) << command << " on " << jobs << " jobs";
+      EXPECT_EQ(r.out, text) << command << " on " << jobs << " jobs";
+    }
+    const RunResult other = mpctune(run + " --set robustness.seed=6 --jobs 3 --json -");
+    EXPECT_NE(nlohmann::json::parse(other.out)["robustness"]["sample_statistics"],
+              nlohmann::json::parse(json)["robustness"]["sample_statistics"]) << command;
+  }
+  for (const std::string command : {"tune", "verify", "sim", "sweep"}) {
+    const std::string run = command + " examples/hdct_1to3_upshift.yaml" +
+                            (command == "sweep" ? " --set spec.overshoot=0.1:0.2:2" : std::string());
+    for (const std::string bad : {"0", "-1", "abc", "1.5", "5000"}) {
+      const fs::path file = dir / "bad_jobs.json";
+      fs::remove(file);
+      const RunResult r = mpctune(run + " --jobs=" + bad + " --json '" + file.string() + "'");
+      EXPECT_EQ(r.exit_code, 2) << command << " --jobs " << bad;
+      EXPECT_EQ(r.err.rfind("mpctune: error: --jobs: got '" + bad + "'; expected a whole number of threads from 1 to 1024", 0), 0u)
+          << command << "\n" << r.err;
+      EXPECT_EQ(r.out, "") << command << " --jobs " << bad;
+      ASSERT_TRUE(fs::exists(file)) << command << " --jobs " << bad;
+      EXPECT_EQ(nlohmann::json::parse(slurp(file))["error"]["field"], "--jobs") << command;
+    }
+  }
+  EXPECT_EQ(mpctune("tune examples/hdct_1to3_upshift.yaml --jobs -1").exit_code, 2);  // -1 as the value, not an option
+}
+
 namespace {
 
 const char* kScheduleConfig = R"(name: sched_cli

@@ -23,9 +23,9 @@ mpc: {prediction_horizon: 6, control_horizon: 1}
 )";
 
 Study study_of(const std::string& robustness, const std::string& extra = "",
-               StudyCommand command = StudyCommand::kTune, bool header = false) {
+               StudyCommand command = StudyCommand::kTune, bool header = false, int jobs = 1) {
   const LoadedConfig loaded = load_config("robust.yaml", kPaper + extra + "robustness: " + robustness + "\n");
-  return run_study(command, loaded.config, header);
+  return run_study(command, loaded.config, header, {}, jobs);
 }
 
 /// The shortest text that reads back to `v`.
@@ -53,6 +53,48 @@ TEST(Robustness, TheSameSeedGivesTheSameRunsAnotherSeedOthers) {
     differ += !same(a.samples[i], c.samples[i]);
   }
   EXPECT_EQ(differ, 40);
+}
+
+// On 1, 2 and 3 jobs the study is the same, run by run (the samples and the corners in their
+// order), and so are the counts, the order statistics, the inertia search and the failure;
+// another seed on 3 jobs gives other runs. A job count below 1 is refused as --jobs.
+TEST(Robustness, TheRunsAreTheSameOnAnyNumberOfJobs) {
+  const RobustnessReport one = *study_of(kBox, "", StudyCommand::kTune, false, 1).robustness;
+  ASSERT_EQ(one.samples.size(), 40u);
+  ASSERT_EQ(one.corners.size(), 4u);
+  const auto same_runs = [](const std::vector<RobustRun>& a, const std::vector<RobustRun>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (!same(a[i], b[i]) || a[i].diverged != b[i].diverged || a[i].metrics.peak_torque_Nm != b[i].metrics.peak_torque_Nm) {
+        return false;
+      }
+    }
+    return true;
+  };
+  for (int jobs : {2, 3}) {
+    const RobustnessReport r = *study_of(kBox, "", StudyCommand::kTune, false, jobs).robustness;
+    EXPECT_TRUE(same_runs(r.samples, one.samples)) << jobs;
+    EXPECT_TRUE(same_runs(r.corners, one.corners)) << jobs;
+    EXPECT_EQ(r.samples_passed, one.samples_passed) << jobs;
+    EXPECT_EQ(r.corners_passed, one.corners_passed) << jobs;
+    EXPECT_EQ(r.all_statistics->worst_overshoot, one.all_statistics->worst_overshoot) << jobs;
+    EXPECT_EQ(r.all_statistics->p95_overshoot, one.all_statistics->p95_overshoot) << jobs;
+    EXPECT_EQ(r.all_statistics->p95_settling_time_s, one.all_statistics->p95_settling_time_s) << jobs;
+    EXPECT_EQ(r.inertia_error_below, one.inertia_error_below) << jobs;
+    EXPECT_EQ(r.inertia_error_above, one.inertia_error_above) << jobs;
+    EXPECT_EQ(r.failure, one.failure) << jobs;
+  }
+  const RobustnessReport other =
+      *study_of("{samples: 40, seed: 8, inertia: 0.3, damping: 0.5, noise_std: 0.5}", "", StudyCommand::kTune, false, 3).robustness;
+  EXPECT_FALSE(same_runs(other.samples, one.samples));
+  for (int bad : {0, -1}) {
+    try {
+      study_of(kBox, "", StudyCommand::kTune, false, bad);
+      ADD_FAILURE() << bad;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.field(), "--jobs") << bad;
+    }
+  }
 }
 
 // Each sample's numbers follow from (seed, index) alone: the first 10 of 40 samples are the 10

@@ -56,8 +56,10 @@ struct RobustnessReport {
 RobustRun perturbation(const RobustnessOptions& options, std::uint32_t run_index);
 
 /// Runs the robustness: section of `config` on `gain` (nominal: the config's nominal run, for
-/// its allowance). Throws Error for invalid input.
+/// its allowance), the runs on `jobs` threads (for_each_in_order, mpctune/study/parallel.hpp):
+/// the report is the same for any number of jobs. Throws Error for invalid input (a run's
+/// Error as the run threw it, and check_jobs' for `jobs`).
 RobustnessReport run_robustness(const Config& config, const Design& design, const MpcGain& gain,
-                                const ClosedLoopReport& nominal, const Progress& progress = {});
+                                const ClosedLoopReport& nominal, const Progress& progress = {}, int jobs = 1);
 
 }  // namespace mpctune

@@ -69,8 +69,11 @@ struct Study {
 /// the verdict with its reason; `tune` checks the symbol prefix (header.prefix, or the name),
 /// `want_header` the float gains, and fills the artifact on a pass. Throws Error for invalid input, naming the config
 /// field (locate() in the config layer places it in the file).
-/// `progress` hears of each stage (the weights, the horizon search, each scenario).
-Study run_study(StudyCommand command, const Config& config, bool want_header, const Progress& progress = {});
+/// `progress` hears of each stage (the weights, the horizon search, each scenario). The
+/// robustness: section's runs go on `jobs` threads (run_robustness); the study is the same for
+/// any number of jobs.
+Study run_study(StudyCommand command, const Config& config, bool want_header, const Progress& progress = {},
+                int jobs = 1);
 
 /// One operating point of a schedule and what `command` came to on it.
 struct PointStudy {
@@ -82,8 +85,8 @@ struct PointStudy {
 /// own config, so each point's study is the one of the same design run alone. The schedule's
 /// verdict is the worst point's (the CLI's exit codes order the verdicts). An error about a
 /// point is placed at its key (locate with the point), named under it ("schedule[1].spec...").
-/// `progress` hears of each point's stages, after the point's name.
+/// `progress` hears of each point's stages, after the point's name; `jobs` is run_study's.
 std::vector<PointStudy> run_schedule(StudyCommand command, const Config& config, bool want_header,
-                                     const Progress& progress = {});
+                                     const Progress& progress = {}, int jobs = 1);
 
 }  // namespace mpctune

@@ -50,12 +50,12 @@ struct SweepRow {
   std::optional<double> peak_torque_Nm;
 };
 
-/// Runs `tune` at every point of the grid of `axes` on `jobs` threads (>= 1), each point the
-/// config `text` of `file` with `fixed` and then the point's values set. `on_row` is called on
-/// the calling thread, once per point, in grid order. An invalid point is a row, never an
-/// error. Throws Error (kInvalidInput) before any point runs when the axes are invalid (no
-/// axis, a count below 1, more than kMaxSweepPoints points) or the config does not load with
-/// every axis at its start.
+/// Runs `tune` at every point of the grid of `axes` on `jobs` threads (for_each_in_order,
+/// mpctune/study/parallel.hpp), each point the config `text` of `file` with `fixed` and then the
+/// point's values set. `on_row` is called on the calling thread, once per point, in grid order.
+/// An invalid point is a row, never an error. Throws Error (kInvalidInput) before any point runs
+/// when the axes are invalid (no axis, a count below 1, more than kMaxSweepPoints points), when
+/// check_jobs refuses `jobs`, or when the config does not load with every axis at its start.
 void run_sweep(const std::string& file, const std::string& text, const std::vector<Override>& fixed,
                const std::vector<SweepAxis>& axes, int jobs, const std::function<void(const SweepRow&)>& on_row);
 
