@@ -256,6 +256,8 @@ The last column, `reason` (cut here), says why a point failed: for exit 3, that 
 reproduce the gain at Np = 6, and `min_prediction_horizon` is the smallest horizon at which they
 would; for exit 5, what the closed loop missed.
 
+docs/studies.md sweeps a wider region (examples/sweep_region.yaml) and shows its feasibility map.
+
 ### Comparing designs side by side
 
 `mpctune compare A.yaml B.yaml …` runs `tune` on two or more configs (one of them may be `-`,

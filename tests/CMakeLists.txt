@@ -197,6 +197,13 @@ add_test(NAME docs.robustness_page
          COMMAND bash -c "file=$(mktemp) && trap 'rm -f \"$file\"' EXIT && \
                  bash ${PROJECT_SOURCE_DIR}/docs/robustness.sh $<TARGET_FILE:mpctune_cli> \"$file\" && \
                  diff -u ${PROJECT_SOURCE_DIR}/docs/robustness.md \"$file\"")
+# docs/studies.md and its figure are what its script writes from real runs of the schedule,
+# sweep and robustness examples: a fresh run must give the same page and the same PNG bytes.
+add_test(NAME docs.studies_page
+         COMMAND bash -c "dir=$(mktemp -d) && trap 'rm -rf \"$dir\"' EXIT && \
+                 bash ${PROJECT_SOURCE_DIR}/docs/studies.sh $<TARGET_FILE:mpctune_cli> \"$dir\" && \
+                 diff -u ${PROJECT_SOURCE_DIR}/docs/studies.md \"$dir/studies.md\" && \
+                 for f in ${PROJECT_SOURCE_DIR}/docs/figures/studies/*.png; do cmp \"$f\" \"$dir/figures/studies/$(basename \"$f\")\" || exit 1; done")
 # tests/reference/theory_checks.txt is the output of the script beside it (plain Python 3).
 add_test(NAME docs.theory_checks_output
          COMMAND bash -c "diff -u ${PROJECT_SOURCE_DIR}/tests/reference/theory_checks.txt <(python3 ${PROJECT_SOURCE_DIR}/tests/reference/theory_checks.py)")
