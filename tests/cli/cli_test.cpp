@@ -735,7 +735,7 @@ TEST(Cli, QuietAndVerbose) {
   if (std::system("command -v script > /dev/null") == 0) {
     const fs::path out = scratch_dir() / "pty.out";
     const std::string command = "cd '" MPCTUNE_SOURCE_DIR "' && script -qec \"'" MPCTUNE_EXE
-                                "' sim examples/robustness_study.yaml --set simulation.duration_s=100 --set robustness.samples=4000 --json /dev/null\" /dev/null > '" +
+                                "' sim examples/robustness_study.yaml --set simulation.duration_s=100 --set robustness.samples=4000 --jobs 1 --json /dev/null\" /dev/null > '" +
                                 out.string() + "'";
     ASSERT_EQ(std::system(command.c_str()), 0);
     const std::string screen = slurp(out);
@@ -813,7 +813,7 @@ TEST(Header, GoldenCopies) {
         << name << ": the header differs from tests/golden/" << name << ".h (make golden regenerates)";
     ++compared;
   }
-  EXPECT_EQ(compared, 8);
+  EXPECT_EQ(compared, 9);
 }
 
 // Two runs give the same bytes, also in a German locale.

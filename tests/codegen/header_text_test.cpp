@@ -323,7 +323,7 @@ TEST(HeaderText, GoldenHeadersFollowTheRules) {
     doubles += text.find(" * scalar       double") != std::string::npos;
     ++checked;
   }
-  EXPECT_EQ(checked, 8);
+  EXPECT_EQ(checked, 9);
   EXPECT_GE(doubles, 1) << "the golden set should hold a double header too";
 }
 
