@@ -9,6 +9,7 @@
 1;
 pkg load control
 addpath(fileparts(mfilename('fullpath')));
+addpath(fullfile(fileparts(mfilename('fullpath')), '..', 'tests', 'reference'));
 
 function c = config()
   % examples/hdct_1to3_upshift.yaml, and mpctune's defaults for what it leaves out

@@ -4,6 +4,7 @@
 1;
 pkg load control
 addpath(fileparts(mfilename('fullpath')));
+addpath(fullfile(fileparts(mfilename('fullpath')), '..', 'tests', 'reference'));
 function [q, resid] = pipeline()
   [~, ~, ~, q, ~, resid] = octave_design(0.0192, 0.0011, 0.01, [0.8971+0.1434i, 0.8971-0.1434i], 6, 1);
 end

@@ -1,7 +1,8 @@
 // One half of runtime_mpc.hpp, compiled once per scalar (study/CMakeLists.txt): with
-// MPCTUNE_RT_DOUBLE and without, and with mpctune_start, mpctune_step and mpctune_load renamed to the copy of
-// runtime/mpctune_runtime.c compiled alongside. The runtime's header is included in a namespace
-// of its own per scalar, so that its two mpctune_params types never meet.
+// MPCTUNE_RT_DOUBLE and without, and with mpctune_start, mpctune_step, mpctune_load and
+// mpctune_select renamed to the copy of runtime/mpctune_runtime.c compiled alongside. The
+// runtime's header is included in a namespace of its own per scalar, so that its two
+// mpctune_params types never meet.
 #include "runtime_mpc.hpp"
 
 #include <array>
