@@ -97,5 +97,24 @@ MD
 ls
 cat <<'MD'
 ```
+
+## 6. The same spec on the closed-loop rule
+
+This example keeps the paper's formula design (`settling_rule: envelope`), whose nominal
+overshoot sits just under the allowed 0.155, so the study has something to find. On the
+default rule, `closed_loop`, the same spec gets a design whose predicted step meets the spec
+with no tolerance and the least peak torque; here it leaves more room, and the same study
+and the same one-sample delay find no sample that misses:
+
+```
+$ mpctune tune robustness_study.yaml --set spec.settling_rule=closed_loop | grep -A1 '^robustness'
+MD
+"$D" tune robustness_study.yaml --set spec.settling_rule=closed_loop | grep -A1 '^robustness'
+cat <<'MD'
+$ mpctune tune robustness_study.yaml --set spec.settling_rule=closed_loop --set robustness.delay_samples=1 | grep '^robustness'
+MD
+"$D" tune robustness_study.yaml --set spec.settling_rule=closed_loop --set robustness.delay_samples=1 | grep '^robustness'
+cat <<'MD'
+```
 MD
 } > "$OUT"

@@ -15,6 +15,7 @@ spec:
   overshoot: 0.15
   settling_time_s: 0.4
   settling_band_rpm: 50
+  settling_rule: envelope  # the paper's formula design, as in hdct_1to3_upshift.yaml
 mpc:
   prediction_horizon: 6
   control_horizon: 1
