@@ -83,8 +83,8 @@ void BM_HorizonSearch(benchmark::State& state) {
 BENCHMARK(BM_HorizonSearch)->Unit(benchmark::kMicrosecond);
 
 // Simulation throughput: the paper's scenario set (nominal, disturbed, with the observer),
-// 2 s at T = 10 ms with 20 RK4 substeps, the MPC the float runtime as in tune; items = simulated
-// samples.
+// 2 s at T = 10 ms integrated exactly over each sample, the MPC the float runtime as in tune;
+// items = simulated samples.
 void BM_PaperScenarios(benchmark::State& state) {
   const Design d = design(paper_inputs());
   ClosedLoopSetup s;

@@ -44,7 +44,7 @@ struct Options {
   std::string dcm;     // tune: the calibration values as a DAMOS DCM file
   std::string a2l;     // tune: the ASAP2 description of the calibration struct
   std::vector<std::string> set;  // --set KEY=VALUE, in order
-  std::string jobs;  // tune, verify, sim: threads for the robustness study ("" = every core)
+  std::optional<std::string> jobs;  // tune, verify, sim: threads for the robustness study (none: every core)
   bool quiet = false;    // no readable report and no progress line
   bool verbose = false;  // every stage on standard error, with its time
   // poles

@@ -67,7 +67,7 @@ int mpctune_select(mpctune_params* p, int point, int points, int n,
                    const mpctune_real* ad_table, const mpctune_real* bd_table,
                    const mpctune_real* ed_table, const mpctune_real* l_table) {
   int result = -1;
-  if ((point >= 0) && (point < points) && (n >= 1) && (n <= MPCTUNE_RT_MAX_N) &&
+  if ((p != NULL) && (point >= 0) && (point < points) && (n >= 1) && (n <= MPCTUNE_RT_MAX_N) &&
       (kx_table != NULL) && (ky_table != NULL) && (ad_table != NULL) && (bd_table != NULL) &&
       (ed_table != NULL)) {
     p->format = MPCTUNE_RT_FORMAT;

@@ -83,8 +83,8 @@ void mpctune_load(mpctune_params* p, const volatile mpctune_params* calibration)
  * (no observer: the gain is all zero). points and n are the header's P_POINTS and P_N.
  * use_observer and torque_limit_Nm stay as the application set them. Returns 0, or -1 and
  * leaves *p as it was when point is outside 0 .. points - 1, n outside 1 .. MPCTUNE_RT_MAX_N
- * or a table other than l_table is NULL. Then mpctune_start continues from the applied torque
- * (no bump). */
+ * or p or a table other than l_table is NULL. Then mpctune_start continues from the applied
+ * torque (no bump). */
 int mpctune_select(mpctune_params* p, int point, int points, int n,
                    const mpctune_real* kx_table, const mpctune_real* ky_table,
                    const mpctune_real* ad_table, const mpctune_real* bd_table,

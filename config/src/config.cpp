@@ -159,7 +159,7 @@ Scenario read_scenario(YamlReader& r, const Node& node, const std::string& at) {
 void read_simulation(YamlReader& r, const Node& node, Config& c) {
   r.expect_mapping(node, "simulation", {"duration_s", "substeps", "scenarios"});
   if (YamlReader::has(node, "duration_s")) c.duration_s = positive(r, node, "duration_s", "simulation.duration_s", " [s]");
-  if (YamlReader::has(node, "substeps")) {  // the RK4 of mpctune 0.1; the plant is now integrated exactly
+  if (YamlReader::has(node, "substeps")) {  // the RK4 of earlier builds; the plant is now integrated exactly
     const Node n = YamlReader::child(node, "substeps");
     r.fail(n, "simulation.substeps", describe(n),
            "no substeps: the plant is integrated exactly over each sample (remove the key)");

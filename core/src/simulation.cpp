@@ -50,8 +50,8 @@ ContinuousPlant scaled_plant(const ClosedLoopSetup& s, const Scenario& sc) {
 /// c: x_(k+1) = A_d x_k + B_d u_k + E_d c + sum_i S_i g_i,k, g_i,k+1 = R_i g_i,k.
 class ExactHold {
  public:
-  /// `held` is discretize(plant, T).
-  ExactHold(const ContinuousPlant& plant, const DiscretePlant& held, const Disturbance& d)
+  /// `held` is discretize(plant, T); `field` names the disturbance in an error.
+  ExactHold(const ContinuousPlant& plant, const DiscretePlant& held, const Disturbance& d, const std::string& field)
       : n_(static_cast<std::size_t>(plant.A.rows())), constant_(d.constant) {
     const Eigen::Index n = plant.A.rows();
     const double T = held.sample_time_s;
@@ -63,13 +63,20 @@ class ExactHold {
       block(n, n + 1) = omega;
       block(n + 1, n) = -omega;
       const Eigen::MatrixXd phi = (block * T).exp();
+      if (!phi.allFinite()) {
+        throw_invalid(field, "a sine of " + format_number(sine.frequency_hz) + " Hz",
+                      "a frequency whose transition over one sample is finite");
+      }
       Oscillator o;
       o.s.resize(2 * n_);
       for (std::size_t i = 0; i < n_; ++i) {
         o.s[2 * i] = phi(static_cast<Eigen::Index>(i), n);
         o.s[2 * i + 1] = phi(static_cast<Eigen::Index>(i), n + 1);
       }
-      o.r = {phi(n, n), phi(n, n + 1), phi(n + 1, n), phi(n + 1, n + 1)};
+      // R is the rotation by omega T, from cos and sin themselves (expm's R is one only to its
+      // rounding, which a long run would compound)
+      const double c = std::cos(omega * T), sn = std::sin(omega * T);
+      o.r = {c, sn, -sn, c};
       o.start = {sine.amplitude * std::sin(sine.phase_rad), sine.amplitude * std::cos(sine.phase_rad)};
       oscillators_.push_back(std::move(o));
     }
@@ -216,9 +223,20 @@ void validate(const ClosedLoopSetup& s, const Scenario& sc) {
   if (!(std::isfinite(sc.damping_scale) && sc.damping_scale >= 0.0)) {
     throw_invalid(field_of(sc, ".damping_scale"), format_number(sc.damping_scale), "a factor >= 0");
   }
-  if (mismatched(sc) && !s.inertia_kgm2) {
-    throw_invalid(field_of(sc, sc.inertia_scale != 1.0 ? ".inertia_scale" : ".damping_scale"),
-                  "a mismatch on a model given as A, B, C, E", "a shaft plant (inertia, damping)");
+  if (mismatched(sc)) {
+    if (!s.inertia_kgm2) {
+      throw_invalid(field_of(sc, sc.inertia_scale != 1.0 ? ".inertia_scale" : ".damping_scale"),
+                    "a mismatch on a model given as A, B, C, E", "a shaft plant (inertia, damping)");
+    }
+    try {
+      scaled_plant(s, sc);  // make_shaft's own checks of the scaled J and b
+    } catch (const Error& e) {
+      const bool inertia = sc.inertia_scale != 1.0;
+      throw_invalid(field_of(sc, inertia ? ".inertia_scale" : ".damping_scale"),
+                    format_number(inertia ? sc.inertia_scale : sc.damping_scale),
+                    "a factor that leaves the shaft a valid plant (scaled, " + e.field() + " is " + e.value() +
+                        "; expected " + e.expected() + ")");
+    }
   }
 }
 
@@ -261,7 +279,7 @@ Trace simulate(const ClosedLoopSetup& s, const Scenario& sc, Controller& control
   }
   const ContinuousPlant& plant = scaled ? *scaled : s.plant;
   const auto n = static_cast<std::size_t>(plant.A.rows());
-  const ExactHold hold(plant, scaled ? *scaled_held : s.discrete, sc.disturbance);
+  const ExactHold hold(plant, scaled ? *scaled_held : s.discrete, sc.disturbance, field_of(sc, ".disturbance"));
 
   Eigen::VectorXd x = initial_state(plant, s.initial_output);
   Eigen::VectorXd x_meas(x.size());  // x as the sensors see it, with noise

@@ -17,13 +17,14 @@ void check_jobs(int jobs) {
   if (jobs < 1 || jobs > kMaxJobs) throw Error(ErrorKind::kInvalidInput, "--jobs", quoted(std::to_string(jobs)), kJobsExpected);
 }
 
-int parse_jobs(const std::string& text) {
-  if (text.empty()) return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, static_cast<unsigned>(kMaxJobs)));
+int parse_jobs(const std::optional<std::string>& text) {
+  if (!text) return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, static_cast<unsigned>(kMaxJobs)));
   int jobs = 0;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, jobs);
-  if (ec != std::errc() || ptr != end) throw Error(ErrorKind::kInvalidInput, "--jobs", quoted(text), kJobsExpected);
-  check_jobs(jobs);
+  const char* end = text->data() + text->size();
+  const auto [ptr, ec] = std::from_chars(text->data(), end, jobs);
+  if (text->empty() || ec != std::errc() || ptr != end || jobs < 1 || jobs > kMaxJobs) {
+    throw Error(ErrorKind::kInvalidInput, "--jobs", quoted(*text), kJobsExpected);
+  }
   return jobs;
 }
 

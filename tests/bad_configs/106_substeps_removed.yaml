@@ -1,5 +1,5 @@
 # expect: exit=2 message="simulation.substeps: got '20'; expected no substeps"
-# The RK4 steps of version 0.1 are gone: the plant is integrated exactly over each sample.
+# The RK4 steps of earlier builds are gone: the plant is integrated exactly over each sample.
 name: bad_config
 plant:
   inertia: 0.0192

@@ -10,7 +10,7 @@
 set -euo pipefail
 runtime=$(cd "$(dirname "$0")/../../runtime" && pwd)
 warnings="-Wall -Wextra -Wpedantic -Werror -Wconversion -Wdouble-promotion -Wshadow"
-if [ "$1" = --runtime ]; then
+if [ "${1:-}" = --runtime ]; then
   dir=$(mktemp -d)
   trap 'rm -rf "$dir"' EXIT
   cp "$runtime/mpctune_runtime.c" "$dir/runtime.cpp"

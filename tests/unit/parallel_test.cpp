@@ -94,7 +94,7 @@ TEST(Parallel, TheJobCountRule) {
     }
     EXPECT_THROW(for_each_in_order(3, bad, [](std::size_t i) { return i; }, [](std::size_t, std::size_t) {}), Error);
   }
-  for (const char* bad : {"0", "-1", "abc", "1.5", "2x", " 2", "1025", "99999999999999"}) {
+  for (const char* bad : {"", "0", "00", "-1", "abc", "1.5", "2x", " 2", "1025", "99999999999999"}) {
     try {
       parse_jobs(bad);
       ADD_FAILURE() << bad;
@@ -105,8 +105,8 @@ TEST(Parallel, TheJobCountRule) {
   }
   EXPECT_EQ(parse_jobs("3"), 3);
   EXPECT_EQ(parse_jobs("1024"), 1024);
-  EXPECT_GE(parse_jobs(""), 1);  // every core
-  EXPECT_LE(parse_jobs(""), kMaxJobs);
+  EXPECT_GE(parse_jobs(std::nullopt), 1);  // no --jobs: every core
+  EXPECT_LE(parse_jobs(std::nullopt), kMaxJobs);
 }
 
 }  // namespace

@@ -25,8 +25,9 @@ struct NominalStep {
   std::optional<double> torque_limit_Nm;  ///< the nominal run's limit, with anti-windup
 };
 
-/// The prediction covers what separates it from the judged run (the gains rounded to float;
-/// both integrate the same exact hold): the rule asks of the prediction an overshoot this much
+/// The prediction covers what separates it from the judged run (the gains and the runtime's
+/// arithmetic in float, the weights' K_x in place of K; both integrate the same exact hold):
+/// the rule asks of the prediction an overshoot this much
 /// below the spec's and a band this much narrower, both as fractions of the step.
 inline constexpr double kPredictionGuard = 1e-5;
 

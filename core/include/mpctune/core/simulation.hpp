@@ -58,7 +58,7 @@ struct Scenario {
 struct ClosedLoopSetup {
   ContinuousPlant plant;   ///< the design model
   std::optional<double> inertia_kgm2, damping_Nms;  ///< set for a shaft (enables mismatch)
-  DiscretePlant discrete;  ///< the design model, discretized
+  DiscretePlant discrete;  ///< discretize(plant, T): the nominal runs integrate with it
   MpcGain gain;            ///< the MPC's gain
   std::optional<Eigen::RowVectorXd> observer_gain;  ///< L (1 x n), required by observer runs
   double initial_output = 0.0;  ///< y at t = 0 (omega_0 for a shift) [output units]

@@ -24,10 +24,10 @@ inline constexpr int kMaxJobs = 1024;
 /// Throws Error (kInvalidInput, field --jobs) unless 1 <= jobs <= kMaxJobs.
 void check_jobs(int jobs);
 
-/// A --jobs value: "" is every core (std::thread::hardware_concurrency, at least 1, at most
-/// kMaxJobs), else a whole number that check_jobs accepts. Throws Error (kInvalidInput, field
-/// --jobs) naming `text` otherwise.
-int parse_jobs(const std::string& text);
+/// A --jobs value: none (the option not given) is every core (std::thread::hardware_concurrency,
+/// at least 1, at most kMaxJobs), else a whole number from 1 to kMaxJobs. Throws Error
+/// (kInvalidInput, field --jobs) naming `text` otherwise (an empty text too).
+int parse_jobs(const std::optional<std::string>& text);
 
 /// Calls work(i) for every i in [0, count) on min(jobs, count) threads and on_result(i, result)
 /// on the calling thread, once per index, in index order, as the results come; a thread waits
