@@ -100,6 +100,25 @@ TEST(Simulation, DisturbedRunIsTheContinuousPlantExactlyOverEachSample) {
   EXPECT_LT(worst, 1e-13);
 }
 
+// The oscillator that carries a sine turns by exactly omega T per sample (its rotation comes
+// from cos and sin of omega T), so even a fast sine over a long run stays the sine: 10^5
+// samples of a 120 kHz sine (7540 rad per sample) against sin(k omega T + phi) in long double.
+TEST(Simulation, AFastSineStaysOnItsPhaseOverALongRun) {
+  ClosedLoopSetup s = paper_setup();
+  s.duration_s = 1000.0;
+  Scenario sc = named("fast");
+  sc.disturbance.sines = {{1.0, 1.2e5, 0.3}};
+  const Trace tr = run(s, sc);
+  ASSERT_EQ(tr.disturbance_Nm.size(), 100001u);
+  const double step = 2.0 * kPi * 1.2e5 * kT;  // omega T as the simulator forms it
+  double worst = 0.0;
+  for (std::size_t k = 0; k < tr.disturbance_Nm.size(); ++k) {
+    const long double angle = static_cast<long double>(k) * static_cast<long double>(step) + 0.3L;
+    worst = std::max(worst, std::abs(tr.disturbance_Nm[k] - static_cast<double>(std::sin(angle))));
+  }
+  EXPECT_LT(worst, 2e-10);  // 3.8e-11 measured; with expm's R it was 1.2e-9
+}
+
 // The nominal shift of docs/validation.md (spec 15 %, 0.4 s, 50 rpm, envelope rule): the step
 // error does not stay below the envelope e^(-sigma t). It reaches 1.117 e^(-sigma t) at
 // 0.03 s and is above it again for a few samples after each extremum (0.21 to 0.26 s, ...);
