@@ -45,9 +45,11 @@ ContinuousPlant scaled_plant(const ClosedLoopSetup& s, const Scenario& sc) {
 /// in continuous time. Each sine is the output of a harmonic oscillator g = a (sin, cos) of its
 /// phase, dg/dt = omega [[0, 1], [-1, 0]] g, so the plant and one oscillator form the linear
 /// system [x; g]' = [[A, E e_1'], [0, Omega]] [x; g], and expm(T [[A, E, 0], [0, 0, omega],
-/// [0, -omega, 0]]) = [[A_d, S, .], [0, R, .]] gives the sine's part of x over a sample (S g_k)
-/// and the oscillator's next state (R g_k). With the zero-order hold of discretize() for u and
-/// c: x_(k+1) = A_d x_k + B_d u_k + E_d c + sum_i S_i g_i,k, g_i,k+1 = R_i g_i,k.
+/// [0, -omega, 0]]) = [[A_d, S], [0, R]] gives the sine's part of x over a sample (S g_k); the
+/// oscillator's next state is R g_k, R the rotation by omega T (taken from cos and sin of omega
+/// T: expm's R is one only to its rounding, which a long run would compound). With the
+/// zero-order hold of discretize() for u and c: x_(k+1) = A_d x_k + B_d u_k + E_d c +
+/// sum_i S_i g_i,k, g_i,k+1 = R_i g_i,k.
 class ExactHold {
  public:
   /// `held` is discretize(plant, T); `field` names the disturbance in an error.
@@ -73,10 +75,8 @@ class ExactHold {
         o.s[2 * i] = phi(static_cast<Eigen::Index>(i), n);
         o.s[2 * i + 1] = phi(static_cast<Eigen::Index>(i), n + 1);
       }
-      // R is the rotation by omega T, from cos and sin themselves (expm's R is one only to its
-      // rounding, which a long run would compound)
-      const double c = std::cos(omega * T), sn = std::sin(omega * T);
-      o.r = {c, sn, -sn, c};
+      o.cos = std::cos(omega * T);
+      o.sin = std::sin(omega * T);
       o.start = {sine.amplitude * std::sin(sine.phase_rad), sine.amplitude * std::cos(sine.phase_rad)};
       oscillators_.push_back(std::move(o));
     }
@@ -114,18 +114,18 @@ class ExactHold {
       }
       next[r] = v;
     }
-    for (std::size_t j = 0; j < oscillators_.size(); ++j) {
-      const std::array<double, 4>& R = oscillators_[j].r;
+    for (std::size_t j = 0; j < oscillators_.size(); ++j) {  // g = a (sin, cos) turns by omega T
+      const Oscillator& o = oscillators_[j];
       const double g1 = g[2 * j], g2 = g[2 * j + 1];
-      g[2 * j] = R[0] * g1 + R[1] * g2;
-      g[2 * j + 1] = R[2] * g1 + R[3] * g2;
+      g[2 * j] = o.cos * g1 + o.sin * g2;
+      g[2 * j + 1] = o.cos * g2 - o.sin * g1;
     }
   }
 
  private:
   struct Oscillator {
     std::vector<double> s;          ///< S, n x 2, row-major
-    std::array<double, 4> r{};      ///< R, row-major
+    double cos = 1.0, sin = 0.0;    ///< of omega T: R = [[cos, sin], [-sin, cos]]
     std::array<double, 2> start{};  ///< g at t = 0
   };
   std::size_t n_;

@@ -11,20 +11,21 @@ namespace {
 constexpr const char* kJobsExpected = "a whole number of threads from 1 to 1024 (default: every core)";
 static_assert(kMaxJobs == 1024, "kJobsExpected names kMaxJobs");
 
+/// Throws the --jobs error naming `text` (the value as given) unless 1 <= jobs <= kMaxJobs.
+void require_jobs(bool parsed, int jobs, const std::string& text) {
+  if (!parsed || jobs < 1 || jobs > kMaxJobs) throw Error(ErrorKind::kInvalidInput, "--jobs", quoted(text), kJobsExpected);
+}
+
 }  // namespace
 
-void check_jobs(int jobs) {
-  if (jobs < 1 || jobs > kMaxJobs) throw Error(ErrorKind::kInvalidInput, "--jobs", quoted(std::to_string(jobs)), kJobsExpected);
-}
+void check_jobs(int jobs) { require_jobs(true, jobs, std::to_string(jobs)); }
 
 int parse_jobs(const std::optional<std::string>& text) {
   if (!text) return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, static_cast<unsigned>(kMaxJobs)));
   int jobs = 0;
   const char* end = text->data() + text->size();
   const auto [ptr, ec] = std::from_chars(text->data(), end, jobs);
-  if (text->empty() || ec != std::errc() || ptr != end || jobs < 1 || jobs > kMaxJobs) {
-    throw Error(ErrorKind::kInvalidInput, "--jobs", quoted(*text), kJobsExpected);
-  }
+  require_jobs(ec == std::errc() && ptr == end, jobs, *text);  // "" does not parse
   return jobs;
 }
 

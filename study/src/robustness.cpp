@@ -121,7 +121,6 @@ RobustRun perturbation(const RobustnessOptions& o, std::uint32_t run_index) {
 
 RobustnessReport run_robustness(const Config& c, const Design& d, const MpcGain& gain, const ClosedLoopReport& nominal,
                                 const Progress& progress, int jobs) {
-  check_jobs(jobs);
   RobustnessReport out;
   out.options = c.robustness.value_or(RobustnessOptions{});
   const RobustnessOptions& o = out.options;
