@@ -26,6 +26,7 @@ set_target_properties(mpctune_ipopt PROPERTIES
 add_library(mpctune_tuner STATIC
   src/ipopt_backend.cpp
   src/centre.cpp
+  src/placement.cpp
   src/nlopt_backend.cpp
   src/tuner.cpp)
 add_library(mpctune::tuner ALIAS mpctune_tuner)

@@ -195,7 +195,8 @@ Poles read_poles(YamlReader& r, const Node& node, const std::string& path) {
 
 const std::initializer_list<const char*> kShiftKeys = {"motor_speed_rpm", "from_ratio", "to_ratio", "sync_tolerance_rpm"};
 const std::initializer_list<const char*> kSpecKeys = {"overshoot", "settling_time_s", "settling_band", "settling_band_rpm",
-                                                       "settling_rule", "margin", "poles", "extra_poles"};
+                                                       "settling_rule", "margin", "poles", "extra_poles",
+                                                       "extra_pole_factor"};
 const std::initializer_list<const char*> kMpcKeys = {"prediction_horizon", "control_horizon"};
 /// What a schedule point may give of the plant: a shaft's inertia and damping.
 const std::initializer_list<const char*> kPointPlantKeys = {"inertia", "damping"};
@@ -269,7 +270,7 @@ void read_spec(YamlReader& r, const Node& node, Config& c) {
   r.expect_mapping(node, "spec", kSpecKeys);
   if (YamlReader::has(node, "poles")) {
     for (const char* other : {"overshoot", "settling_time_s", "settling_band", "settling_band_rpm",
-                              "settling_rule", "margin", "extra_poles"}) {
+                              "settling_rule", "margin", "extra_poles", "extra_pole_factor"}) {
       if (YamlReader::has(node, other)) {
         r.fail_at(std::string("spec.") + other, "it together with spec.poles",
                   "either poles (all of them, given directly) or a transient spec (overshoot, "
@@ -315,9 +316,56 @@ void read_spec(YamlReader& r, const Node& node, Config& c) {
     }
   }
   if (YamlReader::has(node, "extra_poles")) {
-    c.design.extra_poles = read_poles(r, YamlReader::child(node, "extra_poles"), "spec.extra_poles");
+    const Node extra = YamlReader::child(node, "extra_poles");
+    if (extra.IsScalar() && extra.Scalar() == "plant") {
+      c.extra_pole_policy = ExtraPolePolicy::kPlant;
+    } else if (extra.IsScalar() && extra.Scalar() == "weights") {
+      c.extra_pole_policy = ExtraPolePolicy::kWeights;
+    } else if (extra.IsSequence()) {
+      c.design.extra_poles = read_poles(r, extra, "spec.extra_poles");
+      c.extra_pole_policy = ExtraPolePolicy::kGiven;
+    } else {
+      r.fail(extra, "spec.extra_poles", describe(extra),
+             "weights, plant, or a list of [re, im] pairs in the z-plane");
+    }
+  }
+  if (YamlReader::has(node, "extra_pole_factor")) {
+    const Node factor = YamlReader::child(node, "extra_pole_factor");
+    c.design.extra_pole_factor = r.number(factor, "spec.extra_pole_factor");
+    if (!(c.design.extra_pole_factor > 1.0 && c.design.extra_pole_factor <= 100.0)) {
+      r.fail(factor, "spec.extra_pole_factor", format_number(c.design.extra_pole_factor),
+             "a factor over 1, up to 100 (each extra pole at least that many times as fast as the dominant pair)");
+    }
   }
   c.design.spec = spec;
+}
+
+/// The extra poles' policy once the rule and the control horizon are known: by default the
+/// weights place them where the closed_loop rule can ask them (N_c = 1), else the plant's own.
+void resolve_extra_poles(YamlReader& r, const Node& spec_node, Config& c) {
+  const auto* spec = std::get_if<TransientSpec>(&c.design.spec);
+  if (!spec) return;
+  const bool searched = spec->rule == SettlingRule::kClosedLoop;
+  if (c.extra_pole_policy == ExtraPolePolicy::kWeights) {
+    const Node at = YamlReader::child(spec_node, "extra_poles");
+    if (!searched) {
+      r.fail(at, "spec.extra_poles", "weights with settling_rule: " + std::string(to_string(spec->rule)),
+             "settling_rule: closed_loop (only it searches the dominant pair the weights place the rest around), "
+             "or plant, or a list");
+    }
+    if (c.control_horizon != 1) {
+      r.fail(at, "spec.extra_poles", "weights with mpc.control_horizon: " + std::to_string(c.control_horizon),
+             "mpc.control_horizon: 1 (only there does a linear program decide what the weights realize), or plant, or a list");
+    }
+  }
+  const bool by_weights = c.extra_pole_policy == ExtraPolePolicy::kWeights ||
+                          (c.extra_pole_policy == ExtraPolePolicy::kDefault && searched && c.control_horizon == 1);
+  if (YamlReader::has(spec_node, "extra_pole_factor") && !by_weights) {
+    r.fail(YamlReader::child(spec_node, "extra_pole_factor"), "spec.extra_pole_factor",
+           format_number(c.design.extra_pole_factor) + " with extra poles that the weights do not place",
+           "spec.extra_poles: weights (the default with settling_rule: closed_loop and mpc.control_horizon: 1)");
+  }
+  c.extra_poles_by_weights = by_weights && c.design.plant.A.rows() > 1;
 }
 
 void read_mpc(YamlReader& r, const Node& node, Config& c) {
@@ -435,6 +483,7 @@ Config read_design(const Node& root, YamlReader& r) {
       throw locate(e, r.source());
     }
   }
+  resolve_extra_poles(r, YamlReader::child(root, "spec"), c);
   if (c.auto_prediction_horizon && YamlReader::has(root, "weights")) {
     r.fail(YamlReader::child(YamlReader::child(root, "mpc"), "prediction_horizon"), "mpc.prediction_horizon",
            "auto with a weights: section", "a number of steps: the weights' Q has one entry per step");

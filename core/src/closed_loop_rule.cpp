@@ -5,6 +5,7 @@
 
 #include "mpctune/core/ackermann.hpp"
 #include "mpctune/core/error.hpp"
+#include "mpctune/core/mpc.hpp"
 #include "mpctune/core/text.hpp"
 #include "mpctune/core/units.hpp"
 
@@ -18,9 +19,7 @@ constexpr double kDampingLines[] = {0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0,
 constexpr double kFrequencyStep = 1.5;
 /// The bisection stops when the bracket is this narrow (relative).
 constexpr double kFrequencyPrecision = 1e-3;
-/// No pole of a searched pair lies closer to the origin than this (a real pole there is dead
-/// beat, which only an explicit poles list asks for).
-constexpr double kSmallestPole = 1e-3;
+constexpr double kSmallestPole = kSmallestSearchedPole;
 
 /// The decay rate of the slower continuous pole per unit omega_n.
 double slow_decay(double zeta) { return zeta <= 1.0 ? zeta : zeta - std::sqrt(zeta * zeta - 1.0); }
@@ -114,7 +113,7 @@ Trace predict_step(const DiscretePlant& d, const Eigen::VectorXd& x0, const Eige
 }
 
 ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const DiscretePlant& d, const TransientSpec& spec,
-                                    double margin, const NominalStep& run, const std::optional<Poles>& extra_poles,
+                                    double margin, const NominalStep& run, const ExtraPoleRule& extra_rule,
                                     const GainTest& realizable) {
   if (!std::isfinite(margin) || margin < 0.0 || margin >= 0.5) {
     throw_invalid("spec.margin", format_number(margin), "a share of each requirement in [0, 0.5)");
@@ -125,8 +124,15 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
   const IncrementalModel model = make_incremental(d);
   const PolePlacer placer(model);
   const Eigen::VectorXd x0 = initial_state(plant, run.initial_output);
-  Poles extra = desired_poles(d, {Pole(0.5, 0.0), Pole(0.5, 0.0)}, extra_poles);
-  extra.erase(extra.begin(), extra.begin() + 2);
+  const bool by_weights = extra_rule.by_weights && !extra_rule.poles && d.order() > 1;
+  if (by_weights && !(std::isfinite(extra_rule.factor) && extra_rule.factor > 1.0 && extra_rule.factor <= 100.0)) {
+    throw_invalid("spec.extra_pole_factor", format_number(extra_rule.factor), "a factor over 1, up to 100");
+  }
+  Poles extra;
+  if (!by_weights) {
+    extra = desired_poles(d, {Pole(0.5, 0.0), Pole(0.5, 0.0)}, extra_rule.poles);
+    extra.erase(extra.begin(), extra.begin() + 2);
+  }
 
   // Of the signed peak max_k sign (y_k - w) / |step|, which is negative for a response that stays
   // below the target: an overshoot of 0 then asks it to stay at least the guard below.
@@ -143,14 +149,34 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
   std::optional<double> least_overshoot, fewest_settling;  // for the refusal's words
   bool line_unrealized = false;  // the current line has a design that meets the spec, not realized
   int unrealized = 0;            // lines with such designs and none realized
+  bool line_unplaced = false;    // by_weights: the weights place no loop at some try on the line
+  int unplaced = 0;              // lines where they did not, and none met the spec
   auto evaluate = [&](double zeta, double omega_n) {
     ClosedLoopCandidate c;
     c.zeta = zeta;
     c.omega_n = omega_n;
     c.dominant = pair_at(zeta, omega_n, T);
     c.poles = {c.dominant[0], c.dominant[1]};
-    c.poles.insert(c.poles.end(), extra.begin(), extra.end());
-    c.K = placer.gain(c.poles);
+    if (by_weights) {
+      const double radius = std::pow(std::max(std::abs(c.dominant[0]), std::abs(c.dominant[1])), extra_rule.factor);
+      const std::optional<Eigen::RowVectorXd> K = extra_rule.by_weights(model, c.dominant, radius, kSmallestPole);
+      if (!K) {
+        line_unplaced = true;
+        return std::make_pair(false, c);
+      }
+      c.K = *K;
+      c.extra_pole_radius = radius;
+      Poles loop = closed_loop_poles(model, c.K);  // the pair (checked by the placement), then the rest
+      for (const Pole& want : c.dominant) {
+        loop.erase(std::min_element(loop.begin(), loop.end(), [&want](const Pole& x, const Pole& y) {
+          return std::abs(x - want) < std::abs(y - want);
+        }));
+      }
+      c.poles.insert(c.poles.end(), loop.begin(), loop.end());
+    } else {
+      c.poles.insert(c.poles.end(), extra.begin(), extra.end());
+      c.K = placer.gain(c.poles);
+    }
     // A run whose overshoot already passes the allowed one has failed: it stops there.
     const Trace tr = predict_step(d, x0, c.K, run, allowed_overshoot);
     ++choice.evaluations;
@@ -166,7 +192,7 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
       least_overshoot = std::min(least_overshoot.value_or(HUGE_VAL), c.predicted.overshoot);
       if (peak <= allowed_overshoot && ts) fewest_settling = std::min(fewest_settling.value_or(HUGE_VAL), *ts);
       meets = peak <= allowed_overshoot && ts && *ts <= allowed_settling;
-      if (meets && realizable && !realizable(model, c.K)) {
+      if (meets && !by_weights && realizable && !realizable(model, c.K)) {
         meets = false;
         line_unrealized = true;
       }
@@ -188,6 +214,7 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
     double fail_peak = 0.0;  // the peak torque at `fail`
     std::optional<ClosedLoopCandidate> best;
     line_unrealized = false;
+    line_unplaced = false;
     // One try at omega_n = at: it moves the passing or the failing end of the bracket.
     const auto try_at = [&](double at) {
       auto [meets, c] = evaluate(zeta, at);
@@ -207,6 +234,7 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
     }
     if (!pass) {
       unrealized += line_unrealized ? 1 : 0;
+      unplaced += line_unplaced ? 1 : 0;
       continue;
     }
     // Down while it still meets (when the first try already did), then bisect the bracket.
@@ -227,6 +255,12 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
                      " of the " + std::to_string(lines.size()) + " damping ratios searched, and diagonal weights "
                      "realize none of them at this prediction horizon");
   }
+  if (found.empty() && unplaced > 0) {
+    throw_infeasible("mpc.prediction_horizon", "on " + std::to_string(unplaced) + " of the " + std::to_string(lines.size()) +
+                     " damping ratios searched, diagonal weights place the dominant pair with the other poles at least " +
+                     format_number(extra_rule.factor) + " times as fast (spec.extra_pole_factor) only where the "
+                     "predicted step misses the spec, or nowhere, at this prediction horizon");
+  }
   if (found.empty()) {
     if (!fewest_settling) {
       throw_infeasible("spec.overshoot", "no dominant pole pair of this loop keeps the overshoot of the nominal step at or below " +
@@ -240,11 +274,14 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
                      readable(*fewest_settling) + " s); expected a longer settling time or a larger overshoot");
   }
   choice.meeting = static_cast<int>(found.size());
+  choice.placed_by_weights = by_weights;
   choice.chosen = *std::min_element(found.begin(), found.end(), [](const ClosedLoopCandidate& a, const ClosedLoopCandidate& b) {
     if (a.predicted.peak_torque_Nm != b.predicted.peak_torque_Nm) return a.predicted.peak_torque_Nm < b.predicted.peak_torque_Nm;
     return a.omega_n < b.omega_n;
   });
-  const std::string realized = realizable ? " and that the MPC realizes" : "";
+  const std::string realized = by_weights ? " with the other poles where the weights put them, at least " +
+                                               format_number(extra_rule.factor) + " times as fast as the pair"
+                               : realizable ? " and that the MPC realizes" : "";
   choice.why = "the least aggressive (smallest peak torque) design that meets the spec" + realized + ", over the " +
                std::to_string(found.size()) + " of " + std::to_string(lines.size()) + " damping ratios searched that have one";
   return choice;

@@ -53,6 +53,13 @@ DesignInputs design_inputs(const Config& c, std::optional<int> prediction_horizo
   inputs.nominal = nominal_step(c);
   // At N_c = 1 mpctune's simplex decides which gains diagonal weights reach; at N_c > 1 there
   // is no such test, and the tuner has the last word on the least aggressive design.
+  if (c.extra_poles_by_weights) {
+    // Without a horizon, the most the weights can do: what they realize grows with Np.
+    const int np = prediction_horizon.value_or(kMaxHorizonSearch);
+    inputs.by_weights = [np](const IncrementalModel& model, const std::array<Pole, 2>& pair, double radius, double least) {
+      return gain_with_dominant_pair(model, pair, radius, least, np);
+    };
+  }
   if (c.control_horizon == 1 && prediction_horizon) {
     const int np = *prediction_horizon;
     inputs.realizable = [np](const IncrementalModel& model, const Eigen::RowVectorXd& K) {

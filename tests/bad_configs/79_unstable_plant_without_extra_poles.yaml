@@ -1,5 +1,5 @@
 # expect: exit=2 message="spec.extra_poles"
-# Both open-loop poles are unstable, so the default extra pole (the faster open-loop pole) lies outside the unit circle; spec.extra_poles must be given.
+# Both open-loop poles are unstable, so the plant policy's extra pole (the faster open-loop pole) lies outside the unit circle; with extra_poles: plant a list must be given instead (the default, weights, places them).
 name: bad_config
 plant:
   A: [[1.0, 0.0], [1.0, 2.0]]
@@ -10,3 +10,4 @@ spec:
   overshoot: 0.15
   settling_time_s: 0.4
   settling_band: 0.02
+  extra_poles: plant

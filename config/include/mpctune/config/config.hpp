@@ -35,6 +35,9 @@ struct RobustnessOptions {
 
 struct SchedulePoint;
 
+/// spec.extra_poles: what places the poles beyond the dominant pair (plants of order above 1).
+enum class ExtraPolePolicy { kDefault, kPlant, kWeights, kGiven };
+
 struct Config {
   std::string name;            ///< C identifier, at most 31 characters
   DesignInputs design;         ///< plant, sample time and spec, ready for mpctune::design
@@ -42,6 +45,10 @@ struct Config {
   double inertia = 0.0;        ///< [kg m^2], when shaft
   double damping = 0.0;        ///< [N m s/rad], when shaft
   std::optional<double> settling_band_rpm;  ///< the band as given in rpm, if it was
+  ExtraPolePolicy extra_pole_policy = ExtraPolePolicy::kDefault;  ///< as written (kGiven: design.extra_poles)
+  /// The closed_loop rule at N_c = 1 searches the dominant pair and the weights place the other
+  /// poles (spec.extra_poles: weights, or its default there; the plant has order above 1).
+  bool extra_poles_by_weights = false;
   std::optional<GearShift> shift;
   std::optional<double> sync_tolerance_rpm;
   std::optional<int> prediction_horizon;  ///< unset with auto (or without an mpc: section)

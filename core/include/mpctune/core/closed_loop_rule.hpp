@@ -48,16 +48,38 @@ struct ClosedLoopCandidate {
   Poles poles;           ///< all n + 1: the dominant pair, then the extra poles
   Eigen::RowVectorXd K;  ///< the gain that places them
   StepMetrics predicted; ///< of predict_step
+  double extra_pole_radius = 0.0;  ///< placed by the weights: the bound on the other poles, |z| <= this
 };
 
 /// Whether the controller realizes the gain K on `model` (the MPC's weights reach only some
 /// gains: docs/theory.md §9).
 using GainTest = std::function<bool(const IncrementalModel& model, const Eigen::RowVectorXd& K)>;
 
+/// The gain, realized by the controller, whose closed loop has the dominant pair and every other
+/// pole in the disc with the diameter [least, radius] on the real axis; std::nullopt when the
+/// controller realizes none (docs/theory.md §4, "Order above 1").
+using PairPlacement = std::function<std::optional<Eigen::RowVectorXd>(
+    const IncrementalModel& model, const std::array<Pole, 2>& pair, double radius, double least)>;
+
+/// How the rule treats the poles beyond the dominant pair (plants of order above 1).
+struct ExtraPoleRule {
+  std::optional<Poles> poles;  ///< given (spec.extra_poles: [...]), else:
+  /// Where the weights put them (spec.extra_poles: weights): each at least `factor` times as fast
+  /// as the dominant pair, |z| <= |z_d|^factor with z_d the slower dominant pole, and on no
+  /// smaller a magnitude than kSmallestSearchedPole. Empty: the plant's own (desired_poles).
+  PairPlacement by_weights;
+  double factor = 3.0;  ///< spec.extra_pole_factor
+};
+
+/// No pole the rule searches lies closer to the origin than this (a real pole there is dead
+/// beat, which only an explicit poles list asks for).
+inline constexpr double kSmallestSearchedPole = 1e-3;
+
 struct ClosedLoopChoice {
   ClosedLoopCandidate chosen;
   int meeting = 0;      ///< how many of the searched lines of damping had a design that meets the spec
   int evaluations = 0;  ///< predicted steps
+  bool placed_by_weights = false;  ///< the extra poles are where the weights put them
   double margin = 0.0;  ///< spec.margin: the share of each requirement kept as slack
   std::string why;      ///< the choice in words
 };
@@ -67,11 +89,11 @@ struct ClosedLoopChoice {
 /// delta (1 - margin) - guard (so with delta = 0 it stays the guard below the target) and
 /// settles by t_s (1 - margin) in the band beta - guard; then, of those designs, the one with the
 /// smallest peak torque. With `realizable`, only designs the controller realizes count (on each
-/// line the smallest frequency that meets the spec and is realized). The extra poles are
-/// `extra_poles` or the plant's (desired_poles). Throws Error(kInfeasible) naming the
+/// line the smallest frequency that meets the spec and is realized). The extra poles follow
+/// `extra` (with by_weights, `realizable` is not asked: the placement is realized). Throws Error(kInfeasible) naming the
 /// requirement when no design meets the spec, with the best the loop can do in words.
 ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const DiscretePlant& discrete,
                                     const TransientSpec& spec, double margin, const NominalStep& run,
-                                    const std::optional<Poles>& extra_poles, const GainTest& realizable);
+                                    const ExtraPoleRule& extra, const GainTest& realizable);
 
 }  // namespace mpctune

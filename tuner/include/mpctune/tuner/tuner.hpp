@@ -3,6 +3,7 @@
 // The solvers (Ipopt, NLopt) stay behind this header.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <optional>
 #include <string>
@@ -100,6 +101,15 @@ struct TunerResult {
 /// Whether diagonal weights with N_c = 1 reproduce the gain K on `model` at Np: mpctune's
 /// simplex decides (a Farkas certificate when they do not).
 bool realizes_gain(const IncrementalModel& model, const Eigen::RowVectorXd& K, int prediction_horizon);
+
+/// At N_c = 1 and Np: of the gains that diagonal weights realize and whose closed loop has the
+/// dominant `pair` (real, or complex conjugates) among its poles and every other pole in the disc
+/// with the diameter [least, radius] on the real axis, the analytic centre (docs/theory.md §9,
+/// "Extra poles placed by the weights"); std::nullopt when there is none (the simplex's verdict) or
+/// when the model has no pole beyond the pair. The returned loop is checked: the pair within
+/// 1e-6 max(1, |p|), the other poles within `radius`.
+std::optional<Eigen::RowVectorXd> gain_with_dominant_pair(const IncrementalModel& model, const std::array<Pole, 2>& pair,
+                                                        double radius, double least, int prediction_horizon);
 
 /// The smallest Np in (lo, kMaxHorizonSearch] for which `reaches(Np)` holds, where it does not
 /// hold at lo; std::nullopt when none does. `reaches` must be monotone in Np, as reachable
