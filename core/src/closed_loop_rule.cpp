@@ -257,9 +257,9 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
   }
   if (found.empty() && unplaced > 0) {
     throw_infeasible("mpc.prediction_horizon", "on " + std::to_string(unplaced) + " of the " + std::to_string(lines.size()) +
-                     " damping ratios searched, diagonal weights place the dominant pair with the other poles at least " +
-                     format_number(extra_rule.factor) + " times as fast (spec.extra_pole_factor) only where the "
-                     "predicted step misses the spec, or nowhere, at this prediction horizon");
+                     " damping ratios searched, diagonal weights at this prediction horizon place the dominant pair, with the "
+                     "other poles at least " + format_number(extra_rule.factor) + " times as fast (spec.extra_pole_factor), "
+                     "nowhere, or only where the step predicted for the centre of those placements misses the spec");
   }
   if (found.empty()) {
     if (!fewest_settling) {

@@ -1,9 +1,14 @@
 // Specs that hold by construction (settling_rule: closed_loop, the default): over a grid of
-// specs on three plants, tune either passes with no tolerance at all (verify tolerances 0), or
+// specs on four plants, tune either passes with no tolerance at all (verify tolerances 0), or
 // refuses the spec as infeasible, and then a search written here, apart from the rule, finds no
-// design that meets it either: it tries a grid of dominant pole pairs of its own (complex pairs
-// by radius and angle, and real pairs), each given to tune as spec.poles with the horizon on
-// auto, and judges each by the same tune run with no tolerance.
+// design that meets it either.
+// - Order 1: a grid of dominant pole pairs of its own (complex pairs by radius and angle, and
+//   real pairs), each given to tune as spec.poles with the horizon on auto, and judged by the
+//   same tune run with no tolerance.
+// - Order above 1, where the weights place the other poles: diagonal weights of its own (Q of
+//   several profiles and sizes, R = 1, N_c = 1, Np up to 60), their gain, closed loop and nominal
+//   step computed here from the model, and a design counted when its step meets the spec and
+//   its other poles keep the documented bound (docs/config.md, spec.extra_pole_factor).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,8 +16,11 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Eigenvalues>
+
 #include "mpctune/config/config.hpp"
 #include "mpctune/core/error.hpp"
+#include "mpctune/core/simulation.hpp"
 #include "mpctune/core/units.hpp"
 #include "mpctune/study/study.hpp"
 
@@ -23,17 +31,20 @@ struct PlantCase {
   const char* name;
   const char* plant;  // the plant: section
   int order;
-  double pole;        // the plant's other open-loop pole (order 2), kept as the extra pole
   double sample_time_s;
 };
 
 const PlantCase kPlants[] = {
-    {"paper_shaft", "plant: {inertia: 0.0192, damping: 0.0011, sample_time_s: 0.01}\n", 1, 0.0, 0.01},
-    {"heavy_shaft", "plant: {inertia: 0.1, damping: 0.01, sample_time_s: 0.02}\n", 1, 0.0, 0.02},
+    {"paper_shaft", "plant: {inertia: 0.0192, damping: 0.0011, sample_time_s: 0.01}\n", 1, 0.01},
+    {"heavy_shaft", "plant: {inertia: 0.1, damping: 0.01, sample_time_s: 0.02}\n", 1, 0.02},
     {"torque_lag",
      "plant:\n  A: [[-0.057291666666666664, 52.083333333333336], [0.0, -200.0]]\n  B: [0.0, 200.0]\n"
      "  C: [1.0, 0.0]\n  E: [52.083333333333336, 0.0]\n  sample_time_s: 0.01\n",
-     2, std::exp(-2.0), 0.01},
+     2, 0.01},
+    {"two_inertia",
+     "plant:\n  A: [[-2.6041666666666665, 2.6041666666666665, -2604.1666666666665], [1.0, -1.022, 1000.0], [1.0, -1.0, 0.0]]\n"
+     "  B: [52.083333333333336, 0.0, 0.0]\n  C: [1.0, 0.0, 0.0]\n  E: [0.0, 20.0, 0.0]\n  sample_time_s: 0.01\n",
+     3, 0.01},
 };
 
 std::string config_text(const PlantCase& p, const std::string& spec) {
@@ -67,8 +78,7 @@ bool some_pair_meets(const PlantCase& p, double overshoot, double settling_s, do
   for (const auto& [a, b] : pairs) {
     std::string poles = "[[" + number(a.real()) + ", " + number(a.imag()) + "], [" + number(b.real()) + ", " +
                         number(b.imag()) + "]";
-    if (p.order == 2) poles += ", [" + number(p.pole) + ", 0]";
-    poles += "]";  // spec.poles lists all n + 1: the pair, and the plant's other pole
+    poles += "]";  // spec.poles lists all n + 1 = 2
     const std::string text = config_text(p, "  poles: " + poles + "\n");
     Config c = load_config("grid.yaml", text).config;
     const Study s = run_study(StudyCommand::kTune, c, false);
@@ -85,8 +95,88 @@ bool some_pair_meets(const PlantCase& p, double overshoot, double settling_s, do
   return false;
 }
 
+/// The nominal step of the MPC with gain K on the discrete plant, u_k = u_(k-1) + Ky (w - y_k) -
+/// Kx' [x_k - x_(k-1)] from x_(-1) = x_0, u_(-1) = 0, judged against the spec: overshoot of the
+/// signed peak, and settled when every sample from some time on, over at least the last quarter
+/// of the run, lies within the band.
+bool step_meets(const DiscretePlant& d, const Eigen::VectorXd& x0, const Eigen::RowVectorXd& K, double y0, double w,
+                double duration_s, double overshoot, double settling_s, double band) {
+  const Eigen::Index n = d.Ad.rows();
+  const int samples = static_cast<int>(std::lround(duration_s / d.sample_time_s));
+  Eigen::VectorXd x = x0, previous = x0;
+  double u = 0.0, peak = -HUGE_VAL;
+  const double step = w - y0, sign = step > 0 ? 1.0 : -1.0;
+  int last_outside = -1;
+  for (int k = 0; k <= samples; ++k) {
+    const double y = d.Cd.dot(x);
+    if (!std::isfinite(y)) return false;
+    peak = std::max(peak, sign * (y - w) / std::abs(step));
+    if (std::abs(y - w) > band * std::abs(step)) last_outside = k;
+    u += K(n) * (w - y) - K.head(n).dot(x - previous);
+    previous = x;
+    x = d.Ad * x + d.Bd * u;
+  }
+  const int settled = last_outside + 1;
+  if (settled > samples || samples - settled < 0.25 * samples) return false;
+  return std::max(0.0, peak) <= overshoot && settled * d.sample_time_s <= settling_s;
+}
+
+/// The independent search for plants of order above 1 (see the top of the file).
+bool some_weights_meet(const PlantCase& p, double overshoot, double settling_s, double band) {
+  const Config c = load_config("grid.yaml", config_text(p, "  overshoot: 0.1\n  settling_time_s: 1\n")).config;
+  const DiscretePlant d = discretize(c.design.plant, p.sample_time_s);
+  const IncrementalModel m = make_incremental(d);
+  const double y0 = c.shift->motor_speed_rpm * kRadPerSecPerRpm, w = target_speed_rpm(*c.shift) * kRadPerSecPerRpm;
+  const Eigen::VectorXd x0 = initial_state(c.design.plant, y0);
+  const Eigen::Index N = m.size();
+  for (const int np : {1, 2, 3, 4, 6, 9, 13, 20, 30, 45, 60}) {
+    std::vector<double> s(static_cast<std::size_t>(np));
+    std::vector<Eigen::RowVectorXd> rows;
+    Eigen::RowVectorXd c_row = m.Ct;  // Ct At^i
+    for (int i = 0; i < np; ++i) {
+      s[static_cast<std::size_t>(i)] = (c_row * m.Bt)(0);
+      c_row = c_row * m.At;
+      rows.push_back(c_row);
+    }
+    for (int shape = 0; shape < 6; ++shape) {
+      for (int e = -12; e <= 12; ++e) {
+        const double size = std::pow(10.0, e / 3.0);
+        Eigen::RowVectorXd num = Eigen::RowVectorXd::Zero(N);
+        double den = 1.0;  // r
+        for (int i = 0; i < np; ++i) {
+          const double t = static_cast<double>(i + 1) / np;
+          const double q = size * (shape == 0   ? 1.0
+                                   : shape == 1 ? t
+                                   : shape == 2 ? std::pow(0.05, t)
+                                   : shape == 3 ? std::pow(20.0, t)
+                                   : shape == 4 ? (i == np - 1 ? 1.0 : 1e-3)
+                                                : (i == 0 ? 1.0 : 1e-3));
+          num += q * s[static_cast<std::size_t>(i)] * rows[static_cast<std::size_t>(i)];
+          den += q * s[static_cast<std::size_t>(i)] * s[static_cast<std::size_t>(i)];
+        }
+        const Eigen::RowVectorXd K = num / den;
+        Eigen::EigenSolver<Eigen::MatrixXd> eig(m.At - m.Bt * K);
+        std::vector<std::complex<double>> poles(eig.eigenvalues().data(), eig.eigenvalues().data() + N);
+        std::sort(poles.begin(), poles.end(), [](auto a, auto b) { return std::abs(a) > std::abs(b); });
+        // The two slowest are the dominant pair, of a damping ratio the rule searches (0.2 to 2),
+        // and the rest lie in the disc on [1e-3, |z_d|^3].
+        const std::complex<double> s1 = std::log(poles[0]), s2 = std::log(poles[1]);
+        const double zeta = -(s1 + s2).real() / (2 * std::sqrt(std::abs(s1 * s2)));
+        const double top = std::pow(std::abs(poles[0]), 3.0), bottom = 1e-3;
+        bool bounded = std::abs(poles[0]) < 1.0 && zeta >= 0.2 && zeta <= 2.0 && std::abs(poles[1]) >= bottom &&
+                       std::abs(std::arg(poles[0])) < kPi / 2;
+        for (std::size_t k = 2; k < poles.size(); ++k) {
+          bounded = bounded && std::abs(poles[k] - (top + bottom) / 2) <= (top - bottom) / 2;
+        }
+        if (bounded && step_meets(d, x0, K, y0, w, c.duration_s, overshoot, settling_s, band)) return true;
+      }
+    }
+  }
+  return false;
+}
+
 TEST(SpecGrid, EverySpecPassesWithNoToleranceOrNoDesignMeetsIt) {
-  int passed = 0, refused = 0;
+  int passed = 0, refused = 0, confirmed = 0;  // confirmed: passes the weights search also finds
   for (const PlantCase& p : kPlants) {
     const double T = p.sample_time_s;
     for (const double overshoot : {0.05, 0.15, 0.3}) {  // 0: see docs/theory.md §4, the closed-loop rule
@@ -104,12 +194,18 @@ TEST(SpecGrid, EverySpecPassesWithNoToleranceOrNoDesignMeetsIt) {
             ASSERT_TRUE(m.settling_time_s) << what;
             EXPECT_LE(*m.settling_time_s, ts) << what;
             ++passed;
+            if (p.order > 1 && some_weights_meet(p, overshoot, ts, band)) ++confirmed;
             continue;
           }
           EXPECT_EQ(s.verdict, Verdict::kInfeasible) << what << ": " << s.failure;
           EXPECT_FALSE(s.failure.empty()) << what;
-          EXPECT_FALSE(some_pair_meets(p, overshoot, ts, band)) << what << " was refused (" << s.failure
-                                                               << "), but a pole pair of the test's own grid meets it";
+          if (p.order == 1) {
+            EXPECT_FALSE(some_pair_meets(p, overshoot, ts, band)) << what << " was refused (" << s.failure
+                                                                 << "), but a pole pair of the test's own grid meets it";
+          } else {
+            EXPECT_FALSE(some_weights_meet(p, overshoot, ts, band)) << what << " was refused (" << s.failure
+                                                                   << "), but weights of the test's own search meet it";
+          }
           ++refused;
         }
       }
@@ -117,7 +213,9 @@ TEST(SpecGrid, EverySpecPassesWithNoToleranceOrNoDesignMeetsIt) {
   }
   RecordProperty("passed", passed);
   RecordProperty("refused", refused);
+  RecordProperty("confirmed", confirmed);
   EXPECT_GT(passed, 0);
+  EXPECT_GT(confirmed, 0) << "the weights search finds none of the designs the rule finds: it would prove nothing";
 }
 
 }  // namespace

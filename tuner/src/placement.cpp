@@ -92,9 +92,11 @@ std::optional<Eigen::RowVectorXd> gain_with_dominant_pair(const IncrementalModel
   }
   // The other poles go into the disc whose diameter is [bottom, top] on the real axis, with a
   // share of the bound kept so that the computed eigenvalues stay inside. In zeta, where
-  // z = centre + half zeta, the quotient is h(zeta) = g(centre + half zeta) / half^m, monic, and
-  // sum_j |h_j| <= 1 puts every root within |zeta| <= 1 (for |zeta| > 1, |zeta^m| exceeds the
-  // rest); for one extra pole that is the interval itself. h is linear in g: h = S g.
+  // z = centre + half zeta, the quotient is h(zeta) = g(centre + half zeta) / half^m, monic and
+  // linear in g (h = S g), and its roots must lie in the unit disc. For one or two roots that is
+  // linear in h, exactly: |h_0| <= 1; or the Schur-Cohn triangle 1 - h_0 >= 0, 1 + h_0 +- h_1 >= 0.
+  // For more, sum_j |h_j| <= 1 is a sufficient condition (for |zeta| > 1, |zeta^m| then exceeds the
+  // rest), linear with t_j >= |h_j|.
   const double top = radius * (1.0 - 1e-6), bottom = least * (1.0 + 1e-6);
   const double centre = (top + bottom) / 2, half = (top - bottom) / 2;
   Eigen::MatrixXd S = Eigen::MatrixXd::Zero(m + 1, m + 1);
@@ -105,12 +107,42 @@ std::optional<Eigen::RowVectorXd> gain_with_dominant_pair(const IncrementalModel
       binomial = binomial * static_cast<double>(k - j) / static_cast<double>(j + 1);
     }
   }
-  const Eigen::VectorXd ha = tuner_detail::times(S, ga);  // h = ha + H w (the leading h_m = 1 is in ha)
-  Eigen::MatrixXd H(m + 1, p);
-  for (Index c = 0; c < p; ++c) H.col(c) = tuner_detail::times(S, G.col(c));
-  // Columns: w (p), the share of r, then t_j >= |h_j| and the slacks. Rows: sum w + r = 1, the
-  // remainder = 0, t_j - h_j >= 0 and t_j + h_j >= 0, and sum t_j <= 1.
-  const Index rows = 3 + 2 * m + 1, cols = p + 1 + 3 * m + 1;
+  // The affine functions of x = [w, r, t] that must be >= 0, as constant + row . x.
+  const Index t_count = m <= 2 ? 0 : m, x_count = p + 1 + t_count;
+  std::vector<std::pair<double, Eigen::RowVectorXd>> nonnegative;
+  const auto h = [&](Index j, double sign) {  // sign h_j as (constant, row)
+    Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(x_count);
+    double constant = 0.0;
+    for (Index k = 0; k <= m; ++k) {
+      constant += sign * S(j, k) * ga(k);
+      for (Index c = 0; c < p; ++c) row(c) += sign * S(j, k) * G(k, c);
+    }
+    return std::make_pair(constant, row);
+  };
+  const auto plus = [](std::pair<double, Eigen::RowVectorXd> x, const std::pair<double, Eigen::RowVectorXd>& y) {
+    x.first += y.first;
+    x.second += y.second;
+    return x;
+  };
+  const auto one = std::make_pair(1.0, Eigen::RowVectorXd::Zero(x_count).eval());
+  if (m == 1) {
+    nonnegative = {plus(one, h(0, -1.0)), plus(one, h(0, 1.0))};
+  } else if (m == 2) {
+    nonnegative = {plus(one, h(0, -1.0)), plus(plus(one, h(0, 1.0)), h(1, 1.0)), plus(plus(one, h(0, 1.0)), h(1, -1.0))};
+  } else {
+    auto budget = one;  // 1 - sum t_j
+    for (Index j = 0; j < m; ++j) {
+      auto t = std::make_pair(0.0, Eigen::RowVectorXd::Zero(x_count).eval());
+      t.second(p + 1 + j) = 1.0;
+      nonnegative.push_back(plus(t, h(j, -1.0)));
+      nonnegative.push_back(plus(t, h(j, 1.0)));
+      budget.second(p + 1 + j) = -1.0;
+    }
+    nonnegative.push_back(budget);
+  }
+  // Columns: x, then a slack per inequality. Rows: sum w + r = 1, the remainder = 0, and
+  // constant + row . x - slack = 0.
+  const Index ineq = static_cast<Index>(nonnegative.size()), rows = 3 + ineq, cols = x_count + ineq;
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(rows, cols);
   Eigen::VectorXd b = Eigen::VectorXd::Zero(rows);
   A.row(0).head(p).setOnes();
@@ -120,21 +152,11 @@ std::optional<Eigen::RowVectorXd> gain_with_dominant_pair(const IncrementalModel
   b(1) = -ra0;
   A.row(2).head(p) = R.row(1);
   b(2) = -ra1;
-  const Index t0 = p + 1;
-  for (Index j = 0; j < m; ++j) {
-    const Index plus = 3 + 2 * j, minus = plus + 1;
-    A.row(plus).head(p) = -H.row(j);  // t_j - h_j - s = 0
-    A(plus, t0 + j) = 1.0;
-    A(plus, t0 + m + j) = -1.0;
-    b(plus) = ha(j);
-    A.row(minus).head(p) = H.row(j);  // t_j + h_j - s = 0
-    A(minus, t0 + j) = 1.0;
-    A(minus, t0 + 2 * m + j) = -1.0;
-    b(minus) = -ha(j);
-    A(rows - 1, t0 + j) = 1.0;
+  for (Index k = 0; k < ineq; ++k) {
+    A.row(3 + k).head(x_count) = nonnegative[static_cast<std::size_t>(k)].second;
+    A(3 + k, x_count + k) = -1.0;
+    b(3 + k) = -nonnegative[static_cast<std::size_t>(k)].first;
   }
-  A(rows - 1, cols - 1) = 1.0;
-  b(rows - 1) = 1.0;
   const tuner_detail::Feasibility f = tuner_detail::find_feasible(A, b, 50 * static_cast<int>(A.cols()));
   if (!f.feasible) return std::nullopt;
   // Of the loops the weights realize, the analytic centre: every weight and every slack strictly
