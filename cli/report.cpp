@@ -243,7 +243,10 @@ Json to_json(const Report& r) {
     spec["closed_loop"] = {{"margin", c.margin}, {"designs_meeting", c.meeting}, {"predicted_steps", c.evaluations},
                            {"predicted_overshoot", c.chosen.predicted.overshoot},
                            {"predicted_settling_time_s", optional_json(c.chosen.predicted.settling_time_s)},
-                           {"predicted_peak_torque_Nm", c.chosen.predicted.peak_torque_Nm}, {"why", c.why}};
+                           {"predicted_peak_torque_Nm", c.chosen.predicted.peak_torque_Nm}, {"why", c.why},
+                           {"extra_poles_by_weights", c.placed_by_weights},
+                           {"extra_pole_factor", c.placed_by_weights ? Json(c.extra_pole_factor) : Json(nullptr)},
+                           {"extra_pole_bound", c.placed_by_weights ? Json(c.chosen.extra_pole_radius) : Json(nullptr)}};
   }
   j["spec"] = spec;
 
@@ -420,6 +423,13 @@ std::vector<ReportLine> report_lines(const Report& r) {
          readable(c.chosen.predicted.overshoot), settling_text(c.chosen.predicted.settling_time_s, 4),
          readable(c.chosen.predicted.peak_torque_Nm), c.evaluations,
          c.margin > 0.0 ? fmt::format(", spec.margin {} kept as slack", readable(c.margin)) : std::string());
+    if (c.placed_by_weights) {
+      const Poles extra(c.chosen.poles.begin() + 2, c.chosen.poles.end());
+      line(out, "", "extra poles {} where the weights put them: the centre of the loops they realize with this pair "
+           "and every other pole within |z| <= {} (the pair's |z| = {} to the power {})",
+           poles_text(extra), readable(c.chosen.extra_pole_radius),
+           readable(std::max(std::abs(c.chosen.dominant[0]), std::abs(c.chosen.dominant[1]))), readable(c.extra_pole_factor));
+    }
   }
   if (!r.poles.empty()) line(out, "poles", "{}", poles_text(r.poles));
   if (r.design) {

@@ -1,11 +1,11 @@
 # The 1->3 upshift with a compliant shaft: motor inertia J1 and the gear-side inertia J2
 # coupled by a torsional spring k and damper c (a third-order model, x = [w1, w2, twist]).
-# The measured speed is the motor's. Same requirement as hdct_1to3_upshift.yaml; the
-# dominant pair replaces the rigid-body pole. Illustrative numbers, not from the paper.
-# Without extra_poles the torsional pair keeps its own poles (0.8105 +- 0.5546i, |z| = 0.98):
-# the weights are exact but the shaft rings, and the simulation fails the spec (26 %
-# overshoot, settled after 1.2 s; exit 5). Damping it to |z| = 0.92 meets the spec; no Nc = 1
-# MPC reaches that gain below Np = 23 (mpctune tune says so at Np = 20).
+# The measured speed is the motor's. Same requirement as hdct_1to3_upshift.yaml, on the
+# defaults: the closed_loop rule searches the dominant pair, and the weights place the two
+# other poles (the torsional mode, damped) at least 3 times as fast (spec.extra_pole_factor).
+# With the plant's own torsional poles (|z| = 0.98: extra_poles: plant, or a formula rule)
+# the shaft rings, and the simulation fails the spec (exit 5). Illustrative numbers, not
+# from the paper.
 name: two_inertia_sync
 plant:
   # J1 = 0.0192, J2 = 0.05 kg m^2, k = 50 N m/rad, c = 0.05 N m s/rad, b = 0.0011 N m s/rad
@@ -24,7 +24,6 @@ spec:
   overshoot: 0.15
   settling_time_s: 0.4
   settling_band_rpm: 50
-  extra_poles: [[0.76, 0.52], [0.76, -0.52]]   # the torsional mode, damped
 mpc:
   prediction_horizon: 25
   control_horizon: 1

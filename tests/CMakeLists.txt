@@ -19,7 +19,7 @@ target_include_directories(mpctune_simulation_tests PRIVATE ${CMAKE_CURRENT_SOUR
 target_link_libraries(mpctune_simulation_tests PRIVATE mpctune::study GTest::gtest_main)
 gtest_discover_tests(mpctune_simulation_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(mpctune_tuner_tests unit/tuner_test.cpp)
+add_executable(mpctune_tuner_tests unit/tuner_test.cpp unit/placement_test.cpp)
 target_include_directories(mpctune_tuner_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/tuner/src)
 target_link_libraries(mpctune_tuner_tests PRIVATE mpctune::tuner GTest::gtest_main)

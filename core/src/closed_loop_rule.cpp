@@ -275,6 +275,7 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
   }
   choice.meeting = static_cast<int>(found.size());
   choice.placed_by_weights = by_weights;
+  if (by_weights) choice.extra_pole_factor = extra_rule.factor;
   choice.chosen = *std::min_element(found.begin(), found.end(), [](const ClosedLoopCandidate& a, const ClosedLoopCandidate& b) {
     if (a.predicted.peak_torque_Nm != b.predicted.peak_torque_Nm) return a.predicted.peak_torque_Nm < b.predicted.peak_torque_Nm;
     return a.omega_n < b.omega_n;

@@ -182,11 +182,11 @@ TEST(Cli, TuneTheThirdOrderExample) {
   EXPECT_NE(r.out.find("\"status\": \"exact\""), std::string::npos) << r.out;
 }
 
-// Without extra poles the torsional mode keeps its light damping: the weights are exact, but
-// the simulated shift misses the spec, so tune exits 5 and says why.
+// With the envelope formula the torsional mode keeps its light damping (the plant's own poles):
+// the weights are exact, but the simulated shift misses the spec, so tune exits 5 and says why.
 TEST(Cli, TuneExits5WhenTheSimulationMissesTheSpec) {
-  const fs::path config = variant("two_inertia_upshift.yaml", "  extra_poles: [[0.76, 0.52], [0.76, -0.52]]   # the torsional mode, damped\n",
-                                  "  settling_rule: envelope\n", "ringing.yaml");
+  const fs::path config = variant("two_inertia_upshift.yaml", "  settling_band_rpm: 50\n",
+                                  "  settling_band_rpm: 50\n  settling_rule: envelope\n", "ringing.yaml");
   const RunResult r = mpctune("tune '" + config.string() + "' --json -");
   EXPECT_EQ(r.exit_code, 5) << r.err;
   EXPECT_NE(r.out.find("\"status\": \"exact\""), std::string::npos) << r.out;
@@ -411,8 +411,9 @@ TEST(Cli, SolverFaultsAreNamedStatusesAndWriteNoHeader) {
 // weights; 22 is out of reach on both backends. (Probes on NLopt, tried for speed, named 31:
 // at Nc = 2 SLSQP misses exact matches that Ipopt finds; found in review.)
 TEST(Cli, HorizonSearchOnTheThirdOrderPlant) {
-  const fs::path config = variant("two_inertia_upshift.yaml", "damped\nmpc:\n  prediction_horizon: 25\n  control_horizon: 1",
-                                  "damped\n  settling_rule: envelope\nmpc:\n  prediction_horizon: 2\n  control_horizon: 2", "search.yaml");
+  const fs::path config = variant("two_inertia_upshift.yaml", "  settling_band_rpm: 50\nmpc:\n  prediction_horizon: 25\n  control_horizon: 1",
+                                  "  settling_band_rpm: 50\n  extra_poles: [[0.76, 0.52], [0.76, -0.52]]\n  settling_rule: envelope\n"
+                                  "mpc:\n  prediction_horizon: 2\n  control_horizon: 2", "search.yaml");
   const RunResult r = mpctune("tune '" + config.string() + "' --json -");
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_NE(r.out.find("\"min_prediction_horizon\": 23"), std::string::npos) << r.err;

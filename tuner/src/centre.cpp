@@ -1,6 +1,7 @@
 #include "centre.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -238,61 +239,134 @@ CentreSolve newton_centre(const MatchingEquations& equations, const Eigen::Vecto
   return s;
 }
 
-Feasibility find_feasible(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, int max_pivots) {
-  const Index m = A.rows(), p = A.cols(), rhs = p + m;
-  constexpr double kPivot = 1e-11;  // smallest pivot and reduced cost taken as nonzero
-  // Phase I tableau [D A | I | D b] with D = diag(sign b), the artificials basic.
-  Eigen::MatrixXd T = Eigen::MatrixXd::Zero(m, p + m + 1);
-  std::vector<double> sign(static_cast<std::size_t>(m));
-  std::vector<Index> basis(static_cast<std::size_t>(m));
-  for (Index i = 0; i < m; ++i) {
+namespace {
+
+constexpr double kPivot = 1e-11;  // smallest pivot and reduced cost taken as nonzero
+
+/// A simplex tableau [D A | I | D b] for A x = b, x >= 0, D = diag(sign b), the artificials
+/// (columns p .. p+m-1) basic at the start.
+struct Tableau {
+  Eigen::MatrixXd T;
+  std::vector<double> sign;
+  std::vector<Index> basis;
+  Index p = 0, m = 0;
+  Index rhs() const { return p + m; }
+};
+
+Tableau start_tableau(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) {
+  Tableau t;
+  t.m = A.rows();
+  t.p = A.cols();
+  t.T = Eigen::MatrixXd::Zero(t.m, t.p + t.m + 1);
+  t.sign.resize(static_cast<std::size_t>(t.m));
+  t.basis.resize(static_cast<std::size_t>(t.m));
+  for (Index i = 0; i < t.m; ++i) {
     const double s = b(i) < 0.0 ? -1.0 : 1.0;
-    sign[static_cast<std::size_t>(i)] = s;
-    for (Index k = 0; k < p; ++k) T(i, k) = s * A(i, k);
-    T(i, p + i) = 1.0;
-    T(i, rhs) = s * b(i);
-    basis[static_cast<std::size_t>(i)] = p + i;
+    t.sign[static_cast<std::size_t>(i)] = s;
+    for (Index k = 0; k < t.p; ++k) t.T(i, k) = s * A(i, k);
+    t.T(i, t.p + i) = 1.0;
+    t.T(i, t.rhs()) = s * b(i);
+    t.basis[static_cast<std::size_t>(i)] = t.p + i;
   }
-  auto cost = [p](Index j) { return j >= p ? 1.0 : 0.0; };
-  for (int pivot = 0; pivot < max_pivots; ++pivot) {
-    // Bland's rule: the first column with a negative reduced cost enters ...
+  return t;
+}
+
+void pivot(Tableau& t, Index leave, Index enter) {
+  const double pv = t.T(leave, enter);
+  for (Index k = 0; k <= t.rhs(); ++k) t.T(leave, k) /= pv;
+  for (Index i = 0; i < t.m; ++i) {
+    if (i == leave || t.T(i, enter) == 0.0) continue;
+    const double f = t.T(i, enter);
+    for (Index k = 0; k <= t.rhs(); ++k) t.T(i, k) -= f * t.T(leave, k);
+  }
+  t.basis[static_cast<std::size_t>(leave)] = enter;
+}
+
+/// Bland's rule: minimizes sum_j cost(j) x_j, the columns below `enterable` allowed to enter.
+/// False when a column with a negative reduced cost has no row to leave (unbounded).
+bool optimize(Tableau& t, const std::function<double(Index)>& cost, Index enterable, int max_pivots) {
+  for (int n = 0; n < max_pivots; ++n) {
+    // The first column with a negative reduced cost enters ...
     Index enter = -1;
-    for (Index j = 0; j < p + m && enter < 0; ++j) {
+    for (Index j = 0; j < enterable && enter < 0; ++j) {
       double reduced = cost(j);
-      for (Index i = 0; i < m; ++i) reduced -= cost(basis[static_cast<std::size_t>(i)]) * T(i, j);
+      for (Index i = 0; i < t.m; ++i) reduced -= cost(t.basis[static_cast<std::size_t>(i)]) * t.T(i, j);
       if (reduced < -kPivot) enter = j;
     }
-    if (enter < 0) break;
+    if (enter < 0) return true;
     // ... and of the rows with the least ratio, the one whose basic column comes first leaves.
     Index leave = -1;
     double best = kInf;
-    for (Index i = 0; i < m; ++i) {
-      if (T(i, enter) <= kPivot) continue;
-      const double ratio = T(i, rhs) / T(i, enter);
+    for (Index i = 0; i < t.m; ++i) {
+      if (t.T(i, enter) <= kPivot) continue;
+      const double ratio = t.T(i, t.rhs()) / t.T(i, enter);
       if (leave < 0 || ratio < best ||
-          (ratio == best && basis[static_cast<std::size_t>(i)] < basis[static_cast<std::size_t>(leave)])) {
+          (ratio == best && t.basis[static_cast<std::size_t>(i)] < t.basis[static_cast<std::size_t>(leave)])) {
         leave = i;
         best = ratio;
       }
     }
-    if (leave < 0) break;  // unbounded direction: impossible in phase I (the cost is >= 0)
-    const double pv = T(leave, enter);
-    for (Index k = 0; k <= rhs; ++k) T(leave, k) /= pv;
-    for (Index i = 0; i < m; ++i) {
-      if (i == leave || T(i, enter) == 0.0) continue;
-      const double f = T(i, enter);
-      for (Index k = 0; k <= rhs; ++k) T(i, k) -= f * T(leave, k);
-    }
-    basis[static_cast<std::size_t>(leave)] = enter;
+    if (leave < 0) return false;
+    pivot(t, leave, enter);
   }
-  Feasibility f;
-  f.q = Eigen::VectorXd::Zero(p);
+  return true;
+}
+
+/// Phase I: the artificials' sum minimized. Returns that sum and the basic solution's x.
+double phase_one(Tableau& t, int max_pivots, Eigen::VectorXd* x) {
+  const Index p = t.p;
+  optimize(t, [p](Index j) { return j >= p ? 1.0 : 0.0; }, t.p + t.m, max_pivots);  // bounded below by 0
+  *x = Eigen::VectorXd::Zero(t.p);
   double infeasibility = 0.0;
-  for (Index i = 0; i < m; ++i) {
-    const Index j = basis[static_cast<std::size_t>(i)];
-    if (j < p) f.q(j) = std::max(0.0, T(i, rhs));
-    else infeasibility += T(i, rhs);
+  for (Index i = 0; i < t.m; ++i) {
+    const Index j = t.basis[static_cast<std::size_t>(i)];
+    if (j < t.p) (*x)(j) = std::max(0.0, t.T(i, t.rhs()));
+    else infeasibility += t.T(i, t.rhs());
   }
+  return infeasibility;
+}
+
+}  // namespace
+
+LpMinimum minimize(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& c, int max_pivots) {
+  Tableau t = start_tableau(A, b);
+  LpMinimum out;
+  Eigen::VectorXd x;
+  if (!(phase_one(t, max_pivots, &x) <= 1e-12 && relative_primal(A, b, x) <= kCentreKktTolerance)) return out;
+  out.feasible = true;
+  // Artificials still basic (at zero) leave for any column of their row that can take them.
+  for (Index i = 0; i < t.m; ++i) {
+    if (t.basis[static_cast<std::size_t>(i)] < t.p) continue;
+    for (Index j = 0; j < t.p; ++j) {
+      if (std::abs(t.T(i, j)) > kPivot) {
+        pivot(t, i, j);
+        break;
+      }
+    }
+  }
+  // Phase II on the columns of A alone; a row whose artificial stayed is redundant.
+  const Index p = t.p;
+  out.bounded = optimize(t, [&c, p](Index j) { return j < p ? c(j) : 0.0; }, t.p, max_pivots);
+  out.x = Eigen::VectorXd::Zero(t.p);
+  for (Index i = 0; i < t.m; ++i) {
+    const Index j = t.basis[static_cast<std::size_t>(i)];
+    if (j < t.p) out.x(j) = std::max(0.0, t.T(i, t.rhs()));
+  }
+  for (Index j = 0; j < t.p; ++j) out.value += c(j) * out.x(j);
+  return out;
+}
+
+Feasibility find_feasible(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, int max_pivots) {
+  Tableau t = start_tableau(A, b);
+  const Index m = t.m, p = t.p;
+  Eigen::VectorXd x;
+  const double infeasibility = phase_one(t, max_pivots, &x);
+  auto cost = [p](Index j) { return j >= p ? 1.0 : 0.0; };
+  const Eigen::MatrixXd& T = t.T;
+  const std::vector<Index>& basis = t.basis;
+  const std::vector<double>& sign = t.sign;
+  Feasibility f;
+  f.q = x;
   if (infeasibility <= 1e-12 && relative_primal(A, b, f.q) <= kCentreKktTolerance) {
     f.feasible = true;
     return f;

@@ -82,4 +82,13 @@ struct Feasibility {
 inline constexpr double kCertifiedWeightBound = 1e12;
 Feasibility find_feasible(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, int max_pivots);
 
+/// min c^T x over {x >= 0 : A x = b} by the same simplex (phase I, then phase II, Bland's rule).
+struct LpMinimum {
+  bool feasible = false;
+  bool bounded = true;  ///< false: c^T x falls without bound (x is then the last vertex)
+  Eigen::VectorXd x;    ///< feasible: an optimal vertex
+  double value = 0.0;   ///< c^T x
+};
+LpMinimum minimize(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& c, int max_pivots);
+
 }  // namespace mpctune::tuner_detail

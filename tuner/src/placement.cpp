@@ -157,12 +157,26 @@ std::optional<Eigen::RowVectorXd> gain_with_dominant_pair(const IncrementalModel
     A(3 + k, x_count + k) = -1.0;
     b(3 + k) = -nonnegative[static_cast<std::size_t>(k)].first;
   }
-  const tuner_detail::Feasibility f = tuner_detail::find_feasible(A, b, 50 * static_cast<int>(A.cols()));
-  if (!f.feasible) return std::nullopt;
-  // Of the loops the weights realize, the analytic centre: every weight and every slack strictly
-  // inside, so the gain is an interior point of what the weights reach and the tuner's own
-  // centre for it exists.
-  const tuner_detail::CentreSolve s = tuner_detail::newton_centre(A, b, Eigen::VectorXd::Ones(A.cols()), 200);
+  // The least aggressive of these loops by their first move: u_0 = Ky (w - y_0), and Ky is linear
+  // in w. The simplex finds the least Ky; the loop taken is the analytic centre of those within
+  // 1e-3 of it, so that every weight and slack is strictly inside, the gain an interior point of
+  // what the weights reach, and the tuner's own centre for it exists.
+  Eigen::VectorXd ky = Eigen::VectorXd::Zero(cols);
+  for (Index c = 0; c < p; ++c) {
+    const Index i = used[static_cast<std::size_t>(c)];
+    ky(c) = pr.Sx(i, N - 1) / pr.Su(i, 0);
+  }
+  const int pivots = 50 * static_cast<int>(A.cols());
+  const tuner_detail::LpMinimum least_ky = tuner_detail::minimize(A, b, ky, pivots);
+  if (!least_ky.feasible || !least_ky.bounded) return std::nullopt;
+  Eigen::MatrixXd A2 = Eigen::MatrixXd::Zero(rows + 1, cols + 1);
+  A2.topLeftCorner(rows, cols) = A;
+  A2.row(rows).head(cols) = ky.transpose();
+  A2(rows, cols) = 1.0;
+  Eigen::VectorXd b2(rows + 1);
+  b2.head(rows) = b;
+  b2(rows) = least_ky.value + 1e-3 * std::abs(least_ky.value);
+  const tuner_detail::CentreSolve s = tuner_detail::newton_centre(A2, b2, Eigen::VectorXd::Ones(A2.cols()), 200);
   if (s.unbounded || !s.kkt.passed()) return std::nullopt;
   Eigen::RowVectorXd K = Eigen::RowVectorXd::Zero(N);
   for (Index c = 0; c < p; ++c) {

@@ -80,6 +80,7 @@ struct ClosedLoopChoice {
   int meeting = 0;      ///< how many of the searched lines of damping had a design that meets the spec
   int evaluations = 0;  ///< predicted steps
   bool placed_by_weights = false;  ///< the extra poles are where the weights put them
+  double extra_pole_factor = 0.0;  ///< then: spec.extra_pole_factor
   double margin = 0.0;  ///< spec.margin: the share of each requirement kept as slack
   std::string why;      ///< the choice in words
 };
