@@ -147,6 +147,29 @@ void run_demo(benchmark::State& state, StudyCommand command) {
 void BM_Design(benchmark::State& state) { run_demo(state, StudyCommand::kDesign); }
 BENCHMARK(BM_Design)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
+// The design of the two examples above order 1 on their defaults, where the weights place the
+// extra poles: examples/torque_lag_upshift.yaml (range 0: order 2, mpc.prediction_horizon: auto,
+// the search over horizons included) and examples/two_inertia_upshift.yaml (range 1: order 3,
+// N_p = 25). Each candidate pair costs one linear program (phase I, phase II, a centre) and a
+// predicted step: items = designs.
+void BM_DesignAboveOrderOne(benchmark::State& state) {
+  const char* name = state.range(0) == 0 ? "torque_lag_upshift.yaml" : "two_inertia_upshift.yaml";
+  std::ifstream in(std::string(MPCTUNE_SOURCE_DIR "/examples/") + name);
+  std::stringstream text;
+  text << in.rdbuf();
+  const Config config = load_config(name, text.str()).config;
+  for (auto _ : state) {
+    const Study study = run_study(StudyCommand::kDesign, config, false, Progress());
+    if (!study.design || !study.design->closed_loop || !study.design->closed_loop->placed_by_weights) {
+      state.SkipWithError("no design placed by the weights");
+    }
+    benchmark::DoNotOptimize(study.design->ackermann.K.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.SetLabel(state.range(0) == 0 ? "torque_lag auto" : "two_inertia Np=25");
+}
+BENCHMARK(BM_DesignAboveOrderOne)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
 // The whole chain of `mpctune tune` in-process on the demo config (design, weights, the three
 // scenarios in float, verdict), without reading or writing files: items = designs.
 void BM_TuneChain(benchmark::State& state) { run_demo(state, StudyCommand::kTune); }

@@ -425,8 +425,8 @@ std::vector<ReportLine> report_lines(const Report& r) {
          c.margin > 0.0 ? fmt::format(", spec.margin {} kept as slack", readable(c.margin)) : std::string());
     if (c.placed_by_weights) {
       const Poles extra(c.chosen.poles.begin() + 2, c.chosen.poles.end());
-      line(out, "", "extra poles {} where the weights put them: the centre of the loops they realize with this pair "
-           "and every other pole within |z| <= {} (the pair's |z| = {} to the power {})",
+      line(out, "", "extra poles {} where the weights put them: of the loops they realize with this pair and every "
+           "other pole within |z| <= {} (the pair's |z| = {} to the power {}), one with the least first move",
            poles_text(extra), readable(c.chosen.extra_pole_radius),
            readable(std::max(std::abs(c.chosen.dominant[0]), std::abs(c.chosen.dominant[1]))), readable(c.extra_pole_factor));
     }

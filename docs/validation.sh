@@ -149,10 +149,11 @@ shaft's 0.0192 kg m², and its peak torque grows by about the same factor (3.6).
 Three cases where the poles are exact but the shift is not, and `tune` says so (exit 5,
 no weights claimed good):
 
-* `examples/two_inertia_upshift.yaml` without its `extra_poles` line: the torsional mode
-  keeps its poles at |z| = 0.98, and the motor speed rings: 26 % overshoot, in the band only
-  after 1.2 s (Cli.TuneExits5WhenTheSimulationMissesTheSpec). With the mode damped to
-  |z| = 0.92 (and N_p = 25, the smallest reachable horizon being 23) it passes.
+* `examples/two_inertia_upshift.yaml` with `settling_rule: envelope`: a formula rule keeps the
+  plant's own torsional poles (|z| = 0.98), and the motor speed rings: 26 % overshoot, in the
+  band only after 1.2 s (Cli.TuneExits5WhenTheSimulationMissesTheSpec). On the defaults the
+  weights damp the mode to 0.6263 ± 0.1911i, within the bound |z| ≤ 0.6848 of the chosen pair,
+  and it passes (docs/theory.md §4).
 * The paper's shift with the motor torque limited to 15 N m in the nominal run: the
   anti-windup keeps the overshoot at 6 %, but the speed needs 0.43 s to settle
   (Cli.TuneExits5UnderATorqueLimit).

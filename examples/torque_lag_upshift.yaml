@@ -1,9 +1,10 @@
 # The 1->3 upshift with the motor's torque built up through a first-order lag (tau = 5 ms): the
 # paper's shaft J w' = T_act - b w plus tau T_act' = T_cmd - T_act, so x = [w, T_act]. Same
 # requirement as hdct_1to3_upshift.yaml, with the defaults: the closed_loop rule prescribes
-# the dominant pair only, the lag keeps its own pole (exp(-T/tau) = 0.1353), and the search
-# takes the smallest prediction horizon at which the MPC's weights realize a design that meets
-# the spec. Illustrative numbers, not from the paper.
+# the dominant pair only, the weights put the third pole (here near the lag's own,
+# exp(-T/tau) = 0.1353) at least 3 times as fast, and the search takes the smallest
+# prediction horizon at which the weights realize a design that meets the spec. A longer
+# horizon admits gentler designs (docs/theory.md §4). Illustrative numbers, not from the paper.
 name: torque_lag_sync
 plant:
   # J = 0.0192 kg m^2, b = 0.0011 N m s/rad, tau = 0.005 s: A = [[-b/J, 1/J], [0, -1/tau]]

@@ -48,7 +48,9 @@ Design design_of(const Config& c, std::optional<int>* auto_np) {
         (c.auto_prediction_horizon || c.prediction_horizon))) {
     return design(design_inputs(c, c.prediction_horizon));
   }
-  const Design any = design(design_inputs(c, std::nullopt));  // a spec no design meets is refused here
+  // Without a horizon: a spec no design meets is refused here, in the words of the spec. It is
+  // asked only once no horizon serves, since a design at a horizon is also one without.
+  const auto any = [&c]() { return design(design_inputs(c, std::nullopt)); };
   const auto smallest = [&c]() {
     return smallest_horizon(0, [&c](int np) {
     try {
@@ -66,6 +68,7 @@ Design design_of(const Config& c, std::optional<int>* auto_np) {
     } catch (const Error& e) {
       if (e.kind() != ErrorKind::kInfeasible || e.field() != "mpc.prediction_horizon") throw;
       const std::optional<int> np = smallest();
+      if (!np) any();
       throw_infeasible("mpc.prediction_horizon", e.message() + " (Np = " + std::to_string(*c.prediction_horizon) +
                        ", N_c = 1); " + (np ? "the smallest that realizes one is Np = " + std::to_string(*np) +
                        " (mpc.prediction_horizon: auto finds it)" : "nor does any up to " + std::to_string(kMaxHorizonSearch)));
@@ -73,7 +76,7 @@ Design design_of(const Config& c, std::optional<int>* auto_np) {
   }
   *auto_np = smallest();
   if (!*auto_np) {
-    throw_infeasible("mpc.prediction_horizon", std::to_string(any.closed_loop->meeting) + " designs meet the spec, and "
+    throw_infeasible("mpc.prediction_horizon", std::to_string(any().closed_loop->meeting) + " designs meet the spec, and "
                      "no diagonal weights realize any of them at any prediction horizon up to " +
                      std::to_string(kMaxHorizonSearch));
   }

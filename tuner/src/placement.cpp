@@ -99,11 +99,17 @@ std::optional<Eigen::RowVectorXd> gain_with_dominant_pair(const IncrementalModel
   // rest), linear with t_j >= |h_j|.
   const double top = radius * (1.0 - 1e-6), bottom = least * (1.0 + 1e-6);
   const double centre = (top + bottom) / 2, half = (top - bottom) / 2;
+  // Integer powers by products (no pow: see the top of centre.hpp).
+  const auto power = [](double x, Index e) {
+    double v = 1.0;
+    for (Index k = 0; k < e; ++k) v *= x;
+    return v;
+  };
   Eigen::MatrixXd S = Eigen::MatrixXd::Zero(m + 1, m + 1);
   for (Index k = 0; k <= m; ++k) {
     double binomial = 1.0;  // binom(k, j)
     for (Index j = 0; j <= k; ++j) {
-      S(j, k) = binomial * std::pow(centre, static_cast<double>(k - j)) * std::pow(half, static_cast<double>(j - m));
+      S(j, k) = binomial * power(centre, k - j) / power(half, m - j);
       binomial = binomial * static_cast<double>(k - j) / static_cast<double>(j + 1);
     }
   }
@@ -176,8 +182,10 @@ std::optional<Eigen::RowVectorXd> gain_with_dominant_pair(const IncrementalModel
   Eigen::VectorXd b2(rows + 1);
   b2.head(rows) = b;
   b2(rows) = least_ky.value + 1e-3 * std::abs(least_ky.value);
+  // The point needs to be feasible and strictly inside, not certified as the centre: at long
+  // horizons the centre's dual residual stalls near 1e-9 (N_p = 200 on the two-inertia drive).
   const tuner_detail::CentreSolve s = tuner_detail::newton_centre(A2, b2, Eigen::VectorXd::Ones(A2.cols()), 200);
-  if (s.unbounded || !s.kkt.passed()) return std::nullopt;
+  if (s.unbounded || !s.kkt.positive || !(s.kkt.primal <= tuner_detail::kCentreKktTolerance)) return std::nullopt;
   Eigen::RowVectorXd K = Eigen::RowVectorXd::Zero(N);
   for (Index c = 0; c < p; ++c) {
     const Index i = used[static_cast<std::size_t>(c)];
