@@ -114,7 +114,7 @@ Trace predict_step(const DiscretePlant& d, const Eigen::VectorXd& x0, const Eige
 
 ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const DiscretePlant& d, const TransientSpec& spec,
                                     double margin, const NominalStep& run, const ExtraPoleRule& extra_rule,
-                                    const GainTest& realizable) {
+                                    const GainTest& realizable, const GainTest& choice_test) {
   if (!std::isfinite(margin) || margin < 0.0 || margin >= 0.5) {
     throw_invalid("spec.margin", format_number(margin), "a share of each requirement in [0, 0.5)");
   }
@@ -276,15 +276,33 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
   choice.meeting = static_cast<int>(found.size());
   choice.placed_by_weights = by_weights;
   if (by_weights) choice.extra_pole_factor = extra_rule.factor;
-  choice.chosen = *std::min_element(found.begin(), found.end(), [](const ClosedLoopCandidate& a, const ClosedLoopCandidate& b) {
+  // Least aggressive first: the smallest peak torque, ties to the smaller omega_n.
+  std::stable_sort(found.begin(), found.end(), [](const ClosedLoopCandidate& a, const ClosedLoopCandidate& b) {
     if (a.predicted.peak_torque_Nm != b.predicted.peak_torque_Nm) return a.predicted.peak_torque_Nm < b.predicted.peak_torque_Nm;
     return a.omega_n < b.omega_n;
   });
+  choice.chosen = found.front();
+  if (choice_test) {
+    for (const ClosedLoopCandidate& c : found) {
+      ++choice.choice_tests;
+      if (choice_test(model, c.K)) {
+        choice.chosen = c;
+        choice.choice_passed = true;
+        break;
+      }
+    }
+  }
   const std::string realized = by_weights ? " with the other poles where the weights put them, at least " +
                                                format_number(extra_rule.factor) + " times as fast as the pair"
                                : realizable ? " and that the MPC realizes" : "";
   choice.why = "the least aggressive (smallest peak torque) design that meets the spec" + realized + ", over the " +
                std::to_string(found.size()) + " of " + std::to_string(lines.size()) + " damping ratios searched that have one";
+  if (choice_test) {
+    choice.why += choice.choice_passed
+        ? "; of those, least aggressive first, the first for which the tuner finds exact weights (" +
+              count_of(choice.choice_tests, "design") + " tried; at N_c > 1 not certified)"
+        : "; the tuner finds exact weights for none of them at this horizon, so the least aggressive is kept";
+  }
   return choice;
 }
 

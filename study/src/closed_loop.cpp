@@ -51,13 +51,20 @@ DesignInputs design_inputs(const Config& c, std::optional<int> prediction_horizo
   const auto* spec = std::get_if<TransientSpec>(&c.design.spec);
   if (!spec || spec->rule != SettlingRule::kClosedLoop) return inputs;
   inputs.nominal = nominal_step(c);
-  // At N_c = 1 mpctune's simplex decides which gains diagonal weights reach; at N_c > 1 there
-  // is no such test, and the tuner has the last word on the least aggressive design.
+  // At N_c = 1 mpctune's simplex decides which gains diagonal weights reach; at N_c > 1 the
+  // tuner's solve tries the designs found, and when none is reached it has the last word.
   if (c.extra_poles_by_weights) {
     // Without a horizon, the most the weights can do: what they realize grows with Np.
     const int np = prediction_horizon.value_or(kMaxHorizonSearch);
     inputs.by_weights = [np](const IncrementalModel& model, const std::array<Pole, 2>& pair, double radius, double least) {
       return gain_with_dominant_pair(model, pair, radius, least, np);
+    };
+  }
+  if (c.control_horizon > 1 && prediction_horizon) {
+    // No cheap test here: the tuner's own solve, asked of the designs found only.
+    const int np = *prediction_horizon, nc = c.control_horizon;
+    inputs.realizable_choice = [np, nc](const IncrementalModel& model, const Eigen::RowVectorXd& K) {
+      return realizes_gain(model, K, np, nc);
     };
   }
   if (c.control_horizon == 1 && prediction_horizon) {

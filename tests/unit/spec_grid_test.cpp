@@ -195,6 +195,15 @@ TEST(SpecGrid, EverySpecPassesWithNoToleranceOrNoDesignMeetsIt) {
             EXPECT_LE(*m.settling_time_s, ts) << what;
             ++passed;
             if (p.order > 1 && some_weights_meet(p, overshoot, ts, band)) ++confirmed;
+            // auto's horizon is the smallest: at every shorter one the same spec does not pass.
+            ASSERT_TRUE(s.mpc) << what;
+            for (int np = 1; np < s.mpc->prediction_horizon; ++np) {
+              Config shorter = load_config("grid.yaml", config_text(p, spec)).config;
+              shorter.auto_prediction_horizon = false;
+              shorter.prediction_horizon = np;
+              EXPECT_NE(run_study(StudyCommand::kTune, shorter, false).verdict, Verdict::kPass)
+                  << what << ": auto took Np = " << s.mpc->prediction_horizon << ", but Np = " << np << " passes";
+            }
             continue;
           }
           EXPECT_EQ(s.verdict, Verdict::kInfeasible) << what << ": " << s.failure;

@@ -652,12 +652,14 @@ std::optional<int> smallest_horizon(int lo, const std::function<bool(int)>& reac
   return std::nullopt;
 }
 
-bool realizes_gain(const IncrementalModel& model, const Eigen::RowVectorXd& K, int prediction_horizon) {
+bool realizes_gain(const IncrementalModel& model, const Eigen::RowVectorXd& K, int prediction_horizon,
+                   int control_horizon) {
   Design d;
   d.model = model;
   d.ackermann.K = K;
-  const MatchingMap map(d, prediction_horizon, 1, 1.0);
-  return tuner_detail::find_feasible(map.M(), map.b(), 50 * map.size()).feasible;
+  d.requested_poles = closed_loop_poles(model, K);
+  TunerResult unused;
+  return probe_reaches(d, prediction_horizon, control_horizon, TunerOptions(), unused);
 }
 
 TunerResult tune_weights(const Design& design, int prediction_horizon, int control_horizon,

@@ -79,6 +79,8 @@ struct ClosedLoopChoice {
   ClosedLoopCandidate chosen;
   int meeting = 0;      ///< how many of the searched lines of damping had a design that meets the spec
   int evaluations = 0;  ///< predicted steps
+  int choice_tests = 0;  ///< designs asked of choice_test
+  bool choice_passed = false;  ///< with choice_test: the chosen design passed it
   bool placed_by_weights = false;  ///< the extra poles are where the weights put them
   double extra_pole_factor = 0.0;  ///< then: spec.extra_pole_factor
   double margin = 0.0;  ///< spec.margin: the share of each requirement kept as slack
@@ -91,10 +93,14 @@ struct ClosedLoopChoice {
 /// settles by t_s (1 - margin) in the band beta - guard; then, of those designs, the one with the
 /// smallest peak torque. With `realizable`, only designs the controller realizes count (on each
 /// line the smallest frequency that meets the spec and is realized). The extra poles follow
-/// `extra` (with by_weights, `realizable` is not asked: the placement is realized). Throws Error(kInfeasible) naming the
+/// `extra` (with by_weights, `realizable` is not asked: the placement is realized). With
+/// `choice_test` (a test too costly for every candidate: N_c > 1), the designs found, one per
+/// line of damping, are tried least aggressive first, and the first that passes is chosen; when
+/// none passes, the least aggressive is, and the tuner has the last word. Throws Error(kInfeasible) naming the
 /// requirement when no design meets the spec, with the best the loop can do in words.
 ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const DiscretePlant& discrete,
                                     const TransientSpec& spec, double margin, const NominalStep& run,
-                                    const ExtraPoleRule& extra, const GainTest& realizable);
+                                    const ExtraPoleRule& extra, const GainTest& realizable,
+                                    const GainTest& choice_test = GainTest());
 
 }  // namespace mpctune

@@ -26,6 +26,8 @@ struct DesignInputs {
   std::optional<NominalStep> nominal;  ///< the step it predicts
   double margin = 0.0;                 ///< spec.margin
   GainTest realizable;                 ///< which gains the controller realizes (empty: all)
+  /// A costlier test, asked only of the designs found, least aggressive first (N_c > 1).
+  GainTest realizable_choice;
   /// Without extra_poles: where the weights put the extra poles (spec.extra_poles: weights;
   /// empty: the plant's own), each at least extra_pole_factor times as fast as the pair.
   PairPlacement by_weights;

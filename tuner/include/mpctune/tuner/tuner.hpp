@@ -98,9 +98,12 @@ struct TunerResult {
   int search_iterations = 0;  ///< backend iterations over all of them (0 at N_c = 1)
 };
 
-/// Whether diagonal weights with N_c = 1 reproduce the gain K on `model` at Np: mpctune's
-/// simplex decides (a Farkas certificate when they do not).
-bool realizes_gain(const IncrementalModel& model, const Eigen::RowVectorXd& K, int prediction_horizon);
+/// Whether diagonal weights (R = r I) reproduce the gain K on `model` at Np and Nc. At N_c = 1
+/// mpctune's simplex decides (a Farkas certificate when they do not); at N_c > 1 it is the
+/// horizon search's probe, the tuner's solve (Newton, then Ipopt for up to kSearchIterations),
+/// which can miss weights that exist: no certificate.
+bool realizes_gain(const IncrementalModel& model, const Eigen::RowVectorXd& K, int prediction_horizon,
+                   int control_horizon = 1);
 
 /// At N_c = 1 and Np: a gain that diagonal weights realize and whose closed loop has the
 /// dominant `pair` (real, or complex conjugates) among its poles and every other pole in the disc
