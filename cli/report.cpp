@@ -246,7 +246,8 @@ Json to_json(const Report& r) {
                            {"predicted_peak_torque_Nm", c.chosen.predicted.peak_torque_Nm}, {"why", c.why},
                            {"extra_poles_by_weights", c.placed_by_weights},
                            {"extra_pole_factor", c.placed_by_weights ? Json(c.extra_pole_factor) : Json(nullptr)},
-                           {"extra_pole_bound", c.placed_by_weights ? Json(c.chosen.extra_pole_radius) : Json(nullptr)}};
+                           {"extra_pole_bound", c.placed_by_weights ? Json(c.chosen.extra_pole_radius) : Json(nullptr)},
+                           {"placement_horizon", c.placed_by_weights ? Json(c.placement_horizon) : Json(nullptr)}};
   }
   j["spec"] = spec;
 
@@ -425,9 +426,9 @@ std::vector<ReportLine> report_lines(const Report& r) {
          c.margin > 0.0 ? fmt::format(", spec.margin {} kept as slack", readable(c.margin)) : std::string());
     if (c.placed_by_weights) {
       const Poles extra(c.chosen.poles.begin() + 2, c.chosen.poles.end());
-      line(out, "", "extra poles {} where the weights put them: of the loops they realize with this pair and every "
-           "other pole within |z| <= {} (the pair's |z| = {} to the power {}), one with the least first move",
-           poles_text(extra), readable(c.chosen.extra_pole_radius),
+      line(out, "", "extra poles {} where the weights put them at Np = {}: of the loops they realize with this pair "
+           "and every other pole within |z| <= {} (the pair's |z| = {} to the power {}), one within 1e-3 of the least "
+           "first move", poles_text(extra), c.placement_horizon, readable(c.chosen.extra_pole_radius),
            readable(std::max(std::abs(c.chosen.dominant[0]), std::abs(c.chosen.dominant[1]))), readable(c.extra_pole_factor));
     }
   }

@@ -3,8 +3,9 @@
 # The measured speed is the motor's. Same requirement as hdct_1to3_upshift.yaml, on the
 # defaults: the closed_loop rule searches the dominant pair, and the weights place the two
 # other poles (the torsional mode, damped) at least 3 times as fast (spec.extra_pole_factor).
-# With the plant's own torsional poles (|z| = 0.98: extra_poles: plant, or a formula rule)
-# the shaft rings, and the simulation fails the spec (exit 5). Illustrative numbers, not
+# With the plant's own torsional poles (|z| = 0.98) the shaft rings: the closed_loop rule
+# then finds no pair that meets the spec (extra_poles: plant, exit 3), and a formula rule's
+# pair fails it in simulation (settling_rule: envelope, exit 5). Illustrative numbers, not
 # from the paper.
 name: two_inertia_sync
 plant:

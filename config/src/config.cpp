@@ -358,6 +358,16 @@ void resolve_extra_poles(YamlReader& r, const Node& spec_node, Config& c) {
              "mpc.control_horizon: 1 (only there does a linear program decide what the weights realize), or plant, or a list");
     }
   }
+  if (c.design.plant.A.rows() == 1) {
+    for (const char* key : {"extra_poles", "extra_pole_factor"}) {
+      if (YamlReader::has(spec_node, key) && (std::string(key) != "extra_poles" || c.extra_pole_policy != ExtraPolePolicy::kGiven)) {
+        const Node at = YamlReader::child(spec_node, key);
+        const bool factor = std::string(key) == "extra_pole_factor";
+        r.fail(at, std::string("spec.") + key, (factor ? format_number(c.design.extra_pole_factor) : describe(at)) + " on a plant of order 1",
+               "no extra poles: the dominant pair is all the poles a first-order plant's loop has");
+      }
+    }
+  }
   const bool by_weights = c.extra_pole_policy == ExtraPolePolicy::kWeights ||
                           (c.extra_pole_policy == ExtraPolePolicy::kDefault && searched && c.control_horizon == 1);
   if (YamlReader::has(spec_node, "extra_pole_factor") && !by_weights) {

@@ -158,7 +158,8 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
     c.dominant = pair_at(zeta, omega_n, T);
     c.poles = {c.dominant[0], c.dominant[1]};
     if (by_weights) {
-      const double radius = std::pow(std::max(std::abs(c.dominant[0]), std::abs(c.dominant[1])), extra_rule.factor);
+      // |z_d|^factor for the slower pole z_d = exp(-slow_decay omega_n T), by the exp of pair_at.
+      const double radius = std::exp(-extra_rule.factor * slow_decay(zeta) * omega_n * T);
       const std::optional<Eigen::RowVectorXd> K = extra_rule.by_weights(model, c.dominant, radius, kSmallestPole);
       if (!K) {
         line_unplaced = true;
@@ -256,10 +257,21 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
                      "realize none of them at this prediction horizon");
   }
   if (found.empty() && unplaced > 0) {
-    throw_infeasible("mpc.prediction_horizon", "on " + std::to_string(unplaced) + " of the " + std::to_string(lines.size()) +
-                     " damping ratios searched, diagonal weights at this prediction horizon place the dominant pair, with the "
-                     "other poles at least " + format_number(extra_rule.factor) + " times as fast (spec.extra_pole_factor), "
-                     "nowhere, or only where the step predicted for the centre of those placements misses the spec");
+    // What the placed designs showed, in the words of the spec, then what else may help.
+    std::string best;
+    if (fewest_settling) {
+      best = "; where they do, the step settles in no fewer than " + count_of(std::lround(*fewest_settling / T), "sample") +
+             " with an overshoot of at most " + overshoot;
+    } else if (least_overshoot) {
+      best = "; where they do, the least overshoot of the step is " + readable(*least_overshoot);
+    }
+    throw_infeasible("mpc.prediction_horizon", "no design meets the spec: on " + std::to_string(unplaced) + " of the " +
+                     std::to_string(lines.size()) + " damping ratios searched, diagonal weights at Np = " +
+                     std::to_string(extra_rule.horizon) + " place the dominant pair with the other poles at least " +
+                     format_number(extra_rule.factor) + " times as fast only at some of the frequencies tried, or at none" +
+                     best + " (a settling time of " + format_number(spec.settling_time_s) + " s is " + samples +
+                     " samples); expected a longer prediction horizon, a smaller spec.extra_pole_factor, "
+                     "spec.extra_poles: plant or a list, or a looser spec");
   }
   if (found.empty()) {
     if (!fewest_settling) {
@@ -275,7 +287,10 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
   }
   choice.meeting = static_cast<int>(found.size());
   choice.placed_by_weights = by_weights;
-  if (by_weights) choice.extra_pole_factor = extra_rule.factor;
+  if (by_weights) {
+    choice.extra_pole_factor = extra_rule.factor;
+    choice.placement_horizon = extra_rule.horizon;
+  }
   // Least aggressive first: the smallest peak torque, ties to the smaller omega_n.
   std::stable_sort(found.begin(), found.end(), [](const ClosedLoopCandidate& a, const ClosedLoopCandidate& b) {
     if (a.predicted.peak_torque_Nm != b.predicted.peak_torque_Nm) return a.predicted.peak_torque_Nm < b.predicted.peak_torque_Nm;

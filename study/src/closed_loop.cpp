@@ -56,6 +56,7 @@ DesignInputs design_inputs(const Config& c, std::optional<int> prediction_horizo
   if (c.extra_poles_by_weights) {
     // Without a horizon, the most the weights can do: what they realize grows with Np.
     const int np = prediction_horizon.value_or(kMaxHorizonSearch);
+    inputs.placement_horizon = np;
     inputs.by_weights = [np](const IncrementalModel& model, const std::array<Pole, 2>& pair, double radius, double least) {
       return gain_with_dominant_pair(model, pair, radius, least, np);
     };

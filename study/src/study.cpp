@@ -68,7 +68,13 @@ Design design_of(const Config& c, std::optional<int>* auto_np) {
     } catch (const Error& e) {
       if (e.kind() != ErrorKind::kInfeasible || e.field() != "mpc.prediction_horizon") throw;
       const std::optional<int> np = smallest();
-      if (!np) any();
+      if (!np) {
+        try {
+          any();  // a spec no design meets is refused in its own words
+        } catch (const Error& none) {
+          if (none.kind() != ErrorKind::kInfeasible || none.field() != "mpc.prediction_horizon") throw;
+        }
+      }
       throw_infeasible("mpc.prediction_horizon", e.message() + " (Np = " + std::to_string(*c.prediction_horizon) +
                        ", N_c = 1); " + (np ? "the smallest that realizes one is Np = " + std::to_string(*np) +
                        " (mpc.prediction_horizon: auto finds it)" : "nor does any up to " + std::to_string(kMaxHorizonSearch)));

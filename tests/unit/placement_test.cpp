@@ -108,8 +108,10 @@ TEST(Placement, ThePairIsPlacedTheRestBoundedAndTheWeightsRealizeIt) {
           const TunerResult t = tune_weights(d, np, 1, o);
           EXPECT_EQ(t.status, TunerStatus::kExact) << what << ": " << t.message;
           EXPECT_TRUE(t.centred) << what << ": " << t.message;
-          // What the weights place at Np they place at any longer horizon.
-          EXPECT_TRUE(gain_with_dominant_pair(m, pair, radius, kLeast, np + 1)) << what;
+          // What the weights place at Np they place at longer horizons.
+          for (const int longer : {np + 1, 2 * np, 3 * np}) {
+            EXPECT_TRUE(gain_with_dominant_pair(m, pair, radius, kLeast, longer)) << what << ", at Np = " << longer;
+          }
         }
       }
     }
@@ -120,7 +122,9 @@ TEST(Placement, ThePairIsPlacedTheRestBoundedAndTheWeightsRealizeIt) {
 
 // One extra pole (order 2): the loops with the pair and the third pole z3 are one line of gains,
 // K(z3) by Ackermann. A scan of z3 over the interval, each gain asked of the simplex alone
-// (realizes_gain), must agree with the placement: placed exactly when some z3 is realized.
+// (realizes_gain): wherever the scan realizes some z3, the placement places one; the placement's
+// third pole is realized too; and its first move Ky is within 1e-3 of the least Ky the scan
+// realizes, or below it.
 TEST(Placement, OneExtraPoleAgreesWithAScanOfAckermannGains) {
   const Case c = cases().front();
   const IncrementalModel m = make_incremental(discretize(c.plant, kT));
@@ -132,9 +136,14 @@ TEST(Placement, OneExtraPoleAgreesWithAScanOfAckermannGains) {
         const auto pair = pair_of(zeta, omega_n, kT);
         const double radius = std::pow(std::abs(pair[0]), 3.0);
         bool some = false;
-        for (int k = 1; k < 400 && !some; ++k) {
+        double least_ky = HUGE_VAL;
+        for (int k = 1; k < 400; ++k) {
           const double z3 = kLeast + (radius - kLeast) * k / 400.0;
-          some = realizes_gain(m, placer.gain({pair[0], pair[1], Pole(z3, 0.0)}), np);
+          const Eigen::RowVectorXd G = placer.gain({pair[0], pair[1], Pole(z3, 0.0)});
+          if (realizes_gain(m, G, np)) {
+            some = true;
+            least_ky = std::min(least_ky, G(G.size() - 1));
+          }
         }
         const auto K = gain_with_dominant_pair(m, pair, radius, kLeast, np);
         const std::string what = "zeta " + std::to_string(zeta) + " omega_n " + std::to_string(omega_n) +
@@ -147,6 +156,9 @@ TEST(Placement, OneExtraPoleAgreesWithAScanOfAckermannGains) {
           ASSERT_EQ(rest.size(), 1u);
           EXPECT_EQ(rest[0].imag(), 0.0) << what;
           EXPECT_TRUE(realizes_gain(m, placer.gain({pair[0], pair[1], rest[0]}), np)) << what;
+          if (some) {
+            EXPECT_LE((*K)(K->size() - 1), least_ky * (1.0 + 1e-3)) << what;
+          }
         }
         (K ? agreed_placed : agreed_not) += (static_cast<bool>(K) == some) ? 1 : 0;
       }

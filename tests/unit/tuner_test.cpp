@@ -349,6 +349,45 @@ tuner_detail::Problem quadratic(double (*value)(double)) {
   return p;
 }
 
+// The simplex's phase II on small programs whose optimum is known by hand: a redundant row (its
+// artificial stays basic at zero after phase I), a degenerate vertex, an unbounded direction,
+// and an infeasible program.
+TEST(Simplex, MinimizeFindsTheKnownOptimum) {
+  using tuner_detail::minimize;
+  // min -x1 - 2 x2  s.t.  x1 + x2 + s = 4,  x1 + 3 x2 + t = 6,  and the first row again (redundant):
+  // the optimum is x = (3, 1), value -5.
+  Eigen::MatrixXd A(3, 4);
+  A << 1, 1, 1, 0, 1, 3, 0, 1, 1, 1, 1, 0;
+  Eigen::VectorXd b(3), c(4);
+  b << 4, 6, 4;
+  c << -1, -2, 0, 0;
+  const auto best = minimize(A, b, c, 100);
+  ASSERT_TRUE(best.feasible && best.optimal);
+  EXPECT_NEAR(best.value, -5.0, 1e-12);
+  EXPECT_NEAR(best.x(0), 3.0, 1e-12);
+  EXPECT_NEAR(best.x(1), 1.0, 1e-12);
+  // With the second right-hand side 4: min -x1 - 2 x2 over x1 + x2 <= 4, x1 + 3 x2 <= 4, whose
+  // vertices are (0, 0), (0, 4/3) at -8/3 and (4, 0) at -4, the last degenerate (both rows active).
+  b << 4, 4, 4;
+  const auto degenerate = minimize(A, b, c, 100);
+  ASSERT_TRUE(degenerate.optimal);
+  EXPECT_NEAR(degenerate.value, -4.0, 1e-12);
+  // Unbounded: min -x1 over x1 - x2 = 1.
+  Eigen::MatrixXd U(1, 2);
+  U << 1, -1;
+  Eigen::VectorXd ub(1), uc(2);
+  ub << 1;
+  uc << -1, 0;
+  const auto unbounded = minimize(U, ub, uc, 100);
+  EXPECT_TRUE(unbounded.feasible);
+  EXPECT_FALSE(unbounded.bounded);
+  EXPECT_FALSE(unbounded.optimal);
+  // Infeasible: x1 + x2 = -1 with x >= 0.
+  U << 1, 1;
+  ub << -1;
+  EXPECT_FALSE(minimize(U, ub, uc, 100).feasible);
+}
+
 TEST(Backends, NanObjectiveIsANumericalFailure) {
   const auto nan = [](double) { return std::numeric_limits<double>::quiet_NaN(); };
   const tuner_detail::Problem p = quadratic(nan);

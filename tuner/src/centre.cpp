@@ -282,9 +282,12 @@ void pivot(Tableau& t, Index leave, Index enter) {
   t.basis[static_cast<std::size_t>(leave)] = enter;
 }
 
+enum class Outcome { kOptimal, kUnbounded, kStalled };
+
 /// Bland's rule: minimizes sum_j cost(j) x_j, the columns below `enterable` allowed to enter.
-/// False when a column with a negative reduced cost has no row to leave (unbounded).
-bool optimize(Tableau& t, const std::function<double(Index)>& cost, Index enterable, int max_pivots) {
+/// kUnbounded when a column with a negative reduced cost has no row to leave; kStalled when
+/// max_pivots ran out first.
+Outcome optimize(Tableau& t, const std::function<double(Index)>& cost, Index enterable, int max_pivots) {
   for (int n = 0; n < max_pivots; ++n) {
     // The first column with a negative reduced cost enters ...
     Index enter = -1;
@@ -293,7 +296,7 @@ bool optimize(Tableau& t, const std::function<double(Index)>& cost, Index entera
       for (Index i = 0; i < t.m; ++i) reduced -= cost(t.basis[static_cast<std::size_t>(i)]) * t.T(i, j);
       if (reduced < -kPivot) enter = j;
     }
-    if (enter < 0) return true;
+    if (enter < 0) return Outcome::kOptimal;
     // ... and of the rows with the least ratio, the one whose basic column comes first leaves.
     Index leave = -1;
     double best = kInf;
@@ -306,10 +309,10 @@ bool optimize(Tableau& t, const std::function<double(Index)>& cost, Index entera
         best = ratio;
       }
     }
-    if (leave < 0) return false;
+    if (leave < 0) return Outcome::kUnbounded;
     pivot(t, leave, enter);
   }
-  return true;
+  return Outcome::kStalled;
 }
 
 /// Phase I: the artificials' sum minimized. Returns that sum and the basic solution's x.
@@ -334,25 +337,31 @@ LpMinimum minimize(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eig
   Eigen::VectorXd x;
   if (!(phase_one(t, max_pivots, &x) <= 1e-12 && relative_primal(A, b, x) <= kCentreKktTolerance)) return out;
   out.feasible = true;
-  // Artificials still basic (at zero) leave for any column of their row that can take them.
+  // Artificials still basic are at zero (to round-off): each leaves for the column of its row
+  // with the largest entry, which keeps the other basic values as they are; a row with no such
+  // column is redundant, and its artificial stays at zero.
   for (Index i = 0; i < t.m; ++i) {
     if (t.basis[static_cast<std::size_t>(i)] < t.p) continue;
+    t.T(i, t.rhs()) = 0.0;
+    Index best = -1;
     for (Index j = 0; j < t.p; ++j) {
-      if (std::abs(t.T(i, j)) > kPivot) {
-        pivot(t, i, j);
-        break;
-      }
+      if (std::abs(t.T(i, j)) > kPivot && (best < 0 || std::abs(t.T(i, j)) > std::abs(t.T(i, best)))) best = j;
     }
+    if (best >= 0) pivot(t, i, best);
   }
-  // Phase II on the columns of A alone; a row whose artificial stayed is redundant.
+  // Phase II on the columns of A alone.
   const Index p = t.p;
-  out.bounded = optimize(t, [&c, p](Index j) { return j < p ? c(j) : 0.0; }, t.p, max_pivots);
+  const Outcome o = optimize(t, [&c, p](Index j) { return j < p ? c(j) : 0.0; }, t.p, max_pivots);
+  out.bounded = o != Outcome::kUnbounded;
+  out.optimal = o == Outcome::kOptimal;
   out.x = Eigen::VectorXd::Zero(t.p);
   for (Index i = 0; i < t.m; ++i) {
     const Index j = t.basis[static_cast<std::size_t>(i)];
     if (j < t.p) out.x(j) = std::max(0.0, t.T(i, t.rhs()));
   }
   for (Index j = 0; j < t.p; ++j) out.value += c(j) * out.x(j);
+  // The vertex as a solution of A x = b, checked like phase I's.
+  out.optimal = out.optimal && relative_primal(A, b, out.x) <= kCentreKktTolerance;
   return out;
 }
 

@@ -86,7 +86,8 @@ Feasibility find_feasible(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, in
 struct LpMinimum {
   bool feasible = false;
   bool bounded = true;  ///< false: c^T x falls without bound (x is then the last vertex)
-  Eigen::VectorXd x;    ///< feasible: an optimal vertex
+  bool optimal = false; ///< x is an optimal vertex, and solves A x = b to kCentreKktTolerance
+  Eigen::VectorXd x;    ///< feasible: the last vertex (optimal when `optimal`)
   double value = 0.0;   ///< c^T x
 };
 LpMinimum minimize(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& c, int max_pivots);

@@ -174,14 +174,17 @@ std::optional<Eigen::RowVectorXd> gain_with_dominant_pair(const IncrementalModel
   }
   const int pivots = 50 * static_cast<int>(A.cols());
   const tuner_detail::LpMinimum least_ky = tuner_detail::minimize(A, b, ky, pivots);
-  if (!least_ky.feasible || !least_ky.bounded) return std::nullopt;
+  if (!least_ky.optimal) return std::nullopt;
   Eigen::MatrixXd A2 = Eigen::MatrixXd::Zero(rows + 1, cols + 1);
   A2.topLeftCorner(rows, cols) = A;
   A2.row(rows).head(cols) = ky.transpose();
   A2(rows, cols) = 1.0;
   Eigen::VectorXd b2(rows + 1);
   b2.head(rows) = b;
-  b2(rows) = least_ky.value + 1e-3 * std::abs(least_ky.value);
+  // Within 1e-3 of the least, relative to the size of Ky (no band when the least is 0).
+  double ky_size = 0.0;
+  for (Index c = 0; c < p; ++c) ky_size = std::max(ky_size, std::abs(ky(c)));
+  b2(rows) = least_ky.value + 1e-3 * std::max(std::abs(least_ky.value), 1e-6 * ky_size);
   // The point needs to be feasible and strictly inside, not certified as the centre: at long
   // horizons the centre's dual residual stalls near 1e-9 (N_p = 200 on the two-inertia drive).
   const tuner_detail::CentreSolve s = tuner_detail::newton_centre(A2, b2, Eigen::VectorXd::Ones(A2.cols()), 200);
@@ -202,7 +205,7 @@ std::optional<Eigen::RowVectorXd> gain_with_dominant_pair(const IncrementalModel
     poles.erase(near);
   }
   for (const Pole& z : poles) {
-    if (!(std::abs(z) <= radius)) return std::nullopt;
+    if (!(std::abs(z - (radius + least) / 2) <= (radius - least) / 2)) return std::nullopt;  // in the disc
   }
   return K;
 }

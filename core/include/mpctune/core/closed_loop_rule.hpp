@@ -69,6 +69,7 @@ struct ExtraPoleRule {
   /// smaller a magnitude than kSmallestSearchedPole. Empty: the plant's own (desired_poles).
   PairPlacement by_weights;
   double factor = 3.0;  ///< spec.extra_pole_factor
+  int horizon = 0;      ///< the N_p by_weights places at, for the words of a refusal and the report
 };
 
 /// No pole the rule searches lies closer to the origin than this (a real pole there is dead
@@ -83,6 +84,7 @@ struct ClosedLoopChoice {
   bool choice_passed = false;  ///< with choice_test: the chosen design passed it
   bool placed_by_weights = false;  ///< the extra poles are where the weights put them
   double extra_pole_factor = 0.0;  ///< then: spec.extra_pole_factor
+  int placement_horizon = 0;       ///< then: the N_p the weights placed at
   double margin = 0.0;  ///< spec.margin: the share of each requirement kept as slack
   std::string why;      ///< the choice in words
 };

@@ -32,6 +32,7 @@ struct DesignInputs {
   /// empty: the plant's own), each at least extra_pole_factor times as fast as the pair.
   PairPlacement by_weights;
   double extra_pole_factor = 3.0;
+  int placement_horizon = 0;  ///< the N_p by_weights places at (for words)
 };
 
 struct Design {

@@ -108,10 +108,11 @@ bool realizes_gain(const IncrementalModel& model, const Eigen::RowVectorXd& K, i
 /// At N_c = 1 and Np: a gain that diagonal weights realize and whose closed loop has the
 /// dominant `pair` (real, or complex conjugates) among its poles and every other pole in the disc
 /// with the diameter [least, radius] on the real axis. Of those loops (a polytope in the weights,
-/// docs/theory.md §9, "Extra poles placed by the weights"), one with the least first move Ky:
-/// the analytic centre of the loops whose Ky is within 1e-3 of the least. std::nullopt when
-/// there is none (the simplex's verdict) or when the model has no pole beyond the pair. The
-/// returned loop is checked: the pair within 1e-6 max(1, |p|), the other poles within `radius`.
+/// docs/theory.md §9, "Extra poles placed by the weights"), one near the least first move Ky:
+/// a point strictly inside the loops whose Ky is within 1e-3 of the least, on the way to their
+/// analytic centre. std::nullopt when there is none (the simplex's verdict) or when the model has
+/// no pole beyond the pair. The returned loop is checked: the pair within 1e-6 max(1, |p|), the
+/// other poles in the disc.
 std::optional<Eigen::RowVectorXd> gain_with_dominant_pair(const IncrementalModel& model, const std::array<Pole, 2>& pair,
                                                         double radius, double least, int prediction_horizon);
 
