@@ -135,6 +135,25 @@ The addresses are those of this small program (`ecu.c` calls `mpctune_load`); an
 image gives its own. docs/calibration.md walks the whole way, to a parameter adjusted in the
 image.
 
+### A plant of order above 1
+
+For a model given as A, B, C, E, the requirement still prescribes only the dominant pair. The
+other poles go where the MPC's weights put them, each at least `spec.extra_pole_factor` (3 by
+default) times as fast as the pair; `spec.extra_poles: plant` keeps the plant's own, and a list
+fixes them (docs/config.md). The shaft behind a 5 ms torque lag, on the defaults, with
+`mpc.prediction_horizon: auto` (the design lines of its report):
+
+```
+$ mpctune tune examples/torque_lag_upshift.yaml
+EOF
+"$D" tune examples/torque_lag_upshift.yaml | sed -n '/^chosen/,/^poles/p;/^horizon/p;/^verdict/p'
+cat <<'EOF'
+```
+
+`auto` takes the smallest horizon at which such a design exists, and there it is a fast one. A
+longer horizon admits gentler designs: `--set mpc.prediction_horizon=20` passes with a peak
+torque of 14.7 N m instead of 151.9 N m.
+
 ## 3. When the horizon is too short
 
 The same poles at a prediction horizon of 5 steps cannot be produced by any diagonal weights.
