@@ -40,7 +40,7 @@ Eigen::RowVectorXd PolePlacer::gain(const Poles& poles) const {
   return row_ * phi;
 }
 
-AckermannResult ackermann(const IncrementalModel& model, const Poles& poles) {
+AckermannResult ackermann(const IncrementalModel& model, const Poles& poles, const std::optional<Eigen::RowVectorXd>& known) {
   const Eigen::Index m = model.At.rows();
   if (static_cast<Eigen::Index>(poles.size()) != m) {
     throw_invalid("spec.poles", std::to_string(poles.size()) + (poles.size() == 1 ? " pole" : " poles"),
@@ -50,7 +50,7 @@ AckermannResult ackermann(const IncrementalModel& model, const Poles& poles) {
   const PolePlacer placer(model);
   AckermannResult r;
   r.controllability_condition = placer.controllability_condition();
-  r.K = placer.gain(poles);
+  r.K = known ? *known : placer.gain(poles);
   r.Ky = r.K(m - 1);
 
   r.closed_loop_poles = eigenvalues(model.At - model.Bt * r.K);

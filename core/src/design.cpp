@@ -33,7 +33,9 @@ Design design(const DesignInputs& inputs) {
   } else {
     d.requested_poles = std::get<Poles>(inputs.spec);
   }
-  d.ackermann = ackermann(d.model, d.requested_poles);
+  std::optional<Eigen::RowVectorXd> placed;  // by the weights: their gain, not recomputed
+  if (d.closed_loop && d.closed_loop->placed_by_weights) placed = d.closed_loop->chosen.K;
+  d.ackermann = ackermann(d.model, d.requested_poles, placed);
   return d;
 }
 

@@ -7,7 +7,7 @@
  * spec         overshoot 0.15 of the step, settling 0.4 s within 0.0259975 of the step (50 rpm), rule closed_loop
  * poles        0.563315 +- 0.39801i, 0.134387
  * mpc          Np = 2, Nc = 1, Q = diag(0.000115578, 1.80741), R = diag(1)
- * residual     ||Kx - K_ackermann||_inf = 2.22e-16
+ * residual     ||Kx - K_ackermann||_inf = 0
  * simulated    nominal: overshoot 0.1399 of the step, settling 0.08 s, peak torque 151.9 N m
  * scalar       float (9 significant digits)
  */

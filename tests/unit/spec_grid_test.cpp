@@ -11,7 +11,9 @@
 //   its other poles keep the documented bound (docs/config.md, spec.extra_pole_factor).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <complex>
 #include <string>
 #include <vector>
@@ -225,6 +227,90 @@ TEST(SpecGrid, EverySpecPassesWithNoToleranceOrNoDesignMeetsIt) {
   RecordProperty("confirmed", confirmed);
   EXPECT_GT(passed, 0);
   EXPECT_GT(confirmed, 0) << "the weights search finds none of the designs the rule finds: it would prove nothing";
+}
+
+// A random order-3 plant on which auto takes N_p = 2: two weights for four gain entries, so the
+// placed gain is the single exact match there is. Recomputed from its poles by Ackermann's
+// formula (cond(C) = 3.5e3) it moved off that match by 3e-12, and tune ended in a solver failure
+// (exit 4); the design now keeps the placed gain.
+TEST(SpecGrid, AShortHorizonsSingleExactMatchIsKept) {
+  const Study s = tune(
+      "name: single\nplant:\n"
+      "  A: [[-108.77381341705966, -0.031338662903938115, 17.991328349520142], [-4.733266441229103, -78.60442473291495, "
+      "4.630221281170753], [14.003035023013009, 13.273151420348132, -26.567849176652274]]\n"
+      "  B: [-29.62050498764663, -6.2989594993321365, -3.6249272809906024]\n"
+      "  C: [0.10873738347811868, -0.03002781322943489, 0.1739659388962034]\n"
+      "  E: [-1.6708500606151127, 0.8296289560400428, -0.5747392689210323]\n  sample_time_s: 0.01\n"
+      "step: {initial: 0, target: 1}\nspec: {overshoot: 0.05, settling_time_s: 0.2, settling_band: 0.05}\n"
+      "mpc: {prediction_horizon: auto, control_horizon: 1}\nverify: {overshoot_tolerance: 0, settling_tolerance_s: 0}\n"
+      "header: {scalar: double}\n");
+  EXPECT_EQ(s.verdict, Verdict::kPass) << s.failure;
+  ASSERT_TRUE(s.mpc);
+  EXPECT_EQ(s.mpc->prediction_horizon, 2);
+}
+
+// Random plants of order 2 to 4 (a stable A, any B, C and E, from a fixed seed and a generator
+// written here, so the draws are the same everywhere), each with a spec drawn from the grid's
+// values, tuned on the defaults with verify tolerances 0: either the nominal run meets the spec
+// with no tolerance, or the spec is refused as infeasible (exit 3), never another outcome (180
+// draws of the same kind through the CLI, tried apart, found the one case of the test above).
+TEST(SpecGrid, RandomPlantsPassWithNoToleranceOrAreRefused) {
+  std::uint64_t state = 20261215;
+  const auto uniform = [&state]() {  // in [0, 1), splitmix64
+    state += 0x9E3779B97F4A7C15ull;
+    std::uint64_t z = state;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+  };
+  const auto normal = [&uniform]() { return std::sqrt(-2.0 * std::log(1.0 - uniform())) * std::cos(2.0 * kPi * uniform()); };
+  int passed = 0, refused = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int n = 2 + static_cast<int>(uniform() * 3.0);
+    Eigen::MatrixXd A(n, n);
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) A(i, j) = 20.0 * normal();
+    }
+    // Shifted left until every eigenvalue is at least 0.1 1/s into the left half-plane.
+    const double top = Eigen::EigenSolver<Eigen::MatrixXd>(A).eigenvalues().real().maxCoeff();
+    A -= (top + 0.1 + 30.0 * uniform()) * Eigen::MatrixXd::Identity(n, n);
+    std::string rows[4];
+    for (int k = 0; k < 4; ++k) {
+      for (int i = 0; i < n; ++i) {
+        const double v = k == 0 ? 0.0 : (k == 1 ? 50.0 : 1.0) * normal();
+        rows[k] += (i ? ", " : "") + number(v);
+      }
+    }
+    std::string a;
+    for (int i = 0; i < n; ++i) {
+      a += i ? ", [" : "[";
+      for (int j = 0; j < n; ++j) a += (j ? ", " : "") + number(A(i, j));
+      a += "]";
+    }
+    const double overshoot = std::array<double, 4>{0.02, 0.05, 0.15, 0.3}[static_cast<std::size_t>(uniform() * 4.0)];
+    const double ts = std::array<double, 5>{0.05, 0.1, 0.2, 0.4, 1.0}[static_cast<std::size_t>(uniform() * 5.0)];
+    const double band = std::array<double, 3>{0.01, 0.02, 0.05}[static_cast<std::size_t>(uniform() * 3.0)];
+    const std::string text = "name: random\nplant:\n  A: [" + a + "]\n  B: [" + rows[1] + "]\n  C: [" + rows[2] +
+                             "]\n  E: [" + rows[3] + "]\n  sample_time_s: 0.01\nstep: {initial: 0, target: 1}\n"
+                             "spec: {overshoot: " + number(overshoot) + ", settling_time_s: " + number(ts) +
+                             ", settling_band: " + number(band) + "}\nmpc: {prediction_horizon: auto, control_horizon: 1}\n"
+                             "verify: {overshoot_tolerance: 0, settling_tolerance_s: 0}\nheader: {scalar: double}\n";
+    const Study s = tune(text);
+    const std::string what = "trial " + std::to_string(trial) + ":\n" + text;
+    if (s.verdict == Verdict::kPass) {
+      const StepMetrics& m = s.closed_loop->scenarios.front().metrics;
+      EXPECT_LE(m.overshoot, overshoot) << what;
+      ASSERT_TRUE(m.settling_time_s) << what;
+      EXPECT_LE(*m.settling_time_s, ts) << what;
+      ++passed;
+    } else {
+      EXPECT_EQ(s.verdict, Verdict::kInfeasible) << what << s.failure;
+      ++refused;
+    }
+  }
+  RecordProperty("passed", passed);
+  RecordProperty("refused", refused);
+  EXPECT_GT(passed, 0);
 }
 
 }  // namespace

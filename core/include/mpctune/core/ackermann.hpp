@@ -2,6 +2,8 @@
 // "Ackermann"): K = e_(n+1)^T C^-1 phi(At), C = [Bt, At Bt, ..., At^n Bt].
 #pragma once
 
+#include <optional>
+
 #include <Eigen/Dense>
 
 #include "mpctune/core/plant.hpp"
@@ -47,7 +49,12 @@ class PolePlacer {
 /// validate_poles). Throws Error(kInvalidInput) for a wrong count or invalid poles,
 /// Error(kInfeasible) when the model is not controllable (rank test above, the message
 /// gives the condition number) or when the recomputed eigenvalues miss the request by more
-/// than kPlacementTolerance.
-AckermannResult ackermann(const IncrementalModel& model, const Poles& poles);
+/// than kPlacementTolerance. With `known`: the gain that places them was found otherwise (the
+/// weights' placement, closed_loop_rule.hpp), and is taken and checked the same way instead of
+/// computed. It is the same gain in exact arithmetic (a single input's gain is unique), but
+/// recomputing it from the eigenvalues would move it by about cond(C) eps, off the few gains
+/// that weights reach at a short horizon.
+AckermannResult ackermann(const IncrementalModel& model, const Poles& poles,
+                          const std::optional<Eigen::RowVectorXd>& known = std::nullopt);
 
 }  // namespace mpctune
