@@ -265,13 +265,19 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
     } else if (least_overshoot) {
       best = "; where they do, the least overshoot of the step is " + readable(*least_overshoot);
     }
-    throw_infeasible("mpc.prediction_horizon", "no design meets the spec: on " + std::to_string(unplaced) + " of the " +
-                     std::to_string(lines.size()) + " damping ratios searched, diagonal weights at Np = " +
-                     std::to_string(extra_rule.horizon) + " place the dominant pair with the other poles at least " +
-                     format_number(extra_rule.factor) + " times as fast only at some of the frequencies tried, or at none" +
-                     best + " (a settling time of " + format_number(spec.settling_time_s) + " s is " + samples +
-                     " samples); expected a longer prediction horizon, a smaller spec.extra_pole_factor, "
-                     "spec.extra_poles: plant or a list, or a looser spec");
+    const std::string what = "no design meets the spec: on " + std::to_string(unplaced) + " of the " +
+                             std::to_string(lines.size()) + " damping ratios searched, diagonal weights at Np = " +
+                             std::to_string(extra_rule.horizon) + (extra_rule.longest ? " (the longest searched)" : "") +
+                             " place the dominant pair with the other poles at least " + format_number(extra_rule.factor) +
+                             " times as fast only at some of the frequencies tried, or at none" + best +
+                             " (a settling time of " + format_number(spec.settling_time_s) + " s is " + samples + " samples)";
+    const std::string others = "a smaller spec.extra_pole_factor, spec.extra_poles: plant or a list, or a looser spec";
+    if (extra_rule.longest) {
+      // The requirement the placed designs missed; with none placed, the bound itself.
+      throw_infeasible(fewest_settling ? "spec.settling_time_s" : least_overshoot ? "spec.overshoot" : "spec.extra_pole_factor",
+                       what + "; expected " + others);
+    }
+    throw_infeasible("mpc.prediction_horizon", what + "; expected a longer prediction horizon, " + others);
   }
   if (found.empty()) {
     if (!fewest_settling) {
@@ -300,7 +306,13 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
   if (choice_test) {
     for (const ClosedLoopCandidate& c : found) {
       ++choice.choice_tests;
-      if (choice_test(model, c.K)) {
+      bool reached = false;
+      try {
+        reached = choice_test(model, c.K);
+      } catch (const Error&) {
+        reached = false;  // a solve that failed on its own numbers reaches nothing
+      }
+      if (reached) {
         choice.chosen = c;
         choice.choice_passed = true;
         break;
@@ -314,9 +326,9 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
                std::to_string(found.size()) + " of " + std::to_string(lines.size()) + " damping ratios searched that have one";
   if (choice_test) {
     choice.why += choice.choice_passed
-        ? "; of those, least aggressive first, the first for which the tuner finds exact weights (" +
-              count_of(choice.choice_tests, "design") + " tried; at N_c > 1 not certified)"
-        : "; the tuner finds exact weights for none of them at this horizon, so the least aggressive is kept";
+        ? "; of those, least aggressive first, the first for which the tuner's probe (its horizon search's solve) "
+          "finds exact weights (" + count_of(choice.choice_tests, "design") + " tried; at N_c > 1 not certified)"
+        : "; the tuner's probe finds exact weights for none of them at this horizon, so the least aggressive is kept";
   }
   return choice;
 }

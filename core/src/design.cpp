@@ -17,7 +17,7 @@ Design design(const DesignInputs& inputs) {
       if (!inputs.nominal) throw_invalid("spec.settling_rule", "closed_loop without a nominal step", "a shift or a step: section");
       d.closed_loop = closed_loop_choice(inputs.plant, d.discrete, *spec, inputs.margin, *inputs.nominal,
                                          ExtraPoleRule{inputs.extra_poles, inputs.by_weights, inputs.extra_pole_factor,
-                                                       inputs.placement_horizon},
+                                                       inputs.placement_horizon, inputs.placement_longest},
                                          inputs.realizable, inputs.realizable_choice);
       const ClosedLoopCandidate& c = d.closed_loop->chosen;
       SecondOrder& so = *d.second_order;

@@ -57,12 +57,15 @@ DesignInputs design_inputs(const Config& c, std::optional<int> prediction_horizo
     // Without a horizon, the most the weights can do: what they realize grows with Np.
     const int np = prediction_horizon.value_or(kMaxHorizonSearch);
     inputs.placement_horizon = np;
+    inputs.placement_longest = !prediction_horizon;
     inputs.by_weights = [np](const IncrementalModel& model, const std::array<Pole, 2>& pair, double radius, double least) {
       return gain_with_dominant_pair(model, pair, radius, least, np);
     };
   }
-  if (c.control_horizon > 1 && prediction_horizon) {
-    // No cheap test here: the tuner's own solve, asked of the designs found only.
+  if (c.control_horizon > 1 && prediction_horizon && !c.weights_q) {
+    // No cheap test here: the tuner's own solve, asked of the designs found only, and only when
+    // the weights are to be found (with a weights: section the design is what they are checked
+    // against, not a choice).
     const int np = *prediction_horizon, nc = c.control_horizon;
     inputs.realizable_choice = [np, nc](const IncrementalModel& model, const Eigen::RowVectorXd& K) {
       return realizes_gain(model, K, np, nc);

@@ -305,6 +305,7 @@ TEST(SpecGrid, RandomPlantsPassWithNoToleranceOrAreRefused) {
       ++passed;
     } else {
       EXPECT_EQ(s.verdict, Verdict::kInfeasible) << what << s.failure;
+      EXPECT_FALSE(s.design) << what << "refused after the design, not by it: " << s.failure;
       ++refused;
     }
   }

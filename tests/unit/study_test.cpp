@@ -96,6 +96,27 @@ TEST(Study, EveryCommandReportsTheSameFileErrorFirst) {
   EXPECT_EQ(error_of([&] { run_study(StudyCommand::kVerify, plain.config, false); }).field(), "weights");
 }
 
+// At N_c > 1 the closed-loop rule offers its designs to the tuner's probe, least aggressive
+// first: on the demo shaft at N_p = 12, N_c = 2 the least aggressive is out of the weights'
+// reach and a later one is taken, and tune passes with it. With the config's own weights the
+// design is not a choice: no design is offered, and it is the least aggressive one.
+TEST(Study, AtALongerControlHorizonTheRuleTakesADesignTheTunerReaches) {
+  const std::string text = std::string(kShaft) + "mpc: {prediction_horizon: 12, control_horizon: 2}\n";
+  const Study s = run_study(StudyCommand::kTune, load_config("shaft.yaml", text).config, false);
+  ASSERT_TRUE(s.design && s.design->closed_loop);
+  const ClosedLoopChoice& c = *s.design->closed_loop;
+  EXPECT_TRUE(c.choice_passed);
+  EXPECT_GT(c.choice_tests, 1) << c.why;
+  EXPECT_EQ(s.verdict, Verdict::kPass) << s.failure;
+  ASSERT_TRUE(s.tuning);
+  EXPECT_EQ(s.tuning->status, TunerStatus::kExact);
+  // The same spec with weights given: the design offers nothing to the probe.
+  const std::string weights = text + "weights: {Q: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1], R: 1}\n";
+  const Study v = run_study(StudyCommand::kVerify, load_config("shaft.yaml", weights).config, false);
+  ASSERT_TRUE(v.design && v.design->closed_loop);
+  EXPECT_EQ(v.design->closed_loop->choice_tests, 0);
+}
+
 TEST(Study, RunsWithoutFilesAndGivesAVerdict) {
   const LoadedConfig loaded = load_config("shaft.yaml", std::string(kShaft) + "mpc: {prediction_horizon: 6}\n");
   const Study study = run_study(StudyCommand::kTune, loaded.config, true);

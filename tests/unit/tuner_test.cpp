@@ -382,6 +382,9 @@ TEST(Simplex, MinimizeFindsTheKnownOptimum) {
   EXPECT_TRUE(unbounded.feasible);
   EXPECT_FALSE(unbounded.bounded);
   EXPECT_FALSE(unbounded.optimal);
+  // Out of pivots: no claim of an optimum (the first program needs more than one pivot).
+  b << 4, 6, 4;
+  EXPECT_FALSE(minimize(A, b, c, 1).optimal);
   // Infeasible: x1 + x2 = -1 with x >= 0.
   U << 1, 1;
   ub << -1;

@@ -657,7 +657,7 @@ bool realizes_gain(const IncrementalModel& model, const Eigen::RowVectorXd& K, i
   Design d;
   d.model = model;
   d.ackermann.K = K;
-  d.requested_poles = closed_loop_poles(model, K);
+  if (control_horizon > 1) d.requested_poles = closed_loop_poles(model, K);  // the solve's check compares them
   TunerResult unused;
   return probe_reaches(d, prediction_horizon, control_horizon, TunerOptions(), unused);
 }

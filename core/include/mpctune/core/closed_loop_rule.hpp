@@ -70,6 +70,7 @@ struct ExtraPoleRule {
   PairPlacement by_weights;
   double factor = 3.0;  ///< spec.extra_pole_factor
   int horizon = 0;      ///< the N_p by_weights places at, for the words of a refusal and the report
+  bool longest = false; ///< no longer N_p is searched: a refusal names the spec, not the horizon
 };
 
 /// No pole the rule searches lies closer to the origin than this (a real pole there is dead

@@ -33,6 +33,7 @@ struct DesignInputs {
   PairPlacement by_weights;
   double extra_pole_factor = 3.0;
   int placement_horizon = 0;  ///< the N_p by_weights places at (for words)
+  bool placement_longest = false;  ///< that N_p is the longest searched (a refusal is then the spec's)
 };
 
 struct Design {
