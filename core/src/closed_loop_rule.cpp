@@ -5,7 +5,6 @@
 
 #include "mpctune/core/ackermann.hpp"
 #include "mpctune/core/error.hpp"
-#include "mpctune/core/mpc.hpp"
 #include "mpctune/core/text.hpp"
 #include "mpctune/core/units.hpp"
 
@@ -24,15 +23,6 @@ constexpr double kSmallestPole = kSmallestSearchedPole;
 /// The decay rate of the slower continuous pole per unit omega_n.
 double slow_decay(double zeta) { return zeta <= 1.0 ? zeta : zeta - std::sqrt(zeta * zeta - 1.0); }
 
-std::array<Pole, 2> pair_at(double zeta, double omega_n, double T) {
-  if (zeta < 1.0) {
-    const Pole z = std::exp(Pole(-zeta * omega_n, omega_n * std::sqrt(1.0 - zeta * zeta)) * T);
-    return {z, std::conj(z)};
-  }
-  const double root = std::sqrt(zeta * zeta - 1.0);
-  return {Pole(std::exp((-zeta + root) * omega_n * T), 0.0), Pole(std::exp((-zeta - root) * omega_n * T), 0.0)};
-}
-
 /// The largest omega_n searched on a line: omega_d T below pi/2 (the poles in the right half of
 /// the z-plane), and no pole closer to the origin than kSmallestPole.
 double largest_frequency(double zeta, double T) {
@@ -45,6 +35,15 @@ double largest_frequency(double zeta, double T) {
 std::string count_of(long n, const char* noun) { return std::to_string(n) + " " + noun + (n == 1 ? "" : "s"); }
 
 }  // namespace
+
+std::array<Pole, 2> pair_at(double zeta, double omega_n, double T) {
+  if (zeta < 1.0) {
+    const Pole z = std::exp(Pole(-zeta * omega_n, omega_n * std::sqrt(1.0 - zeta * zeta)) * T);
+    return {z, std::conj(z)};
+  }
+  const double root = std::sqrt(zeta * zeta - 1.0);
+  return {Pole(std::exp((-zeta + root) * omega_n * T), 0.0), Pole(std::exp((-zeta - root) * omega_n * T), 0.0)};
+}
 
 Trace predict_step(const DiscretePlant& d, const Eigen::VectorXd& x0, const Eigen::RowVectorXd& K,
                    const NominalStep& run, std::optional<double> stop_above) {
@@ -160,20 +159,14 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
     if (by_weights) {
       // |z_d|^factor for the slower pole z_d = exp(-slow_decay omega_n T), by the exp of pair_at.
       const double radius = std::exp(-extra_rule.factor * slow_decay(zeta) * omega_n * T);
-      const std::optional<Eigen::RowVectorXd> K = extra_rule.by_weights(model, c.dominant, radius, kSmallestPole);
-      if (!K) {
+      const std::optional<PlacedLoop> placed = extra_rule.by_weights(model, c.dominant, radius, kSmallestPole);
+      if (!placed) {
         line_unplaced = true;
         return std::make_pair(false, c);
       }
-      c.K = *K;
+      c.K = placed->K;
       c.extra_pole_radius = radius;
-      Poles loop = closed_loop_poles(model, c.K);  // the pair (checked by the placement), then the rest
-      for (const Pole& want : c.dominant) {
-        loop.erase(std::min_element(loop.begin(), loop.end(), [&want](const Pole& x, const Pole& y) {
-          return std::abs(x - want) < std::abs(y - want);
-        }));
-      }
-      c.poles.insert(c.poles.end(), loop.begin(), loop.end());
+      c.poles.insert(c.poles.end(), placed->others.begin(), placed->others.end());
     } else {
       c.poles.insert(c.poles.end(), extra.begin(), extra.end());
       c.K = placer.gain(c.poles);

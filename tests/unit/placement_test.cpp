@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "mpctune/core/ackermann.hpp"
+#include "mpctune/core/closed_loop_rule.hpp"
 #include "mpctune/core/mpc.hpp"
 #include "mpctune/core/units.hpp"
 #include "mpctune/tuner/tuner.hpp"
@@ -51,15 +52,6 @@ std::vector<Case> cases() {
           {"two_inertia_lag", plant_of(four, b4, c4)}};
 }
 
-std::array<Pole, 2> pair_of(double zeta, double omega_n, double T) {
-  if (zeta < 1.0) {
-    const Pole z = std::exp(Pole(-zeta * omega_n, omega_n * std::sqrt(1.0 - zeta * zeta)) * T);
-    return {z, std::conj(z)};
-  }
-  const double root = std::sqrt(zeta * zeta - 1.0);
-  return {Pole(std::exp((-zeta + root) * omega_n * T), 0.0), Pole(std::exp((-zeta - root) * omega_n * T), 0.0)};
-}
-
 constexpr double kT = 0.01, kLeast = 1e-3;
 
 /// The other poles of K's loop, once the two nearest the pair are taken out (each within
@@ -85,11 +77,13 @@ TEST(Placement, ThePairIsPlacedTheRestBoundedAndTheWeightsRealizeIt) {
     for (const double zeta : {0.3, 0.4, 0.5, 0.7, 1.0, 1.5}) {
       for (const double omega_n : {8.0, 15.0, 25.0, 40.0, 60.0}) {
         for (const int np : {5, 20, 60}) {
-          const auto pair = pair_of(zeta, omega_n, kT);
+          const auto pair = pair_at(zeta, omega_n, kT);
           const double radius = std::pow(std::abs(pair[0]), 3.0);
           ++tried;
-          const auto K = gain_with_dominant_pair(m, pair, radius, kLeast, np);
-          if (!K) continue;
+          const auto loop = gain_with_dominant_pair(m, pair, radius, kLeast, np);
+          if (!loop) continue;
+          const std::optional<Eigen::RowVectorXd> K = loop->K;
+          EXPECT_EQ(loop->others.size(), static_cast<std::size_t>(m.size() - 2));
           ++placed;
           const std::string what = std::string(c.name) + " zeta " + std::to_string(zeta) + " omega_n " +
                                    std::to_string(omega_n) + " Np " + std::to_string(np);
@@ -133,7 +127,7 @@ TEST(Placement, OneExtraPoleAgreesWithAScanOfAckermannGains) {
   for (const double zeta : {0.4, 0.7, 1.0, 1.6}) {
     for (const double omega_n : {5.0, 10.0, 20.0, 40.0, 80.0}) {
       for (const int np : {2, 3, 6, 12}) {
-        const auto pair = pair_of(zeta, omega_n, kT);
+        const auto pair = pair_at(zeta, omega_n, kT);
         const double radius = std::pow(std::abs(pair[0]), 3.0);
         bool some = false;
         double least_ky = HUGE_VAL;
@@ -145,7 +139,8 @@ TEST(Placement, OneExtraPoleAgreesWithAScanOfAckermannGains) {
             least_ky = std::min(least_ky, G(G.size() - 1));
           }
         }
-        const auto K = gain_with_dominant_pair(m, pair, radius, kLeast, np);
+        const auto loop = gain_with_dominant_pair(m, pair, radius, kLeast, np);
+        const std::optional<Eigen::RowVectorXd> K = loop ? std::optional<Eigen::RowVectorXd>(loop->K) : std::nullopt;
         const std::string what = "zeta " + std::to_string(zeta) + " omega_n " + std::to_string(omega_n) +
                                  " Np " + std::to_string(np);
         if (some) {
@@ -170,7 +165,7 @@ TEST(Placement, OneExtraPoleAgreesWithAScanOfAckermannGains) {
 
 TEST(Placement, AModelWithNoPoleBeyondThePairHasNothingToPlace) {
   const IncrementalModel m = make_incremental(discretize(make_shaft(0.0192, 0.0011), kT));
-  EXPECT_FALSE(gain_with_dominant_pair(m, pair_of(0.7, 15.0, kT), 0.5, kLeast, 10));
+  EXPECT_FALSE(gain_with_dominant_pair(m, pair_at(0.7, 15.0, kT), 0.5, kLeast, 10));
 }
 
 }  // namespace

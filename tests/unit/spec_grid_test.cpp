@@ -63,6 +63,16 @@ Study tune(const std::string& text) {
 
 std::string number(double v) { return format_number(v); }
 
+/// A pass, checked against the spec itself with no tolerance: the nominal run's overshoot and
+/// settling time.
+void expect_meets(const Study& s, double overshoot, double settling_s, const std::string& what) {
+  ASSERT_TRUE(s.closed_loop) << what;
+  const StepMetrics& m = s.closed_loop->scenarios.front().metrics;
+  EXPECT_LE(m.overshoot, overshoot) << what;
+  ASSERT_TRUE(m.settling_time_s) << what;
+  EXPECT_LE(*m.settling_time_s, settling_s) << what;
+}
+
 /// The independent search: some pole pair of this grid whose tune passes with no tolerance.
 bool some_pair_meets(const PlantCase& p, double overshoot, double settling_s, double band) {
   std::vector<std::pair<std::complex<double>, std::complex<double>>> pairs;
@@ -191,10 +201,7 @@ TEST(SpecGrid, EverySpecPassesWithNoToleranceOrNoDesignMeetsIt) {
                                    std::to_string(samples) + " samples, band " + number(band);
           const Study s = tune(config_text(p, spec));
           if (s.verdict == Verdict::kPass) {
-            const StepMetrics& m = s.closed_loop->scenarios.front().metrics;
-            EXPECT_LE(m.overshoot, overshoot) << what;
-            ASSERT_TRUE(m.settling_time_s) << what;
-            EXPECT_LE(*m.settling_time_s, ts) << what;
+            expect_meets(s, overshoot, ts, what);
             ++passed;
             if (p.order > 1 && some_weights_meet(p, overshoot, ts, band)) ++confirmed;
             // auto's horizon is the smallest: at every shorter one the same spec does not pass.
@@ -298,10 +305,7 @@ TEST(SpecGrid, RandomPlantsPassWithNoToleranceOrAreRefused) {
     const Study s = tune(text);
     const std::string what = "trial " + std::to_string(trial) + ":\n" + text;
     if (s.verdict == Verdict::kPass) {
-      const StepMetrics& m = s.closed_loop->scenarios.front().metrics;
-      EXPECT_LE(m.overshoot, overshoot) << what;
-      ASSERT_TRUE(m.settling_time_s) << what;
-      EXPECT_LE(*m.settling_time_s, ts) << what;
+      expect_meets(s, overshoot, ts, what);
       ++passed;
     } else {
       EXPECT_EQ(s.verdict, Verdict::kInfeasible) << what << s.failure;

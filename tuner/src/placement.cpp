@@ -31,7 +31,7 @@ void divide(const Eigen::VectorXd& c, double d1, double d0, Eigen::VectorXd* quo
 
 }  // namespace
 
-std::optional<Eigen::RowVectorXd> gain_with_dominant_pair(const IncrementalModel& model, const std::array<Pole, 2>& pair,
+std::optional<PlacedLoop> gain_with_dominant_pair(const IncrementalModel& model, const std::array<Pole, 2>& pair,
                                                         double radius, double least, int prediction_horizon) {
   const Index N = model.size(), m = N - 2;
   if (m < 1 || !(radius > least) || !(least >= 0.0)) return std::nullopt;
@@ -207,7 +207,7 @@ std::optional<Eigen::RowVectorXd> gain_with_dominant_pair(const IncrementalModel
   for (const Pole& z : poles) {
     if (!(std::abs(z - (radius + least) / 2) <= (radius - least) / 2)) return std::nullopt;  // in the disc
   }
-  return K;
+  return PlacedLoop{K, poles};
 }
 
 }  // namespace mpctune

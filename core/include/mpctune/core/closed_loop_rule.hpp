@@ -40,6 +40,10 @@ inline constexpr double kPredictionGuard = 1e-5;
 Trace predict_step(const DiscretePlant& discrete, const Eigen::VectorXd& x0, const Eigen::RowVectorXd& K,
                    const NominalStep& run, std::optional<double> stop_above = std::nullopt);
 
+/// The z-plane pair of the continuous pair with damping zeta and natural frequency omega_n,
+/// sampled at T: complex conjugates below zeta = 1, two real poles from it on (the rule's lines).
+std::array<Pole, 2> pair_at(double zeta, double omega_n, double T);
+
 /// One design that meets the spec in prediction.
 struct ClosedLoopCandidate {
   double zeta = 0.0;     ///< of the continuous pair the dominant poles map from (> 1: two real poles)
@@ -58,7 +62,11 @@ using GainTest = std::function<bool(const IncrementalModel& model, const Eigen::
 /// The gain, realized by the controller, whose closed loop has the dominant pair and every other
 /// pole in the disc with the diameter [least, radius] on the real axis; std::nullopt when the
 /// controller realizes none (docs/theory.md §4, "Order above 1").
-using PairPlacement = std::function<std::optional<Eigen::RowVectorXd>(
+struct PlacedLoop {
+  Eigen::RowVectorXd K;  ///< the gain
+  Poles others;          ///< the loop's poles beyond the pair, as computed from K
+};
+using PairPlacement = std::function<std::optional<PlacedLoop>(
     const IncrementalModel& model, const std::array<Pole, 2>& pair, double radius, double least)>;
 
 /// How the rule treats the poles beyond the dominant pair (plants of order above 1).

@@ -111,9 +111,9 @@ bool realizes_gain(const IncrementalModel& model, const Eigen::RowVectorXd& K, i
 /// docs/theory.md §9, "Extra poles placed by the weights"), one near the least first move Ky:
 /// a point strictly inside the loops whose Ky is within 1e-3 of the least, on the way to their
 /// analytic centre. std::nullopt when there is none (the simplex's verdict) or when the model has
-/// no pole beyond the pair. The returned loop is checked: the pair within 1e-6 max(1, |p|), the
+/// no pole beyond the pair. The returned loop (the gain and its poles beyond the pair) is checked: the pair within 1e-6 max(1, |p|), the
 /// other poles in the disc.
-std::optional<Eigen::RowVectorXd> gain_with_dominant_pair(const IncrementalModel& model, const std::array<Pole, 2>& pair,
+std::optional<PlacedLoop> gain_with_dominant_pair(const IncrementalModel& model, const std::array<Pole, 2>& pair,
                                                         double radius, double least, int prediction_horizon);
 
 /// The smallest Np in (lo, kMaxHorizonSearch] for which `reaches(Np)` holds, where it does not
