@@ -9,6 +9,8 @@
 //   several profiles and sizes, R = 1, N_c = 1, Np up to 60), their gain, closed loop and nominal
 //   step computed here from the model, and a design counted when its step meets the spec and
 //   its other poles keep the documented bound (docs/config.md, spec.extra_pole_factor).
+// An overshoot of 0 is read as mpctune reads it (docs/theory.md §4, overshoot_holds below), and
+// the searches are also asked of the passes, to show that they find designs where there are some.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -21,6 +23,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "mpctune/config/config.hpp"
+#include "mpctune/core/closed_loop_rule.hpp"
 #include "mpctune/core/error.hpp"
 #include "mpctune/core/simulation.hpp"
 #include "mpctune/core/units.hpp"
@@ -73,6 +76,23 @@ void expect_meets(const Study& s, double overshoot, double settling_s, const std
   EXPECT_LE(*m.settling_time_s, settling_s) << what;
 }
 
+/// The signed peak max_k sign(w - y_0) (y_k - w) / |w - y_0| of a run: negative when the run
+/// stays below the target throughout.
+double signed_peak(const std::vector<double>& y, double y0, double w) {
+  const double step = w - y0, sign = step > 0 ? 1.0 : -1.0;
+  double peak = -HUGE_VAL;
+  for (const double v : y) peak = std::max(peak, sign * (v - w) / std::abs(step));
+  return peak;
+}
+
+/// The spec's overshoot as mpctune reads it (docs/theory.md §4): at most the spec's. Below the
+/// guard, and so for an overshoot of 0, a run that settles would end within rounding of the
+/// target, above or below by chance; such a spec asks the run to stay below the target, by the
+/// guard less the spec, to its end.
+bool overshoot_holds(double peak, double overshoot) {
+  return overshoot < kPredictionGuard ? peak <= overshoot - kPredictionGuard : std::max(0.0, peak) <= overshoot;
+}
+
 /// The independent search: some pole pair of this grid whose tune passes with no tolerance.
 bool some_pair_meets(const PlantCase& p, double overshoot, double settling_s, double band) {
   std::vector<std::pair<std::complex<double>, std::complex<double>>> pairs;
@@ -97,11 +117,12 @@ bool some_pair_meets(const PlantCase& p, double overshoot, double settling_s, do
     if (s.verdict != Verdict::kPass || !s.closed_loop) continue;
     const StepMetrics& m = s.closed_loop->scenarios.front().metrics;
     // spec.poles carries no transient spec, so judge here against the one asked, as verify does.
-    if (m.overshoot <= overshoot && m.settling_time_s && *m.settling_time_s <= settling_s) {
+    const ScenarioResult& r = s.closed_loop->scenarios.front();
+    if (overshoot_holds(signed_peak(r.trace.output, r.trace.output.front(), r.trace.target.back()), overshoot) &&
+        m.settling_time_s && *m.settling_time_s <= settling_s) {
       // The band: recompute the settling time with the spec's band from the trace.
-      const ScenarioResult& r = s.closed_loop->scenarios.front();
       const StepMetrics banded = step_metrics(r.trace, r.trace.output.front(), band, std::nullopt);
-      if (banded.overshoot <= overshoot && banded.settling_time_s && *banded.settling_time_s <= settling_s) return true;
+      if (banded.settling_time_s && *banded.settling_time_s <= settling_s) return true;
     }
   }
   return false;
@@ -116,21 +137,21 @@ bool step_meets(const DiscretePlant& d, const Eigen::VectorXd& x0, const Eigen::
   const Eigen::Index n = d.Ad.rows();
   const int samples = static_cast<int>(std::lround(duration_s / d.sample_time_s));
   Eigen::VectorXd x = x0, previous = x0;
-  double u = 0.0, peak = -HUGE_VAL;
-  const double step = w - y0, sign = step > 0 ? 1.0 : -1.0;
+  double u = 0.0;
+  std::vector<double> ys;
   int last_outside = -1;
   for (int k = 0; k <= samples; ++k) {
     const double y = d.Cd.dot(x);
     if (!std::isfinite(y)) return false;
-    peak = std::max(peak, sign * (y - w) / std::abs(step));
-    if (std::abs(y - w) > band * std::abs(step)) last_outside = k;
+    ys.push_back(y);
+    if (std::abs(y - w) > band * std::abs(w - y0)) last_outside = k;
     u += K(n) * (w - y) - K.head(n).dot(x - previous);
     previous = x;
     x = d.Ad * x + d.Bd * u;
   }
   const int settled = last_outside + 1;
   if (settled > samples || samples - settled < 0.25 * samples) return false;
-  return std::max(0.0, peak) <= overshoot && settled * d.sample_time_s <= settling_s;
+  return overshoot_holds(signed_peak(ys, y0, w), overshoot) && settled * d.sample_time_s <= settling_s;
 }
 
 /// The independent search for plants of order above 1 (see the top of the file).
@@ -188,10 +209,10 @@ bool some_weights_meet(const PlantCase& p, double overshoot, double settling_s, 
 }
 
 TEST(SpecGrid, EverySpecPassesWithNoToleranceOrNoDesignMeetsIt) {
-  int passed = 0, refused = 0, confirmed = 0;  // confirmed: passes the weights search also finds
+  int passed = 0, refused = 0, confirmed = 0;  // confirmed: passes the independent search also finds
   for (const PlantCase& p : kPlants) {
     const double T = p.sample_time_s;
-    for (const double overshoot : {0.05, 0.15, 0.3}) {  // 0: see docs/theory.md §4, the closed-loop rule
+    for (const double overshoot : {0.0, 0.05, 0.15, 0.3}) {
       for (const int samples : {5, 20, 100}) {
         for (const double band : {0.01, 0.05}) {
           const double ts = samples * T;
@@ -203,7 +224,9 @@ TEST(SpecGrid, EverySpecPassesWithNoToleranceOrNoDesignMeetsIt) {
           if (s.verdict == Verdict::kPass) {
             expect_meets(s, overshoot, ts, what);
             ++passed;
-            if (p.order > 1 && some_weights_meet(p, overshoot, ts, band)) ++confirmed;
+            if (p.order == 1 ? some_pair_meets(p, overshoot, ts, band) : some_weights_meet(p, overshoot, ts, band)) {
+              ++confirmed;
+            }
             // auto's horizon is the smallest: at every shorter one the same spec does not pass.
             ASSERT_TRUE(s.mpc) << what;
             for (int np = 1; np < s.mpc->prediction_horizon; ++np) {
@@ -233,7 +256,7 @@ TEST(SpecGrid, EverySpecPassesWithNoToleranceOrNoDesignMeetsIt) {
   RecordProperty("refused", refused);
   RecordProperty("confirmed", confirmed);
   EXPECT_GT(passed, 0);
-  EXPECT_GT(confirmed, 0) << "the weights search finds none of the designs the rule finds: it would prove nothing";
+  EXPECT_GT(confirmed, 0) << "the independent search finds none of the designs the rule finds: it would prove nothing";
 }
 
 // A random order-3 plant on which auto takes N_p = 2: two weights for four gain entries, so the
