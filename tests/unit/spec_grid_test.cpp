@@ -259,6 +259,25 @@ TEST(SpecGrid, EverySpecPassesWithNoToleranceOrNoDesignMeetsIt) {
   EXPECT_GT(confirmed, 0) << "the independent search finds none of the designs the rule finds: it would prove nothing";
 }
 
+// Why overshoot 0 is read with the guard: a loop with a double real pole at 0.8 on the paper's
+// shift approaches the target from one side (its double run stays below by more than 1e-6 of
+// the step over its first quarter), yet the float runtime, the default header, ends it a few float
+// roundings above the target, so that a verdict on "overshoot <= 0" would be the rounding's.
+TEST(SpecGrid, RoundingDecidesTheSignOfASettledLoopsLastSamples) {
+  const std::string text = config_text(kPlants[0], "  poles: [[0.8, 0], [0.8, 0]]\n");
+  Config c = load_config("grid.yaml", text).config;
+  const Study in_double = run_study(StudyCommand::kTune, c, false);
+  c.header_float = true;
+  const Study in_float = run_study(StudyCommand::kTune, c, false);
+  ASSERT_TRUE(in_double.closed_loop && in_float.closed_loop);
+  const Trace& tr = in_double.closed_loop->scenarios.front().trace;
+  const std::vector<double> first_quarter(tr.output.begin(), tr.output.begin() + static_cast<long>(tr.output.size() / 4));
+  EXPECT_LT(signed_peak(first_quarter, tr.output.front(), tr.target.back()), -1e-6);
+  const double measured = in_float.closed_loop->scenarios.front().metrics.overshoot;
+  EXPECT_GT(measured, 0.0);
+  EXPECT_LT(measured, 1e-6);
+}
+
 // A random order-3 plant on which auto takes N_p = 2: two weights for four gain entries, so the
 // placed gain is the single exact match there is. Recomputed from its poles by Ackermann's
 // formula (cond(C) = 3.5e3) it moved off that match by 3e-12, and tune ended in a solver failure
