@@ -62,6 +62,29 @@ std::string time_text(const std::optional<double>& t_s, int digits) {
 
 /// How the weights were found: mpctune's own Newton method or simplex, and the backend's
 /// solves where it was asked.
+/// What the closed_loop rule's search met at the horizon below auto's, where it found no design.
+std::string horizon_below_text(const HorizonTried& b) {
+  const std::string at = "at Np = " + std::to_string(b.prediction_horizon);
+  if (b.pairs_tried > 0) {
+    if (b.unplaced == b.pairs_tried) {
+      return fmt::format("{} the placement's linear program finds no weights for any of the {} dominant pairs tried", at,
+                         b.pairs_tried);
+    }
+    return fmt::format("{} the placement's linear program finds no weights for {} of the {} dominant pairs tried, and "
+                       "the loops it places for the others miss the spec", at, b.unplaced, b.pairs_tried);
+  }
+  if (b.refuted == 0) return at + " its search finds none";
+  const std::string bound = readable(kCertifiedWeightBound, 2);
+  std::string text = fmt::format("{} the simplex finds no weights for any of the {} designs tried there that meet the "
+                                 "spec: ", at, b.refuted);
+  if (b.certified == b.refuted) {
+    return text + (b.refuted == 1 ? "a Farkas certificate" : "for each, a Farkas certificate") +
+           " rules out every match whose weights sum below " + bound + " R";
+  }
+  return text + fmt::format("a Farkas certificate up to weights summing to {} R for {} of them; the weakest rules out "
+                            "every match below {} R", bound, b.certified, readable(b.weakest_bound, 2));
+}
+
 std::string tuner_summary(const TunerResult& t) {
   std::string s = fmt::format("{}: {}", t.objective_balanced ? "balanced" : "residual", to_string(t.status));
   if (t.method == "newton") {
@@ -291,8 +314,15 @@ Json to_json(const Report& r) {
       j["weights"]["solves"] = t.solves;
       j["weights"]["message"] = t.message;
     }
+    Json below = nullptr;
+    if (const auto& b = r.horizon_below) {
+      below = {{"prediction_horizon", b->prediction_horizon}, {"refuted", b->refuted}, {"certified", b->certified},
+               {"weakest_bound", std::isfinite(b->weakest_bound) ? Json(b->weakest_bound) : Json(nullptr)},
+               {"pairs_tried", b->pairs_tried}, {"unplaced", b->unplaced}};
+    }
     j["mpc"] = {{"prediction_horizon", m.prediction_horizon},
                 {"prediction_horizon_auto", r.config && r.config->auto_prediction_horizon},
+                {"horizon_below", below},
                 {"control_horizon", m.control_horizon},
                 {"Kx", vector_json(m.gain.Kx)}, {"Ky", m.gain.Ky},
                 {"closed_loop_poles", poles_json(m.closed_loop_poles)},
@@ -455,7 +485,7 @@ std::vector<ReportLine> report_lines(const Report& r) {
         m.control_horizon == 1) {
       line(out, "horizon", "Np = {} by mpc.prediction_horizon: auto, the smallest at which the closed_loop rule finds a "
            "design that meets the spec and that diagonal weights realize{}", m.prediction_horizon,
-           m.prediction_horizon > 1 ? fmt::format(" (at Np = {} its search finds none)", m.prediction_horizon - 1) : "");
+           r.horizon_below ? " (" + horizon_below_text(*r.horizon_below) + ")" : "");
     } else if (r.config && r.config->auto_prediction_horizon && r.command == "tune") {
       line(out, "horizon", "Np = {} by mpc.prediction_horizon: auto, the smallest from Nc = {} at which the weights "
            "reproduce the gain ({})", m.prediction_horizon, m.control_horizon,

@@ -46,11 +46,12 @@ NominalStep nominal_step(const Config& c) {
   return step;
 }
 
-DesignInputs design_inputs(const Config& c, std::optional<int> prediction_horizon) {
+DesignInputs design_inputs(const Config& c, std::optional<int> prediction_horizon, HorizonTried* tried) {
   DesignInputs inputs = c.design;
   const auto* spec = std::get_if<TransientSpec>(&c.design.spec);
   if (!spec || spec->rule != SettlingRule::kClosedLoop) return inputs;
   inputs.nominal = nominal_step(c);
+  if (tried && prediction_horizon) tried->prediction_horizon = *prediction_horizon;
   // At N_c = 1 mpctune's simplex decides which gains diagonal weights reach; at N_c > 1 the
   // tuner's solve tries the designs found, and when none is reached it has the last word.
   if (c.extra_poles_by_weights) {
@@ -58,8 +59,14 @@ DesignInputs design_inputs(const Config& c, std::optional<int> prediction_horizo
     const int np = prediction_horizon.value_or(kMaxHorizonSearch);
     inputs.placement_horizon = np;
     inputs.placement_longest = !prediction_horizon;
-    inputs.by_weights = [np](const IncrementalModel& model, const std::array<Pole, 2>& pair, double radius, double least) {
-      return gain_with_dominant_pair(model, pair, radius, least, np);
+    inputs.by_weights = [np, tried](const IncrementalModel& model, const std::array<Pole, 2>& pair, double radius,
+                                    double least) {
+      std::optional<PlacedLoop> placed = gain_with_dominant_pair(model, pair, radius, least, np);
+      if (tried) {
+        ++tried->pairs_tried;
+        if (!placed) ++tried->unplaced;
+      }
+      return placed;
     };
   }
   if (c.control_horizon > 1 && prediction_horizon && !c.weights_q) {
@@ -73,8 +80,14 @@ DesignInputs design_inputs(const Config& c, std::optional<int> prediction_horizo
   }
   if (c.control_horizon == 1 && prediction_horizon) {
     const int np = *prediction_horizon;
-    inputs.realizable = [np](const IncrementalModel& model, const Eigen::RowVectorXd& K) {
-      return realizes_gain(model, K, np);
+    inputs.realizable = [np, tried](const IncrementalModel& model, const Eigen::RowVectorXd& K) {
+      const GainRealization g = gain_realization(model, K, np);
+      if (tried && !g.realized) {
+        ++tried->refuted;
+        if (g.certified) ++tried->certified;
+        tried->weakest_bound = std::min(tried->weakest_bound, g.refuted_below);
+      }
+      return g.realized;
     };
   }
   return inputs;

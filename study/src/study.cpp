@@ -1,6 +1,8 @@
 // The chain behind design, tune, verify and sim (docs/design.md §1), on a typed config.
 #include "mpctune/study/study.hpp"
 
+#include <map>
+
 #include "mpctune/core/error.hpp"
 #include "mpctune/core/text.hpp"
 #include "mpctune/study/closed_loop.hpp"
@@ -41,8 +43,9 @@ GainArtifact make_artifact(const Config& c, const Design& design, const MpcCheck
 }
 
 /// The design. With the closed_loop rule, mpc.prediction_horizon: auto and N_c = 1: the design
-/// at the smallest Np at which diagonal weights realize one that meets the spec (`*auto_np`).
-Design design_of(const Config& c, std::optional<int>* auto_np) {
+/// at the smallest Np at which diagonal weights realize one that meets the spec (`*auto_np`),
+/// and what the search met at the horizon below it (`*below`).
+Design design_of(const Config& c, std::optional<int>* auto_np, std::optional<HorizonTried>* below) {
   const auto* spec = std::get_if<TransientSpec>(&c.design.spec);
   if (!(spec && spec->rule == SettlingRule::kClosedLoop && c.control_horizon == 1 &&
         (c.auto_prediction_horizon || c.prediction_horizon))) {
@@ -51,10 +54,11 @@ Design design_of(const Config& c, std::optional<int>* auto_np) {
   // Without a horizon: a spec no design meets is refused here, in the words of the spec. It is
   // asked only once no horizon serves, since a design at a horizon is also one without.
   const auto any = [&c]() { return design(design_inputs(c, std::nullopt)); };
-  const auto smallest = [&c]() {
-    return smallest_horizon(0, [&c](int np) {
+  std::map<int, HorizonTried> tried;  // what the search met at each horizon tried
+  const auto smallest = [&c, &tried]() {
+    return smallest_horizon(0, [&c, &tried](int np) {
     try {
-      design(design_inputs(c, np));
+      design(design_inputs(c, np, &tried[np]));
       return true;
     } catch (const Error& e) {
       if (e.kind() != ErrorKind::kInfeasible) throw;
@@ -81,6 +85,7 @@ Design design_of(const Config& c, std::optional<int>* auto_np) {
     }
   }
   *auto_np = smallest();
+  if (*auto_np && **auto_np > 1) *below = tried.at(**auto_np - 1);
   if (!*auto_np) {
     throw_infeasible("mpc.prediction_horizon", std::to_string(any().closed_loop->meeting) + " designs meet the spec, and "
                      "no diagonal weights realize any of them at any prediction horizon up to " +
@@ -111,7 +116,7 @@ Study run_study(StudyCommand command, const Config& c, bool want_header, const P
   // What a command needs of the file comes after, and an infeasible design last.
   std::optional<Error> infeasible;
   try {
-    study.design = design_of(c, &study.auto_prediction_horizon);
+    study.design = design_of(c, &study.auto_prediction_horizon, &study.horizon_below);
   } catch (const Error& e) {
     if (e.kind() != ErrorKind::kInfeasible) throw;
     infeasible = e;

@@ -1269,7 +1269,18 @@ TEST(Cli, AutoPredictionHorizonIsTheSmallestThatReaches) {
     const RunResult below = mpctune("tune examples/hdct_1to3_upshift.yaml --set mpc.prediction_horizon=" +
                                     std::to_string(np - 1) + set + " --json -");
     EXPECT_EQ(below.exit_code, 3) << overshoot << ": Np = " << np - 1 << "\n" << below.out;
+    EXPECT_TRUE(ja["mpc"]["horizon_below"].is_null()) << "the envelope rule's horizon is the tuner's search";
   }
+  // With the closed_loop rule the JSON carries what shows the horizon below short.
+  const RunResult rule = mpctune("tune examples/hdct_1to3_upshift.yaml --set spec.settling_rule=closed_loop "
+                                 "--set mpc.prediction_horizon=auto --json -");
+  ASSERT_EQ(rule.exit_code, 0) << rule.err;
+  const auto jr = nlohmann::json::parse(rule.out);
+  const auto& below = jr["mpc"]["horizon_below"];
+  ASSERT_TRUE(below.is_object()) << rule.out;
+  EXPECT_EQ(below["prediction_horizon"].get<int>(), jr["mpc"]["prediction_horizon"].get<int>() - 1);
+  EXPECT_GT(below["refuted"].get<int>(), 0);
+  EXPECT_EQ(below["certified"], below["refuted"]);
   const RunResult weights = mpctune("verify examples/paper_table2.yaml --set mpc.prediction_horizon=auto");
   EXPECT_EQ(weights.exit_code, 2);
   EXPECT_NE(weights.err.find("--set: mpc.prediction_horizon: got auto with a weights: section"), std::string::npos)

@@ -117,6 +117,33 @@ TEST(Study, AtALongerControlHorizonTheRuleTakesADesignTheTunerReaches) {
   EXPECT_EQ(v.design->closed_loop->choice_tests, 0);
 }
 
+// mpc.prediction_horizon: auto takes the smallest Np, and the study carries what shows Np - 1
+// short: the simplex finds no weights for any design tried there that meets the spec, each
+// refutation with a Farkas certificate. The design chosen at Np is refuted at Np - 1 as well,
+// by the tuner's own test, and realized at Np.
+TEST(Study, AutoHorizonsHorizonBelowIsRefutedWithCertificates) {
+  std::string zero = kShaft;
+  zero.replace(zero.find("overshoot: 0.15"), 15, "overshoot: 0");
+  zero.replace(zero.find("settling_time_s: 0.4"), 20, "settling_time_s: 1.0");
+  for (const std::string& base : {std::string(kShaft), zero}) {
+    const std::string text = base + "mpc: {prediction_horizon: auto, control_horizon: 1}\n";
+    const Study s = run_study(StudyCommand::kTune, load_config("shaft.yaml", text).config, false);
+    ASSERT_EQ(s.verdict, Verdict::kPass) << s.failure;
+    ASSERT_TRUE(s.auto_prediction_horizon && s.horizon_below && s.design);
+    const int np = *s.auto_prediction_horizon;
+    const HorizonTried& below = *s.horizon_below;
+    EXPECT_EQ(below.prediction_horizon, np - 1);
+    EXPECT_GT(below.refuted, 0);
+    EXPECT_EQ(below.certified, below.refuted);
+    EXPECT_GE(below.weakest_bound, kCertifiedWeightBound);
+    EXPECT_EQ(below.pairs_tried, 0);  // order 1: no extra poles to place
+    const GainRealization short_by_one = gain_realization(s.design->model, s.design->ackermann.K, np - 1);
+    EXPECT_FALSE(short_by_one.realized);
+    EXPECT_TRUE(short_by_one.certified);
+    EXPECT_TRUE(gain_realization(s.design->model, s.design->ackermann.K, np).realized);
+  }
+}
+
 TEST(Study, RunsWithoutFilesAndGivesAVerdict) {
   const LoadedConfig loaded = load_config("shaft.yaml", std::string(kShaft) + "mpc: {prediction_horizon: 6}\n");
   const Study study = run_study(StudyCommand::kTune, loaded.config, true);

@@ -147,7 +147,7 @@ TEST(Tuner, UnreachableAtNc1IsCertified) {
   o.search_horizon = false;
   const TunerResult t = tune_weights(d, 5, 1, o);
   EXPECT_EQ(t.status, TunerStatus::kUnreachable);
-  EXPECT_GE(t.unreachable_weight_bound, tuner_detail::kCertifiedWeightBound) << t.message;
+  EXPECT_GE(t.unreachable_weight_bound, kCertifiedWeightBound) << t.message;
 }
 
 // Table 2 divided by its R is the centre but for q3, which is ten times larger: the printed

@@ -365,6 +365,46 @@ LpMinimum minimize(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eig
   return out;
 }
 
+/// The phase-I multipliers of the tableau's final basis as the certificate y = -D pi, with pi
+/// solving B^T pi = c_B (B: the basic columns of [D A, I], c_B: 1 on the artificials), by
+/// Gaussian elimination with partial pivoting in long double. Empty when B is singular there.
+std::vector<long double> extended_multipliers(const Eigen::MatrixXd& A, const Tableau& t) {
+  const auto m = static_cast<std::size_t>(t.m);
+  // Row r of B^T is basic column r: D A_j, or the unit vector of an artificial.
+  std::vector<std::vector<long double>> M(m, std::vector<long double>(m + 1, 0.0L));
+  for (std::size_t r = 0; r < m; ++r) {
+    const Index j = t.basis[r];
+    if (j < t.p) {
+      for (std::size_t i = 0; i < m; ++i) {
+        M[r][i] = static_cast<long double>(t.sign[i]) * static_cast<long double>(A(static_cast<Index>(i), j));
+      }
+    } else {
+      M[r][static_cast<std::size_t>(j - t.p)] = 1.0L;
+      M[r][m] = 1.0L;
+    }
+  }
+  for (std::size_t c = 0; c < m; ++c) {
+    std::size_t best = c;
+    for (std::size_t r = c + 1; r < m; ++r) {
+      if (std::fabs(M[r][c]) > std::fabs(M[best][c])) best = r;
+    }
+    if (M[best][c] == 0.0L) return {};
+    std::swap(M[c], M[best]);
+    for (std::size_t r = c + 1; r < m; ++r) {
+      const long double f = M[r][c] / M[c][c];
+      for (std::size_t k = c; k <= m; ++k) M[r][k] -= f * M[c][k];
+    }
+  }
+  std::vector<long double> y(m);
+  for (std::size_t c = m; c-- > 0;) {
+    long double v = M[c][m];
+    for (std::size_t k = c + 1; k < m; ++k) v -= M[c][k] * y[k];
+    y[c] = v / M[c][c];
+  }
+  for (std::size_t i = 0; i < m; ++i) y[i] *= -static_cast<long double>(t.sign[i]);  // y = -D pi
+  return y;
+}
+
 Feasibility find_feasible(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, int max_pivots) {
   Tableau t = start_tableau(A, b);
   const Index m = t.m, p = t.p;
@@ -380,24 +420,43 @@ Feasibility find_feasible(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, in
     f.feasible = true;
     return f;
   }
-  // The phase-I multipliers pi = c_B B^-1 (B^-1 is the artificial block of the tableau) give
-  // the certificate y = -D pi: A^T y >= 0 and b^T y = -infeasibility < 0 at the optimum.
+  // The phase-I multipliers pi = c_B B^-1 give the certificate y = -D pi: A^T y >= 0 and
+  // b^T y = -infeasibility < 0 at the optimum. They are solved again from the final basis in
+  // long double: on the basic columns A^T y is then zero to that rounding rather than to the
+  // tableau's, which is what bounds eps below. The tableau's own (B^-1 is its artificial block)
+  // serve when that basis is singular in long double.
+  std::vector<long double> y = extended_multipliers(A, t);
+  if (y.empty()) {
+    y.resize(static_cast<std::size_t>(m));
+    for (Index k = 0; k < m; ++k) {
+      double pi = 0.0;
+      for (Index i = 0; i < m; ++i) pi += cost(basis[static_cast<std::size_t>(i)]) * T(i, p + k);
+      y[static_cast<std::size_t>(k)] = -sign[static_cast<std::size_t>(k)] * pi;
+    }
+  }
   f.y.resize(m);
-  for (Index k = 0; k < m; ++k) {
-    double pi = 0.0;
-    for (Index i = 0; i < m; ++i) pi += cost(basis[static_cast<std::size_t>(i)]) * T(i, p + k);
-    f.y(k) = -sign[static_cast<std::size_t>(k)] * pi;
+  // A^T y and b^T y in long double, each with an allowance for its own rounding: the bound holds
+  // for the exact values.
+  const long double u = std::numeric_limits<long double>::epsilon() * static_cast<long double>(m + 1);
+  long double eps = 0.0L, bty = 0.0L, b_size = 0.0L, y1 = 0.0L;
+  for (Index j = 0; j < p; ++j) {
+    long double aty = 0.0L, size = 0.0L;
+    for (Index k = 0; k < m; ++k) {
+      aty += static_cast<long double>(A(k, j)) * y[static_cast<std::size_t>(k)];
+      size += std::fabs(static_cast<long double>(A(k, j)) * y[static_cast<std::size_t>(k)]);
+    }
+    eps = std::max(eps, u * size - aty);
   }
-  const Eigen::VectorXd Aty = transpose_times(A, f.y);
-  double bty = 0.0, y1 = 0.0;
   for (Index k = 0; k < m; ++k) {
-    bty += b(k) * f.y(k);
-    y1 += std::abs(f.y(k));
+    bty += static_cast<long double>(b(k)) * y[static_cast<std::size_t>(k)];
+    b_size += std::fabs(static_cast<long double>(b(k)) * y[static_cast<std::size_t>(k)]);
+    y1 += std::fabs(y[static_cast<std::size_t>(k)]);
+    f.y(k) = static_cast<double>(y[static_cast<std::size_t>(k)]);
   }
-  const double eps = std::max(0.0, -Aty.minCoeff());
-  f.weight_bound = bty < 0.0 ? (eps > 0.0 ? -bty / eps : kInf) : 0.0;
+  bty += u * b_size;  // at most this
+  f.weight_bound = bty < 0.0L ? (eps > 0.0L ? static_cast<double>(-bty / eps) : kInf) : 0.0;
   // Robust too against the 1e-8 row-relative slack of a gain that counts as exact.
-  f.certified = f.weight_bound >= kCertifiedWeightBound && -bty >= 1e-8 * y1;
+  f.certified = f.weight_bound >= kCertifiedWeightBound && -bty >= 1e-8L * y1;
   return f;
 }
 

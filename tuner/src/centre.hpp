@@ -10,6 +10,8 @@
 
 #include <Eigen/Dense>
 
+#include "mpctune/tuner/tuner.hpp"  // kCertifiedWeightBound
+
 namespace mpctune::tuner_detail {
 
 // Fixed-order linear algebra (the loops run in index order).
@@ -71,15 +73,14 @@ struct Feasibility {
   bool feasible = false;
   Eigen::VectorXd q;  ///< feasible: a basic solution (at most m entries nonzero)
   /// Infeasible: a Farkas certificate y with b^T y < 0 and A^T y >= -eps (componentwise),
-  /// checked after the solve. Then every q >= 0 with A q = b has sum q >= -b^T y / eps:
-  /// `weight_bound` (infinite when A^T y >= 0 holds exactly).
+  /// checked after the solve (y solved again from the final basis, A^T y and b^T y evaluated,
+  /// in long double with an allowance for that rounding). Then every q >= 0 with A q = b has
+  /// sum q >= -b^T y / eps: `weight_bound` (infinite when A^T y >= 0 holds with the allowance).
   Eigen::VectorXd y;
   double weight_bound = 0.0;
   /// Infeasible, and the certificate rules out every match with sum q < kCertifiedWeightBound.
   bool certified = false;
 };
-/// Weights (relative to R) beyond this are not a design: a certificate up to it is a proof.
-inline constexpr double kCertifiedWeightBound = 1e12;
 Feasibility find_feasible(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, int max_pivots);
 
 /// min c^T x over {x >= 0 : A x = b} by the same simplex (phase I, then phase II, Bland's rule).

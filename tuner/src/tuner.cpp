@@ -524,16 +524,26 @@ TunerResult solve_at(const Design& d, int np, int nc, const TunerOptions& o, boo
   return t;
 }
 
+/// At N_c = 1: whether some weighting reaches K at Np, by the simplex, with its certificate.
+GainRealization realization_of(const Design& d, int np) {
+  const MatchingMap map(d, np, 1, 1.0);
+  const tuner_detail::Feasibility f = tuner_detail::find_feasible(map.M(), map.b(), 50 * map.size());
+  GainRealization g;
+  g.realized = f.feasible;
+  if (!f.feasible) {
+    g.refuted_below = f.weight_bound;
+    g.certified = f.certified;
+  }
+  return g;
+}
+
 /// A probe of the horizon search: does some weighting reach K at Np? At N_c = 1 mpctune's
 /// simplex decides; at N_c > 1 the tuner's own solve (the Newton iteration, then the backend)
 /// with Ipopt as the backend whatever is configured: NLopt's SLSQP misses exact matches that
 /// Ipopt finds there.
 bool probe_reaches(const Design& d, int np, int nc, TunerOptions o, TunerResult& search) {
   ++search.search_probes;
-  if (nc == 1) {
-    const MatchingMap map(d, np, nc, 1.0);
-    return tuner_detail::find_feasible(map.M(), map.b(), 50 * map.size()).feasible;
-  }
+  if (nc == 1) return realization_of(d, np).realized;
   o.backend = TunerBackend::kIpopt;
   o.objective = TunerObjective::kBalanced;
   o.max_iterations = std::min(o.max_iterations, kSearchIterations);
@@ -660,6 +670,13 @@ bool realizes_gain(const IncrementalModel& model, const Eigen::RowVectorXd& K, i
   if (control_horizon > 1) d.requested_poles = closed_loop_poles(model, K);  // the solve's check compares them
   TunerResult unused;
   return probe_reaches(d, prediction_horizon, control_horizon, TunerOptions(), unused);
+}
+
+GainRealization gain_realization(const IncrementalModel& model, const Eigen::RowVectorXd& K, int prediction_horizon) {
+  Design d;
+  d.model = model;
+  d.ackermann.K = K;
+  return realization_of(d, prediction_horizon);
 }
 
 TunerResult tune_weights(const Design& design, int prediction_horizon, int control_horizon,

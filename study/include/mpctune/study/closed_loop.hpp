@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,9 +52,26 @@ struct ClosedLoopReport {
 /// closed_loop rule predicts.
 NominalStep nominal_step(const Config& config);
 
+/// What the closed_loop rule's search met at one prediction horizon (N_c = 1): the proof, when
+/// it finds no design there, that the horizon does not serve.
+struct HorizonTried {
+  int prediction_horizon = 0;
+  /// Designs that meet the spec, for which the simplex finds no diagonal weights (order 1, or
+  /// fixed extra poles); `certified` of them with a Farkas certificate up to
+  /// kCertifiedWeightBound. `weakest_bound`: the least sum q / r below which one of them rules
+  /// out every match (infinite when none was refuted).
+  int refuted = 0, certified = 0;
+  double weakest_bound = HUGE_VAL;
+  /// Extra poles placed by the weights: the dominant pairs tried, and those for which the
+  /// placement's linear program finds no weights (its verdict, not checked as a certificate).
+  int pairs_tried = 0, unplaced = 0;
+};
+
 /// The design inputs of the config with what the closed_loop rule needs: the nominal step and,
 /// at N_c = 1 with a `prediction_horizon`, the test of which gains the MPC realizes there.
-DesignInputs design_inputs(const Config& config, std::optional<int> prediction_horizon);
+/// `tried`, when given, hears what the search met at that horizon (it must outlive the design).
+DesignInputs design_inputs(const Config& config, std::optional<int> prediction_horizon,
+                           HorizonTried* tried = nullptr);
 
 /// What every scenario of the config shares, with `gain` as the MPC's gain and the observer
 /// section's L.

@@ -44,6 +44,9 @@ struct Study {
   /// closed_loop rule with mpc.prediction_horizon: auto at N_c = 1: the smallest Np at which
   /// the MPC realizes a design that meets the spec (the design and the tuner use it).
   std::optional<int> auto_prediction_horizon;
+  /// With auto_prediction_horizon above 1: what the rule's search met at the horizon below it,
+  /// where it found no design (always one of the horizons tried).
+  std::optional<HorizonTried> horizon_below;
   std::optional<Design> design;
   std::optional<MpcCheck> mpc;         ///< verify: the config's weights; tune: the tuner's
   std::optional<TunerResult> tuning;   ///< tune only

@@ -98,12 +98,29 @@ struct TunerResult {
   int search_iterations = 0;  ///< backend iterations over all of them (0 at N_c = 1)
 };
 
+/// Weights (relative to R) beyond this are not a design: a Farkas certificate that rules out
+/// every exact match below it is a proof that none exists.
+inline constexpr double kCertifiedWeightBound = 1e12;
+
 /// Whether diagonal weights (R = r I) reproduce the gain K on `model` at Np and Nc. At N_c = 1
 /// mpctune's simplex decides (a Farkas certificate when they do not); at N_c > 1 it is the
 /// horizon search's probe, the tuner's solve (Newton, then Ipopt for up to kSearchIterations),
 /// which can miss weights that exist: no certificate.
 bool realizes_gain(const IncrementalModel& model, const Eigen::RowVectorXd& K, int prediction_horizon,
                    int control_horizon = 1);
+
+/// At N_c = 1: whether diagonal weights (R = r I) reproduce K at Np, by mpctune's simplex, and
+/// when they do not, what its Farkas certificate proves.
+struct GainRealization {
+  bool realized = false;
+  /// Not realized: every match has sum q / r at least this (the certificate's bound: infinite
+  /// when A^T y >= 0 holds exactly, 0 when the simplex ended without a certificate).
+  double refuted_below = 0.0;
+  /// The certificate rules out every match with sum q / r below kCertifiedWeightBound, robustly
+  /// against the slack of a gain that counts as exact: a proof that none is a design.
+  bool certified = false;
+};
+GainRealization gain_realization(const IncrementalModel& model, const Eigen::RowVectorXd& K, int prediction_horizon);
 
 /// At N_c = 1 and Np: a gain that diagonal weights realize and whose closed loop has the
 /// dominant `pair` (real, or complex conjugates) among its poles and every other pole in the disc
