@@ -60,31 +60,38 @@ std::string time_text(const std::optional<double>& t_s, int digits) {
   return t_s ? fmt::format("{} s", readable(*t_s, digits)) : "never";
 }
 
-/// How the weights were found: mpctune's own Newton method or simplex, and the backend's
-/// solves where it was asked.
 /// What the closed_loop rule's search met at the horizon below auto's, where it found no design.
 std::string horizon_below_text(const HorizonTried& b) {
-  const std::string at = "at Np = " + std::to_string(b.prediction_horizon);
+  const std::string at = "at Np = " + std::to_string(b.prediction_horizon) + " ";
   if (b.pairs_tried > 0) {
     if (b.unplaced == b.pairs_tried) {
-      return fmt::format("{} the placement's linear program finds no weights for any of the {} dominant pairs tried", at,
-                         b.pairs_tried);
+      return at + fmt::format("the weights place no loop with the other poles in the bound for any of the {} dominant "
+                              "pairs tried", b.pairs_tried);
     }
-    return fmt::format("{} the placement's linear program finds no weights for {} of the {} dominant pairs tried, and "
-                       "the loops it places for the others miss the spec", at, b.unplaced, b.pairs_tried);
+    if (b.unplaced == 0) {
+      return at + fmt::format("the loops the weights place for all {} dominant pairs tried miss the spec", b.pairs_tried);
+    }
+    return at + fmt::format("the weights place no loop with the other poles in the bound for {} of the {} dominant pairs "
+                            "tried, and the loops they place for the other {} miss the spec",
+                            b.unplaced, b.pairs_tried, b.pairs_tried - b.unplaced);
   }
-  if (b.refuted == 0) return at + " its search finds none";
+  if (b.refuted == 0) return at + "its search finds none";
   const std::string bound = readable(kCertifiedWeightBound, 2);
-  std::string text = fmt::format("{} the simplex finds no weights for any of the {} designs tried there that meet the "
-                                 "spec: ", at, b.refuted);
+  const std::string designs =
+      b.refuted == 1 ? "the 1 design tried there that meets" : fmt::format("the {} designs tried there that meet", b.refuted);
+  const std::string text = at + "the simplex finds no weights for " + designs + " the spec";
   if (b.certified == b.refuted) {
-    return text + (b.refuted == 1 ? "a Farkas certificate" : "for each, a Farkas certificate") +
-           " rules out every match whose weights sum below " + bound + " R";
+    return text + ", and a Farkas certificate " + (b.refuted == 1 ? "" : "for each ") +
+           "rules out any weights summing below " + bound + " R";
   }
-  return text + fmt::format("a Farkas certificate up to weights summing to {} R for {} of them; the weakest rules out "
-                            "every match below {} R", bound, b.certified, readable(b.weakest_bound, 2));
+  return text + fmt::format(", with a Farkas certificate ruling out any weights summing below {} R for {} of them; ",
+                            bound, b.certified) +
+         (b.weakest_bound > 0.0 ? "the weakest rules out those below " + readable(b.weakest_bound, 2) + " R"
+                                : std::string("for some the simplex ended without a certificate"));
 }
 
+/// How the weights were found: mpctune's own Newton method or simplex, and the backend's
+/// solves where it was asked.
 std::string tuner_summary(const TunerResult& t) {
   std::string s = fmt::format("{}: {}", t.objective_balanced ? "balanced" : "residual", to_string(t.status));
   if (t.method == "newton") {

@@ -360,13 +360,14 @@ void resolve_extra_poles(YamlReader& r, const Node& spec_node, Config& c) {
   }
   if (c.design.plant.A.rows() == 1) {
     // (plant, the old default, stays a harmless no-op there; a list is checked by its length.)
-    for (const char* key : {"extra_poles", "extra_pole_factor"}) {
-      if (YamlReader::has(spec_node, key) && (std::string(key) != "extra_poles" || c.extra_pole_policy == ExtraPolePolicy::kWeights)) {
-        const Node at = YamlReader::child(spec_node, key);
-        const bool factor = std::string(key) == "extra_pole_factor";
-        r.fail(at, std::string("spec.") + key, (factor ? format_number(c.design.extra_pole_factor) : describe(at)) + " on a plant of order 1",
-               "no extra poles: the dominant pair is all the poles a first-order plant's loop has");
-      }
+    const char* none = "no extra poles: the dominant pair is all the poles a first-order plant's loop has";
+    if (c.extra_pole_policy == ExtraPolePolicy::kWeights && YamlReader::has(spec_node, "extra_poles")) {
+      const Node at = YamlReader::child(spec_node, "extra_poles");
+      r.fail(at, "spec.extra_poles", describe(at) + " on a plant of order 1", none);
+    }
+    if (YamlReader::has(spec_node, "extra_pole_factor")) {
+      r.fail(YamlReader::child(spec_node, "extra_pole_factor"), "spec.extra_pole_factor",
+             format_number(c.design.extra_pole_factor) + " on a plant of order 1", none);
     }
   }
   const bool by_weights = c.extra_pole_policy == ExtraPolePolicy::kWeights ||

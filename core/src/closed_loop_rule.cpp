@@ -244,27 +244,36 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
 
   const std::string samples = format_number(spec.settling_time_s / T, kMessageDigits);
   const std::string overshoot = readable(spec.overshoot * (1.0 - margin));
-  // Below the guard (an overshoot of 0 among them) the step must stay below the target to the end
-  // of the run: the refusals say so, and what admits a loop that ends at the target.
-  const bool below_target = allowed_overshoot < 0.0;
-  const std::string reading = below_target ? " (which asks the response to stay below the target by " +
-                                                 readable(-allowed_overshoot) + " of the step to the end of the run: "
-                                                 "a loop that settles ends within rounding of the target, above or "
-                                                 "below it by chance)"
-                                           : std::string();
-  const std::string admits = "an overshoot of at least " + readable(2 * kPredictionGuard) +
-                             ", which admits a loop that ends at the target";
   if (found.empty() && unrealized > 0) {
     throw_infeasible("mpc.prediction_horizon", "designs that meet the spec exist on " + std::to_string(unrealized) +
                      " of the " + std::to_string(lines.size()) + " damping ratios searched, and diagonal weights "
                      "realize none of them at this prediction horizon");
+  }
+  if (found.empty() && allowed_overshoot < 0.0 && !(unplaced > 0 && !extra_rule.longest)) {
+    // Below the guard (an overshoot of 0 among them) the reading of the spec is what refuses it,
+    // and the run's length decides how slow a loop must be: say both, and what admits a loop
+    // that ends at the target. (Weights that place no loop at this horizon may at a longer one:
+    // that refusal comes first.)
+    const std::string settles =
+        fewest_settling ? "such loops settle in no fewer than " + count_of(std::lround(*fewest_settling / T), "sample") +
+                              " (" + readable(*fewest_settling) + " s), against the spec's " + samples + " (" +
+                              format_number(spec.settling_time_s) + " s)"
+                        : "no such loop settles within the run";
+    throw_infeasible("spec.overshoot", "an overshoot of " + overshoot + " asks the response to stay below the target, by " +
+                     readable(-allowed_overshoot) + " of the step, to the end of the " + format_number(run.duration_s) +
+                     " s run, since a loop that settles ends within rounding of the target, above or below it by "
+                     "chance; " + settles +
+                     (by_weights ? " with the other poles placed by the weights at Np = " + std::to_string(extra_rule.horizon)
+                                 : std::string()) +
+                     "; expected an overshoot of at least " + readable(2 * kPredictionGuard) +
+                     ", which admits a loop that ends at the target, or a shorter simulation.duration_s");
   }
   if (found.empty() && unplaced > 0) {
     // What the placed designs showed, in the words of the spec, then what else may help.
     std::string best;
     if (fewest_settling) {
       best = "; where they do, the step settles in no fewer than " + count_of(std::lround(*fewest_settling / T), "sample") +
-             " with an overshoot of at most " + overshoot + reading;
+             " with an overshoot of at most " + overshoot;
     } else if (least_overshoot) {
       best = "; where they do, the least overshoot of the step is " + readable(*least_overshoot);
     }
@@ -274,8 +283,7 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
                              " place the dominant pair with the other poles at least " + format_number(extra_rule.factor) +
                              " times as fast only at some of the frequencies tried, or at none" + best +
                              " (a settling time of " + format_number(spec.settling_time_s) + " s is " + samples + " samples)";
-    const std::string others = "a smaller spec.extra_pole_factor, spec.extra_poles: plant or a list, or a looser spec" +
-                               (below_target ? " (" + admits + ")" : std::string());
+    const std::string others = "a smaller spec.extra_pole_factor, spec.extra_poles: plant or a list, or a looser spec";
     if (extra_rule.longest) {
       // The requirement the placed designs missed; with none placed, the bound itself.
       throw_infeasible(fewest_settling ? "spec.settling_time_s" : least_overshoot ? "spec.overshoot" : "spec.extra_pole_factor",
@@ -286,15 +294,14 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
   if (found.empty()) {
     if (!fewest_settling) {
       throw_infeasible("spec.overshoot", "no dominant pole pair of this loop keeps the overshoot of the nominal step at or below " +
-                       overshoot + reading + " and settles within the run" +
+                       overshoot + " and settles within the run" +
                        (least_overshoot ? "; the least overshoot found is " + readable(*least_overshoot) : std::string()) +
-                       "; expected " + (below_target ? admits : "a larger overshoot or a longer run"));
+                       "; expected a larger overshoot or a longer run");
     }
     throw_infeasible("spec.settling_time_s", "a settling time of " + format_number(spec.settling_time_s) + " s is " +
                      samples + " samples at T = " + format_number(T) + " s; with an overshoot of at most " +
-                     overshoot + reading + " this loop settles in no fewer than " +
-                     count_of(std::lround(*fewest_settling / T), "sample") + " (" + readable(*fewest_settling) +
-                     " s); expected a longer settling time or " + (below_target ? admits : "a larger overshoot"));
+                     overshoot + " this loop settles in no fewer than " + count_of(std::lround(*fewest_settling / T), "sample") + " (" +
+                     readable(*fewest_settling) + " s); expected a longer settling time or a larger overshoot");
   }
   choice.meeting = static_cast<int>(found.size());
   choice.placed_by_weights = by_weights;

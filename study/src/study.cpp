@@ -85,7 +85,10 @@ Design design_of(const Config& c, std::optional<int>* auto_np, std::optional<Hor
     }
   }
   *auto_np = smallest();
-  if (*auto_np && **auto_np > 1) *below = tried.at(**auto_np - 1);
+  if (*auto_np) {
+    // smallest_horizon's lower end is always a horizon it tried and found short.
+    if (const auto it = tried.find(**auto_np - 1); it != tried.end()) *below = it->second;
+  }
   if (!*auto_np) {
     throw_infeasible("mpc.prediction_horizon", std::to_string(any().closed_loop->meeting) + " designs meet the spec, and "
                      "no diagonal weights realize any of them at any prediction horizon up to " +

@@ -259,23 +259,31 @@ TEST(SpecGrid, EverySpecPassesWithNoToleranceOrNoDesignMeetsIt) {
   EXPECT_GT(confirmed, 0) << "the independent search finds none of the designs the rule finds: it would prove nothing";
 }
 
-// Why overshoot 0 is read with the guard: a loop with a double real pole at 0.8 on the paper's
-// shift approaches the target from one side (its double run stays below by more than 1e-6 of
-// the step over its first quarter), yet the float runtime, the default header, ends it a few float
-// roundings above the target, so that a verdict on "overshoot <= 0" would be the rounding's.
+// Why overshoot 0 is read with the guard: loops with a double real pole at 0.8, 0.85 and 0.9 on
+// the paper's shift approach the target from one side (each double run stays below it by more
+// than 1e-6 of the step over its first quarter), yet the float runtime, the default header,
+// ends some of them a float rounding or so above the target (on this build all three), so
+// that a verdict on "overshoot <= 0" would be the rounding's. Which side a run ends on is
+// chance; that some end above is what the reading answers.
 TEST(SpecGrid, RoundingDecidesTheSignOfASettledLoopsLastSamples) {
-  const std::string text = config_text(kPlants[0], "  poles: [[0.8, 0], [0.8, 0]]\n");
-  Config c = load_config("grid.yaml", text).config;
-  const Study in_double = run_study(StudyCommand::kTune, c, false);
-  c.header_float = true;
-  const Study in_float = run_study(StudyCommand::kTune, c, false);
-  ASSERT_TRUE(in_double.closed_loop && in_float.closed_loop);
-  const Trace& tr = in_double.closed_loop->scenarios.front().trace;
-  const std::vector<double> first_quarter(tr.output.begin(), tr.output.begin() + static_cast<long>(tr.output.size() / 4));
-  EXPECT_LT(signed_peak(first_quarter, tr.output.front(), tr.target.back()), -1e-6);
-  const double measured = in_float.closed_loop->scenarios.front().metrics.overshoot;
-  EXPECT_GT(measured, 0.0);
-  EXPECT_LT(measured, 1e-6);
+  int above = 0;
+  for (const char* pole : {"0.8", "0.85", "0.9"}) {
+    const std::string text =
+        config_text(kPlants[0], std::string("  poles: [[") + pole + ", 0], [" + pole + ", 0]]\n");
+    Config c = load_config("grid.yaml", text).config;
+    const Study in_double = run_study(StudyCommand::kTune, c, false);
+    c.header_float = true;
+    const Study in_float = run_study(StudyCommand::kTune, c, false);
+    ASSERT_TRUE(in_double.closed_loop && in_float.closed_loop) << pole;
+    const Trace& tr = in_double.closed_loop->scenarios.front().trace;
+    const std::vector<double> first_quarter(tr.output.begin(),
+                                            tr.output.begin() + static_cast<long>(tr.output.size() / 4));
+    EXPECT_LT(signed_peak(first_quarter, tr.output.front(), tr.target.back()), -1e-6) << pole;
+    const double measured = in_float.closed_loop->scenarios.front().metrics.overshoot;
+    EXPECT_LT(measured, 1e-6) << pole;  // rounding, not a loop that overshoots
+    above += measured > 0.0 ? 1 : 0;
+  }
+  EXPECT_GT(above, 0);
 }
 
 // A random order-3 plant on which auto takes N_p = 2: two weights for four gain entries, so the

@@ -434,7 +434,7 @@ Feasibility find_feasible(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, in
       y[static_cast<std::size_t>(k)] = -sign[static_cast<std::size_t>(k)] * pi;
     }
   }
-  f.y.resize(m);
+  f.y = Eigen::VectorXd::Zero(m);
   // A^T y and b^T y in long double, each with an allowance for its own rounding: the bound holds
   // for the exact values.
   const long double u = std::numeric_limits<long double>::epsilon() * static_cast<long double>(m + 1);
@@ -445,6 +445,7 @@ Feasibility find_feasible(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, in
       aty += static_cast<long double>(A(k, j)) * y[static_cast<std::size_t>(k)];
       size += std::fabs(static_cast<long double>(A(k, j)) * y[static_cast<std::size_t>(k)]);
     }
+    if (!std::isfinite(aty)) return f;  // no certificate: weight_bound 0
     eps = std::max(eps, u * size - aty);
   }
   for (Index k = 0; k < m; ++k) {

@@ -76,6 +76,7 @@ struct Feasibility {
   /// checked after the solve (y solved again from the final basis, A^T y and b^T y evaluated,
   /// in long double with an allowance for that rounding). Then every q >= 0 with A q = b has
   /// sum q >= -b^T y / eps: `weight_bound` (infinite when A^T y >= 0 holds with the allowance).
+  /// The bound is that of the long-double y; `y` holds it rounded to double, for reading only.
   Eigen::VectorXd y;
   double weight_bound = 0.0;
   /// Infeasible, and the certificate rules out every match with sum q < kCertifiedWeightBound.

@@ -4,8 +4,8 @@
 // scalar, with the values the header emits.
 #pragma once
 
-#include <memory>
 #include <cmath>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,8 +52,9 @@ struct ClosedLoopReport {
 /// closed_loop rule predicts.
 NominalStep nominal_step(const Config& config);
 
-/// What the closed_loop rule's search met at one prediction horizon (N_c = 1): the proof, when
-/// it finds no design there, that the horizon does not serve.
+/// What the closed_loop rule's search met at one prediction horizon (N_c = 1): when it finds no
+/// design there, why the designs it tried do not serve (not a proof that no design does: the
+/// search tries a finite family, docs/theory.md §4).
 struct HorizonTried {
   int prediction_horizon = 0;
   /// Designs that meet the spec, for which the simplex finds no diagonal weights (order 1, or
@@ -63,13 +64,14 @@ struct HorizonTried {
   int refuted = 0, certified = 0;
   double weakest_bound = HUGE_VAL;
   /// Extra poles placed by the weights: the dominant pairs tried, and those for which the
-  /// placement's linear program finds no weights (its verdict, not checked as a certificate).
+  /// placement returns no loop (its linear program finds none, or its loop fails the
+  /// placement's own checks; not checked as a certificate).
   int pairs_tried = 0, unplaced = 0;
 };
 
 /// The design inputs of the config with what the closed_loop rule needs: the nominal step and,
 /// at N_c = 1 with a `prediction_horizon`, the test of which gains the MPC realizes there.
-/// `tried`, when given, hears what the search met at that horizon (it must outlive the design).
+/// `tried`, when given, hears what the search met at that horizon (it must outlive the inputs).
 DesignInputs design_inputs(const Config& config, std::optional<int> prediction_horizon,
                            HorizonTried* tried = nullptr);
 

@@ -114,7 +114,8 @@ bool realizes_gain(const IncrementalModel& model, const Eigen::RowVectorXd& K, i
 struct GainRealization {
   bool realized = false;
   /// Not realized: every match has sum q / r at least this (the certificate's bound: infinite
-  /// when A^T y >= 0 holds exactly, 0 when the simplex ended without a certificate).
+  /// when A^T y >= 0 holds with room for the rounding of its evaluation, 0 when the simplex ended
+  /// without a certificate).
   double refuted_below = 0.0;
   /// The certificate rules out every match with sum q / r below kCertifiedWeightBound, robustly
   /// against the slack of a gain that counts as exact: a proof that none is a design.
