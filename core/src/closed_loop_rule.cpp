@@ -147,10 +147,12 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
   choice.margin = margin;
   std::optional<double> least_overshoot, fewest_settling;  // for the refusal's words
   bool line_unrealized = false;  // the current line has a design that meets the spec, not realized
+  bool last_unrealized = false;  // the last try met the spec and was not realized
   int unrealized = 0;            // lines with such designs and none realized
   bool line_unplaced = false;    // by_weights: the weights place no loop at some try on the line
   int unplaced = 0;              // lines where they did not, and none met the spec
   auto evaluate = [&](double zeta, double omega_n) {
+    last_unrealized = false;
     ClosedLoopCandidate c;
     c.zeta = zeta;
     c.omega_n = omega_n;
@@ -188,7 +190,7 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
       meets = peak <= allowed_overshoot && ts && *ts <= allowed_settling;
       if (meets && !by_weights && realizable && !realizable(model, c.K)) {
         meets = false;
-        line_unrealized = true;
+        line_unrealized = last_unrealized = true;
       }
     }
     return std::make_pair(meets, c);
@@ -222,7 +224,21 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
       return meets;
     };
     // Up from half the envelope formula's frequency to the first design that meets the spec.
+    std::optional<double> unrealized_at;  // the last try that met the spec, not realized
     while (!try_at(w)) {
+      if (last_unrealized) {
+        unrealized_at = w;
+      } else if (unrealized_at) {
+        // A design the weights do not realize, then a faster one that misses the spec: the
+        // designs between may do both, in a window narrower than the step (an overshoot of 0
+        // leaves one between too slow and too fast). Bisect it down to the precision.
+        double lo = *unrealized_at, hi = w;
+        while (hi / lo - 1.0 > kFrequencyPrecision && !try_at(std::sqrt(lo * hi))) {
+          (last_unrealized ? lo : hi) = std::sqrt(lo * hi);
+        }
+        if (pass) break;
+        unrealized_at.reset();
+      }
       if (w >= top || fail_peak >= best_peak) break;  // the rest of the line costs more torque
       w = std::min(top, w * kFrequencyStep);
     }
@@ -255,7 +271,7 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
     // that ends at the target. (Weights that place no loop at this horizon may at a longer one:
     // that refusal comes first.)
     const std::string settles =
-        fewest_settling ? "such loops settle in no fewer than " + count_of(std::lround(*fewest_settling / T), "sample") +
+        fewest_settling ? "the fastest such loop the search finds settles in " + count_of(std::lround(*fewest_settling / T), "sample") +
                               " (" + readable(*fewest_settling) + " s), against the spec's " + samples + " (" +
                               format_number(spec.settling_time_s) + " s)"
                         : "no such loop settles within the run";
@@ -272,7 +288,7 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
     // What the placed designs showed, in the words of the spec, then what else may help.
     std::string best;
     if (fewest_settling) {
-      best = "; where they do, the step settles in no fewer than " + count_of(std::lround(*fewest_settling / T), "sample") +
+      best = "; where they do, the fastest step found settles in " + count_of(std::lround(*fewest_settling / T), "sample") +
              " with an overshoot of at most " + overshoot;
     } else if (least_overshoot) {
       best = "; where they do, the least overshoot of the step is " + readable(*least_overshoot);
@@ -300,7 +316,7 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
     }
     throw_infeasible("spec.settling_time_s", "a settling time of " + format_number(spec.settling_time_s) + " s is " +
                      samples + " samples at T = " + format_number(T) + " s; with an overshoot of at most " +
-                     overshoot + " this loop settles in no fewer than " + count_of(std::lround(*fewest_settling / T), "sample") + " (" +
+                     overshoot + " the fastest design the search finds settles in " + count_of(std::lround(*fewest_settling / T), "sample") + " (" +
                      readable(*fewest_settling) + " s); expected a longer settling time or a larger overshoot");
   }
   choice.meeting = static_cast<int>(found.size());

@@ -1,4 +1,4 @@
-# expect: exit=3 message="this loop settles in no fewer than"
+# expect: exit=3 message="the fastest design the search finds settles in"
 # The closed_loop rule (the default) with a settling time of 0.1 samples: no sampled response settles before its first sample, and the refusal says how few samples the loop needs at the spec's overshoot.
 name: bad_config
 plant:
