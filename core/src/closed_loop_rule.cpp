@@ -225,18 +225,30 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
     };
     // Up from half the envelope formula's frequency to the first design that meets the spec.
     std::optional<double> unrealized_at;  // the last try that met the spec, not realized
+    double unrealized_peak = 0.0;         // its peak torque
     while (!try_at(w)) {
       if (last_unrealized) {
         unrealized_at = w;
+        unrealized_peak = fail_peak;
       } else if (unrealized_at) {
         // A design the weights do not realize, then a faster one that misses the spec: the
         // designs between may do both, in a window narrower than the step (an overshoot of 0
-        // leaves one between too slow and too fast). Bisect it down to the precision.
-        double lo = *unrealized_at, hi = w;
+        // leaves one between too slow and too fast). Bisect for one; the slow end of the
+        // window then bounds the bracket below, for the bisection after this loop.
+        double lo = *unrealized_at, hi = w, lo_peak = unrealized_peak;
         while (hi / lo - 1.0 > kFrequencyPrecision && !try_at(std::sqrt(lo * hi))) {
-          (last_unrealized ? lo : hi) = std::sqrt(lo * hi);
+          if (last_unrealized) {
+            lo = std::sqrt(lo * hi);
+            lo_peak = fail_peak;
+          } else {
+            hi = std::sqrt(lo * hi);
+          }
         }
-        if (pass) break;
+        if (pass) {
+          fail = lo;
+          fail_peak = lo_peak;
+          break;
+        }
         unrealized_at.reset();
       }
       if (w >= top || fail_peak >= best_peak) break;  // the rest of the line costs more torque
@@ -259,6 +271,10 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
   }
 
   const std::string samples = format_number(spec.settling_time_s / T, kMessageDigits);
+  // With a margin the search asks for less than the spec: the refusals say what.
+  const std::string with_margin = margin > 0.0 ? " (" + readable(allowed_settling) + " s with spec.margin " +
+                                                     format_number(margin) + ")"
+                                               : std::string();
   const std::string overshoot = readable(spec.overshoot * (1.0 - margin));
   if (found.empty() && unrealized > 0) {
     throw_infeasible("mpc.prediction_horizon", "designs that meet the spec exist on " + std::to_string(unrealized) +
@@ -273,7 +289,7 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
     const std::string settles =
         fewest_settling ? "the fastest such loop the search finds settles in " + count_of(std::lround(*fewest_settling / T), "sample") +
                               " (" + readable(*fewest_settling) + " s), against the spec's " + samples + " (" +
-                              format_number(spec.settling_time_s) + " s)"
+                              format_number(spec.settling_time_s) + " s)" + with_margin
                         : "no such loop settles within the run";
     throw_infeasible("spec.overshoot", "an overshoot of " + overshoot + " asks the response to stay below the target, by " +
                      readable(-allowed_overshoot) + " of the step, to the end of the " + format_number(run.duration_s) +
@@ -315,7 +331,7 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
                        "; expected a larger overshoot or a longer run");
     }
     throw_infeasible("spec.settling_time_s", "a settling time of " + format_number(spec.settling_time_s) + " s is " +
-                     samples + " samples at T = " + format_number(T) + " s; with an overshoot of at most " +
+                     samples + " samples at T = " + format_number(T) + " s" + with_margin + "; with an overshoot of at most " +
                      overshoot + " the fastest design the search finds settles in " + count_of(std::lround(*fewest_settling / T), "sample") + " (" +
                      readable(*fewest_settling) + " s); expected a longer settling time or a larger overshoot");
   }
