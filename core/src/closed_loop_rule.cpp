@@ -236,12 +236,14 @@ ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const Discrete
         // leaves one between too slow and too fast). Bisect for one; the slow end of the
         // window then bounds the bracket below, for the bisection after this loop.
         double lo = *unrealized_at, hi = w, lo_peak = unrealized_peak;
-        while (hi / lo - 1.0 > kFrequencyPrecision && !try_at(std::sqrt(lo * hi))) {
+        while (hi / lo - 1.0 > kFrequencyPrecision) {
+          const double mid = std::sqrt(lo * hi);
+          if (try_at(mid)) break;
           if (last_unrealized) {
-            lo = std::sqrt(lo * hi);
+            lo = mid;
             lo_peak = fail_peak;
           } else {
-            hi = std::sqrt(lo * hi);
+            hi = mid;
           }
         }
         if (pass) {

@@ -410,10 +410,6 @@ Feasibility find_feasible(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, in
   const Index m = t.m, p = t.p;
   Eigen::VectorXd x;
   const double infeasibility = phase_one(t, max_pivots, &x);
-  auto cost = [p](Index j) { return j >= p ? 1.0 : 0.0; };
-  const Eigen::MatrixXd& T = t.T;
-  const std::vector<Index>& basis = t.basis;
-  const std::vector<double>& sign = t.sign;
   Feasibility f;
   f.q = x;
   if (infeasibility <= 1e-12 && relative_primal(A, b, f.q) <= kCentreKktTolerance) {
@@ -421,20 +417,12 @@ Feasibility find_feasible(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, in
     return f;
   }
   // The phase-I multipliers pi = c_B B^-1 give the certificate y = -D pi: A^T y >= 0 and
-  // b^T y = -infeasibility < 0 at the optimum. They are solved again from the final basis in
-  // long double: on the basic columns A^T y is then zero to that rounding rather than to the
-  // tableau's, which is what bounds eps below. The tableau's own (B^-1 is its artificial block)
-  // serve when that basis is singular in long double.
-  std::vector<long double> y = extended_multipliers(A, t);
-  if (y.empty()) {
-    y.resize(static_cast<std::size_t>(m));
-    for (Index k = 0; k < m; ++k) {
-      double pi = 0.0;
-      for (Index i = 0; i < m; ++i) pi += cost(basis[static_cast<std::size_t>(i)]) * T(i, p + k);
-      y[static_cast<std::size_t>(k)] = -sign[static_cast<std::size_t>(k)] * pi;
-    }
-  }
+  // b^T y = -infeasibility < 0 at the optimum. They are solved from the final basis in long
+  // double: on the basic columns A^T y is then zero to that rounding rather than to the
+  // tableau's, which is what bounds eps below. A basis singular there gives no certificate.
   f.y = Eigen::VectorXd::Zero(m);
+  const std::vector<long double> y = extended_multipliers(A, t);
+  if (y.empty()) return f;  // weight_bound 0
   // A^T y and b^T y in long double, each with an allowance for its own rounding: the bound holds
   // for the exact values.
   const long double u = std::numeric_limits<long double>::epsilon() * static_cast<long double>(m + 1);

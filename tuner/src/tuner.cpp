@@ -662,21 +662,22 @@ std::optional<int> smallest_horizon(int lo, const std::function<bool(int)>& reac
   return std::nullopt;
 }
 
-bool realizes_gain(const IncrementalModel& model, const Eigen::RowVectorXd& K, int prediction_horizon,
-                   int control_horizon) {
-  Design d;
-  d.model = model;
-  d.ackermann.K = K;
-  if (control_horizon > 1) d.requested_poles = closed_loop_poles(model, K);  // the solve's check compares them
-  TunerResult unused;
-  return probe_reaches(d, prediction_horizon, control_horizon, TunerOptions(), unused);
-}
-
 GainRealization gain_realization(const IncrementalModel& model, const Eigen::RowVectorXd& K, int prediction_horizon) {
   Design d;
   d.model = model;
   d.ackermann.K = K;
   return realization_of(d, prediction_horizon);
+}
+
+bool realizes_gain(const IncrementalModel& model, const Eigen::RowVectorXd& K, int prediction_horizon,
+                   int control_horizon) {
+  if (control_horizon == 1) return gain_realization(model, K, prediction_horizon).realized;
+  Design d;
+  d.model = model;
+  d.ackermann.K = K;
+  d.requested_poles = closed_loop_poles(model, K);  // the solve's check compares them
+  TunerResult unused;
+  return probe_reaches(d, prediction_horizon, control_horizon, TunerOptions(), unused);
 }
 
 TunerResult tune_weights(const Design& design, int prediction_horizon, int control_horizon,
