@@ -126,11 +126,19 @@ const std::string& demo_text() {
   return text;
 }
 
-/// `command` on the demo config, with its formula rule (as shipped; range 0) or with the
-/// closed_loop rule (range 1): items = studies.
-void run_demo(benchmark::State& state, StudyCommand command) {
+/// The demo config's overrides for a range: its formula rule (as shipped; 0), the closed_loop rule
+/// at its Np = 6 (1), or the closed_loop rule with mpc.prediction_horizon: auto (2: the gentlest
+/// design over every Np up to mpc.horizon_bound, then the smallest Np that realizes it).
+std::vector<Override> demo_overrides(std::int64_t range) {
   std::vector<Override> set;
-  if (state.range(0) == 1) set.push_back({"spec.settling_rule", "closed_loop"});
+  if (range >= 1) set.push_back({"spec.settling_rule", "closed_loop"});
+  if (range == 2) set.push_back({"mpc.prediction_horizon", "auto"});
+  return set;
+}
+
+/// `command` on the demo config with demo_overrides(range): items = studies.
+void run_demo(benchmark::State& state, StudyCommand command) {
+  const std::vector<Override> set = demo_overrides(state.range(0));
   const Config config = load_config("hdct_1to3_upshift.yaml", demo_text(), set).config;
   for (auto _ : state) {
     const Study study = run_study(command, config, false, Progress());
@@ -138,14 +146,14 @@ void run_demo(benchmark::State& state, StudyCommand command) {
     benchmark::DoNotOptimize(study.design->ackermann.K.data());
   }
   state.SetItemsProcessed(state.iterations());
-  state.SetLabel(state.range(0) == 1 ? "closed_loop" : "envelope");
+  state.SetLabel(state.range(0) == 0 ? "envelope" : state.range(0) == 1 ? "closed_loop Np=6" : "closed_loop auto");
 }
 
 // The design alone (discretization, the poles, Ackermann) of the demo config: items = designs.
 // With the closed_loop rule this is its whole search, each candidate's gain and predicted step,
 // and the simplex's test of which gains the MPC realizes at the demo's Np = 6.
 void BM_Design(benchmark::State& state) { run_demo(state, StudyCommand::kDesign); }
-BENCHMARK(BM_Design)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Design)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 // The design of the two examples above order 1 on their defaults, where the weights place the
 // extra poles: examples/torque_lag_upshift.yaml (range 0: order 2, mpc.prediction_horizon: auto,
@@ -173,7 +181,7 @@ BENCHMARK(BM_DesignAboveOrderOne)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)
 // The whole chain of `mpctune tune` in-process on the demo config (design, weights, the three
 // scenarios in float, verdict), without reading or writing files: items = designs.
 void BM_TuneChain(benchmark::State& state) { run_demo(state, StudyCommand::kTune); }
-BENCHMARK(BM_TuneChain)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TuneChain)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 // A sweep of 100 points (overshoot 0.1-0.3 by settling time 0.3-0.5 s, 10 x 10) on the demo
 // config with 1 and 2 threads: items = points, wall-clock time (the scaling over cores).
@@ -191,6 +199,22 @@ void BM_Sweep(benchmark::State& state) {
   state.SetItemsProcessed(points);
 }
 BENCHMARK(BM_Sweep)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// 10 000 points (overshoot 0-0.3 by settling time 0.2-1.2 s, 100 x 100) of the closed_loop rule
+// with mpc.prediction_horizon: auto on the demo config, on 2 threads, once: items = points.
+void BM_SweepGentlest(benchmark::State& state) {
+  const std::vector<SweepAxis> axes = {parse_sweep_axis("spec.overshoot", "0:0.3:100"),
+                                       parse_sweep_axis("spec.settling_time_s", "0.2:1.2:100")};
+  std::int64_t points = 0;
+  for (auto _ : state) {
+    run_sweep("hdct_1to3_upshift.yaml", demo_text(), demo_overrides(2), axes, 2, [&](const SweepRow& row) {
+      benchmark::DoNotOptimize(row.overshoot);
+      ++points;
+    });
+  }
+  state.SetItemsProcessed(points);
+}
+BENCHMARK(BM_SweepGentlest)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -60,34 +60,17 @@ std::string time_text(const std::optional<double>& t_s, int digits) {
   return t_s ? fmt::format("{} s", readable(*t_s, digits)) : "never";
 }
 
-/// What the closed_loop rule's search met at the horizon below auto's, where it found no design.
-std::string horizon_below_text(const HorizonTried& b) {
-  const std::string at = "at Np = " + std::to_string(b.prediction_horizon) + " ";
-  if (b.pairs_tried > 0) {
-    if (b.unplaced == b.pairs_tried) {
-      return at + fmt::format("the weights place no loop with the other poles in the bound for any of the {} dominant "
-                              "pairs tried", b.pairs_tried);
-    }
-    if (b.unplaced == 0) {
-      return at + fmt::format("the loops the weights place for all {} dominant pairs tried miss the spec", b.pairs_tried);
-    }
-    return at + fmt::format("the weights place no loop with the other poles in the bound for {} of the {} dominant pairs "
-                            "tried, and the loops they place for the other {} miss the spec",
-                            b.unplaced, b.pairs_tried, b.pairs_tried - b.unplaced);
+/// What rules out the chosen design at the horizon below auto's.
+std::string horizon_below_text(const HorizonBelow& b) {
+  const std::string at = "at Np = " + std::to_string(b.prediction_horizon) + " the simplex finds no diagonal weights "
+                         "for this design's gain";
+  if (b.certified) {
+    return at + ", and a Farkas certificate rules out any weights summing below " +
+           readable(kCertifiedWeightBound, 2) + " R";
   }
-  if (b.refuted == 0) return at + "its search finds none";
-  const std::string bound = readable(kCertifiedWeightBound, 2);
-  const std::string designs =
-      b.refuted == 1 ? "the 1 design tried there that meets" : fmt::format("the {} designs tried there that meet", b.refuted);
-  const std::string text = at + "the simplex finds no weights for " + designs + " the spec";
-  if (b.certified == b.refuted) {
-    return text + ", and a Farkas certificate " + (b.refuted == 1 ? "" : "for each ") +
-           "rules out any weights summing below " + bound + " R";
-  }
-  return text + fmt::format(", with a Farkas certificate ruling out any weights summing below {} R for {} of them; ",
-                            bound, b.certified) +
-         (b.weakest_bound > 0.0 ? "the weakest rules out those below " + readable(b.weakest_bound, 2) + " R"
-                                : std::string("for some the simplex ended without a certificate"));
+  return at + (b.refuted_below > 0.0 ? ", with a Farkas certificate ruling out any weights summing below " +
+                                           readable(b.refuted_below, 2) + " R"
+                                     : std::string(", ending without a certificate"));
 }
 
 /// How the weights were found: mpctune's own Newton method or simplex, and the backend's
@@ -277,7 +260,13 @@ Json to_json(const Report& r) {
                            {"extra_poles_by_weights", c.placed_by_weights},
                            {"extra_pole_factor", c.placed_by_weights ? Json(c.extra_pole_factor) : Json(nullptr)},
                            {"extra_pole_bound", c.placed_by_weights ? Json(c.chosen.extra_pole_radius) : Json(nullptr)},
-                           {"placement_horizon", c.placed_by_weights ? Json(c.placement_horizon) : Json(nullptr)}};
+                           {"placement_horizon", c.placed_by_weights ? Json(c.placement_horizon) : Json(nullptr)},
+                           {"horizon_bound", r.config ? Json(r.config->horizon_bound) : Json(nullptr)},
+                           {"gentler", nullptr}};
+    if (const auto& g = r.gentler) {
+      spec["closed_loop"]["gentler"] = {{"prediction_horizon", g->prediction_horizon},
+                                        {"predicted_peak_torque_Nm", g->peak_torque_Nm}};
+    }
   }
   j["spec"] = spec;
 
@@ -323,9 +312,8 @@ Json to_json(const Report& r) {
     }
     Json below = nullptr;
     if (const auto& b = r.horizon_below) {
-      below = {{"prediction_horizon", b->prediction_horizon}, {"refuted", b->refuted}, {"certified", b->certified},
-               {"weakest_bound", std::isfinite(b->weakest_bound) ? Json(b->weakest_bound) : Json(nullptr)},
-               {"pairs_tried", b->pairs_tried}, {"unplaced", b->unplaced}};
+      below = {{"prediction_horizon", b->prediction_horizon}, {"certified", b->certified},
+               {"refuted_below", std::isfinite(b->refuted_below) ? Json(b->refuted_below) : Json(nullptr)}};
     }
     j["mpc"] = {{"prediction_horizon", m.prediction_horizon},
                 {"prediction_horizon_auto", r.config && r.config->auto_prediction_horizon},
@@ -461,6 +449,12 @@ std::vector<ReportLine> report_lines(const Report& r) {
          readable(c.chosen.predicted.overshoot), settling_text(c.chosen.predicted.settling_time_s, 4),
          readable(c.chosen.predicted.peak_torque_Nm), c.evaluations,
          c.margin > 0.0 ? fmt::format(", spec.margin {} kept as slack", readable(c.margin)) : std::string());
+    if (const auto& g = r.gentler) {
+      line(out, "gentler", "a longer horizon admits a gentler design: from Np = {} one needs a peak of {} N m, {} % less "
+           "than this horizon's {} N m (mpc.prediction_horizon: auto takes it)", g->prediction_horizon,
+           readable(g->peak_torque_Nm), readable(100.0 * (1.0 - g->peak_torque_Nm / g->here_peak_torque_Nm), 3),
+           readable(g->here_peak_torque_Nm));
+    }
     if (c.placed_by_weights) {
       const Poles extra(c.chosen.poles.begin() + 2, c.chosen.poles.end());
       line(out, "", "extra poles {} where the weights put them at Np = {}: of the loops they realize with this pair "
@@ -490,8 +484,9 @@ std::vector<ReportLine> report_lines(const Report& r) {
     const MpcCheck& m = *r.mpc;
     if (r.config && r.config->auto_prediction_horizon && r.command == "tune" && r.design && r.design->closed_loop &&
         m.control_horizon == 1) {
-      line(out, "horizon", "Np = {} by mpc.prediction_horizon: auto, the smallest at which the closed_loop rule finds a "
-           "design that meets the spec and that diagonal weights realize{}", m.prediction_horizon,
+      line(out, "horizon", "Np = {} by mpc.prediction_horizon: auto, the smallest at which diagonal weights realize the "
+           "chosen design, the gentlest that they realize at some Np up to {} (mpc.horizon_bound){}", m.prediction_horizon,
+           r.config->horizon_bound,
            r.horizon_below ? " (" + horizon_below_text(*r.horizon_below) + ")" : "");
     } else if (r.config && r.config->auto_prediction_horizon && r.command == "tune") {
       line(out, "horizon", "Np = {} by mpc.prediction_horizon: auto, the smallest from Nc = {} at which the weights "

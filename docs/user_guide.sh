@@ -150,9 +150,17 @@ EOF
 cat <<'EOF'
 ```
 
-`auto` takes the smallest horizon at which such a design exists, and there it is a fast one. A
-longer horizon admits gentler designs: `--set mpc.prediction_horizon=20` passes with a peak
-torque of 14.7 N m instead of 151.9 N m.
+The design comes first: the gentlest that the weights realize at some horizon up to
+`mpc.horizon_bound` (60 by default), since the horizon costs nothing on the ECU, which applies
+only Kx and Ky. `auto` then takes the smallest horizon that realizes it. A shorter horizon
+given in the config admits only faster designs, and the report says what that costs:
+
+```
+$ mpctune tune examples/torque_lag_upshift.yaml --set mpc.prediction_horizon=2
+EOF
+"$D" tune examples/torque_lag_upshift.yaml --set mpc.prediction_horizon=2 | sed -n '/^gentler/p;/^verdict/p'
+cat <<'EOF'
+```
 
 ## 3. When the horizon is too short
 

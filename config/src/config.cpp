@@ -197,7 +197,7 @@ const std::initializer_list<const char*> kShiftKeys = {"motor_speed_rpm", "from_
 const std::initializer_list<const char*> kSpecKeys = {"overshoot", "settling_time_s", "settling_band", "settling_band_rpm",
                                                        "settling_rule", "margin", "poles", "extra_poles",
                                                        "extra_pole_factor"};
-const std::initializer_list<const char*> kMpcKeys = {"prediction_horizon", "control_horizon"};
+const std::initializer_list<const char*> kMpcKeys = {"prediction_horizon", "control_horizon", "horizon_bound"};
 /// What a schedule point may give of the plant: a shaft's inertia and damping.
 const std::initializer_list<const char*> kPointPlantKeys = {"inertia", "damping"};
 
@@ -391,6 +391,19 @@ void read_mpc(YamlReader& r, const Node& node, Config& c) {
   if (YamlReader::has(node, "control_horizon")) {
     c.control_horizon = r.integer(YamlReader::child(node, "control_horizon"), "mpc.control_horizon");
   }
+  if (YamlReader::has(node, "horizon_bound")) {
+    const Node b = YamlReader::child(node, "horizon_bound");
+    c.horizon_bound = r.integer(b, "mpc.horizon_bound");
+    if (c.horizon_bound < 1 || c.horizon_bound > kMaxHorizonSearch) {
+      r.fail(b, "mpc.horizon_bound", std::to_string(c.horizon_bound),
+             "an integer in [1, " + std::to_string(kMaxHorizonSearch) + "]");
+    }
+    const auto* spec = std::get_if<TransientSpec>(&c.design.spec);
+    if (!(spec && spec->rule == SettlingRule::kClosedLoop && c.control_horizon == 1)) {
+      r.fail(b, "mpc.horizon_bound", std::to_string(c.horizon_bound) + " where no design is searched over horizons",
+             "spec.settling_rule: closed_loop with mpc.control_horizon: 1 (the only designs chosen over horizons)");
+    }
+  }
 }
 
 void read_tuner(YamlReader& r, const Node& node, Config& c) {
@@ -470,6 +483,34 @@ void read_robustness(YamlReader& r, const Node& node, Config& c) {
   c.robustness = o;
 }
 
+/// The run shows the spec: a settling time of at most kMaxSettlingSamples samples, and a run
+/// long enough that a response settled by then stays settled over the run's last kSettledShare
+/// (what "settled" means). Without simulation.duration_s the run is the longer of
+/// kDefaultDuration and twice the settling time.
+void cover_the_spec(YamlReader& r, const Node& root, const TransientSpec& spec, Config& c) {
+  const double ts = spec.settling_time_s, T = c.design.sample_time_s;
+  if (!(std::isfinite(ts) && ts > 0.0 && T > 0.0)) return;  // the design refuses these, in its words
+  const Node spec_node = YamlReader::child(root, "spec");
+  if (ts / T > kMaxSettlingSamples * (1.0 + kSampleTimeSlack)) {
+    r.fail(YamlReader::child(spec_node, "settling_time_s"), "spec.settling_time_s",
+           format_number(ts) + " s, " + format_number(ts / T, kMessageDigits) + " samples at T = " + format_number(T) + " s",
+           "at most " + std::to_string(kMaxSettlingSamples) + " samples (" + format_number(kMaxSettlingSamples * T) +
+               " s): a settling time in seconds, not milliseconds");
+  }
+  const double shortest = ts / (1.0 - kSettledShare);
+  const bool given = YamlReader::has(root, "simulation") &&
+                     YamlReader::has(YamlReader::child(root, "simulation"), "duration_s");
+  if (!given) {
+    c.duration_s = std::max(kDefaultDuration, 2.0 * ts);
+  } else if (c.duration_s < shortest * (1.0 - kSampleTimeSlack)) {
+    r.fail(YamlReader::child(YamlReader::child(root, "simulation"), "duration_s"), "simulation.duration_s",
+           format_number(c.duration_s) + " s with spec.settling_time_s " + format_number(ts) + " s",
+           "a run of at least " + format_number(shortest, kMessageDigits) + " s, so that a response settled by "
+           "spec.settling_time_s stays settled over the last " + format_number(100 * kSettledShare) +
+               " % of the run (or a shorter spec.settling_time_s)");
+  }
+}
+
 /// Every section but the schedule, from a top level already checked to be a mapping of these keys.
 Config read_design(const Node& root, YamlReader& r) {
   r.expect_mapping(root, "", {"name", "plant", "spec", "mpc", "tuner", "weights", "verify", "shift",
@@ -527,6 +568,7 @@ Config read_design(const Node& root, YamlReader& r) {
     }
   }
   if (YamlReader::has(root, "simulation")) read_simulation(r, YamlReader::child(root, "simulation"), c);
+  if (const auto* spec = std::get_if<TransientSpec>(&c.design.spec)) cover_the_spec(r, root, *spec, c);
   if (YamlReader::has(root, "header")) {
     const Node h = YamlReader::child(root, "header");
     r.expect_mapping(h, "header", {"scalar", "prefix", "storage", "section"});

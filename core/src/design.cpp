@@ -7,7 +7,8 @@
 
 namespace mpctune {
 
-Design design(const DesignInputs& inputs) {
+DesignOutcome design_outcome(const DesignInputs& inputs) {
+  DesignOutcome out;
   Design d;
   d.discrete = discretize(inputs.plant, inputs.sample_time_s);
   d.model = make_incremental(d.discrete);
@@ -15,10 +16,17 @@ Design design(const DesignInputs& inputs) {
     d.second_order = second_order_from_spec(*spec);
     if (spec->rule == SettlingRule::kClosedLoop) {
       if (!inputs.nominal) throw_invalid("spec.settling_rule", "closed_loop without a nominal step", "a shift or a step: section");
-      d.closed_loop = closed_loop_choice(inputs.plant, d.discrete, *spec, inputs.margin, *inputs.nominal,
-                                         ExtraPoleRule{inputs.extra_poles, inputs.by_weights, inputs.extra_pole_factor,
-                                                       inputs.placement_horizon, inputs.placement_longest},
-                                         inputs.realizable, inputs.realizable_choice);
+      ClosedLoopSearch search =
+          closed_loop_search(inputs.plant, d.discrete, *spec, inputs.margin, *inputs.nominal,
+                             ExtraPoleRule{inputs.extra_poles, inputs.by_weights, inputs.extra_pole_factor,
+                                           inputs.placement_horizon, inputs.placement_longest},
+                             inputs.realizable, inputs.realizable_choice, inputs.realized_where);
+      if (!search.choice) {
+        out.refusal = search.refusal;
+        out.refused = Error::about(ErrorKind::kInfeasible, search.field, search.message);
+        return out;
+      }
+      d.closed_loop = std::move(search.choice);
       const ClosedLoopCandidate& c = d.closed_loop->chosen;
       SecondOrder& so = *d.second_order;
       so.zeta = c.zeta;
@@ -36,7 +44,14 @@ Design design(const DesignInputs& inputs) {
   std::optional<Eigen::RowVectorXd> placed;  // by the weights: their gain, not recomputed
   if (d.closed_loop && d.closed_loop->placed_by_weights) placed = d.closed_loop->chosen.K;
   d.ackermann = ackermann(d.model, d.requested_poles, placed);
-  return d;
+  out.design = std::move(d);
+  return out;
+}
+
+Design design(const DesignInputs& inputs) {
+  DesignOutcome out = design_outcome(inputs);
+  if (!out.design) throw *out.refused;
+  return std::move(*out.design);
 }
 
 bool MpcCheck::exact() const { return gain_residual <= kExactGainTolerance * ackermann_scale; }

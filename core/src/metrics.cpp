@@ -25,6 +25,14 @@ std::optional<double> time_to_stay_within(const Trace& tr, double tolerance) {
 
 }  // namespace
 
+long samples_within(double time_s, double T) {
+  return static_cast<long>(std::floor(time_s / T * (1.0 + kSampleTimeSlack)));
+}
+
+bool within_samples(double measured_s, double allowed_s, double T) {
+  return std::lround(measured_s / T) <= samples_within(allowed_s, T);
+}
+
 std::string settling_text(const std::optional<double>& settling_time_s, int digits) {
   return settling_time_s ? "settling " + readable(*settling_time_s, digits) + " s" : kNotSettledText;
 }

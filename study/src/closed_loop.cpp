@@ -46,28 +46,20 @@ NominalStep nominal_step(const Config& c) {
   return step;
 }
 
-DesignInputs design_inputs(const Config& c, std::optional<int> prediction_horizon, HorizonTried* tried) {
+DesignInputs design_inputs(const Config& c, std::optional<int> prediction_horizon) {
   DesignInputs inputs = c.design;
   const auto* spec = std::get_if<TransientSpec>(&c.design.spec);
   if (!spec || spec->rule != SettlingRule::kClosedLoop) return inputs;
   inputs.nominal = nominal_step(c);
-  if (tried && prediction_horizon) tried->prediction_horizon = *prediction_horizon;
   // At N_c = 1 mpctune's simplex decides which gains diagonal weights reach; at N_c > 1 the
   // tuner's solve tries the designs found, and when none is reached it has the last word.
   if (c.extra_poles_by_weights) {
     // Without a horizon, the most the weights can do: what they realize grows with Np.
     const int np = prediction_horizon.value_or(kMaxHorizonSearch);
     inputs.placement_horizon = np;
-    inputs.placement_longest = !prediction_horizon;
-    inputs.by_weights = [np, tried](const IncrementalModel& model, const std::array<Pole, 2>& pair, double radius,
-                                    double least) {
-      std::optional<PlacedLoop> placed = gain_with_dominant_pair(model, pair, radius, least, np);
-      if (tried) {
-        ++tried->pairs_tried;
-        if (!placed) ++tried->unplaced;
-      }
-      return placed;
-    };
+    inputs.placement_longest = !prediction_horizon || np >= c.horizon_bound;
+    inputs.by_weights = [np](const IncrementalModel& model, const std::array<Pole, 2>& pair, double radius,
+                             double least) { return gain_with_dominant_pair(model, pair, radius, least, np); };
   }
   if (c.control_horizon > 1 && prediction_horizon && !c.weights_q) {
     // No cheap test here: the tuner's own solve, asked of the designs found only, and only when
@@ -80,15 +72,12 @@ DesignInputs design_inputs(const Config& c, std::optional<int> prediction_horizo
   }
   if (c.control_horizon == 1 && prediction_horizon) {
     const int np = *prediction_horizon;
-    inputs.realizable = [np, tried](const IncrementalModel& model, const Eigen::RowVectorXd& K) {
-      const GainRealization g = gain_realization(model, K, np);
-      if (tried && !g.realized) {
-        ++tried->refuted;
-        if (g.certified) ++tried->certified;
-        tried->weakest_bound = std::min(tried->weakest_bound, g.refuted_below);
-      }
-      return g.realized;
+    inputs.realizable = [np](const IncrementalModel& model, const Eigen::RowVectorXd& K) {
+      return gain_realization(model, K, np).realized;
     };
+    inputs.realized_where = np == c.horizon_bound
+                                ? "at some Np up to " + std::to_string(np) + " (mpc.horizon_bound)"
+                                : "at Np = " + std::to_string(np);
   }
   return inputs;
 }
@@ -142,7 +131,8 @@ ScenarioResult run_scenario(const Config& c, const ClosedLoopSetup& setup, const
   } else if (allowed) {
     r.meets_spec = r.metrics.overshoot <= allowed->overshoot + allowed->overshoot_tolerance &&
                    r.metrics.settling_time_s.has_value() &&
-                   *r.metrics.settling_time_s <= allowed->settling_time_s + allowed->settling_tolerance_s;
+                   within_samples(*r.metrics.settling_time_s, allowed->settling_time_s + allowed->settling_tolerance_s,
+                                  setup.discrete.sample_time_s);
   }
   return r;
 }

@@ -1,7 +1,7 @@
 // The chain behind design, tune, verify and sim (docs/design.md §1), on a typed config.
 #include "mpctune/study/study.hpp"
 
-#include <map>
+#include <algorithm>
 
 #include "mpctune/core/error.hpp"
 #include "mpctune/core/text.hpp"
@@ -42,59 +42,76 @@ GainArtifact make_artifact(const Config& c, const Design& design, const MpcCheck
   return a;
 }
 
-/// The design. With the closed_loop rule, mpc.prediction_horizon: auto and N_c = 1: the design
-/// at the smallest Np at which diagonal weights realize one that meets the spec (`*auto_np`),
-/// and what the search met at the horizon below it (`*below`).
-Design design_of(const Config& c, std::optional<int>* auto_np, std::optional<HorizonTried>* below) {
+/// What design_of found beyond the design.
+struct HorizonChoice {
+  std::optional<int> auto_np;              ///< mpc.prediction_horizon: auto
+  std::optional<HorizonBelow> below;       ///< what rules the design out at auto_np - 1
+  std::optional<Study::GentlerDesign> gentler;  ///< a fixed Np: the gentler design a longer one admits
+};
+
+/// The smallest Np that realizes the design's gain (the search found it realized at `bound`),
+/// and what rules it out at the horizon below. The realizable gains grow with Np, so the
+/// doubling search of smallest_horizon finds it with a few linear programs.
+std::pair<int, std::optional<HorizonBelow>> smallest_realizing(const Design& d, int bound) {
+  const Eigen::RowVectorXd& K = d.closed_loop->chosen.K;  // the gain the search asked about
+  const std::optional<int> np =
+      smallest_horizon(0, [&](int h) { return h >= bound || gain_realization(d.model, K, h).realized; });
+  std::optional<HorizonBelow> below;
+  if (*np > 1) {
+    const GainRealization g = gain_realization(d.model, K, *np - 1);
+    below = HorizonBelow{*np - 1, g.refuted_below, g.certified};
+  }
+  return {*np, below};
+}
+
+/// The peak torque of the design's predicted nominal step: the default objective.
+double peak_of(const Design& d) { return d.closed_loop->chosen.predicted.peak_torque_Nm; }
+
+/// The design. With the closed_loop rule at N_c = 1 (auto or a given Np): the gentlest design
+/// that diagonal weights realize at some Np up to mpc.horizon_bound, one search whose realizable
+/// test is the linear program at the bound (the realizable gains grow with Np); auto then takes
+/// the smallest Np that realizes that design. A given Np gets the gentlest design there, and the
+/// choice says so when a longer horizon admits a gentler one. Search outcomes are values: the
+/// refusal's kind, not its words, decides what comes next.
+Design design_of(const Config& c, HorizonChoice& out) {
   const auto* spec = std::get_if<TransientSpec>(&c.design.spec);
   if (!(spec && spec->rule == SettlingRule::kClosedLoop && c.control_horizon == 1 &&
         (c.auto_prediction_horizon || c.prediction_horizon))) {
     return design(design_inputs(c, c.prediction_horizon));
   }
-  // Without a horizon: a spec no design meets is refused here, in the words of the spec. It is
-  // asked only once no horizon serves, since a design at a horizon is also one without.
-  const auto any = [&c]() { return design(design_inputs(c, std::nullopt)); };
-  std::map<int, HorizonTried> tried;  // what the search met at each horizon tried
-  const auto smallest = [&c, &tried]() {
-    return smallest_horizon(0, [&c, &tried](int np) {
-    try {
-      design(design_inputs(c, np, &tried[np]));
-      return true;
-    } catch (const Error& e) {
-      if (e.kind() != ErrorKind::kInfeasible) throw;
-      return false;
-    }
-    });
-  };
-  if (c.prediction_horizon) {
-    try {
-      return design(design_inputs(c, c.prediction_horizon));
-    } catch (const Error& e) {
-      if (e.kind() != ErrorKind::kInfeasible || e.field() != "mpc.prediction_horizon") throw;
-      const std::optional<int> np = smallest();
-      if (!np) {
-        try {
-          any();  // a spec no design meets is refused in its own words
-        } catch (const Error& none) {
-          if (none.kind() != ErrorKind::kInfeasible || none.field() != "mpc.prediction_horizon") throw;
-        }
-      }
-      throw_infeasible("mpc.prediction_horizon", e.message() + " (Np = " + std::to_string(*c.prediction_horizon) +
-                       ", N_c = 1); " + (np ? "the smallest that realizes one is Np = " + std::to_string(*np) +
-                       " (mpc.prediction_horizon: auto finds it)" : "nor does any up to " + std::to_string(kMaxHorizonSearch)));
-    }
+  const int bound = std::max(c.horizon_bound, c.prediction_horizon.value_or(0));
+  DesignOutcome widest = design_outcome(design_inputs(c, bound));
+  if (!widest.design && widest.refusal == ClosedLoopRefusal::kNotRealized) {
+    // A spec no design meets is refused in its own words: the search without a horizon says so.
+    DesignOutcome any = design_outcome(design_inputs(c, std::nullopt));
+    if (!any.design) throw *any.refused;
+    throw_infeasible("mpc.prediction_horizon",
+                     std::to_string(any.design->closed_loop->meeting) + " designs meet the spec, and diagonal "
+                     "weights realize none of them at any prediction horizon up to " +
+                         std::to_string(bound) + " (mpc.horizon_bound)");
   }
-  *auto_np = smallest();
-  if (*auto_np) {
-    // smallest_horizon's lower end is always a horizon it tried and found short.
-    if (const auto it = tried.find(**auto_np - 1); it != tried.end()) *below = it->second;
+  if (!widest.design) throw *widest.refused;
+  if (c.auto_prediction_horizon) {
+    auto [np, below] = smallest_realizing(*widest.design, bound);
+    out.auto_np = np;
+    out.below = below;
+    return std::move(*widest.design);
   }
-  if (!*auto_np) {
-    throw_infeasible("mpc.prediction_horizon", std::to_string(any().closed_loop->meeting) + " designs meet the spec, and "
-                     "no diagonal weights realize any of them at any prediction horizon up to " +
-                     std::to_string(kMaxHorizonSearch));
+  const int np = *c.prediction_horizon;
+  if (np == bound) return std::move(*widest.design);
+  DesignOutcome here = design_outcome(design_inputs(c, np));
+  const int widest_np = smallest_realizing(*widest.design, bound).first;
+  if (!here.design) {
+    if (!horizon_limited(here.refusal)) throw *here.refused;
+    throw_infeasible("mpc.prediction_horizon",
+                     here.refused->message() + " (Np = " + std::to_string(np) + ", N_c = 1); the gentlest design "
+                     "over every Np up to " + std::to_string(bound) + " (mpc.horizon_bound) is realized from Np = " +
+                     std::to_string(widest_np) + " (mpc.prediction_horizon: auto takes it)");
   }
-  return design(design_inputs(c, *auto_np));
+  if (peak_of(*widest.design) < peak_of(*here.design)) {
+    out.gentler = Study::GentlerDesign{widest_np, peak_of(*widest.design), peak_of(*here.design)};
+  }
+  return std::move(*here.design);
 }
 
 }  // namespace
@@ -119,7 +136,11 @@ Study run_study(StudyCommand command, const Config& c, bool want_header, const P
   // What a command needs of the file comes after, and an infeasible design last.
   std::optional<Error> infeasible;
   try {
-    study.design = design_of(c, &study.auto_prediction_horizon, &study.horizon_below);
+    HorizonChoice horizons;
+    study.design = design_of(c, horizons);
+    study.auto_prediction_horizon = horizons.auto_np;
+    study.horizon_below = horizons.below;
+    study.gentler = horizons.gentler;
   } catch (const Error& e) {
     if (e.kind() != ErrorKind::kInfeasible) throw;
     infeasible = e;

@@ -1271,16 +1271,36 @@ TEST(Cli, AutoPredictionHorizonIsTheSmallestThatReaches) {
     EXPECT_EQ(below.exit_code, 3) << overshoot << ": Np = " << np - 1 << "\n" << below.out;
     EXPECT_TRUE(ja["mpc"]["horizon_below"].is_null()) << "the envelope rule's horizon is the tuner's search";
   }
-  // With the closed_loop rule the JSON carries what shows the horizon below short.
-  const RunResult rule = mpctune("tune examples/hdct_1to3_upshift.yaml --set spec.settling_rule=closed_loop "
-                                 "--set mpc.prediction_horizon=auto --json -");
+  // With the closed_loop rule auto takes the gentlest design over Np up to mpc.horizon_bound and
+  // the smallest Np that realizes it; the JSON carries what shows the horizon below short. The
+  // same design at that Np given is the same gains; at a shorter Np the design needs more
+  // torque, and the JSON says a gentler one exists and where.
+  const std::string rule_set = "--set spec.settling_rule=closed_loop ";
+  const RunResult rule = mpctune("tune examples/hdct_1to3_upshift.yaml " + rule_set + "--set mpc.prediction_horizon=auto --json -");
   ASSERT_EQ(rule.exit_code, 0) << rule.err;
   const auto jr = nlohmann::json::parse(rule.out);
+  const int rule_np = jr["mpc"]["prediction_horizon"].get<int>();
   const auto& below = jr["mpc"]["horizon_below"];
   ASSERT_TRUE(below.is_object()) << rule.out;
-  EXPECT_EQ(below["prediction_horizon"].get<int>(), jr["mpc"]["prediction_horizon"].get<int>() - 1);
-  EXPECT_GT(below["refuted"].get<int>(), 0);
-  EXPECT_EQ(below["certified"], below["refuted"]);
+  EXPECT_EQ(below["prediction_horizon"].get<int>(), rule_np - 1);
+  EXPECT_TRUE(below["certified"].get<bool>());
+  EXPECT_EQ(jr["spec"]["closed_loop"]["horizon_bound"], 60);
+  EXPECT_TRUE(jr["spec"]["closed_loop"]["gentler"].is_null());
+  const RunResult same = mpctune("tune examples/hdct_1to3_upshift.yaml " + rule_set + "--set mpc.prediction_horizon=" +
+                                 std::to_string(rule_np) + " --json -");
+  ASSERT_EQ(same.exit_code, 0) << same.err;
+  const auto js = nlohmann::json::parse(same.out);
+  EXPECT_EQ(js["mpc"]["Kx"], jr["mpc"]["Kx"]);
+  EXPECT_TRUE(js["spec"]["closed_loop"]["gentler"].is_null());
+  const RunResult shorter = mpctune("tune examples/hdct_1to3_upshift.yaml " + rule_set + "--json -");  // Np = 6
+  ASSERT_EQ(shorter.exit_code, 0) << shorter.err;
+  const auto jsh = nlohmann::json::parse(shorter.out);
+  const auto& gentler = jsh["spec"]["closed_loop"]["gentler"];
+  ASSERT_TRUE(gentler.is_object()) << shorter.out;
+  EXPECT_EQ(gentler["prediction_horizon"], rule_np);
+  EXPECT_EQ(gentler["predicted_peak_torque_Nm"], jr["spec"]["closed_loop"]["predicted_peak_torque_Nm"]);
+  EXPECT_LT(gentler["predicted_peak_torque_Nm"].get<double>(),
+            jsh["spec"]["closed_loop"]["predicted_peak_torque_Nm"].get<double>());
   const RunResult weights = mpctune("verify examples/paper_table2.yaml --set mpc.prediction_horizon=auto");
   EXPECT_EQ(weights.exit_code, 2);
   EXPECT_NE(weights.err.find("--set: mpc.prediction_horizon: got auto with a weights: section"), std::string::npos)

@@ -5,11 +5,11 @@
  * plant        shaft, J = 0.0192 kg m^2, b = 0.0011 N m s/rad
  * sample time  0.01 s
  * spec         overshoot 0.15 of the step, settling 0.4 s within 0.0259975 of the step (50 rpm), rule closed_loop
- * poles        0.684141 +- 0.332794i
- * mpc          Np = 2, Nc = 1, Q = diag(0.000320535, 0.670432), R = diag(1)
- * residual     ||Kx - K_ackermann||_inf = 3.33e-16
- * simulated    nominal: overshoot 0.01377 of the step, settling 0.37 s, peak torque 10 N m
- *              compensated: overshoot 0.009707 of the step, settling 0.47 s, peak torque 10 N m
+ * poles        0.838044 +- 0.20788i
+ * mpc          Np = 4, Nc = 1, Q = diag(0.0134313, 0.00983756, 0.0122435, 0.0684503), R = diag(1)
+ * residual     ||Kx - K_ackermann||_inf = 5.55e-17
+ * simulated    nominal: overshoot 0.02598 of the step, settling 0.38 s, peak torque 10 N m
+ *              compensated: overshoot 0.02199 of the step, settling 0.47 s, peak torque 10 N m
  * scalar       float (9 significant digits)
  */
 #ifndef SWEEP_REGION_GAINS_H
@@ -22,7 +22,7 @@
  * horizons in samples. */
 #define SWEEP_REGION_N 1
 #define SWEEP_REGION_NX 2
-#define SWEEP_REGION_NP 2
+#define SWEEP_REGION_NP 4
 #define SWEEP_REGION_NC 1
 
 /* Control law (eq. 12), once every SAMPLE_TIME_S seconds:
@@ -33,8 +33,8 @@
  * an upshift, where the motor slows down to the target).
  * SAMPLE_TIME_S in s; KY in N m per rad/s; KX in N m per rad/s. */
 #define SWEEP_REGION_SAMPLE_TIME_S 0.00999999978f
-#define SWEEP_REGION_KY 0.404312372f
-#define SWEEP_REGION_KX { 0.807833612f, 0.404312372f }
+#define SWEEP_REGION_KY 0.13337037f
+#define SWEEP_REGION_KX { 0.487619787f, 0.13337037f }
 
 /* Discrete plant (eq. 5): x_(k+1) = AD x_k + BD u_k + ED d_k, y_k = CD x_k; AD row-major.
  * AD in rad/s per rad/s (over one sample); BD and ED in rad/s per N m of
@@ -46,7 +46,7 @@
 
 /* The weights that give these gains: Q on the squared predicted error (rad/s)^2, R on
  * the squared torque steps (N m)^2; only their ratio matters. */
-#define SWEEP_REGION_Q { 0.000320534746f, 0.670432508f }
+#define SWEEP_REGION_Q { 0.0134313256f, 0.00983756129f, 0.0122434525f, 0.0684503168f }
 #define SWEEP_REGION_R { 1.0f }
 
 /* Disturbance observer (eq. 18): d_k = L x_k - z_k, the estimated disturbance torque d in
@@ -58,6 +58,6 @@
  * (0 for none): static const mpctune_params p = SWEEP_REGION_PARAMS(60.0f);
  * Only a runtime of format 2 in float defines MPCTUNE_RT_FORMAT_2_FLOAT: with any other
  * runtime this does not compile. */
-#define SWEEP_REGION_PARAMS(torque_limit_Nm) { MPCTUNE_RT_FORMAT_2_FLOAT, SWEEP_REGION_N, { 0.807833612f, 0.404312372f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, SWEEP_REGION_KY, { 0.999427259f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.520684183f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.520684183f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 2.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, 1, (torque_limit_Nm) }
+#define SWEEP_REGION_PARAMS(torque_limit_Nm) { MPCTUNE_RT_FORMAT_2_FLOAT, SWEEP_REGION_N, { 0.487619787f, 0.13337037f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, SWEEP_REGION_KY, { 0.999427259f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.520684183f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.520684183f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 2.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, 1, (torque_limit_Nm) }
 
 #endif /* SWEEP_REGION_GAINS_H */

@@ -13,6 +13,7 @@
 // the searches are also asked of the passes, to show that they find designs where there are some.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -210,6 +211,7 @@ bool some_weights_meet(const PlantCase& p, double overshoot, double settling_s, 
 
 TEST(SpecGrid, EverySpecPassesWithNoToleranceOrNoDesignMeetsIt) {
   int passed = 0, refused = 0, confirmed = 0;  // confirmed: passes the independent search also finds
+  double placed_excess = 0.0;  // order above 1: the most auto's peak torque exceeds a shorter horizon's
   for (const PlantCase& p : kPlants) {
     const double T = p.sample_time_s;
     for (const double overshoot : {0.0, 0.05, 0.15, 0.3}) {
@@ -227,14 +229,32 @@ TEST(SpecGrid, EverySpecPassesWithNoToleranceOrNoDesignMeetsIt) {
             if (p.order == 1 ? some_pair_meets(p, overshoot, ts, band) : some_weights_meet(p, overshoot, ts, band)) {
               ++confirmed;
             }
-            // auto's horizon is the smallest: at every shorter one the same spec does not pass.
-            ASSERT_TRUE(s.mpc) << what;
+            // auto's design is the gentlest over horizons: at every shorter horizon the same
+            // search finds none of less peak torque, and the simplex realizes its gain at auto's
+            // Np and not at the one below. With the extra poles placed by the weights (order
+            // above 1) the placement picks one loop per pair and horizon by its first move, not
+            // its peak torque, so a shorter horizon's loop may need a little less: that excess
+            // is recorded, not bounded.
+            ASSERT_TRUE(s.mpc && s.design && s.design->closed_loop) << what;
+            const double peak = s.design->closed_loop->chosen.predicted.peak_torque_Nm;
             for (int np = 1; np < s.mpc->prediction_horizon; ++np) {
               Config shorter = load_config("grid.yaml", config_text(p, spec)).config;
               shorter.auto_prediction_horizon = false;
               shorter.prediction_horizon = np;
-              EXPECT_NE(run_study(StudyCommand::kTune, shorter, false).verdict, Verdict::kPass)
-                  << what << ": auto took Np = " << s.mpc->prediction_horizon << ", but Np = " << np << " passes";
+              const Study f = run_study(StudyCommand::kDesign, shorter, false);
+              if (f.verdict != Verdict::kPass) continue;
+              const double here = f.design->closed_loop->chosen.predicted.peak_torque_Nm;
+              if (p.order > 1) {
+                placed_excess = std::max(placed_excess, peak / here - 1.0);
+                continue;
+              }
+              EXPECT_LE(peak, here) << what << ": auto took Np = " << s.mpc->prediction_horizon << ", but Np = " << np
+                                    << " gives a gentler design";
+            }
+            const Eigen::RowVectorXd& K = s.design->closed_loop->chosen.K;
+            EXPECT_TRUE(gain_realization(s.design->model, K, s.mpc->prediction_horizon).realized) << what;
+            if (s.mpc->prediction_horizon > 1) {
+              EXPECT_FALSE(gain_realization(s.design->model, K, s.mpc->prediction_horizon - 1).realized) << what;
             }
             continue;
           }
@@ -255,6 +275,7 @@ TEST(SpecGrid, EverySpecPassesWithNoToleranceOrNoDesignMeetsIt) {
   RecordProperty("passed", passed);
   RecordProperty("refused", refused);
   RecordProperty("confirmed", confirmed);
+  RecordProperty("placed_excess_percent", std::to_string(100.0 * placed_excess));
   EXPECT_GT(passed, 0);
   EXPECT_GT(confirmed, 0) << "the independent search finds none of the designs the rule finds: it would prove nothing";
 }
@@ -286,10 +307,11 @@ TEST(SpecGrid, RoundingDecidesTheSignOfASettledLoopsLastSamples) {
   EXPECT_GT(above, 0);
 }
 
-// A random order-3 plant on which auto takes N_p = 2: two weights for four gain entries, so the
-// placed gain is the single exact match there is. Recomputed from its poles by Ackermann's
-// formula (cond(C) = 3.5e3) it moved off that match by 3e-12, and tune ended in a solver failure
-// (exit 4); the design now keeps the placed gain.
+// A random order-3 plant at N_p = 2 (where auto took it before auto took the gentlest design
+// over horizons): two weights for four gain entries, so the placed gain is the single exact
+// match there is. Recomputed from its poles by Ackermann's formula (cond(C) = 3.5e3) it moved off
+// that match by 3e-12, and tune ended in a solver failure (exit 4); the design now keeps the
+// placed gain.
 TEST(SpecGrid, AShortHorizonsSingleExactMatchIsKept) {
   const Study s = tune(
       "name: single\nplant:\n"
@@ -299,7 +321,7 @@ TEST(SpecGrid, AShortHorizonsSingleExactMatchIsKept) {
       "  C: [0.10873738347811868, -0.03002781322943489, 0.1739659388962034]\n"
       "  E: [-1.6708500606151127, 0.8296289560400428, -0.5747392689210323]\n  sample_time_s: 0.01\n"
       "step: {initial: 0, target: 1}\nspec: {overshoot: 0.05, settling_time_s: 0.2, settling_band: 0.05}\n"
-      "mpc: {prediction_horizon: auto, control_horizon: 1}\nverify: {overshoot_tolerance: 0, settling_tolerance_s: 0}\n"
+      "mpc: {prediction_horizon: 2, control_horizon: 1}\nverify: {overshoot_tolerance: 0, settling_tolerance_s: 0}\n"
       "header: {scalar: double}\n");
   EXPECT_EQ(s.verdict, Verdict::kPass) << s.failure;
   ASSERT_TRUE(s.mpc);

@@ -117,11 +117,12 @@ TEST(Study, AtALongerControlHorizonTheRuleTakesADesignTheTunerReaches) {
   EXPECT_EQ(v.design->closed_loop->choice_tests, 0);
 }
 
-// mpc.prediction_horizon: auto takes the smallest Np, and the study carries what shows Np - 1
-// short: the simplex finds no weights for any design tried there that meets the spec, each
-// refutation with a Farkas certificate. The design chosen at Np is refuted at Np - 1 as well,
-// by the tuner's own test, and realized at Np.
-TEST(Study, AutoHorizonsHorizonBelowIsRefutedWithCertificates) {
+// mpc.prediction_horizon: auto takes the gentlest design over every Np up to mpc.horizon_bound,
+// then the smallest Np that realizes it. The study carries what shows Np - 1 short (the simplex's
+// Farkas certificate for that design's gain), the tuner's own test agrees at Np - 1 and Np, and
+// no given Np up to the bound gets a design of less peak torque from the same search; the given
+// Nps whose design needs more are told of the gentler one.
+TEST(Study, AutoTakesTheGentlestDesignOverHorizonsAndTheSmallestNpThatRealizesIt) {
   std::string zero = kShaft;
   zero.replace(zero.find("overshoot: 0.15"), 15, "overshoot: 0");
   zero.replace(zero.find("settling_time_s: 0.4"), 20, "settling_time_s: 1.0");
@@ -129,18 +130,33 @@ TEST(Study, AutoHorizonsHorizonBelowIsRefutedWithCertificates) {
     const std::string text = base + "mpc: {prediction_horizon: auto, control_horizon: 1}\n";
     const Study s = run_study(StudyCommand::kTune, load_config("shaft.yaml", text).config, false);
     ASSERT_EQ(s.verdict, Verdict::kPass) << s.failure;
-    ASSERT_TRUE(s.auto_prediction_horizon && s.horizon_below && s.design);
+    ASSERT_TRUE(s.auto_prediction_horizon && s.design && s.design->closed_loop);
     const int np = *s.auto_prediction_horizon;
-    const HorizonTried& below = *s.horizon_below;
-    EXPECT_EQ(below.prediction_horizon, np - 1);
-    EXPECT_GT(below.refuted, 0);
-    EXPECT_EQ(below.certified, below.refuted);
-    EXPECT_GE(below.weakest_bound, kCertifiedWeightBound);
-    EXPECT_EQ(below.pairs_tried, 0);  // order 1: no extra poles to place
-    const GainRealization short_by_one = gain_realization(s.design->model, s.design->ackermann.K, np - 1);
-    EXPECT_FALSE(short_by_one.realized);
-    EXPECT_TRUE(short_by_one.certified);
-    EXPECT_TRUE(gain_realization(s.design->model, s.design->ackermann.K, np).realized);
+    const Eigen::RowVectorXd& K = s.design->closed_loop->chosen.K;
+    if (np > 1) {
+      ASSERT_TRUE(s.horizon_below);
+      EXPECT_EQ(s.horizon_below->prediction_horizon, np - 1);
+      EXPECT_TRUE(s.horizon_below->certified);
+      EXPECT_GE(s.horizon_below->refuted_below, kCertifiedWeightBound);
+      const GainRealization short_by_one = gain_realization(s.design->model, K, np - 1);
+      EXPECT_FALSE(short_by_one.realized);
+      EXPECT_TRUE(short_by_one.certified);
+    }
+    EXPECT_TRUE(gain_realization(s.design->model, K, np).realized);
+    const double peak = s.design->closed_loop->chosen.predicted.peak_torque_Nm;
+    for (const int given : {1, 2, 4, 6, 10, 20, 40, 60}) {
+      const std::string fixed = base + "mpc: {prediction_horizon: " + std::to_string(given) + ", control_horizon: 1}\n";
+      const Study f = run_study(StudyCommand::kDesign, load_config("shaft.yaml", fixed).config, false);
+      if (f.verdict != Verdict::kPass) continue;  // no design at that horizon
+      ASSERT_TRUE(f.design && f.design->closed_loop) << given;
+      const double here = f.design->closed_loop->chosen.predicted.peak_torque_Nm;
+      EXPECT_LE(peak, here) << "Np = " << given;
+      EXPECT_EQ(f.gentler.has_value(), peak < here) << "Np = " << given;
+      if (f.gentler) {
+        EXPECT_EQ(f.gentler->peak_torque_Nm, peak);
+        EXPECT_EQ(f.gentler->prediction_horizon, np);
+      }
+    }
   }
 }
 

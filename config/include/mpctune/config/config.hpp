@@ -38,6 +38,16 @@ struct SchedulePoint;
 /// spec.extra_poles: what places the poles beyond the dominant pair (plants of order above 1).
 enum class ExtraPolePolicy { kDefault, kPlant, kWeights, kGiven };
 
+/// The shortest default run (simulation.duration_s) [s]; a spec's run is at least twice its
+/// settling time.
+inline constexpr double kDefaultDuration = 2.0;
+/// The longest settling time a spec may ask, in samples (a longer one is a typing error, such as
+/// milliseconds written for seconds, or a run no simulation should take).
+inline constexpr int kMaxSettlingSamples = 1000;
+
+/// The default of mpc.horizon_bound (docs/config.md).
+inline constexpr int kDefaultHorizonBound = 60;
+
 struct Config {
   std::string name;            ///< C identifier, at most 31 characters
   DesignInputs design;         ///< plant, sample time and spec, ready for mpctune::design
@@ -56,6 +66,10 @@ struct Config {
   /// at which the weights reproduce the gain.
   bool auto_prediction_horizon = false;
   int control_horizon = 1;
+  /// mpc.horizon_bound: the closed_loop rule at N_c = 1 chooses among the designs that diagonal
+  /// weights realize at some Np up to this (the gentlest of them; auto then takes the smallest Np
+  /// that realizes it).
+  int horizon_bound = kDefaultHorizonBound;
   std::optional<Eigen::VectorXd> weights_q;  ///< Np entries
   std::optional<Eigen::VectorXd> weights_r;  ///< Nc entries (a scalar R is r I)
   double pole_tolerance = 1.0e-3;
@@ -65,7 +79,7 @@ struct Config {
   std::optional<Eigen::RowVectorXd> observer_gain;  ///< observer.gain (n entries)
   std::optional<double> observer_pole;              ///< observer.pole
   std::optional<double> step_initial, step_target;  ///< step: (models without a shift)
-  double duration_s = 2.0;                          ///< simulation.duration_s
+  double duration_s = kDefaultDuration;  ///< simulation.duration_s (default: the longer of 2 s and twice the settling time)
   std::vector<Scenario> scenarios;                  ///< simulation.scenarios (see defaults)
   bool header_float = true;                         ///< header.scalar: float (default) or double
   /// header.prefix, or the name in upper case: the prefix of every emitted C symbol. A given

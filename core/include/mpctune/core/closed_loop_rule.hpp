@@ -98,20 +98,49 @@ struct ClosedLoopChoice {
   std::string why;      ///< the choice in words
 };
 
+/// Why the search found no design. A value: the study loops on it, and no message or field is
+/// read back to decide what it means.
+enum class ClosedLoopRefusal {
+  kNone,
+  kNotRealized,  ///< designs meet the spec, and the controller realizes none of them at this horizon
+  kUnplaced,     ///< the weights place no loop that meets the spec at this horizon (a longer one may)
+  kUnplacedAtLongest,  ///< nor at the longest horizon searched: the spec, the factor or the policy must give
+  kBelowGuard,   ///< an overshoot below the guard: no loop found stays below the target to the end of the run
+  kOvershoot,    ///< no pair keeps the overshoot and settles within the run
+  kSettling,     ///< no pair with the overshoot settles in time
+};
+
+/// The refusals a longer prediction horizon may lift.
+bool horizon_limited(ClosedLoopRefusal refusal);
+
+/// The search's outcome: a design, or a refusal with its words.
+struct ClosedLoopSearch {
+  std::optional<ClosedLoopChoice> choice;
+  ClosedLoopRefusal refusal = ClosedLoopRefusal::kNone;
+  std::string field;    ///< with a refusal: the config key it is about
+  std::string message;  ///< with a refusal: why, in words, with the best the search found
+  int lines = 0;        ///< damping ratios searched
+  /// Lines with designs that meet the spec, realized or not (with `realizable`: the number of
+  /// them it refused is `unrealized`).
+  int meeting = 0, unrealized = 0;
+  int evaluations = 0;  ///< predicted steps
+};
+
 /// The search: for each damping ratio on a fixed list (and the spec's own), the smallest
 /// natural frequency whose predicted step has a signed peak max sign (y - w) / |step| <=
 /// delta (1 - margin) - guard (so with delta = 0 it stays the guard below the target) and
 /// settles by t_s (1 - margin) in the band beta - guard; then, of those designs, the one with the
 /// smallest peak torque. With `realizable`, only designs the controller realizes count (on each
-/// line the smallest frequency that meets the spec and is realized). The extra poles follow
-/// `extra` (with by_weights, `realizable` is not asked: the placement is realized). With
-/// `choice_test` (a test too costly for every candidate: N_c > 1), the designs found, one per
-/// line of damping, are tried least aggressive first, and the first that passes is chosen; when
-/// none passes, the least aggressive is, and the tuner has the last word. Throws Error(kInfeasible) naming the
-/// requirement when no design meets the spec, with the best the loop can do in words.
-ClosedLoopChoice closed_loop_choice(const ContinuousPlant& plant, const DiscretePlant& discrete,
+/// line the smallest frequency that meets the spec and is realized); `realized_where` says where
+/// in words ("at Np = 6"). The extra poles follow `extra` (with by_weights, `realizable` is not
+/// asked: the placement is realized). With `choice_test` (a test too costly for every candidate:
+/// N_c > 1), the designs found, one per line of damping, are tried least aggressive first, and the
+/// first that passes is chosen; when none passes, the least aggressive is, and the tuner has the
+/// last word. A search that finds no design returns its refusal; invalid input throws
+/// Error(kInvalidInput).
+ClosedLoopSearch closed_loop_search(const ContinuousPlant& plant, const DiscretePlant& discrete,
                                     const TransientSpec& spec, double margin, const NominalStep& run,
                                     const ExtraPoleRule& extra, const GainTest& realizable,
-                                    const GainTest& choice_test = GainTest());
+                                    const GainTest& choice_test = GainTest(), const std::string& realized_where = "");
 
 }  // namespace mpctune

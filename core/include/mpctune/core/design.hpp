@@ -9,6 +9,7 @@
 
 #include "mpctune/core/ackermann.hpp"
 #include "mpctune/core/closed_loop_rule.hpp"
+#include "mpctune/core/error.hpp"
 #include "mpctune/core/mpc.hpp"
 #include "mpctune/core/plant.hpp"
 #include "mpctune/core/poles.hpp"
@@ -26,6 +27,7 @@ struct DesignInputs {
   std::optional<NominalStep> nominal;  ///< the step it predicts
   double margin = 0.0;                 ///< spec.margin
   GainTest realizable;                 ///< which gains the controller realizes (empty: all)
+  std::string realized_where;          ///< where `realizable` asks, in words ("at Np = 6")
   /// A costlier test, asked only of the designs found, least aggressive first (N_c > 1).
   GainTest realizable_choice;
   /// Without extra_poles: where the weights put the extra poles (spec.extra_poles: weights;
@@ -45,8 +47,19 @@ struct Design {
   AckermannResult ackermann;
 };
 
-/// Discretizes, builds the incremental model, derives the poles and places them.
-/// Throws Error(kInvalidInput) for bad inputs, Error(kInfeasible) for an uncontrollable model.
+/// A design, or why the closed_loop rule's search found none (a value: the study loops on it).
+struct DesignOutcome {
+  std::optional<Design> design;
+  ClosedLoopRefusal refusal = ClosedLoopRefusal::kNone;
+  std::optional<Error> refused;  ///< with a refusal: the Error(kInfeasible) that design() throws
+};
+
+/// Discretizes, builds the incremental model, derives the poles and places them; a search that
+/// finds no design is the outcome's refusal. Throws Error(kInvalidInput) for bad inputs,
+/// Error(kInfeasible) for an uncontrollable model.
+DesignOutcome design_outcome(const DesignInputs& inputs);
+
+/// design_outcome's design; throws its refusal.
 Design design(const DesignInputs& inputs);
 
 /// A relative gain residual ||Kx - K||_inf / max(1, ||K||_inf) at or below this is an exact

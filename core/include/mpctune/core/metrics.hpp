@@ -12,6 +12,17 @@ namespace mpctune {
 /// the end of the run, and that stretch is at least this share of the run: the run must show
 /// the response settled, not merely inside the band at its last samples.
 constexpr double kSettledShare = 0.25;
+/// Times are judged in samples. A time counts as the number of whole samples k with k T at most
+/// the time, where a time within this share of k T counts as k samples: 0.7 s at T = 0.01 s is
+/// 70 samples, although 70 * 0.01 reads 0.7000000000000001 in binary.
+constexpr double kSampleTimeSlack = 1e-9;
+
+/// The whole samples of T within `time_s` (time_s / T rounded down, within kSampleTimeSlack).
+long samples_within(double time_s, double T);
+
+/// Whether a time a run measured (a sample k T) is within `allowed_s`, in samples.
+bool within_samples(double measured_s, double allowed_s, double T);
+
 /// What the reports say in place of a settling time when there is none.
 constexpr const char* kNotSettledText = "not settled within the run";
 

@@ -4,7 +4,6 @@
 // scalar, with the values the header emits.
 #pragma once
 
-#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -52,28 +51,23 @@ struct ClosedLoopReport {
 /// closed_loop rule predicts.
 NominalStep nominal_step(const Config& config);
 
-/// What the closed_loop rule's search met at one prediction horizon (N_c = 1): when it finds no
-/// design there, why the designs it tried do not serve (not a proof that no design does: the
-/// search tries a finite family, docs/theory.md §4).
-struct HorizonTried {
+/// What rules out the chosen design at the horizon below the one auto takes (closed_loop rule,
+/// N_c = 1): mpctune's simplex finds no diagonal weights for its gain there.
+struct HorizonBelow {
   int prediction_horizon = 0;
-  /// Designs that meet the spec, for which the simplex finds no diagonal weights (order 1, or
-  /// fixed extra poles); `certified` of them with a Farkas certificate up to
-  /// kCertifiedWeightBound. `weakest_bound`: the least sum q / r below which one of them rules
-  /// out every match (infinite when none was refuted).
-  int refuted = 0, certified = 0;
-  double weakest_bound = HUGE_VAL;
-  /// Extra poles placed by the weights: the dominant pairs tried, and those for which the
-  /// placement returns no loop (its linear program finds none, or its loop fails the
-  /// placement's own checks; not checked as a certificate).
-  int pairs_tried = 0, unplaced = 0;
+  /// Every exact match has sum q / r at least this (the Farkas certificate's bound: infinite when
+  /// the certificate rules out weights of any size, 0 when the simplex ended without one).
+  double refuted_below = 0.0;
+  /// The certificate rules out every match with sum q / r below kCertifiedWeightBound: a proof
+  /// that no weights there are a design.
+  bool certified = false;
 };
 
 /// The design inputs of the config with what the closed_loop rule needs: the nominal step and,
-/// at N_c = 1 with a `prediction_horizon`, the test of which gains the MPC realizes there.
-/// `tried`, when given, hears what the search met at that horizon (it must outlive the inputs).
-DesignInputs design_inputs(const Config& config, std::optional<int> prediction_horizon,
-                           HorizonTried* tried = nullptr);
+/// at N_c = 1 with a `prediction_horizon`, the test of which gains the MPC realizes there (at
+/// N_c = 1 the realizable gains grow with Np, so at mpc.horizon_bound it is "at some Np up to
+/// the bound").
+DesignInputs design_inputs(const Config& config, std::optional<int> prediction_horizon);
 
 /// What every scenario of the config shares, with `gain` as the MPC's gain and the observer
 /// section's L.

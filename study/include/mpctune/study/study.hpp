@@ -42,11 +42,19 @@ struct Study {
   Poles poles;                         ///< requested closed-loop poles (all n + 1 with a plant)
   std::optional<double> sample_time_s;
   /// closed_loop rule with mpc.prediction_horizon: auto at N_c = 1: the smallest Np at which
-  /// the MPC realizes a design that meets the spec (the design and the tuner use it).
+  /// diagonal weights realize the design, the gentlest over every Np up to mpc.horizon_bound
+  /// (the tuner uses it).
   std::optional<int> auto_prediction_horizon;
-  /// With auto_prediction_horizon above 1: what the rule's search met at the horizon below it,
-  /// where it found no design (always one of the horizons tried).
-  std::optional<HorizonTried> horizon_below;
+  /// With auto_prediction_horizon above 1: what rules the design out at the horizon below it.
+  std::optional<HorizonBelow> horizon_below;
+  /// closed_loop rule with a given Np at N_c = 1: the gentlest design over every Np up to
+  /// mpc.horizon_bound, when it needs less peak torque than the one at the given Np.
+  struct GentlerDesign {
+    int prediction_horizon = 0;   ///< the smallest Np that realizes it
+    double peak_torque_Nm = 0.0;  ///< of its predicted nominal step
+    double here_peak_torque_Nm = 0.0;  ///< of the design at the given Np
+  };
+  std::optional<GentlerDesign> gentler;
   std::optional<Design> design;
   std::optional<MpcCheck> mpc;         ///< verify: the config's weights; tune: the tuner's
   std::optional<TunerResult> tuning;   ///< tune only

@@ -1,0 +1,14 @@
+# expect: exit=2 message="mpc.horizon_bound: got 500; expected an integer in [1, 200]"
+# The bound is a prediction horizon the tuner can search (kMaxHorizonSearch).
+name: bad_config
+plant:
+  inertia: 0.0192
+  damping: 0.0011
+  sample_time_s: 0.01
+shift: {motor_speed_rpm: 3058, from_ratio: 27.806, to_ratio: 10.318}
+spec:
+  overshoot: 0.15
+  settling_time_s: 0.4
+  settling_band_rpm: 50
+  settling_rule: closed_loop
+mpc: {prediction_horizon: auto, control_horizon: 1, horizon_bound: 500}
