@@ -357,6 +357,7 @@ Json to_json(const Report& r) {
                        {"observer_contraction", optional_json(cl.observer_contraction)},
                        {"overshoot_allowed", cl.allowed ? Json(cl.allowed->overshoot + cl.allowed->overshoot_tolerance) : Json(nullptr)},
                        {"settling_time_allowed_s", cl.allowed ? Json(cl.allowed->settling_time_s + cl.allowed->settling_tolerance_s) : Json(nullptr)},
+                       {"overshoot_resolution", cl.allowed ? Json(cl.allowed->overshoot_resolution) : Json(nullptr)},
                        {"scenarios", scenarios}};
   }
   j["robustness"] = r.robustness ? robustness_json(*r.robustness) : Json(nullptr);
@@ -539,9 +540,12 @@ std::vector<ReportLine> report_lines(const Report& r) {
            "and for at least the last {} % of the run", readable(a.overshoot + a.overshoot_tolerance), readable(a.overshoot),
            readable(a.overshoot_tolerance), readable(a.settling_time_s + a.settling_tolerance_s),
            readable(a.settling_time_s), readable(a.settling_tolerance_s), readable(100 * kSettledShare));
+      line(out, "", "a measured overshoot within {} of the step reads as 0: {} units in the last place of the runtime's "
+           "{} at the run's largest speed, how finely it resolves the speed", readable(a.overshoot_resolution, 3),
+           readable(kResolutionUlps), r.config && !r.config->header_float ? "double" : "float");
       const StepMetrics& m = cl.scenarios.front().metrics;
       if (!cl.scenarios.front().trace.diverged_at_s && m.settling_time_s) {
-        const double overshoot = a.overshoot - m.overshoot, settling = a.settling_time_s - *m.settling_time_s;
+        const double overshoot = a.overshoot - a.read(m.overshoot), settling = a.settling_time_s - *m.settling_time_s;
         line(out, "slack", "on the nominal run, the spec less the measured: overshoot {}, settling time {} s{}",
              readable(overshoot), readable(settling),
              overshoot < 0.0 || settling < 0.0 ? " (negative: beyond the spec, inside the tolerance above)" : "");

@@ -103,8 +103,12 @@ cat <<'MD'
 This example keeps the paper's formula design (`settling_rule: envelope`), whose nominal
 overshoot sits just under the allowed 0.155, so the study has something to find. On the
 default rule, `closed_loop`, the same spec gets a design whose predicted step meets the spec
-with no tolerance and the least peak torque; here it leaves more room, and the same study
-and the same one-sample delay find no sample that misses:
+with no tolerance and the least peak torque at this N_p = 6. The least torque is found where the
+overshoot allowance is spent (a predicted 14.84 %, 35.81 N m, against the paper's 36.53 N m), so
+the box of J and b still passes, but the same one-sample delay now pushes every sample over the
+spec. A gentle design is one with no slack left; `spec.margin` keeps some (0.2 keeps 20 % of each
+requirement, and 15 of the 200 delayed samples then pass), and a delay the loop must survive
+belongs in the spec of the design, not only in a study after it:
 
 ```
 $ mpctune tune robustness_study.yaml --set spec.settling_rule=closed_loop | grep -A1 '^robustness'

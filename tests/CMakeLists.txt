@@ -30,6 +30,13 @@ add_executable(mpctune_study_tests unit/study_test.cpp unit/spec_grid_test.cpp u
 target_link_libraries(mpctune_study_tests PRIVATE mpctune::study GTest::gtest_main)
 gtest_discover_tests(mpctune_study_tests DISCOVERY_TIMEOUT 60)
 
+# The design auto takes against an independent search of the gentlest realizable design
+# (tests/reference/gentlest_search.hpp, with its own self-checks in the same file).
+add_executable(mpctune_gentlest_tests unit/gentlest_test.cpp)
+target_include_directories(mpctune_gentlest_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mpctune_gentlest_tests PRIVATE mpctune::study GTest::gtest_main)
+gtest_discover_tests(mpctune_gentlest_tests DISCOVERY_TIMEOUT 60)
+
 # The module loader and the modules' ABI versions, with a module of the wrong version (built as C
 # from the two ABI headers).
 add_library(mpctune_wrong_abi_module MODULE unit/wrong_abi_module.c)

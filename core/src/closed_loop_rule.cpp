@@ -16,6 +16,8 @@ namespace {
 constexpr double kDampingLines[] = {0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.25, 1.6, 2.0};
 /// Steps of the natural frequency while looking for the first design that meets the spec.
 constexpr double kFrequencyStep = 1.5;
+/// Rounds of the search between the lines, around the best line's damping (refine_damping).
+constexpr int kDampingRefinements = 5;
 /// The bisection stops when the bracket is this narrow (relative).
 constexpr double kFrequencyPrecision = 1e-3;
 constexpr double kSmallestPole = kSmallestSearchedPole;
@@ -122,7 +124,46 @@ struct LineSearch {
   int unrealized = 0;  ///< lines with designs that meet the spec, none of them realized
   int unplaced = 0;    ///< by_weights: lines where the weights placed no loop at some try, none met the spec
   int evaluations = 0;
+  /// With an overshoot of 0: designs that settle in time but have a complex pole (beyond the
+  /// pair: the pairs searched are real), which the proof does not cover.
+  int settled_with_complex_poles = 0;
 };
+
+/// Whether the nominal step does not overshoot in exact arithmetic (docs/theory.md §4,
+/// "Overshoot 0"). From sample 1 on the loop is linear and time-invariant in the incremental
+/// state, so the signed error e_k = sign (w - y_k) / |step| follows the recurrence whose
+/// characteristic roots are the loop's poles. When every pole is real and non-negative, sorted
+/// l_1 <= ... <= l_m, the differences g0 = e, g(j)_k = g(j-1)_(k+1) - l_j g(j-1)_k end in
+/// g(m-1)_(k+1) = l_m g(m-1)_k and satisfy g(j-1)_(k+1) = l_j g(j-1)_k + g(j)_k, so by induction
+/// e_k >= 0 for every k >= 1 (not only over the run) once g(j)_1 >= 0 for each j < m: m numbers
+/// from the run's first m + 1 samples. Each is asked to be kShownMargin or more, far above the
+/// prediction's rounding, so the verdict is that of the loop with these poles. A run whose torque
+/// limit engages is not linear and shows nothing.
+enum class Shown { kYes, kNotRealPoles, kNo };
+Shown shown_not_to_overshoot(const Poles& poles, const Trace& tr, const NominalStep& run) {
+  std::vector<double> roots;
+  for (const Pole& p : poles) {
+    if (p.imag() != 0.0 || !(p.real() >= 0.0)) return Shown::kNotRealPoles;
+    roots.push_back(p.real());
+  }
+  std::sort(roots.begin(), roots.end());
+  const std::size_t m = roots.size();
+  if (tr.output.size() < m + 1) return Shown::kNo;
+  if (run.torque_limit_Nm) {
+    for (const double u : tr.torque_Nm) {
+      if (!(std::abs(u) < *run.torque_limit_Nm)) return Shown::kNo;
+    }
+  }
+  const double w = run.target_output, sign = w >= run.initial_output ? 1.0 : -1.0;
+  const double size = std::abs(w - run.initial_output);
+  std::vector<double> g(m);  // g(j)_1, ..., g(j)_(m-j) at level j
+  for (std::size_t k = 0; k < m; ++k) g[k] = sign * (w - tr.output[k + 1]) / size;
+  for (std::size_t j = 0; j < m; ++j) {
+    if (!(g[0] >= kShownMargin)) return Shown::kNo;
+    for (std::size_t k = 0; k + 1 < m - j; ++k) g[k] = g[k + 1] - roots[j] * g[k];
+  }
+  return Shown::kYes;
+}
 
 /// The search over the lines of damping, with the inputs every try shares. What one line's
 /// search has met so far is in its members `line_*` and `last_unrealized`.
@@ -134,6 +175,7 @@ class Searcher {
         model_(make_incremental(d)), placer_(model_), x0_(initial_state(plant, run.initial_output)),
         by_weights_(extra_rule.by_weights && !extra_rule.poles && d.order() > 1),
         allowed_overshoot_(spec.overshoot * (1.0 - margin) - kPredictionGuard),
+        exact_no_overshoot_(allowed_overshoot_ < 0.0),
         allowed_settling_(spec.settling_time_s * (1.0 - margin)),
         band_(spec.settling_band - kPredictionGuard) {
     if (!by_weights_) {
@@ -145,6 +187,7 @@ class Searcher {
   const IncrementalModel& model() const { return model_; }
   bool by_weights() const { return by_weights_; }
   double allowed_overshoot() const { return allowed_overshoot_; }
+  bool exact_no_overshoot() const { return exact_no_overshoot_; }
   double allowed_settling() const { return allowed_settling_; }
 
   /// Every line, the spec's own damping first: its design is usually a good bound for the others.
@@ -153,8 +196,12 @@ class Searcher {
     for (const double zeta : kDampingLines) {
       if (zeta != formula_zeta) lines.push_back(zeta);
     }
-    result_.lines = static_cast<int>(lines.size());
+    // A complex dominant pair is never shown not to overshoot: with an overshoot of 0 only the
+    // real pairs are searched.
+    if (exact_no_overshoot_) lines.erase(std::remove_if(lines.begin(), lines.end(), [](double z) { return z < 1.0; }), lines.end());
     for (const double zeta : lines) search_line(spec, zeta);
+    refine_damping(spec, lines);
+    result_.lines = static_cast<int>(lines.size());
     return result_;
   }
 
@@ -182,8 +229,9 @@ class Searcher {
       c.poles.insert(c.poles.end(), extra_.begin(), extra_.end());
       c.K = placer_.gain(c.poles);
     }
-    // A run whose overshoot already passes the allowed one has failed: it stops there.
-    const Trace tr = predict_step(d_, x0_, c.K, run_, allowed_overshoot_);
+    // A run whose overshoot already passes the allowed one has failed: it stops there (with an
+    // overshoot of 0, at a sample beyond the target by more than rounding).
+    const Trace tr = predict_step(d_, x0_, c.K, run_, exact_no_overshoot_ ? kPredictionGuard : allowed_overshoot_);
     ++result_.evaluations;
     bool meets = false;
     if (tr.stopped_early) {
@@ -195,10 +243,16 @@ class Searcher {
       for (const double y : tr.output) peak = std::max(peak, sign * (y - run_.target_output) / std::abs(step));
       const auto& ts = c.predicted.settling_time_s;
       result_.least_overshoot = std::min(result_.least_overshoot.value_or(HUGE_VAL), c.predicted.overshoot);
-      if (peak <= allowed_overshoot_ && ts) {
-        result_.fewest_settling = std::min(result_.fewest_settling.value_or(HUGE_VAL), *ts);
+      bool overshoot_met = peak <= allowed_overshoot_;
+      if (exact_no_overshoot_) {
+        const Shown shown = shown_not_to_overshoot(c.poles, tr, run_);
+        overshoot_met = shown == Shown::kYes;
+        if (ts && within_samples(*ts, allowed_settling_, T_) && shown == Shown::kNotRealPoles) {
+          ++result_.settled_with_complex_poles;
+        }
       }
-      meets = peak <= allowed_overshoot_ && ts && within_samples(*ts, allowed_settling_, T_);
+      if (overshoot_met && ts) result_.fewest_settling = std::min(result_.fewest_settling.value_or(HUGE_VAL), *ts);
+      meets = overshoot_met && ts && within_samples(*ts, allowed_settling_, T_);
       if (meets && !by_weights_ && realizable_ && !realizable_(model_, c.K)) {
         meets = false;
         line_unrealized_ = last_unrealized_ = true;
@@ -207,9 +261,50 @@ class Searcher {
     return {meets, c};
   }
 
+  /// Between the lines: the best line's damping and its searched neighbours bracket the damping of
+  /// least peak torque; kDampingRefinements times the midpoints on either side of the best are
+  /// searched, and the bracket closes on whichever is best (each line only adds designs).
+  void refine_damping(const TransientSpec& spec, std::vector<double>& lines) {
+    if (result_.found.empty()) return;
+    std::vector<double> sorted = lines;
+    std::sort(sorted.begin(), sorted.end());
+    double best = result_.found.front().zeta, best_peak = result_.found.front().predicted.peak_torque_Nm;
+    for (const ClosedLoopCandidate& c : result_.found) {
+      if (c.predicted.peak_torque_Nm < best_peak) {
+        best = c.zeta;
+        best_peak = c.predicted.peak_torque_Nm;
+      }
+    }
+    const auto at = std::lower_bound(sorted.begin(), sorted.end(), best);
+    double lo = at == sorted.begin() ? best : *(at - 1);
+    double hi = at + 1 == sorted.end() ? best : *(at + 1);
+    for (int round = 0; round < kDampingRefinements; ++round) {
+      const double left = (lo + best) / 2, right = (best + hi) / 2;
+      double next = best;
+      for (const double zeta : {left, right}) {
+        if (zeta == best) continue;
+        lines.push_back(zeta);
+        const double peak = search_line(spec, zeta);
+        if (peak < best_peak) {
+          best_peak = peak;
+          next = zeta;
+        }
+      }
+      if (next == left) {
+        hi = best;
+      } else if (next == right) {
+        lo = best;
+      } else {
+        lo = left;
+        hi = right;
+      }
+      best = next;
+    }
+  }
+
   /// One line of damping: up to the first design that meets the spec, then a bisection down to
-  /// the slowest one within kFrequencyPrecision.
-  void search_line(const TransientSpec& spec, double zeta) {
+  /// the slowest one within kFrequencyPrecision. Its design's peak torque (infinite without one).
+  double search_line(const TransientSpec& spec, double zeta) {
     const double top = largest_frequency(zeta, T_);
     double w = std::min(top, 0.5 * -std::log(spec.settling_band) / (slow_decay(zeta) * spec.settling_time_s));
     std::optional<double> fail, pass;
@@ -265,7 +360,7 @@ class Searcher {
     if (!pass) {
       result_.unrealized += line_unrealized_ ? 1 : 0;
       result_.unplaced += line_unplaced_ ? 1 : 0;
-      return;
+      return HUGE_VAL;
     }
     // Down while it still meets (when the first try already did), then bisect the bracket.
     for (int k = 0; !fail && k < 60; ++k) try_at(*pass / kFrequencyStep);
@@ -276,6 +371,7 @@ class Searcher {
     }
     best_peak_ = std::min(best_peak_, best->predicted.peak_torque_Nm);
     result_.found.push_back(*best);
+    return best->predicted.peak_torque_Nm;
   }
 
   const DiscretePlant& d_;
@@ -287,7 +383,11 @@ class Searcher {
   const PolePlacer placer_;
   const Eigen::VectorXd x0_;
   const bool by_weights_;
-  const double allowed_overshoot_, allowed_settling_, band_;
+  const double allowed_overshoot_;
+  /// Below the guard (an overshoot of 0 among them) the prediction cannot tell rounding from an
+  /// overshoot: the step must be shown not to overshoot in exact arithmetic.
+  const bool exact_no_overshoot_;
+  const double allowed_settling_, band_;
   Poles extra_;
   LineSearch result_;
   double best_peak_ = HUGE_VAL;  // the least peak torque of the designs found so far
@@ -298,7 +398,7 @@ class Searcher {
 
 /// Why no design was found, in the words of what refuses it.
 void word_refusal(const LineSearch& s, const Searcher& searcher, const TransientSpec& spec, double margin,
-                  const NominalStep& run, const ExtraPoleRule& extra_rule, double T, ClosedLoopSearch& out) {
+                  const ExtraPoleRule& extra_rule, double T, ClosedLoopSearch& out) {
   const auto refuse = [&out](ClosedLoopRefusal why, std::string field, std::string message) {
     out.refusal = why;
     out.field = std::move(field);
@@ -316,28 +416,29 @@ void word_refusal(const LineSearch& s, const Searcher& searcher, const Transient
                   "designs that meet the spec exist on " + std::to_string(s.unrealized) + " of the " + lines +
                       " damping ratios searched, and diagonal weights realize none of them at this prediction horizon");
   }
-  if (searcher.allowed_overshoot() < 0.0 && !(s.unplaced > 0 && !extra_rule.longest)) {
-    // Below the guard (an overshoot of 0 among them) the reading of the spec is what refuses it,
-    // and the run's length decides how slow a loop must be: say both, and what admits a loop
-    // that ends at the target. (Weights that place no loop at this horizon may at a longer one:
-    // that refusal comes first.)
+  if (searcher.exact_no_overshoot() && !(s.unplaced > 0 && !extra_rule.longest)) {
+    // An overshoot of 0 (or one below the guard) asks a step shown not to overshoot in exact
+    // arithmetic. (Weights that place no loop at this horizon may at a longer one: that refusal
+    // comes first.)
     const std::string settles =
-        s.fewest_settling ? "the fastest such loop the search finds settles in " +
+        s.fewest_settling ? "the fastest such design the search finds settles in " +
                                 count_of(std::lround(*s.fewest_settling / T), "sample") + " (" +
                                 readable(*s.fewest_settling) + " s), against the spec's " + samples + " (" +
                                 format_number(spec.settling_time_s) + " s)" + with_margin
-                          : "no such loop settles within the run";
+                          : s.settled_with_complex_poles > 0
+                                ? "the " + count_of(s.settled_with_complex_poles, "design") + " the search finds that "
+                                  "settle in time have complex poles beyond the dominant pair, which this proof does not "
+                                  "cover"
+                                : "the search finds no design that settles within the run and is shown not to overshoot";
     return refuse(ClosedLoopRefusal::kBelowGuard, "spec.overshoot",
-                  "an overshoot of " + overshoot + " asks the response to stay below the target, by " +
-                      readable(-searcher.allowed_overshoot()) + " of the step, to the end of the " +
-                      format_number(run.duration_s) +
-                      " s run, since a loop that settles ends within rounding of the target, above or below it by "
-                      "chance; " + settles +
+                  "an overshoot of " + overshoot + " asks a nominal step that does not overshoot in exact "
+                  "arithmetic, shown from the loop's poles (all real and non-negative) and its first samples; " +
+                      settles +
                       (searcher.by_weights() ? " with the other poles placed by the weights at Np = " +
                                                    std::to_string(extra_rule.horizon)
                                              : std::string()) +
-                      "; expected an overshoot of at least " + readable(2 * kPredictionGuard) +
-                      ", which admits a loop that ends at the target, or a shorter simulation.duration_s");
+                      "; expected a longer spec.settling_time_s or an overshoot of at least " +
+                      readable(2 * kPredictionGuard));
   }
   if (s.unplaced > 0) {
     // What the placed designs showed, in the words of the spec, then what else may help.
@@ -446,7 +547,7 @@ ClosedLoopSearch closed_loop_search(const ContinuousPlant& plant, const Discrete
   out.unrealized = s.unrealized;
   out.evaluations = s.evaluations;
   if (s.found.empty()) {
-    word_refusal(s, searcher, spec, margin, run, extra_rule, T, out);
+    word_refusal(s, searcher, spec, margin, extra_rule, T, out);
     return out;
   }
   ClosedLoopChoice choice = choose(s.found, searcher.model(), choice_test);

@@ -32,6 +32,14 @@ std::optional<Eigen::RowVectorXd> observer_gain(const Config& c, const DiscreteP
 
 }  // namespace
 
+double speed_resolution(const ClosedLoopSetup& s, bool float_scalar) {
+  const double top = std::max(std::abs(s.initial_output), std::abs(s.target_output));
+  const double ulp = float_scalar ? static_cast<double>(std::nextafter(static_cast<float>(top), HUGE_VALF) -
+                                                        static_cast<float>(top))
+                                  : std::nextafter(top, HUGE_VAL) - top;
+  return kResolutionUlps * ulp;
+}
+
 NominalStep nominal_step(const Config& c) {
   NominalStep step;
   step.duration_s = c.duration_s;
@@ -129,7 +137,7 @@ ScenarioResult run_scenario(const Config& c, const ClosedLoopSetup& setup, const
   if (r.trace.diverged_at_s) {
     r.meets_spec = false;
   } else if (allowed) {
-    r.meets_spec = r.metrics.overshoot <= allowed->overshoot + allowed->overshoot_tolerance &&
+    r.meets_spec = allowed->read(r.metrics.overshoot) <= allowed->overshoot + allowed->overshoot_tolerance &&
                    r.metrics.settling_time_s.has_value() &&
                    within_samples(*r.metrics.settling_time_s, allowed->settling_time_s + allowed->settling_tolerance_s,
                                   setup.discrete.sample_time_s);
@@ -153,8 +161,9 @@ ClosedLoopReport run_closed_loop(const Config& c, const Design& d, const MpcGain
   const double band = spec ? spec->settling_band : 0.02;
   const double T = d.discrete.sample_time_s;
   if (spec) {
-    report.allowed = ClosedLoopReport::Allowed{spec->overshoot, c.overshoot_tolerance, spec->settling_time_s,
-                                               c.settling_tolerance_s.value_or(T)};
+    report.allowed = ClosedLoopReport::Allowed{
+        spec->overshoot, c.overshoot_tolerance, spec->settling_time_s, c.settling_tolerance_s.value_or(T),
+        speed_resolution(setup, c.header_float) / std::abs(setup.target_output - setup.initial_output)};
   }
   report.band = band * std::abs(setup.target_output - setup.initial_output) * scale;
 

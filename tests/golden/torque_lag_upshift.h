@@ -5,10 +5,10 @@
  * plant        model of order 2 (A, B, C, E as in the config)
  * sample time  0.01 s
  * spec         overshoot 0.15 of the step, settling 0.4 s within 0.0259975 of the step (50 rpm), rule closed_loop
- * poles        0.928017 +- 0.0509979i, 0.135328
- * mpc          Np = 20, Nc = 1, Q = diag(0.00534721, 1.85114e-05, 1.03648e-05, 7.73623e-06, 6.40566e-06, 5.61614e-06, 5.1199e-06, 4.80927e-06, 4.63135e-06, 4.56021e-06, 4.58619e-06, 4.71252e-06, 4.95638e-06, 5.35525e-06, 5.98352e-06, 6.99558e-06, 8.75616e-06, 1.23598e-05, 2.32222e-05, 0.00147804), R = diag(1)
- * residual     ||Kx - K_ackermann||_inf = 5.55e-17
- * simulated    nominal: overshoot 0.01516 of the step, settling 0.4 s, peak torque 14.73 N m
+ * poles        0.936318 +- 0.0516239i, 0.135329
+ * mpc          Np = 21, Nc = 1, Q = diag(0.00420967, 4.95765e-05, 2.77521e-05, 2.06484e-05, 1.70289e-05, 1.48614e-05, 1.34766e-05, 1.25813e-05, 1.20287e-05, 1.17426e-05, 1.16873e-05, 1.18559e-05, 1.22682e-05, 1.29764e-05, 1.40841e-05, 1.57896e-05, 1.8499e-05, 2.316e-05, 3.25752e-05, 6.01665e-05, 0.00105507), R = diag(1)
+ * residual     ||Kx - K_ackermann||_inf = 2.78e-17
+ * simulated    nominal: overshoot 0.02556 of the step, settling 0.4 s, peak torque 14.06 N m
  * scalar       float (9 significant digits)
  */
 #ifndef TORQUE_LAG_SYNC_GAINS_H
@@ -21,7 +21,7 @@
  * horizons in samples. */
 #define TORQUE_LAG_SYNC_N 2
 #define TORQUE_LAG_SYNC_NX 3
-#define TORQUE_LAG_SYNC_NP 20
+#define TORQUE_LAG_SYNC_NP 21
 #define TORQUE_LAG_SYNC_NC 1
 
 /* Control law (eq. 12), once every SAMPLE_TIME_S seconds:
@@ -32,8 +32,8 @@
  * an upshift, where the motor slows down to the target).
  * SAMPLE_TIME_S in s; KY in N m per output unit; KX in N m per state unit (the last per output unit). */
 #define TORQUE_LAG_SYNC_SAMPLE_TIME_S 0.00999999978f
-#define TORQUE_LAG_SYNC_KY 0.0149466218f
-#define TORQUE_LAG_SYNC_KX { 0.267847687f, 0.0691701397f, 0.0149466218f }
+#define TORQUE_LAG_SYNC_KY 0.0129070757f
+#define TORQUE_LAG_SYNC_KX { 0.236990258f, 0.0612137243f, 0.0129070757f }
 
 /* Discrete plant (eq. 5): x_(k+1) = AD x_k + BD u_k + ED d_k, y_k = CD x_k; AD row-major.
  * AD in state unit per state unit (over one sample); BD and ED in state unit per N m of
@@ -45,7 +45,7 @@
 
 /* The weights that give these gains: Q on the squared predicted error (output unit)^2, R on
  * the squared torque steps (N m)^2; only their ratio matters. */
-#define TORQUE_LAG_SYNC_Q { 0.00534720533f, 1.85113677e-05f, 1.03647744e-05f, 7.73622924e-06f, 6.40565622e-06f, 5.61614388e-06f, 5.11990265e-06f, 4.80926565e-06f, 4.63135211e-06f, 4.56020643e-06f, 4.58618797e-06f, 4.71251951e-06f, 4.95637687e-06f, 5.35524987e-06f, 5.98351971e-06f, 6.99558359e-06f, 8.75615478e-06f, 1.2359762e-05f, 2.32222465e-05f, 0.00147803768f }
+#define TORQUE_LAG_SYNC_Q { 0.0042096735f, 4.95764834e-05f, 2.77520994e-05f, 2.06483728e-05f, 1.70288749e-05f, 1.48613653e-05f, 1.34765714e-05f, 1.2581283e-05f, 1.20286877e-05f, 1.17425561e-05f, 1.16872616e-05f, 1.18559128e-05f, 1.22681777e-05f, 1.29764276e-05f, 1.40840657e-05f, 1.5789632e-05f, 1.84989894e-05f, 2.31599897e-05f, 3.25752226e-05f, 6.01664578e-05f, 0.00105506997f }
 #define TORQUE_LAG_SYNC_R { 1.0f }
 
 /* The reference runtime's mpctune_params (runtime/mpctune_runtime.h), the observer off,
@@ -53,6 +53,6 @@
  * (0 for none): static const mpctune_params p = TORQUE_LAG_SYNC_PARAMS(60.0f);
  * Only a runtime of format 2 in float defines MPCTUNE_RT_FORMAT_2_FLOAT: with any other
  * runtime this does not compile. */
-#define TORQUE_LAG_SYNC_PARAMS(torque_limit_Nm) { MPCTUNE_RT_FORMAT_2_FLOAT, TORQUE_LAG_SYNC_N, { 0.267847687f, 0.0691701397f, 0.0149466218f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, TORQUE_LAG_SYNC_KY, { 0.999427259f, 0.225088432f, 0.0f, 0.135335281f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.295595735f, 0.864664733f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.520684183f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, 0, (torque_limit_Nm) }
+#define TORQUE_LAG_SYNC_PARAMS(torque_limit_Nm) { MPCTUNE_RT_FORMAT_2_FLOAT, TORQUE_LAG_SYNC_N, { 0.236990258f, 0.0612137243f, 0.0129070757f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, TORQUE_LAG_SYNC_KY, { 0.999427259f, 0.225088432f, 0.0f, 0.135335281f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.295595735f, 0.864664733f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.520684183f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, 0, (torque_limit_Nm) }
 
 #endif /* TORQUE_LAG_SYNC_GAINS_H */

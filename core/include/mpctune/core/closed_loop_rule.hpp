@@ -31,6 +31,12 @@ struct NominalStep {
 /// below the spec's and a band this much narrower, both as fractions of the step.
 inline constexpr double kPredictionGuard = 1e-5;
 
+/// With an overshoot of 0, each of the numbers that show the step does not overshoot (the
+/// differences of its first samples, docs/theory.md §4) must be at least this share of the step:
+/// far above the prediction's rounding (about 1e-14 of the step), so that the answer is that of
+/// the loop with the design's poles in exact arithmetic.
+inline constexpr double kShownMargin = 1e-10;
+
 /// The nominal step with the gain K (Kx = K, Ky = its last entry) on the exact discrete plant,
 /// as the runtime runs it: the state starts at x0 (the run's initial_state(plant, y0)) with
 /// x_(-1) = x_0 and u_(-1) = 0, and u_k = u_(k-1) + Ky w - K [x_k - x_(k-1); y_k], limited as the runtime

@@ -43,9 +43,26 @@ struct ClosedLoopReport {
   /// settles by settling_time_s + its tolerance).
   struct Allowed {
     double overshoot = 0.0, overshoot_tolerance = 0.0, settling_time_s = 0.0, settling_tolerance_s = 0.0;
+    /// A measured overshoot at or below this share of the step reads as 0: kResolutionUlps
+    /// units in the last place of the header's scalar at the run's largest speed, what the
+    /// runtime resolves of the speed (speed_resolution).
+    double overshoot_resolution = 0.0;
+    /// The overshoot a run is judged by: the measured one, or 0 within the resolution.
+    double read(double measured_overshoot) const {
+      return measured_overshoot <= overshoot_resolution ? 0.0 : measured_overshoot;
+    }
   };
   std::optional<Allowed> allowed;
 };
+
+/// How many units in the last place of the header's scalar make the runtime's resolution of the
+/// speed: it rounds its reading of y and of w, the change x_k - x_(k-1) and the sum of the torque
+/// once each per sample.
+inline constexpr double kResolutionUlps = 4.0;
+
+/// The runtime's resolution of the speed, in the output's units: kResolutionUlps units in the
+/// last place of the scalar (float or double) at the larger of |y_0| and |w|.
+double speed_resolution(const ClosedLoopSetup& setup, bool float_scalar);
 
 /// The step the nominal scenario runs (its start, target, length and torque limit): what the
 /// closed_loop rule predicts.
