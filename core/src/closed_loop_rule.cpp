@@ -48,7 +48,7 @@ std::array<Pole, 2> pair_at(double zeta, double omega_n, double T) {
 }
 
 Trace predict_step(const DiscretePlant& d, const Eigen::VectorXd& x0, const Eigen::RowVectorXd& K,
-                   const NominalStep& run, std::optional<double> stop_above) {
+                   const NominalStep& run, std::optional<double> stop_above, std::optional<UnsettledStop> stop_unsettled) {
   // Plain loops over copies of the matrices: this runs for every candidate of the search, and
   // Eigen's dynamic-size products cost more than the arithmetic at n = 1.
   const std::size_t n = static_cast<std::size_t>(d.Ad.rows());
@@ -64,6 +64,10 @@ Trace predict_step(const DiscretePlant& d, const Eigen::VectorXd& x0, const Eige
   }
   const double ky = K(static_cast<Eigen::Index>(n));
   const double sign = w >= run.initial_output ? 1.0 : -1.0, size = std::abs(w - run.initial_output);
+  // The first sample at which a run outside the band has failed to settle in time.
+  const std::size_t unsettled_from =
+      stop_unsettled ? static_cast<std::size_t>(std::max(0L, samples_within(stop_unsettled->after_s, T) + 1))
+                     : samples + 1;
   for (std::size_t r = 0; r < n; ++r) x[r] = previous[r] = x0(static_cast<Eigen::Index>(r));
   Trace tr;
   tr.t_s.resize(samples + 1);
@@ -85,7 +89,8 @@ Trace predict_step(const DiscretePlant& d, const Eigen::VectorXd& x0, const Eige
     tr.t_s[step] = static_cast<double>(step) * T;
     tr.output[step] = y;
     tr.torque_Nm[step] = u;
-    if (stop_above && sign * (y - w) > *stop_above * size) {
+    if ((stop_above && sign * (y - w) > *stop_above * size) ||
+        (step >= unsettled_from && std::abs(y - w) > stop_unsettled->band * size)) {
       for (auto* v : {&tr.t_s, &tr.output, &tr.target, &tr.torque_Nm, &tr.disturbance_Nm, &tr.estimate_Nm}) {
         v->resize(step + 1);
       }
@@ -231,7 +236,12 @@ class Searcher {
     }
     // A run whose overshoot already passes the allowed one has failed: it stops there (with an
     // overshoot of 0, at a sample beyond the target by more than rounding).
-    const Trace tr = predict_step(d_, x0_, c.K, run_, exact_no_overshoot_ ? kPredictionGuard : allowed_overshoot_);
+    // Once a design has been found no refusal needs a slower one's settling time, so a run still
+    // outside the band after the allowed time stops there too.
+    std::optional<UnsettledStop> unsettled;
+    if (best_peak_ < HUGE_VAL || line_passed_) unsettled = UnsettledStop{allowed_settling_, band_};
+    const Trace tr =
+        predict_step(d_, x0_, c.K, run_, exact_no_overshoot_ ? kPredictionGuard : allowed_overshoot_, unsettled);
     ++result_.evaluations;
     bool meets = false;
     if (tr.stopped_early) {
@@ -312,12 +322,14 @@ class Searcher {
     std::optional<ClosedLoopCandidate> best;
     line_unrealized_ = false;
     line_unplaced_ = false;
+    line_passed_ = false;
     // One try at omega_n = at: it moves the passing or the failing end of the bracket.
     const auto try_at = [&](double at) {
       auto [meets, c] = evaluate(zeta, at);
       if (meets) {
         pass = at;
         best = c;
+        line_passed_ = true;
       } else {
         fail = at;
         fail_peak = c.predicted.peak_torque_Nm;
@@ -394,6 +406,7 @@ class Searcher {
   bool line_unrealized_ = false;  // the current line has a design that meets the spec, not realized
   bool last_unrealized_ = false;  // the last try met the spec and was not realized
   bool line_unplaced_ = false;    // by_weights: the weights place no loop at some try on the line
+  bool line_passed_ = false;      // the current line has a design that meets the spec
 };
 
 /// Why no design was found, in the words of what refuses it.

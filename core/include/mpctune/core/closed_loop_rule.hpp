@@ -42,9 +42,15 @@ inline constexpr double kShownMargin = 1e-10;
 /// x_(-1) = x_0 and u_(-1) = 0, and u_k = u_(k-1) + Ky w - K [x_k - x_(k-1); y_k], limited as the runtime
 /// limits it. At the samples this is the judged run without its rounding and integration error.
 /// With `stop_above`, the run ends at the first sample whose signed excursion beyond w exceeds
-/// that share of the step (Trace::stopped_early): the search needs no more of a run that failed.
+/// that share of the step, and with `stop_unsettled` at the first sample after its time that lies
+/// outside its band (Trace::stopped_early): the search needs no more of a run that failed.
+struct UnsettledStop {
+  double after_s = 0.0;  ///< the latest settling time that passes
+  double band = 0.0;     ///< the band, as a share of the step
+};
 Trace predict_step(const DiscretePlant& discrete, const Eigen::VectorXd& x0, const Eigen::RowVectorXd& K,
-                   const NominalStep& run, std::optional<double> stop_above = std::nullopt);
+                   const NominalStep& run, std::optional<double> stop_above = std::nullopt,
+                   std::optional<UnsettledStop> stop_unsettled = std::nullopt);
 
 /// The z-plane pair of the continuous pair with damping zeta and natural frequency omega_n,
 /// sampled at T: complex conjugates below zeta = 1, two real poles from it on (the rule's lines).
