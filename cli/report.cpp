@@ -262,13 +262,25 @@ Json to_json(const Report& r) {
                            {"extra_pole_bound", c.placed_by_weights ? Json(c.chosen.extra_pole_radius) : Json(nullptr)},
                            {"placement_horizon", c.placed_by_weights ? Json(c.placement_horizon) : Json(nullptr)},
                            {"horizon_bound", r.config ? Json(r.config->horizon_bound) : Json(nullptr)},
+                           {"objective", r.spec ? Json(to_string(r.spec->objective)) : Json(nullptr)},
+                           {"predicted_peak_torque_rate_Nm_per_s", c.chosen.predicted.peak_torque_rate_Nm_per_s},
+                           {"torque_low_Nm", c.chosen.torque_low_Nm}, {"torque_high_Nm", c.chosen.torque_high_Nm},
                            {"gentler", nullptr}};
     if (const auto& g = r.gentler) {
       spec["closed_loop"]["gentler"] = {{"prediction_horizon", g->prediction_horizon},
-                                        {"predicted_peak_torque_Nm", g->peak_torque_Nm}};
+                                        {"objective", to_string(g->objective)}, {"value", g->value},
+                                        {"here_value", g->here_value}};
     }
   }
   j["spec"] = spec;
+  j["actuator"] = nullptr;  // the limits as configured (null: none given)
+  if (r.config && r.config->actuator) {
+    const ActuatorLimits& a = *r.config->actuator;
+    const auto bound = [](double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); };
+    j["actuator"] = {{"torque_min_Nm", bound(a.torque_min_Nm)}, {"torque_max_Nm", bound(a.torque_max_Nm)},
+                     {"torque_rate_max_Nm_per_s", a.torque_rate_max_Nm_per_s ? Json(*a.torque_rate_max_Nm_per_s) : Json(nullptr)},
+                     {"power_max_W", a.power_max_W ? Json(*a.power_max_W) : Json(nullptr)}};
+  }
 
   j["ackermann"] = nullptr;
   if (r.design) {
@@ -450,11 +462,31 @@ std::vector<ReportLine> report_lines(const Report& r) {
          readable(c.chosen.predicted.overshoot), settling_text(c.chosen.predicted.settling_time_s, 4),
          readable(c.chosen.predicted.peak_torque_Nm), c.evaluations,
          c.margin > 0.0 ? fmt::format(", spec.margin {} kept as slack", readable(c.margin)) : std::string());
+    if (r.config) {
+      const ClosedLoopCandidate& k = c.chosen;
+      if (const auto& a = r.config->actuator) {
+        std::vector<std::string> parts;
+        if (std::isfinite(a->torque_min_Nm)) parts.push_back("torque from " + readable(a->torque_min_Nm) + " N m");
+        if (std::isfinite(a->torque_max_Nm)) parts.push_back("torque up to " + readable(a->torque_max_Nm) + " N m");
+        if (a->torque_rate_max_Nm_per_s) parts.push_back("rate up to " + readable(*a->torque_rate_max_Nm_per_s) + " N m/s");
+        if (a->power_max_W) parts.push_back("power up to " + readable(*a->power_max_W) + " W (checked at the two ends only)");
+        const std::string limits = fmt::to_string(fmt::join(parts, ", "));
+        line(out, "actuator", "{}: the torque stays within [{}, {}] N m, rate up to {} N m/s, for every step from 0 to "
+             "the nominal one with no disturbance (the torque is affine in the step; both ends predicted), so the "
+             "runtime's clamp never engages; disturbances and noise are not covered", limits, readable(k.torque_low_Nm),
+             readable(k.torque_high_Nm), readable(k.predicted.peak_torque_rate_Nm_per_s));
+      } else {
+        line(out, "actuator", "no limits given (actuator:): the design is bounded by the spec alone; its nominal step "
+             "needs {} to {} N m and up to {} N m/s", readable(k.torque_low_Nm), readable(k.torque_high_Nm),
+             readable(k.predicted.peak_torque_rate_Nm_per_s));
+      }
+    }
     if (const auto& g = r.gentler) {
-      line(out, "gentler", "a longer horizon admits a gentler design: from Np = {} one needs a peak of {} N m, {} % less "
-           "than this horizon's {} N m (mpc.prediction_horizon: auto takes it)", g->prediction_horizon,
-           readable(g->peak_torque_Nm), readable(100.0 * (1.0 - g->peak_torque_Nm / g->here_peak_torque_Nm), 3),
-           readable(g->here_peak_torque_Nm));
+      const char* unit = g->objective == DesignObjective::kPeakTorqueRate ? "N m/s" : "N m";
+      line(out, "gentler", "a longer horizon admits a gentler design: from Np = {} one needs a {} of {} {}, {} % less "
+           "than this horizon's {} {} (mpc.prediction_horizon: auto takes it)", g->prediction_horizon,
+           g->objective == DesignObjective::kPeakTorqueRate ? "peak torque rate" : "peak", readable(g->value), unit,
+           readable(100.0 * (1.0 - g->value / g->here_value), 3), readable(g->here_value), unit);
     }
     if (c.placed_by_weights) {
       const Poles extra(c.chosen.poles.begin() + 2, c.chosen.poles.end());

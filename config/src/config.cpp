@@ -66,6 +66,40 @@ Eigen::RowVectorXd read_gain(YamlReader& r, const Node& g, const std::string& pa
   return Eigen::Map<const Eigen::RowVectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
 }
 
+/// The drive's limits. A missing torque key leaves that side unbounded; with neither torque
+/// key, a rate or power limit alone bounds the design.
+void read_actuator(YamlReader& r, const Node& node, Config& c) {
+  r.expect_mapping(node, "actuator", {"torque_min_Nm", "torque_max_Nm", "torque_rate_max_Nm_per_s", "power_max_W"});
+  const auto* spec = std::get_if<TransientSpec>(&c.design.spec);
+  if (!(spec && spec->rule == SettlingRule::kClosedLoop)) {
+    r.fail_at("actuator", spec ? std::string("limits with settling_rule: ") + to_string(spec->rule) : "limits with spec.poles",
+              "spec.settling_rule: closed_loop, the rule that designs for the limits (a formula or given poles "
+              "would only be checked against them)");
+  }
+  ActuatorLimits a;
+  if (YamlReader::has(node, "torque_min_Nm")) a.torque_min_Nm = r.number(YamlReader::child(node, "torque_min_Nm"), "actuator.torque_min_Nm");
+  if (YamlReader::has(node, "torque_max_Nm")) a.torque_max_Nm = r.number(YamlReader::child(node, "torque_max_Nm"), "actuator.torque_max_Nm");
+  if (YamlReader::has(node, "torque_min_Nm") && YamlReader::has(node, "torque_max_Nm") &&
+      !(a.torque_min_Nm < a.torque_max_Nm)) {
+    r.fail(YamlReader::child(node, "torque_max_Nm"), "actuator.torque_max_Nm",
+           format_number(a.torque_max_Nm) + " with torque_min_Nm " + format_number(a.torque_min_Nm),
+           "a largest torque above the least [N m]");
+  }
+  if (YamlReader::has(node, "torque_rate_max_Nm_per_s")) {
+    a.torque_rate_max_Nm_per_s =
+        positive(r, node, "torque_rate_max_Nm_per_s", "actuator.torque_rate_max_Nm_per_s", " [N m/s]");
+  }
+  if (YamlReader::has(node, "power_max_W")) {
+    if (!c.shaft) {
+      r.fail(YamlReader::child(node, "power_max_W"), "actuator.power_max_W", "a power limit on a model given as A, B, C, E",
+             "a shaft (plant.inertia and damping), whose output is the speed the power is the torque times");
+    }
+    a.power_max_W = positive(r, node, "power_max_W", "actuator.power_max_W", " [W]");
+  }
+  if (node.size() == 0) r.fail_at("actuator", "an empty section", "at least one of its limits");
+  c.actuator = a;
+}
+
 void read_observer(YamlReader& r, const Node& node, Config& c) {
   r.expect_mapping(node, "observer", {"gain", "pole"});
   const bool gain = YamlReader::has(node, "gain"), pole = YamlReader::has(node, "pole");
@@ -196,7 +230,7 @@ Poles read_poles(YamlReader& r, const Node& node, const std::string& path) {
 const std::initializer_list<const char*> kShiftKeys = {"motor_speed_rpm", "from_ratio", "to_ratio", "sync_tolerance_rpm"};
 const std::initializer_list<const char*> kSpecKeys = {"overshoot", "settling_time_s", "settling_band", "settling_band_rpm",
                                                        "settling_rule", "margin", "poles", "extra_poles",
-                                                       "extra_pole_factor"};
+                                                       "extra_pole_factor", "objective"};
 const std::initializer_list<const char*> kMpcKeys = {"prediction_horizon", "control_horizon", "horizon_bound"};
 /// What a schedule point may give of the plant: a shaft's inertia and damping.
 const std::initializer_list<const char*> kPointPlantKeys = {"inertia", "damping"};
@@ -270,7 +304,7 @@ void read_spec(YamlReader& r, const Node& node, Config& c) {
   r.expect_mapping(node, "spec", kSpecKeys);
   if (YamlReader::has(node, "poles")) {
     for (const char* other : {"overshoot", "settling_time_s", "settling_band", "settling_band_rpm",
-                              "settling_rule", "margin", "extra_poles", "extra_pole_factor"}) {
+                              "settling_rule", "margin", "extra_poles", "extra_pole_factor", "objective"}) {
       if (YamlReader::has(node, other)) {
         r.fail_at(std::string("spec.") + other, "it together with spec.poles",
                   "either poles (all of them, given directly) or a transient spec (overshoot, "
@@ -303,6 +337,15 @@ void read_spec(YamlReader& r, const Node& node, Config& c) {
   if (YamlReader::has(node, "settling_rule")) {
     spec.rule = choice(r, node, "settling_rule", "spec.settling_rule", settling_rule_from_string,
                        "closed_loop, envelope, damped_envelope or classic");
+  }
+  if (YamlReader::has(node, "objective")) {
+    spec.objective = choice(r, node, "objective", "spec.objective", design_objective_from_string,
+                            "peak_torque or peak_torque_rate");
+    if (spec.rule != SettlingRule::kClosedLoop) {
+      r.fail(YamlReader::child(node, "objective"), "spec.objective",
+             std::string(to_string(spec.objective)) + " with settling_rule: " + to_string(spec.rule),
+             "settling_rule: closed_loop (a formula rule chooses no design)");
+    }
   }
   if (YamlReader::has(node, "margin")) {
     const Node margin = YamlReader::child(node, "margin");
@@ -514,7 +557,7 @@ void cover_the_spec(YamlReader& r, const Node& root, const TransientSpec& spec, 
 /// Every section but the schedule, from a top level already checked to be a mapping of these keys.
 Config read_design(const Node& root, YamlReader& r) {
   r.expect_mapping(root, "", {"name", "plant", "spec", "mpc", "tuner", "weights", "verify", "shift",
-                              "observer", "step", "simulation", "header", "robustness", "schedule"});
+                              "observer", "step", "simulation", "header", "robustness", "schedule", "actuator"});
   Config c;
   c.header_section = kDefaultCalibrationSection;
   const Node name = YamlReader::child(root, "name");
@@ -556,6 +599,7 @@ Config read_design(const Node& root, YamlReader& r) {
     }
   }
   if (YamlReader::has(root, "observer")) read_observer(r, YamlReader::child(root, "observer"), c);
+  if (YamlReader::has(root, "actuator")) read_actuator(r, YamlReader::child(root, "actuator"), c);
   if (YamlReader::has(root, "step")) {
     const Node st = YamlReader::child(root, "step");
     r.expect_mapping(st, "step", {"initial", "target"});

@@ -132,6 +132,7 @@ struct LineSearch {
   /// With an overshoot of 0: designs that settle in time but have a complex pole (beyond the
   /// pair: the pairs searched are real), which the proof does not cover.
   int settled_with_complex_poles = 0;
+  int inadmissible = 0;  ///< lines with designs that meet the spec, none within the actuator's limits
 };
 
 /// Whether the nominal step does not overshoot in exact arithmetic (docs/theory.md §4,
@@ -170,6 +171,26 @@ Shown shown_not_to_overshoot(const Poles& poles, const Trace& tr, const NominalS
   return Shown::kYes;
 }
 
+/// What the rule minimizes, of a candidate's predicted step (a lower bound when the prediction
+/// stopped early).
+double cost_of(const StepMetrics& m, DesignObjective objective) {
+  return objective == DesignObjective::kPeakTorqueRate ? m.peak_torque_rate_Nm_per_s : m.peak_torque_Nm;
+}
+
+/// Whether a predicted run keeps the actuator's limits; widens [low, high] by its torques.
+bool keeps_limits(const Trace& tr, const ActuatorLimits& a, double T, double& low, double& high) {
+  bool keeps = true;
+  for (std::size_t k = 0; k < tr.torque_Nm.size(); ++k) {
+    const double u = tr.torque_Nm[k], before = k == 0 ? 0.0 : tr.torque_Nm[k - 1];
+    low = std::min(low, u);
+    high = std::max(high, u);
+    keeps = keeps && u >= a.torque_min_Nm && u <= a.torque_max_Nm;
+    if (a.torque_rate_max_Nm_per_s) keeps = keeps && std::abs(u - before) / T <= *a.torque_rate_max_Nm_per_s;
+    if (a.power_max_W) keeps = keeps && std::abs(u * tr.output[k]) <= *a.power_max_W;
+  }
+  return keeps;
+}
+
 /// The search over the lines of damping, with the inputs every try shares. What one line's
 /// search has met so far is in its members `line_*` and `last_unrealized`.
 class Searcher {
@@ -182,7 +203,7 @@ class Searcher {
         allowed_overshoot_(spec.overshoot * (1.0 - margin) - kPredictionGuard),
         exact_no_overshoot_(allowed_overshoot_ < 0.0),
         allowed_settling_(spec.settling_time_s * (1.0 - margin)),
-        band_(spec.settling_band - kPredictionGuard) {
+        band_(spec.settling_band - kPredictionGuard), objective_(spec.objective) {
     if (!by_weights_) {
       extra_ = desired_poles(d, {Pole(0.5, 0.0), Pole(0.5, 0.0)}, extra_rule.poles);
       extra_.erase(extra_.begin(), extra_.begin() + 2);
@@ -194,6 +215,7 @@ class Searcher {
   double allowed_overshoot() const { return allowed_overshoot_; }
   bool exact_no_overshoot() const { return exact_no_overshoot_; }
   double allowed_settling() const { return allowed_settling_; }
+  double cost(const ClosedLoopCandidate& c) const { return cost_of(c.predicted, objective_); }
 
   /// Every line, the spec's own damping first: its design is usually a good bound for the others.
   LineSearch run(const TransientSpec& spec, double formula_zeta) {
@@ -214,6 +236,7 @@ class Searcher {
   /// One design: whether it meets the spec (and is realized), and the candidate.
   std::pair<bool, ClosedLoopCandidate> evaluate(double zeta, double omega_n) {
     last_unrealized_ = false;
+    last_inadmissible_ = false;
     ClosedLoopCandidate c;
     c.zeta = zeta;
     c.omega_n = omega_n;
@@ -239,7 +262,7 @@ class Searcher {
     // Once a design has been found no refusal needs a slower one's settling time, so a run still
     // outside the band after the allowed time stops there too.
     std::optional<UnsettledStop> unsettled;
-    if (best_peak_ < HUGE_VAL || line_passed_) unsettled = UnsettledStop{allowed_settling_, band_};
+    if (best_cost_ < HUGE_VAL || line_passed_) unsettled = UnsettledStop{allowed_settling_, band_};
     const Trace tr =
         predict_step(d_, x0_, c.K, run_, exact_no_overshoot_ ? kPredictionGuard : allowed_overshoot_, unsettled);
     ++result_.evaluations;
@@ -267,6 +290,17 @@ class Searcher {
         meets = false;
         line_unrealized_ = last_unrealized_ = true;
       }
+      c.torque_low_Nm = *std::min_element(tr.torque_Nm.begin(), tr.torque_Nm.end());
+      c.torque_high_Nm = *std::max_element(tr.torque_Nm.begin(), tr.torque_Nm.end());
+      if (meets && run_.actuator) {
+        // The step and the run with no step from the same start: the torque is affine in the
+        // step, so every step between stays inside when both do.
+        NominalStep still = run_;
+        still.target_output = run_.initial_output;
+        meets = keeps_limits(tr, *run_.actuator, T_, c.torque_low_Nm, c.torque_high_Nm) &&
+                keeps_limits(predict_step(d_, x0_, c.K, still), *run_.actuator, T_, c.torque_low_Nm, c.torque_high_Nm);
+        if (!meets) line_inadmissible_ = last_inadmissible_ = true;
+      }
     }
     return {meets, c};
   }
@@ -278,11 +312,11 @@ class Searcher {
     if (result_.found.empty()) return;
     std::vector<double> sorted = lines;
     std::sort(sorted.begin(), sorted.end());
-    double best = result_.found.front().zeta, best_peak = result_.found.front().predicted.peak_torque_Nm;
+    double best = result_.found.front().zeta, best_peak = cost(result_.found.front());
     for (const ClosedLoopCandidate& c : result_.found) {
-      if (c.predicted.peak_torque_Nm < best_peak) {
+      if (cost(c) < best_peak) {
         best = c.zeta;
-        best_peak = c.predicted.peak_torque_Nm;
+        best_peak = cost(c);
       }
     }
     const auto at = std::lower_bound(sorted.begin(), sorted.end(), best);
@@ -318,11 +352,12 @@ class Searcher {
     const double top = largest_frequency(zeta, T_);
     double w = std::min(top, 0.5 * -std::log(spec.settling_band) / (slow_decay(zeta) * spec.settling_time_s));
     std::optional<double> fail, pass;
-    double fail_peak = 0.0;  // the peak torque at `fail`
+    double fail_cost = 0.0;  // the cost (objective) at `fail`
     std::optional<ClosedLoopCandidate> best;
     line_unrealized_ = false;
     line_unplaced_ = false;
     line_passed_ = false;
+    line_inadmissible_ = false;
     // One try at omega_n = at: it moves the passing or the failing end of the bracket.
     const auto try_at = [&](double at) {
       auto [meets, c] = evaluate(zeta, at);
@@ -332,58 +367,106 @@ class Searcher {
         line_passed_ = true;
       } else {
         fail = at;
-        fail_peak = c.predicted.peak_torque_Nm;
+        fail_cost = cost(c);
       }
       return meets;
     };
     // Up from half the envelope formula's frequency to the first design that meets the spec.
     std::optional<double> unrealized_at;  // the last try that met the spec, not realized
-    double unrealized_peak = 0.0;         // its peak torque
+    double unrealized_cost = 0.0;         // its cost
+    std::optional<double> slow_at;  // the last try that missed the spec
+    double slow_cost = 0.0;
     while (!try_at(w)) {
+      if (last_inadmissible_) {
+        // The spec is met here but not the limits, and a faster design needs more: the
+        // admissible designs of this line are slower. With a slower try that missed the spec,
+        // bisect between the two; the first try steps down until one is no longer over the
+        // limits. The slow end, where the spec is missed, then bounds the bracket below.
+        double lo = w, hi = w, lo_cost = 0.0;
+        bool lo_missed = false;
+        if (slow_at) {
+          lo = *slow_at;
+          lo_cost = slow_cost;
+          lo_missed = true;
+        } else {
+          for (int k = 0; k < 60; ++k) {
+            lo /= kFrequencyStep;
+            if (try_at(lo)) break;
+            if (!last_inadmissible_) {
+              lo_missed = true;
+              lo_cost = fail_cost;
+              break;
+            }
+            hi = lo;
+          }
+        }
+        while (!pass && lo_missed && hi / lo - 1.0 > kFrequencyPrecision) {
+          const double mid = std::sqrt(lo * hi);
+          if (try_at(mid)) break;
+          if (last_inadmissible_) {
+            hi = mid;
+          } else {
+            lo = mid;
+            lo_cost = fail_cost;
+          }
+        }
+        if (pass && lo_missed) {
+          fail = lo;
+          fail_cost = lo_cost;
+        } else if (pass) {
+          fail.reset();  // found stepping down: the loop below goes on down to a design that misses
+        }
+        break;
+      }
+      if (!last_unrealized_) {
+        slow_at = w;
+        slow_cost = fail_cost;
+      }
       if (last_unrealized_) {
         unrealized_at = w;
-        unrealized_peak = fail_peak;
+        unrealized_cost = fail_cost;
       } else if (unrealized_at) {
         // A design the weights do not realize, then a faster one that misses the spec: the
         // designs between may do both, in a window narrower than the step (an overshoot of 0
         // leaves one between too slow and too fast). Bisect for one; the slow end of the
         // window then bounds the bracket below, for the bisection after this loop.
-        double lo = *unrealized_at, hi = w, lo_peak = unrealized_peak;
+        double lo = *unrealized_at, hi = w, lo_cost = unrealized_cost;
         while (hi / lo - 1.0 > kFrequencyPrecision) {
           const double mid = std::sqrt(lo * hi);
           if (try_at(mid)) break;
           if (last_unrealized_) {
             lo = mid;
-            lo_peak = fail_peak;
+            lo_cost = fail_cost;
           } else {
             hi = mid;
           }
         }
         if (pass) {
           fail = lo;
-          fail_peak = lo_peak;
+          fail_cost = lo_cost;
           break;
         }
         unrealized_at.reset();
       }
-      if (w >= top || fail_peak >= best_peak_) break;  // the rest of the line costs more torque
+      if (w >= top || fail_cost >= best_cost_) break;  // the rest of the line costs more torque
       w = std::min(top, w * kFrequencyStep);
     }
     if (!pass) {
       result_.unrealized += line_unrealized_ ? 1 : 0;
       result_.unplaced += line_unplaced_ ? 1 : 0;
+      result_.inadmissible += line_inadmissible_ ? 1 : 0;
       return HUGE_VAL;
     }
     // Down while it still meets (when the first try already did), then bisect the bracket.
     for (int k = 0; !fail && k < 60; ++k) try_at(*pass / kFrequencyStep);
     // The peak torque grows with omega_n along a line, so the failing end of the bracket bounds
     // the line's best from below: a line that cannot beat the best so far is left there.
-    while (fail && *pass / *fail - 1.0 > kFrequencyPrecision && fail_peak < best_peak_) {
+    while (fail && *pass / *fail - 1.0 > kFrequencyPrecision && fail_cost < best_cost_) {
       try_at(std::sqrt(*pass * *fail));
     }
-    best_peak_ = std::min(best_peak_, best->predicted.peak_torque_Nm);
+    best_cost_ = std::min(best_cost_, cost(*best));
     result_.found.push_back(*best);
-    return best->predicted.peak_torque_Nm;
+    return cost(*best);
   }
 
   const DiscretePlant& d_;
@@ -402,11 +485,14 @@ class Searcher {
   const double allowed_settling_, band_;
   Poles extra_;
   LineSearch result_;
-  double best_peak_ = HUGE_VAL;  // the least peak torque of the designs found so far
+  const DesignObjective objective_;
+  double best_cost_ = HUGE_VAL;  // the least cost of the designs found so far
   bool line_unrealized_ = false;  // the current line has a design that meets the spec, not realized
   bool last_unrealized_ = false;  // the last try met the spec and was not realized
   bool line_unplaced_ = false;    // by_weights: the weights place no loop at some try on the line
   bool line_passed_ = false;      // the current line has a design that meets the spec
+  bool line_inadmissible_ = false;  // the current line has a design that meets the spec, not the limits
+  bool last_inadmissible_ = false;  // the last try met the spec and not the limits
 };
 
 /// Why no design was found, in the words of what refuses it.
@@ -424,6 +510,11 @@ void word_refusal(const LineSearch& s, const Searcher& searcher, const Transient
                                                : std::string();
   const std::string overshoot = readable(spec.overshoot * (1.0 - margin));
   const std::string lines = std::to_string(s.lines);
+  if (s.inadmissible > 0) {
+    return refuse(ClosedLoopRefusal::kActuator, "actuator",
+                  "designs that meet the spec exist on " + std::to_string(s.inadmissible) + " of the " + lines +
+                      " damping ratios searched, and none of them keeps its nominal step within the actuator's limits");
+  }
   if (s.unrealized > 0) {
     return refuse(ClosedLoopRefusal::kNotRealized, "mpc.prediction_horizon",
                   "designs that meet the spec exist on " + std::to_string(s.unrealized) + " of the " + lines +
@@ -498,12 +589,11 @@ void word_refusal(const LineSearch& s, const Searcher& searcher, const Transient
 
 /// Of the designs found, least aggressive first (the smallest peak torque, ties to the smaller
 /// omega_n): the first, or with `choice_test` the first that passes it.
-ClosedLoopChoice choose(std::vector<ClosedLoopCandidate> found, const IncrementalModel& model,
+ClosedLoopChoice choose(std::vector<ClosedLoopCandidate> found, const Searcher& searcher,
                         const GainTest& choice_test) {
-  std::stable_sort(found.begin(), found.end(), [](const ClosedLoopCandidate& a, const ClosedLoopCandidate& b) {
-    if (a.predicted.peak_torque_Nm != b.predicted.peak_torque_Nm) {
-      return a.predicted.peak_torque_Nm < b.predicted.peak_torque_Nm;
-    }
+  const IncrementalModel& model = searcher.model();
+  std::stable_sort(found.begin(), found.end(), [&](const ClosedLoopCandidate& a, const ClosedLoopCandidate& b) {
+    if (searcher.cost(a) != searcher.cost(b)) return searcher.cost(a) < searcher.cost(b);
     return a.omega_n < b.omega_n;
   });
   ClosedLoopChoice choice;
@@ -563,7 +653,7 @@ ClosedLoopSearch closed_loop_search(const ContinuousPlant& plant, const Discrete
     word_refusal(s, searcher, spec, margin, extra_rule, T, out);
     return out;
   }
-  ClosedLoopChoice choice = choose(s.found, searcher.model(), choice_test);
+  ClosedLoopChoice choice = choose(s.found, searcher, choice_test);
   choice.evaluations = s.evaluations;
   choice.margin = margin;
   choice.placed_by_weights = searcher.by_weights();
@@ -575,7 +665,10 @@ ClosedLoopSearch closed_loop_search(const ContinuousPlant& plant, const Discrete
       ? " with the other poles where the weights put them, at least " + format_number(extra_rule.factor) +
             " times as fast as the pair"
       : realizable ? " and that diagonal weights realize" + (realized_where.empty() ? "" : " " + realized_where) : "";
-  choice.why = "the least aggressive (smallest peak torque) design that meets the spec" + realized + ", over the " +
+  const std::string limits = run.actuator ? " and the actuator's limits" : "";
+  const std::string least = spec.objective == DesignObjective::kPeakTorqueRate ? "smallest peak torque rate"
+                                                                               : "smallest peak torque";
+  choice.why = "the least aggressive (" + least + ") design that meets the spec" + limits + realized + ", over the " +
                std::to_string(s.found.size()) + " of " + std::to_string(s.lines) +
                " damping ratios searched that have one";
   if (choice_test) {

@@ -53,6 +53,10 @@ StepMetrics step_metrics(const Trace& tr, double initial_output, double band,
     const double y = tr.output[k];
     peak = std::max(peak, sign * (y - target));
     m.peak_torque_Nm = std::max(m.peak_torque_Nm, std::abs(tr.torque_Nm[k]));
+    if (T > 0.0) {
+      const double before = k == 0 ? 0.0 : tr.torque_Nm[k - 1];
+      m.peak_torque_rate_Nm_per_s = std::max(m.peak_torque_rate_Nm_per_s, std::abs(tr.torque_Nm[k] - before) / T);
+    }
     m.iae += std::abs(tr.target[k] - y) * T;
     const double progress = (y - initial_output) / step;
     if (!t10 && progress >= 0.1) t10 = tr.t_s[k];

@@ -41,6 +41,17 @@ std::optional<SettlingRule> settling_rule_from_string(const std::string& text) {
   return std::nullopt;
 }
 
+const char* to_string(DesignObjective objective) {
+  return objective == DesignObjective::kPeakTorqueRate ? "peak_torque_rate" : "peak_torque";
+}
+
+std::optional<DesignObjective> design_objective_from_string(const std::string& text) {
+  for (DesignObjective objective : {DesignObjective::kPeakTorque, DesignObjective::kPeakTorqueRate}) {
+    if (text == to_string(objective)) return objective;
+  }
+  return std::nullopt;
+}
+
 SecondOrder second_order_from_spec(const TransientSpec& spec) {
   if (!std::isfinite(spec.overshoot) || spec.overshoot < 0.0 || spec.overshoot >= 1.0) {
     throw_invalid("spec.overshoot", format_number(spec.overshoot), "a fraction in [0, 1)");

@@ -51,6 +51,7 @@ NominalStep nominal_step(const Config& c) {
     step.target_output = c.step_target.value_or(1.0);
   }
   step.torque_limit_Nm = scenarios_to_run(c).front().torque_limit_Nm;
+  step.actuator = c.actuator;
   return step;
 }
 

@@ -64,8 +64,35 @@ std::pair<int, std::optional<HorizonBelow>> smallest_realizing(const Design& d, 
   return {*np, below};
 }
 
-/// The peak torque of the design's predicted nominal step: the default objective.
-double peak_of(const Design& d) { return d.closed_loop->chosen.predicted.peak_torque_Nm; }
+/// A refusal by the actuator's limits, with what the spec needs of the drive: the same search at
+/// `bound` without the limits, once for the least peak torque and once for the least peak torque
+/// rate.
+[[noreturn]] void refuse_for_actuator(const Config& c, int bound, const Error& refused) {
+  Config free = c;
+  free.actuator.reset();
+  const auto gentlest = [&](DesignObjective objective) {
+    std::get<TransientSpec>(free.design.spec).objective = objective;
+    return design_outcome(design_inputs(free, bound));
+  };
+  const DesignOutcome torque = gentlest(DesignObjective::kPeakTorque);
+  if (!torque.design) throw *torque.refused;  // the spec alone is refused: in its own words
+  const DesignOutcome rate = gentlest(DesignObjective::kPeakTorqueRate);
+  const ClosedLoopCandidate& t = torque.design->closed_loop->chosen;
+  std::string needs = "; without them, the design of least peak torque that meets the spec (at some Np up to " +
+                      std::to_string(bound) + ") needs " + readable(t.torque_low_Nm) + " to " +
+                      readable(t.torque_high_Nm) + " N m";
+  if (rate.design) {
+    needs += ", and the design of least torque rate " +
+             readable(rate.design->closed_loop->chosen.predicted.peak_torque_rate_Nm_per_s) + " N m/s";
+  }
+  throw_infeasible("actuator", refused.message() + needs + "; expected limits that admit such a design, or a looser spec");
+}
+
+/// What the spec's objective measures of the design's predicted nominal step.
+double objective_of(const Design& d, DesignObjective objective) {
+  const StepMetrics& m = d.closed_loop->chosen.predicted;
+  return objective == DesignObjective::kPeakTorqueRate ? m.peak_torque_rate_Nm_per_s : m.peak_torque_Nm;
+}
 
 /// The design. With the closed_loop rule at N_c = 1 (auto or a given Np): the gentlest design
 /// that diagonal weights realize at some Np up to mpc.horizon_bound, one search whose realizable
@@ -90,6 +117,7 @@ Design design_of(const Config& c, HorizonChoice& out) {
                      "weights realize none of them at any prediction horizon up to " +
                          std::to_string(bound) + " (mpc.horizon_bound)");
   }
+  if (!widest.design && widest.refusal == ClosedLoopRefusal::kActuator) refuse_for_actuator(c, bound, *widest.refused);
   if (!widest.design) throw *widest.refused;
   if (c.auto_prediction_horizon) {
     auto [np, below] = smallest_realizing(*widest.design, bound);
@@ -102,14 +130,17 @@ Design design_of(const Config& c, HorizonChoice& out) {
   DesignOutcome here = design_outcome(design_inputs(c, np));
   const int widest_np = smallest_realizing(*widest.design, bound).first;
   if (!here.design) {
+    if (here.refusal == ClosedLoopRefusal::kActuator) refuse_for_actuator(c, bound, *here.refused);
     if (!horizon_limited(here.refusal)) throw *here.refused;
     throw_infeasible("mpc.prediction_horizon",
                      here.refused->message() + " (Np = " + std::to_string(np) + ", N_c = 1); the gentlest design "
                      "over every Np up to " + std::to_string(bound) + " (mpc.horizon_bound) is realized from Np = " +
                      std::to_string(widest_np) + " (mpc.prediction_horizon: auto takes it)");
   }
-  if (peak_of(*widest.design) < peak_of(*here.design)) {
-    out.gentler = Study::GentlerDesign{widest_np, peak_of(*widest.design), peak_of(*here.design)};
+  const DesignObjective objective = spec->objective;
+  if (objective_of(*widest.design, objective) < objective_of(*here.design, objective)) {
+    out.gentler = Study::GentlerDesign{widest_np, objective, objective_of(*widest.design, objective),
+                                       objective_of(*here.design, objective)};
   }
   return std::move(*here.design);
 }

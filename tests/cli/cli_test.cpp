@@ -1298,9 +1298,10 @@ TEST(Cli, AutoPredictionHorizonIsTheSmallestThatReaches) {
   const auto& gentler = jsh["spec"]["closed_loop"]["gentler"];
   ASSERT_TRUE(gentler.is_object()) << shorter.out;
   EXPECT_EQ(gentler["prediction_horizon"], rule_np);
-  EXPECT_EQ(gentler["predicted_peak_torque_Nm"], jr["spec"]["closed_loop"]["predicted_peak_torque_Nm"]);
-  EXPECT_LT(gentler["predicted_peak_torque_Nm"].get<double>(),
-            jsh["spec"]["closed_loop"]["predicted_peak_torque_Nm"].get<double>());
+  EXPECT_EQ(gentler["objective"], "peak_torque");
+  EXPECT_EQ(gentler["value"], jr["spec"]["closed_loop"]["predicted_peak_torque_Nm"]);
+  EXPECT_EQ(gentler["here_value"], jsh["spec"]["closed_loop"]["predicted_peak_torque_Nm"]);
+  EXPECT_LT(gentler["value"].get<double>(), gentler["here_value"].get<double>());
   const RunResult weights = mpctune("verify examples/paper_table2.yaml --set mpc.prediction_horizon=auto");
   EXPECT_EQ(weights.exit_code, 2);
   EXPECT_NE(weights.err.find("--set: mpc.prediction_horizon: got auto with a weights: section"), std::string::npos)

@@ -8,6 +8,8 @@
 
 #include "mpctune/config/config.hpp"
 #include "mpctune/core/error.hpp"
+#include "mpctune/core/simulation.hpp"
+#include "mpctune/core/text.hpp"
 #include "mpctune/study/study.hpp"
 
 namespace mpctune {
@@ -153,11 +155,58 @@ TEST(Study, AutoTakesTheGentlestDesignOverHorizonsAndTheSmallestNpThatRealizesIt
       EXPECT_LE(peak, here) << "Np = " << given;
       EXPECT_EQ(f.gentler.has_value(), peak < here) << "Np = " << given;
       if (f.gentler) {
-        EXPECT_EQ(f.gentler->peak_torque_Nm, peak);
+        EXPECT_EQ(f.gentler->value, peak);
         EXPECT_EQ(f.gentler->prediction_horizon, np);
       }
     }
   }
+}
+
+// actuator: a design is admissible only when its predicted nominal step, and the run with no
+// step from the same start, keep the limits (the torque is affine in the step, so every step
+// between keeps them: checked here at three steps between, and in the judged run of the float
+// runtime). Limits the gentlest design keeps change nothing; a limit that cuts it gives another
+// design that keeps it and needs no less peak torque; limits no design keeps are refused with
+// what the gentlest design needs.
+TEST(Study, ActuatorLimitsAreKeptOrRefusedWithWhatTheSpecNeeds) {
+  const std::string base = std::string(kShaft) + "mpc: {prediction_horizon: auto, control_horizon: 1}\n";
+  const auto study = [&](const std::string& actuator) {
+    return run_study(StudyCommand::kTune, load_config("shaft.yaml", base + actuator).config, false);
+  };
+  const Study free = study("");
+  ASSERT_EQ(free.verdict, Verdict::kPass) << free.failure;
+  const ClosedLoopCandidate& f = free.design->closed_loop->chosen;
+  ASSERT_LT(f.torque_low_Nm, 0.0);
+  ASSERT_GT(f.torque_high_Nm, 0.0);
+
+  const Study loose = study("actuator: {torque_min_Nm: " + format_number(f.torque_low_Nm - 1.0) +
+                            ", torque_max_Nm: " + format_number(f.torque_high_Nm + 1.0) + "}\n");
+  ASSERT_EQ(loose.verdict, Verdict::kPass) << loose.failure;
+  EXPECT_EQ(loose.design->closed_loop->chosen.K, f.K);
+
+  const double top = 0.9 * f.torque_high_Nm;  // cuts the gentlest design's positive torque
+  const Study cut = study("actuator: {torque_max_Nm: " + format_number(top) + "}\n");
+  ASSERT_EQ(cut.verdict, Verdict::kPass) << cut.failure;
+  const ClosedLoopCandidate& c = cut.design->closed_loop->chosen;
+  EXPECT_NE(c.K, f.K);
+  EXPECT_LE(c.torque_high_Nm, top);
+  EXPECT_GE(c.predicted.peak_torque_Nm, f.predicted.peak_torque_Nm);
+  for (const double u : cut.closed_loop->scenarios.front().trace.torque_Nm) EXPECT_LE(u, top);
+  const DiscretePlant& d = cut.design->discrete;
+  const NominalStep nominal = nominal_step(*cut.config);
+  for (const double share : {0.25, 0.5, 0.75}) {
+    NominalStep between = nominal;
+    between.target_output = nominal.initial_output + share * (nominal.target_output - nominal.initial_output);
+    const Trace tr = predict_step(d, initial_state(cut.config->design.plant, nominal.initial_output), c.K, between);
+    for (const double u : tr.torque_Nm) EXPECT_LE(u, top) << share;
+  }
+
+  const Study none = study("actuator: {torque_min_Nm: " + format_number(0.9 * f.torque_low_Nm) + "}\n");
+  EXPECT_EQ(none.verdict, Verdict::kInfeasible);
+  EXPECT_NE(none.failure.find("actuator: "), std::string::npos) << none.failure;
+  EXPECT_NE(none.failure.find("needs " + readable(f.torque_low_Nm) + " to " + readable(f.torque_high_Nm) + " N m"),
+            std::string::npos)
+      << none.failure;
 }
 
 TEST(Study, RunsWithoutFilesAndGivesAVerdict) {

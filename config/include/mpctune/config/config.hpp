@@ -78,6 +78,7 @@ struct Config {
   std::optional<double> settling_tolerance_s;  ///< verify.settling_tolerance_s (default: T)
   std::optional<Eigen::RowVectorXd> observer_gain;  ///< observer.gain (n entries)
   std::optional<double> observer_pole;              ///< observer.pole
+  std::optional<ActuatorLimits> actuator;           ///< actuator: the drive's limits
   std::optional<double> step_initial, step_target;  ///< step: (models without a shift)
   double duration_s = kDefaultDuration;  ///< simulation.duration_s (default: the longer of 2 s and twice the settling time)
   std::vector<Scenario> scenarios;                  ///< simulation.scenarios (see defaults)

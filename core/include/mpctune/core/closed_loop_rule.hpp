@@ -17,12 +17,26 @@
 
 namespace mpctune {
 
+/// The drive's limits (actuator:). A design is admissible only when its predicted nominal step,
+/// and the run from the same start with no step, stay inside them: the torque is affine in the
+/// step, so every step between 0 and the nominal one stays inside too, and the runtime's clamp
+/// never engages (the paper's premise: the constraints are inactive, so the unconstrained MPC is
+/// the MPC).
+struct ActuatorLimits {
+  double torque_min_Nm = -HUGE_VAL, torque_max_Nm = HUGE_VAL;  ///< [N m]
+  std::optional<double> torque_rate_max_Nm_per_s;               ///< max |u_k - u_(k-1)| / T [N m/s]
+  /// |u y| <= this, y the speed [rad/s] (a shaft): a motor limited by its power above its base
+  /// speed [W]
+  std::optional<double> power_max_W;
+};
+
 /// What the nominal scenario runs: the rule predicts this step.
 struct NominalStep {
   double initial_output = 0.0;  ///< y at t = 0 [output units]
   double target_output = 1.0;   ///< w
   double duration_s = 2.0;      ///< the run's length (a settled response stays to its end)
   std::optional<double> torque_limit_Nm;  ///< the nominal run's limit, with anti-windup
+  std::optional<ActuatorLimits> actuator;  ///< the drive's limits, which a design must keep
 };
 
 /// The prediction covers what separates it from the judged run (the gains and the runtime's
@@ -64,6 +78,9 @@ struct ClosedLoopCandidate {
   Poles poles;           ///< all n + 1: the dominant pair, then the extra poles
   Eigen::RowVectorXd K;  ///< the gain that places them
   StepMetrics predicted; ///< of predict_step
+  /// The least and the largest torque of the predicted nominal step and of the run from the same
+  /// start with no step (with actuator limits: every step between stays within them) [N m].
+  double torque_low_Nm = 0.0, torque_high_Nm = 0.0;
   double extra_pole_radius = 0.0;  ///< placed by the weights: the bound on the other poles, |z| <= this
 };
 
@@ -120,6 +137,7 @@ enum class ClosedLoopRefusal {
   kBelowGuard,   ///< an overshoot below the guard: no loop found stays below the target to the end of the run
   kOvershoot,    ///< no pair keeps the overshoot and settles within the run
   kSettling,     ///< no pair with the overshoot settles in time
+  kActuator,     ///< designs meet the spec, and none of them stays within the actuator's limits
 };
 
 /// The refusals a longer prediction horizon may lift.

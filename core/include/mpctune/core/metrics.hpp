@@ -34,6 +34,9 @@ struct StepMetrics {
   std::optional<double> settling_time_s;  ///< T * first k after which |y - w| <= band |D| (kSettledShare)
   std::optional<double> rise_time_s;      ///< from 10 % to 90 % of the step
   double peak_torque_Nm = 0.0;            ///< max |u|
+  /// max |u_k - u_(k-1)| / T over the run, the first from the start torque u_(-1) = 0 the
+  /// runtime starts from
+  double peak_torque_rate_Nm_per_s = 0.0;
   double iae = 0.0;                       ///< sum |w - y_k| T
   std::optional<double> sync_time_s;      ///< first k after which |y - w| <= sync tolerance
   double ripple = 0.0;                    ///< max y - min y over the second half of the run

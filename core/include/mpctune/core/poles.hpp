@@ -33,11 +33,20 @@ const char* to_string(SettlingRule rule);
 std::optional<SettlingRule> settling_rule_from_string(const std::string& text);
 
 /// A step-response requirement on the dominant second-order closed loop (eq. 14).
+/// What the closed_loop rule minimizes among the designs that meet the spec (spec.objective).
+enum class DesignObjective {
+  kPeakTorque,      ///< max |u_k| of the predicted nominal step
+  kPeakTorqueRate,  ///< max |u_k - u_(k-1)| / T, the first from the start torque
+};
+const char* to_string(DesignObjective objective);
+std::optional<DesignObjective> design_objective_from_string(const std::string& text);
+
 struct TransientSpec {
   double overshoot = 0.0;        ///< delta, a fraction in [0, 1); 0 means zeta = 1
   double settling_time_s = 0.0;  ///< t_s > 0 [s]
   double settling_band = 0.02;   ///< beta, a fraction of the step in (0, 1)
   SettlingRule rule = SettlingRule::kEnvelope;  ///< a config's default is kClosedLoop
+  DesignObjective objective = DesignObjective::kPeakTorque;  ///< the closed_loop rule's
 };
 
 /// The continuous second-order system that meets a TransientSpec.

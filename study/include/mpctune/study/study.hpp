@@ -48,11 +48,12 @@ struct Study {
   /// With auto_prediction_horizon above 1: what rules the design out at the horizon below it.
   std::optional<HorizonBelow> horizon_below;
   /// closed_loop rule with a given Np at N_c = 1: the gentlest design over every Np up to
-  /// mpc.horizon_bound, when it needs less peak torque than the one at the given Np.
+  /// mpc.horizon_bound, when its objective (spec.objective) is less than the given Np's design's.
   struct GentlerDesign {
-    int prediction_horizon = 0;   ///< the smallest Np that realizes it
-    double peak_torque_Nm = 0.0;  ///< of its predicted nominal step
-    double here_peak_torque_Nm = 0.0;  ///< of the design at the given Np
+    int prediction_horizon = 0;  ///< the smallest Np that realizes it
+    DesignObjective objective = DesignObjective::kPeakTorque;
+    double value = 0.0;       ///< its objective: peak torque [N m] or peak torque rate [N m/s]
+    double here_value = 0.0;  ///< that of the design at the given Np
   };
   std::optional<GentlerDesign> gentler;
   std::optional<Design> design;
