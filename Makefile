@@ -51,6 +51,12 @@ demo: deps
 	  --plot $(DEMO_OUT)/hdct_1to3_upshift.png --report $(DEMO_OUT)/hdct_1to3_upshift.html \
 	  --header $(DEMO_OUT)/hdct_sync_gains.h
 	@echo "wrote $(DEMO_OUT)/hdct_sync_gains.h and hdct_1to3_upshift.json, .csv, .png, .html"
+	@echo
+	@echo "The default rule's design of the same shift (the gentlest over every Np up to 60):"
+	./build/default/cli/mpctune tune examples/hdct_1to3_upshift.yaml --set spec.settling_rule=closed_loop \
+	  --set mpc.prediction_horizon=auto --header $(DEMO_OUT)/hdct_sync_gentlest_gains.h \
+	  | grep -E '^(chosen|actuator|horizon|mpc|simulation|verdict) '
+	@echo "wrote $(DEMO_OUT)/hdct_sync_gentlest_gains.h"
 
 test: deps
 	cmake --preset ci

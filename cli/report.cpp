@@ -558,6 +558,10 @@ std::vector<ReportLine> report_lines(const Report& r) {
                                      readable(m.iae, 4), unit);
       if (m.sync_time_s) text += fmt::format(", in sync from {} s", readable(*m.sync_time_s, 4));
       text += fmt::format(", ripple {} {}", readable(m.ripple, 3), unit);
+      // Within the float rounding of the limit the runtime clamps to: the clamp engaged.
+      if (const auto& limit = s.scenario.torque_limit_Nm; limit && m.peak_torque_Nm >= *limit * (1.0 - 1e-6)) {
+        text += fmt::format(", saturates at its torque_limit_Nm of {} N m", readable(*limit));
+      }
       if (s.disturbance_error_bound_Nm) {
         text += fmt::format(", disturbance-error bound {} N m", readable(*s.disturbance_error_bound_Nm, 3));
       }

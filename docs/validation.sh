@@ -140,9 +140,11 @@ the bands differ (50 rpm against 38.5 rpm), so each is drawn in its config's col
 50 rpm lines lie under the green ones). The paper's printed poles settle later than the spec's
 pair (0.42 s against 0.32 s) only because they are judged against the narrower band: within
 50 rpm they settle at 0.30 s (Fig. 4 above).
-On the compliant shaft the motor speed follows the same requirement with the same dominant
-pair, but the motor now slows the gear-side inertia too, 0.0692 kg m² in all against the rigid
-shaft's 0.0192 kg m², and its peak torque grows by about the same factor (3.6).
+On the compliant shaft the motor speed meets the same requirement with a dominant pair of its
+own (the closed_loop rule's search on that plant, 0.7651 ± 0.3868i, not the rigid shaft's
+pair), and the weights place the torsional mode at 0.6300 ± 0.0047i. The motor now slows the
+gear-side inertia too, 0.0692 kg m² in all against the rigid shaft's 0.0192 kg m², and its peak
+torque is 4.4 times the rigid shaft's (160.1 against 36.53 N m).
 
 ## A spec the design cannot meet
 

@@ -93,17 +93,22 @@ TEST(Cli, ReportMetricsCarryTheirUnits) {
   EXPECT_NE(shifted.out.find("IAE 184.2 rpm s, in sync from 0.32 s, ripple 0.168 rpm\n"), std::string::npos) << shifted.out;
 }
 
-// The README shows the demo's report; it must be what the command prints.
+// The README shows the demo's reports (the paper's design, and the default rule's beside it);
+// each must be what the command prints.
 TEST(Cli, ReadmeShowsTheRealOutput) {
   const std::string readme = slurp(kSource / "README.md");
-  const std::string prompt = "$ mpctune tune examples/hdct_1to3_upshift.yaml\n";
-  const std::size_t begin = readme.find(prompt);
-  ASSERT_NE(begin, std::string::npos);
-  const std::size_t end = readme.find("```", begin);
-  const std::string shown = readme.substr(begin + prompt.size(), end - begin - prompt.size());
-  const RunResult r = mpctune("tune examples/hdct_1to3_upshift.yaml");
-  EXPECT_EQ(r.exit_code, 0);
-  EXPECT_EQ(shown, r.out);
+  for (const std::string args : {"tune examples/hdct_1to3_upshift.yaml",
+                                 "tune examples/hdct_1to3_upshift.yaml --set spec.settling_rule=closed_loop "
+                                 "--set mpc.prediction_horizon=auto"}) {
+    const std::string prompt = "$ mpctune " + args + "\n";
+    const std::size_t begin = readme.find(prompt);
+    ASSERT_NE(begin, std::string::npos) << args;
+    const std::size_t end = readme.find("```", begin);
+    const std::string shown = readme.substr(begin + prompt.size(), end - begin - prompt.size());
+    const RunResult r = mpctune(args);
+    EXPECT_EQ(r.exit_code, 0) << args;
+    EXPECT_EQ(shown, r.out) << args;
+  }
 }
 
 TEST(Cli, JsonHasTheKeysOfTheDesign) {
