@@ -265,6 +265,7 @@ Json to_json(const Report& r) {
                            {"objective", r.spec ? Json(to_string(r.spec->objective)) : Json(nullptr)},
                            {"predicted_peak_torque_rate_Nm_per_s", c.chosen.predicted.peak_torque_rate_Nm_per_s},
                            {"torque_low_Nm", c.chosen.torque_low_Nm}, {"torque_high_Nm", c.chosen.torque_high_Nm},
+                           {"disturbance_torque_Nm", c.chosen.disturbance_torque_Nm},
                            {"gentler", nullptr}};
     if (const auto& g = r.gentler) {
       spec["closed_loop"]["gentler"] = {{"prediction_horizon", g->prediction_horizon},
@@ -279,7 +280,8 @@ Json to_json(const Report& r) {
     const auto bound = [](double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); };
     j["actuator"] = {{"torque_min_Nm", bound(a.torque_min_Nm)}, {"torque_max_Nm", bound(a.torque_max_Nm)},
                      {"torque_rate_max_Nm_per_s", a.torque_rate_max_Nm_per_s ? Json(*a.torque_rate_max_Nm_per_s) : Json(nullptr)},
-                     {"power_max_W", a.power_max_W ? Json(*a.power_max_W) : Json(nullptr)}};
+                     {"power_max_W", a.power_max_W ? Json(*a.power_max_W) : Json(nullptr)},
+                     {"disturbance_max_Nm", a.disturbance_max_Nm}};
   }
 
   j["ackermann"] = nullptr;
@@ -471,10 +473,17 @@ std::vector<ReportLine> report_lines(const Report& r) {
         if (a->torque_rate_max_Nm_per_s) parts.push_back("rate up to " + readable(*a->torque_rate_max_Nm_per_s) + " N m/s");
         if (a->power_max_W) parts.push_back("power up to " + readable(*a->power_max_W) + " W (checked at the two ends only)");
         const std::string limits = fmt::to_string(fmt::join(parts, ", "));
+        const std::string disturbance =
+            a->disturbance_max_Nm > 0.0
+                ? fmt::format(" and every disturbance up to {} N m (the MPC alone, without the observer's compensation: "
+                              "a further ±{} N m, from the l1 norm of its impulse response to the torque with a bound "
+                              "on its tail)", readable(a->disturbance_max_Nm), readable(k.disturbance_torque_Nm))
+                : std::string(" with no disturbance (actuator.disturbance_max_Nm 0, and no scenario runs one)");
         line(out, "actuator", "{}: the torque stays within [{}, {}] N m, rate up to {} N m/s, for every step from 0 to "
-             "the nominal one with no disturbance (the torque is affine in the step; both ends predicted), so the "
-             "runtime's clamp never engages; disturbances and noise are not covered", limits, readable(k.torque_low_Nm),
-             readable(k.torque_high_Nm), readable(k.predicted.peak_torque_rate_Nm_per_s));
+             "the nominal one{} (the torque is affine in the step; both ends predicted), so the runtime's clamp never "
+             "engages; noise is not covered", limits, readable(k.torque_low_Nm - k.disturbance_torque_Nm),
+             readable(k.torque_high_Nm + k.disturbance_torque_Nm), readable(k.predicted.peak_torque_rate_Nm_per_s),
+             disturbance);
       } else {
         line(out, "actuator", "no limits given (actuator:): the design is bounded by the spec alone; its nominal step "
              "needs {} to {} N m and up to {} N m/s", readable(k.torque_low_Nm), readable(k.torque_high_Nm),
@@ -581,7 +590,12 @@ std::vector<ReportLine> report_lines(const Report& r) {
            readable(kResolutionUlps), r.config && !r.config->header_float ? "double" : "float");
       const StepMetrics& m = cl.scenarios.front().metrics;
       if (!cl.scenarios.front().trace.diverged_at_s && m.settling_time_s) {
-        const double overshoot = a.overshoot - a.read(m.overshoot), settling = a.settling_time_s - *m.settling_time_s;
+        // In samples, as the run is judged: the spec's whole samples less the run's.
+        const double T = r.sample_time_s.value_or(0.0);
+        const double overshoot = a.overshoot - a.read(m.overshoot);
+        const double settling =
+            T > 0.0 ? static_cast<double>(samples_within(a.settling_time_s, T) - std::lround(*m.settling_time_s / T)) * T
+                    : a.settling_time_s - *m.settling_time_s;
         line(out, "slack", "on the nominal run, the spec less the measured: overshoot {}, settling time {} s{}",
              readable(overshoot), readable(settling),
              overshoot < 0.0 || settling < 0.0 ? " (negative: beyond the spec, inside the tolerance above)" : "");

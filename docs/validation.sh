@@ -154,8 +154,8 @@ no weights claimed good):
 * `examples/two_inertia_upshift.yaml` with `settling_rule: envelope`: a formula rule keeps the
   plant's own torsional poles (|z| = 0.98), and the motor speed rings: 26 % overshoot, in the
   band only after 1.2 s (Cli.TuneExits5WhenTheSimulationMissesTheSpec). On the defaults the
-  weights damp the mode to 0.6263 ± 0.1911i, within the bound |z| ≤ 0.6848 of the chosen pair,
-  and it passes (docs/theory.md §4).
+  weights damp the mode to 0.6300 ± 0.0047i, within the bound the chosen pair sets, and it
+  passes (docs/theory.md §4).
 * The paper's shift with the motor torque limited to 15 N m in the nominal run: the
   anti-windup keeps the overshoot at 6 %, but the speed needs 0.43 s to settle
   (Cli.TuneExits5UnderATorqueLimit).

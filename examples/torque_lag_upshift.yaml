@@ -2,9 +2,9 @@
 # paper's shaft J w' = T_act - b w plus tau T_act' = T_cmd - T_act, so x = [w, T_act]. Same
 # requirement as hdct_1to3_upshift.yaml, with the defaults: the closed_loop rule prescribes
 # the dominant pair only, the weights put the third pole (here near the lag's own,
-# exp(-T/tau) = 0.1353) at least 3 times as fast, and the search takes the smallest
-# prediction horizon at which the weights realize a design that meets the spec. A longer
-# horizon admits gentler designs (docs/theory.md §4). Illustrative numbers, not from the paper.
+# exp(-T/tau) = 0.1353) at least 3 times as fast; the design is the gentlest the weights
+# realize at some horizon up to mpc.horizon_bound, and auto takes the smallest horizon that
+# realizes it (docs/theory.md §4). Illustrative numbers, not from the paper.
 name: torque_lag_sync
 plant:
   # J = 0.0192 kg m^2, b = 0.0011 N m s/rad, tau = 0.005 s: A = [[-b/J, 1/J], [0, -1/tau]]

@@ -69,7 +69,8 @@ Eigen::RowVectorXd read_gain(YamlReader& r, const Node& g, const std::string& pa
 /// The drive's limits. A missing torque key leaves that side unbounded; with neither torque
 /// key, a rate or power limit alone bounds the design.
 void read_actuator(YamlReader& r, const Node& node, Config& c) {
-  r.expect_mapping(node, "actuator", {"torque_min_Nm", "torque_max_Nm", "torque_rate_max_Nm_per_s", "power_max_W"});
+  r.expect_mapping(node, "actuator",
+                   {"torque_min_Nm", "torque_max_Nm", "torque_rate_max_Nm_per_s", "power_max_W", "disturbance_max_Nm"});
   const auto* spec = std::get_if<TransientSpec>(&c.design.spec);
   if (!(spec && spec->rule == SettlingRule::kClosedLoop)) {
     r.fail_at("actuator", spec ? std::string("limits with settling_rule: ") + to_string(spec->rule) : "limits with spec.poles",
@@ -95,6 +96,9 @@ void read_actuator(YamlReader& r, const Node& node, Config& c) {
              "a shaft (plant.inertia and damping), whose output is the speed the power is the torque times");
     }
     a.power_max_W = positive(r, node, "power_max_W", "actuator.power_max_W", " [W]");
+  }
+  if (YamlReader::has(node, "disturbance_max_Nm")) {
+    a.disturbance_max_Nm = non_negative(r, node, "disturbance_max_Nm", "actuator.disturbance_max_Nm");
   }
   if (node.size() == 0) r.fail_at("actuator", "an empty section", "at least one of its limits");
   c.actuator = a;
@@ -534,18 +538,22 @@ void cover_the_spec(YamlReader& r, const Node& root, const TransientSpec& spec, 
   const double ts = spec.settling_time_s, T = c.design.sample_time_s;
   if (!(std::isfinite(ts) && ts > 0.0 && T > 0.0)) return;  // the design refuses these, in its words
   const Node spec_node = YamlReader::child(root, "spec");
-  if (ts / T > kMaxSettlingSamples * (1.0 + kSampleTimeSlack)) {
+  const long samples = samples_within(ts, T);
+  if (samples > kMaxSettlingSamples) {
     r.fail(YamlReader::child(spec_node, "settling_time_s"), "spec.settling_time_s",
            format_number(ts) + " s, " + format_number(ts / T, kMessageDigits) + " samples at T = " + format_number(T) + " s",
            "at most " + std::to_string(kMaxSettlingSamples) + " samples (" + format_number(kMaxSettlingSamples * T) +
                " s): a settling time in seconds, not milliseconds");
   }
-  const double shortest = ts / (1.0 - kSettledShare);
+  // In samples, as the run counts them: settled from sample k of a run of N samples means
+  // N - k >= kSettledShare N.
+  const long shortest_samples = static_cast<long>(std::ceil(static_cast<double>(samples) / (1.0 - kSettledShare)));
+  const double shortest = static_cast<double>(shortest_samples) * T;
   const bool given = YamlReader::has(root, "simulation") &&
                      YamlReader::has(YamlReader::child(root, "simulation"), "duration_s");
   if (!given) {
     c.duration_s = std::max(kDefaultDuration, 2.0 * ts);
-  } else if (c.duration_s < shortest * (1.0 - kSampleTimeSlack)) {
+  } else if (std::lround(c.duration_s / T) < shortest_samples) {
     r.fail(YamlReader::child(YamlReader::child(root, "simulation"), "duration_s"), "simulation.duration_s",
            format_number(c.duration_s) + " s with spec.settling_time_s " + format_number(ts) + " s",
            "a run of at least " + format_number(shortest, kMessageDigits) + " s, so that a response settled by "
@@ -612,6 +620,13 @@ Config read_design(const Node& root, YamlReader& r) {
     }
   }
   if (YamlReader::has(root, "simulation")) read_simulation(r, YamlReader::child(root, "simulation"), c);
+  if (c.actuator && !YamlReader::has(YamlReader::child(root, "actuator"), "disturbance_max_Nm")) {
+    // The disturbance the design rides through within the limits: by default the largest any
+    // scenario runs (each bounded by |constant| + the sum of its sines' amplitudes).
+    for (const Scenario& s : scenarios_to_run(c)) {
+      c.actuator->disturbance_max_Nm = std::max(c.actuator->disturbance_max_Nm, s.disturbance.bound());
+    }
+  }
   if (const auto* spec = std::get_if<TransientSpec>(&c.design.spec)) cover_the_spec(r, root, *spec, c);
   if (YamlReader::has(root, "header")) {
     const Node h = YamlReader::child(root, "header");

@@ -47,6 +47,47 @@ std::array<Pole, 2> pair_at(double zeta, double omega_n, double T) {
   return {Pole(std::exp((-zeta + root) * omega_n * T), 0.0), Pole(std::exp((-zeta - root) * omega_n * T), 0.0)};
 }
 
+DisturbanceGain disturbance_gain(const DiscretePlant& d, const Eigen::RowVectorXd& K) {
+  // In the incremental state the loop is x_(k+1) = A_cl x_k + E_t (d_k - d_(k-1)) with
+  // u_k - u_(k-1) = -K x_k, so the impulse response from d to u is h_k = -K A_cl^(k-1) E_t.
+  const IncrementalModel m = make_incremental(d);
+  const Eigen::MatrixXd A = m.At - m.Bt * K;
+  const Eigen::Index n = A.rows();
+  Eigen::VectorXd Et(n);
+  Et.head(n - 1) = d.Ed;
+  Et(n - 1) = d.Cd.dot(d.Ed);
+  // N with |A^N|_inf <= 1/2 (the induced norm: the largest row sum), by squaring: beyond any
+  // sample M the states are then bounded by twice the sum of the next N, and the tail of |h| by
+  // |K|_1 times that. The slack covers the rounding of the products.
+  const auto induced = [](const Eigen::MatrixXd& P) { return P.cwiseAbs().rowwise().sum().maxCoeff(); };
+  Eigen::MatrixXd P = A;
+  long N = 1;
+  while (!(induced(P) * (1.0 + 1e-12 * static_cast<double>(N)) <= 0.5)) {
+    if (N >= 4096 || !P.allFinite()) return {};
+    P = P * P;
+    N *= 2;
+  }
+  const long M = 8 * N;  // samples summed; the tail then starts where the response has decayed
+  DisturbanceGain g{0.0, 0.0};
+  Eigen::VectorXd x = Et;  // x_1
+  double before = 0.0, last = 0.0, tail = 0.0;
+  for (long k = 1; k < M + N; ++k) {
+    const double h = -K.dot(x);
+    if (k < M) {
+      g.torque += std::abs(h);
+      g.change += std::abs(h - before);
+      before = last = h;
+    } else {
+      tail += x.lpNorm<Eigen::Infinity>();
+    }
+    x = A * x;
+  }
+  const double tail_h = 2.0 * K.lpNorm<1>() * tail;  // bounds the sum of |h_k| from k = M on
+  g.torque += tail_h;
+  g.change += std::abs(last) + 2.0 * tail_h;  // |h_M - h_(M-1)| and the later changes
+  return g;
+}
+
 Trace predict_step(const DiscretePlant& d, const Eigen::VectorXd& x0, const Eigen::RowVectorXd& K,
                    const NominalStep& run, std::optional<double> stop_above, std::optional<UnsettledStop> stop_unsettled) {
   // Plain loops over copies of the matrices: this runs for every candidate of the search, and
@@ -145,7 +186,7 @@ struct LineSearch {
 /// from the run's first m + 1 samples. Each is asked to be kShownMargin or more, far above the
 /// prediction's rounding, so the verdict is that of the loop with these poles. A run whose torque
 /// limit engages is not linear and shows nothing.
-enum class Shown { kYes, kNotRealPoles, kNo };
+enum class Shown { kYes, kNotRealPoles, kClamped, kNo };
 Shown shown_not_to_overshoot(const Poles& poles, const Trace& tr, const NominalStep& run) {
   std::vector<double> roots;
   for (const Pole& p : poles) {
@@ -157,7 +198,7 @@ Shown shown_not_to_overshoot(const Poles& poles, const Trace& tr, const NominalS
   if (tr.output.size() < m + 1) return Shown::kNo;
   if (run.torque_limit_Nm) {
     for (const double u : tr.torque_Nm) {
-      if (!(std::abs(u) < *run.torque_limit_Nm)) return Shown::kNo;
+      if (!(std::abs(u) < *run.torque_limit_Nm)) return Shown::kClamped;
     }
   }
   const double w = run.target_output, sign = w >= run.initial_output ? 1.0 : -1.0;
@@ -178,15 +219,45 @@ double cost_of(const StepMetrics& m, DesignObjective objective) {
 }
 
 /// Whether a predicted run keeps the actuator's limits; widens [low, high] by its torques.
-bool keeps_limits(const Trace& tr, const ActuatorLimits& a, double T, double& low, double& high) {
+/// A run whose nominal torque_limit_Nm clamps it does not keep them either: its torque is then no
+/// longer affine in the step.
+bool keeps_limits(const Trace& tr, const ActuatorLimits& a, std::optional<double> clamp, double T, double& low,
+                  double& high) {
   bool keeps = true;
   for (std::size_t k = 0; k < tr.torque_Nm.size(); ++k) {
     const double u = tr.torque_Nm[k], before = k == 0 ? 0.0 : tr.torque_Nm[k - 1];
     low = std::min(low, u);
     high = std::max(high, u);
-    keeps = keeps && u >= a.torque_min_Nm && u <= a.torque_max_Nm;
+    keeps = keeps && u >= a.torque_min_Nm && u <= a.torque_max_Nm && (!clamp || std::abs(u) < *clamp);
     if (a.torque_rate_max_Nm_per_s) keeps = keeps && std::abs(u - before) / T <= *a.torque_rate_max_Nm_per_s;
     if (a.power_max_W) keeps = keeps && std::abs(u * tr.output[k]) <= *a.power_max_W;
+  }
+  return keeps;
+}
+
+/// keeps_actuator with the nominal step's trace already predicted.
+bool admissible(const DiscretePlant& d, const Eigen::VectorXd& x0, const NominalStep& run, const Trace& tr,
+                ClosedLoopCandidate& c) {
+  // The step and the run with no step from the same start: the torque is affine in the step, so
+  // every step between stays inside when both do.
+  const ActuatorLimits& a = *run.actuator;
+  const double T = d.sample_time_s;
+  NominalStep still = run;
+  still.target_output = run.initial_output;
+  c.torque_low_Nm = HUGE_VAL;
+  c.torque_high_Nm = -HUGE_VAL;
+  c.disturbance_torque_Nm = 0.0;
+  bool keeps = keeps_limits(tr, a, run.torque_limit_Nm, T, c.torque_low_Nm, c.torque_high_Nm);
+  keeps = keeps_limits(predict_step(d, x0, c.K, still), a, run.torque_limit_Nm, T, c.torque_low_Nm,
+                       c.torque_high_Nm) && keeps;
+  if (keeps && a.disturbance_max_Nm > 0.0) {
+    // A disturbance up to D moves the torque by at most D |h|_1 and its change by D |dh|_1.
+    const DisturbanceGain g = disturbance_gain(d, c.K);
+    c.disturbance_torque_Nm = a.disturbance_max_Nm * g.torque;
+    keeps = c.torque_low_Nm - c.disturbance_torque_Nm >= a.torque_min_Nm &&
+            c.torque_high_Nm + c.disturbance_torque_Nm <= a.torque_max_Nm &&
+            (!a.torque_rate_max_Nm_per_s ||
+             c.predicted.peak_torque_rate_Nm_per_s + a.disturbance_max_Nm * g.change / T <= *a.torque_rate_max_Nm_per_s);
   }
   return keeps;
 }
@@ -201,7 +272,7 @@ class Searcher {
         model_(make_incremental(d)), placer_(model_), x0_(initial_state(plant, run.initial_output)),
         by_weights_(extra_rule.by_weights && !extra_rule.poles && d.order() > 1),
         allowed_overshoot_(spec.overshoot * (1.0 - margin) - kPredictionGuard),
-        exact_no_overshoot_(allowed_overshoot_ < 0.0),
+        exact_no_overshoot_(allowed_overshoot_ <= 0.0),
         allowed_settling_(spec.settling_time_s * (1.0 - margin)),
         band_(spec.settling_band - kPredictionGuard), objective_(spec.objective) {
     if (!by_weights_) {
@@ -283,6 +354,9 @@ class Searcher {
         if (ts && within_samples(*ts, allowed_settling_, T_) && shown == Shown::kNotRealPoles) {
           ++result_.settled_with_complex_poles;
         }
+        // A faster design needs more torque: the designs the clamp leaves linear are slower, as
+        // for the actuator's limits (search_line's window).
+        if (shown == Shown::kClamped && ts && within_samples(*ts, allowed_settling_, T_)) last_inadmissible_ = true;
       }
       if (overshoot_met && ts) result_.fewest_settling = std::min(result_.fewest_settling.value_or(HUGE_VAL), *ts);
       meets = overshoot_met && ts && within_samples(*ts, allowed_settling_, T_);
@@ -293,13 +367,14 @@ class Searcher {
       c.torque_low_Nm = *std::min_element(tr.torque_Nm.begin(), tr.torque_Nm.end());
       c.torque_high_Nm = *std::max_element(tr.torque_Nm.begin(), tr.torque_Nm.end());
       if (meets && run_.actuator) {
-        // The step and the run with no step from the same start: the torque is affine in the
-        // step, so every step between stays inside when both do.
-        NominalStep still = run_;
-        still.target_output = run_.initial_output;
-        meets = keeps_limits(tr, *run_.actuator, T_, c.torque_low_Nm, c.torque_high_Nm) &&
-                keeps_limits(predict_step(d_, x0_, c.K, still), *run_.actuator, T_, c.torque_low_Nm, c.torque_high_Nm);
-        if (!meets) line_inadmissible_ = last_inadmissible_ = true;
+        meets = admissible(d_, x0_, run_, tr, c);
+        if (!meets) {
+          line_inadmissible_ = last_inadmissible_ = true;
+          if (cost(c) < least_over_limits_cost_) {
+            least_over_limits_cost_ = cost(c);
+            least_over_limits_zeta_ = zeta;
+          }
+        }
       }
     }
     return {meets, c};
@@ -309,22 +384,30 @@ class Searcher {
   /// least peak torque; kDampingRefinements times the midpoints on either side of the best are
   /// searched, and the bracket closes on whichever is best (each line only adds designs).
   void refine_damping(const TransientSpec& spec, std::vector<double>& lines) {
-    if (result_.found.empty()) return;
-    std::vector<double> sorted = lines;
-    std::sort(sorted.begin(), sorted.end());
-    double best = result_.found.front().zeta, best_peak = cost(result_.found.front());
+    // The centre: the line of the least cost among the designs that meet the spec, those over
+    // the actuator's limits included (the cost jumps between lines, so limits between the best
+    // fixed line and the best between lines are met only by refining there).
+    double best = 0.0, best_peak = HUGE_VAL;
     for (const ClosedLoopCandidate& c : result_.found) {
       if (cost(c) < best_peak) {
         best = c.zeta;
         best_peak = cost(c);
       }
     }
+    if (least_over_limits_cost_ < best_peak) {
+      best = least_over_limits_zeta_;
+      best_peak = least_over_limits_cost_;
+    }
+    if (!(best_peak < HUGE_VAL)) return;
+    std::vector<double> sorted = lines;
+    std::sort(sorted.begin(), sorted.end());
     const auto at = std::lower_bound(sorted.begin(), sorted.end(), best);
     double lo = at == sorted.begin() ? best : *(at - 1);
     double hi = at + 1 == sorted.end() ? best : *(at + 1);
     for (int round = 0; round < kDampingRefinements; ++round) {
       const double left = (lo + best) / 2, right = (best + hi) / 2;
       double next = best;
+      bool improved = false;
       for (const double zeta : {left, right}) {
         if (zeta == best) continue;
         lines.push_back(zeta);
@@ -332,11 +415,12 @@ class Searcher {
         if (peak < best_peak) {
           best_peak = peak;
           next = zeta;
+          improved = true;
         }
       }
-      if (next == left) {
+      if (improved && next == left) {
         hi = best;
-      } else if (next == right) {
+      } else if (improved) {
         lo = best;
       } else {
         lo = left;
@@ -493,6 +577,8 @@ class Searcher {
   bool line_passed_ = false;      // the current line has a design that meets the spec
   bool line_inadmissible_ = false;  // the current line has a design that meets the spec, not the limits
   bool last_inadmissible_ = false;  // the last try met the spec and not the limits
+  double least_over_limits_cost_ = HUGE_VAL;  // the least cost of a design over the limits, and its line
+  double least_over_limits_zeta_ = 0.0;
 };
 
 /// Why no design was found, in the words of what refuses it.
@@ -619,8 +705,11 @@ ClosedLoopChoice choose(std::vector<ClosedLoopCandidate> found, const Searcher& 
 
 }  // namespace
 
-bool horizon_limited(ClosedLoopRefusal refusal) {
-  return refusal == ClosedLoopRefusal::kNotRealized || refusal == ClosedLoopRefusal::kUnplaced;
+bool keeps_actuator(const ContinuousPlant& plant, const DiscretePlant& d, const NominalStep& run,
+                    ClosedLoopCandidate& c) {
+  if (!run.actuator) return true;
+  const Eigen::VectorXd x0 = initial_state(plant, run.initial_output);
+  return admissible(d, x0, run, predict_step(d, x0, c.K, run), c);
 }
 
 ClosedLoopSearch closed_loop_search(const ContinuousPlant& plant, const DiscretePlant& d, const TransientSpec& spec,

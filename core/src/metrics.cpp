@@ -13,14 +13,14 @@ namespace {
 /// staying there: over at least the last kSettledShare of the run. A response that only happens
 /// to be inside at the end (a ripple wider than the band, a late excursion) has none.
 std::optional<double> time_to_stay_within(const Trace& tr, double tolerance) {
-  std::optional<double> since;
+  std::optional<std::size_t> since;  // in samples, as every time is judged
   for (std::size_t k = tr.output.size(); k-- > 0;) {
     if (std::abs(tr.output[k] - tr.target[k]) > tolerance) break;
-    since = tr.t_s[k];
+    since = k;
   }
-  const double start = tr.t_s.front(), end = tr.t_s.back();
-  if (since && end - *since < kSettledShare * (end - start)) return std::nullopt;
-  return since;
+  const std::size_t last = tr.output.size() - 1;
+  if (!since || static_cast<double>(last - *since) < kSettledShare * static_cast<double>(last)) return std::nullopt;
+  return tr.t_s[*since];
 }
 
 }  // namespace

@@ -144,6 +144,12 @@ double Disturbance::at(double t_s) const {
   return d;
 }
 
+double Disturbance::bound() const {
+  double b = std::abs(constant);
+  for (const Sine& s : sines) b += std::abs(s.amplitude);
+  return b;
+}
+
 Disturbance Disturbance::paper() {
   Disturbance d;
   d.constant = 2.1866;

@@ -64,18 +64,28 @@ std::pair<int, std::optional<HorizonBelow>> smallest_realizing(const Design& d, 
   return {*np, below};
 }
 
-/// A refusal by the actuator's limits, with what the spec needs of the drive: the same search at
-/// `bound` without the limits, once for the least peak torque and once for the least peak torque
-/// rate.
-[[noreturn]] void refuse_for_actuator(const Config& c, int bound, const Error& refused) {
+/// With the actuator's limits refused: the same search at `bound` without the limits. When its
+/// design keeps them after all (the search with the limits follows other windows of each line,
+/// and the least cost jumps between lines), that design; else the refusal, with what the spec
+/// needs of the drive: the least peak torque and the least peak torque rate of the search
+/// without the limits.
+Design design_within_actuator(const Config& c, int bound, const Error& refused) {
   Config free = c;
   free.actuator.reset();
   const auto gentlest = [&](DesignObjective objective) {
     std::get<TransientSpec>(free.design.spec).objective = objective;
     return design_outcome(design_inputs(free, bound));
   };
-  const DesignOutcome torque = gentlest(DesignObjective::kPeakTorque);
-  if (!torque.design) throw *torque.refused;  // the spec alone is refused: in its own words
+  const DesignObjective objective = std::get<TransientSpec>(c.design.spec).objective;
+  DesignOutcome own = gentlest(objective);
+  if (!own.design) throw *own.refused;  // the spec alone is refused: in its own words
+  ClosedLoopChoice& choice = *own.design->closed_loop;
+  if (keeps_actuator(c.design.plant, own.design->discrete, nominal_step(c), choice.chosen)) {
+    choice.why += "; it keeps the actuator's limits (the search without them found it)";
+    return std::move(*own.design);
+  }
+  const DesignOutcome torque = objective == DesignObjective::kPeakTorque ? std::move(own) : gentlest(DesignObjective::kPeakTorque);
+  if (!torque.design) throw *torque.refused;
   const DesignOutcome rate = gentlest(DesignObjective::kPeakTorqueRate);
   const ClosedLoopCandidate& t = torque.design->closed_loop->chosen;
   std::string needs = "; without them, the design of least peak torque that meets the spec (at some Np up to " +
@@ -117,7 +127,9 @@ Design design_of(const Config& c, HorizonChoice& out) {
                      "weights realize none of them at any prediction horizon up to " +
                          std::to_string(bound) + " (mpc.horizon_bound)");
   }
-  if (!widest.design && widest.refusal == ClosedLoopRefusal::kActuator) refuse_for_actuator(c, bound, *widest.refused);
+  if (!widest.design && widest.refusal == ClosedLoopRefusal::kActuator) {
+    widest.design = design_within_actuator(c, bound, *widest.refused);
+  }
   if (!widest.design) throw *widest.refused;
   if (c.auto_prediction_horizon) {
     auto [np, below] = smallest_realizing(*widest.design, bound);
@@ -126,18 +138,24 @@ Design design_of(const Config& c, HorizonChoice& out) {
     return std::move(*widest.design);
   }
   const int np = *c.prediction_horizon;
-  if (np == bound) return std::move(*widest.design);
-  DesignOutcome here = design_outcome(design_inputs(c, np));
+  const DesignObjective objective = spec->objective;
   const int widest_np = smallest_realizing(*widest.design, bound).first;
+  DesignOutcome here = design_outcome(design_inputs(c, np));
+  if (widest_np <= np) {
+    // The realizable gains are nested: the gentlest design is realized at the given Np too. With
+    // extra poles placed by the weights the placement at the given Np may pick a loop for the
+    // same pair that needs a little less: then that one.
+    if (here.design && objective_of(*here.design, objective) < objective_of(*widest.design, objective)) {
+      return std::move(*here.design);
+    }
+    return std::move(*widest.design);
+  }
   if (!here.design) {
-    if (here.refusal == ClosedLoopRefusal::kActuator) refuse_for_actuator(c, bound, *here.refused);
-    if (!horizon_limited(here.refusal)) throw *here.refused;
-    throw_infeasible("mpc.prediction_horizon",
+    throw_infeasible(here.refused->field(),
                      here.refused->message() + " (Np = " + std::to_string(np) + ", N_c = 1); the gentlest design "
                      "over every Np up to " + std::to_string(bound) + " (mpc.horizon_bound) is realized from Np = " +
                      std::to_string(widest_np) + " (mpc.prediction_horizon: auto takes it)");
   }
-  const DesignObjective objective = spec->objective;
   if (objective_of(*widest.design, objective) < objective_of(*here.design, objective)) {
     out.gentler = Study::GentlerDesign{widest_np, objective, objective_of(*widest.design, objective),
                                        objective_of(*here.design, objective)};

@@ -819,7 +819,7 @@ TEST(Header, GoldenCopies) {
         << name << ": the header differs from tests/golden/" << name << ".h (make golden regenerates)";
     ++compared;
   }
-  EXPECT_EQ(compared, 9);
+  EXPECT_EQ(compared, 10);  // the examples, one golden header each
 }
 
 // Two runs give the same bytes, also in a German locale.

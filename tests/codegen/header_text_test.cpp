@@ -323,7 +323,12 @@ TEST(HeaderText, GoldenHeadersFollowTheRules) {
     doubles += text.find(" * scalar       double") != std::string::npos;
     ++checked;
   }
-  EXPECT_EQ(checked, 9);
+  int examples = 0;  // one golden header per example (make golden)
+  for (const auto& entry : fs::directory_iterator(fs::path(MPCTUNE_SOURCE_DIR) / "examples")) {
+    examples += entry.path().extension() == ".yaml";
+  }
+  EXPECT_EQ(checked, examples);
+  EXPECT_GE(checked, 9);
   EXPECT_GE(doubles, 1) << "the golden set should hold a double header too";
 }
 

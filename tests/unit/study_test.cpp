@@ -3,7 +3,9 @@
 // error of a file first.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
+#include <vector>
 #include <string>
 
 #include "mpctune/config/config.hpp"
@@ -184,6 +186,26 @@ TEST(Study, ActuatorLimitsAreKeptOrRefusedWithWhatTheSpecNeeds) {
   ASSERT_EQ(loose.verdict, Verdict::kPass) << loose.failure;
   EXPECT_EQ(loose.design->closed_loop->chosen.K, f.K);
 
+  // Limits just outside what the gentlest design needs keep it (its damping lies between the
+  // fixed lines of the search, which only the refinement around the best line reaches).
+  const Study tight = study("actuator: {torque_min_Nm: " + format_number(1.001 * f.torque_low_Nm) +
+                            ", torque_rate_max_Nm_per_s: " + format_number(1.001 * f.predicted.peak_torque_rate_Nm_per_s) +
+                            "}\n");
+  ASSERT_EQ(tight.verdict, Verdict::kPass) << tight.failure;
+  EXPECT_EQ(tight.design->closed_loop->chosen.K, f.K);
+
+  // A given Np whose designs all need more than the limits allow: refused, naming the horizon
+  // from which the gentlest design, which keeps them, is realized.
+  const std::string short_np = std::string(kShaft) + "mpc: {prediction_horizon: 4, control_horizon: 1}\n";
+  const Study at_four = run_study(StudyCommand::kTune, load_config("shaft.yaml", short_np + "actuator: {torque_min_Nm: " +
+                                                                   format_number(f.torque_low_Nm - 1.0) + "}\n").config,
+                                  false);
+  EXPECT_EQ(at_four.verdict, Verdict::kInfeasible);
+  EXPECT_NE(at_four.failure.find("(Np = 4, N_c = 1); the gentlest design over every Np up to 60 (mpc.horizon_bound) is "
+                                 "realized from Np = " + std::to_string(*free.auto_prediction_horizon)),
+            std::string::npos)
+      << at_four.failure;
+
   const double top = 0.9 * f.torque_high_Nm;  // cuts the gentlest design's positive torque
   const Study cut = study("actuator: {torque_max_Nm: " + format_number(top) + "}\n");
   ASSERT_EQ(cut.verdict, Verdict::kPass) << cut.failure;
@@ -207,6 +229,69 @@ TEST(Study, ActuatorLimitsAreKeptOrRefusedWithWhatTheSpecNeeds) {
   EXPECT_NE(none.failure.find("needs " + readable(f.torque_low_Nm) + " to " + readable(f.torque_high_Nm) + " N m"),
             std::string::npos)
       << none.failure;
+}
+
+// The disturbance gain bounds what any disturbance of at most 1 N m does to the torque: the
+// loop (plant and the runtime's law, from rest) is simulated here with the disturbance that
+// drives the torque furthest at one sample (the signs of the impulse response, reversed), which
+// reaches the l1 norm's sum up to that sample; the bound holds it and its tail is small. The same
+// for the torque's change per sample. A loop that does not contract has no bound.
+TEST(Study, DisturbanceGainBoundsTheWorstDisturbance) {
+  const std::string text = std::string(kShaft) + "mpc: {prediction_horizon: auto, control_horizon: 1}\n";
+  const Study s = run_study(StudyCommand::kDesign, load_config("shaft.yaml", text).config, false);
+  ASSERT_TRUE(s.design && s.design->closed_loop);
+  const DiscretePlant& d = s.design->discrete;
+  const Eigen::RowVectorXd& K = s.design->closed_loop->chosen.K;
+  const DisturbanceGain g = disturbance_gain(d, K);
+  ASSERT_TRUE(std::isfinite(g.torque) && std::isfinite(g.change));
+  EXPECT_GE(g.torque, 1.0);  // a constant disturbance is compensated in full (E_d = B_d here)
+  const int L = 600;
+  // u_k from rest under the disturbance sequence dist (order 1: x, the previous x, u).
+  const auto torques = [&](const std::vector<double>& dist) {
+    double x = 0.0, x_before = 0.0, u = 0.0;
+    std::vector<double> out;
+    for (int k = 0; k < L; ++k) {
+      u += K(1) * (0.0 - x) - K(0) * (x - x_before);
+      out.push_back(u);
+      x_before = x;
+      x = d.Ad(0, 0) * x + d.Bd(0) * u + d.Ed(0) * dist[static_cast<std::size_t>(k)];
+    }
+    return out;
+  };
+  std::vector<double> impulse(L, 0.0);
+  impulse[0] = 1.0;
+  const std::vector<double> h = torques(impulse);
+  std::vector<double> worst(L), worst_change(L);
+  for (int k = 0; k < L; ++k) {
+    worst[static_cast<std::size_t>(k)] = h[static_cast<std::size_t>(L - 1 - k)] >= 0.0 ? 1.0 : -1.0;
+    const double change = h[static_cast<std::size_t>(L - 1 - k)] - (L - 2 - k >= 0 ? h[static_cast<std::size_t>(L - 2 - k)] : 0.0);
+    worst_change[static_cast<std::size_t>(k)] = change >= 0.0 ? 1.0 : -1.0;
+  }
+  const double reached = torques(worst).back();
+  EXPECT_LE(reached, g.torque);
+  EXPECT_GE(reached, g.torque * (1.0 - 1e-9));
+  const std::vector<double> u = torques(worst_change);
+  const double change = u[L - 1] - u[L - 2];
+  EXPECT_LE(change, g.change);
+  EXPECT_GE(change, g.change * (1.0 - 1e-9));
+  Eigen::RowVectorXd unstable = K;
+  unstable(1) = -K(1);
+  EXPECT_FALSE(std::isfinite(disturbance_gain(d, unstable).torque));
+}
+
+// Overshoot 0 behind a nominal torque limit: a design whose step the clamp engages is not
+// linear and shows nothing, and a faster one needs more torque, so the search looks among the
+// slower ones, as it does below the actuator's limits; the design it finds stays off the clamp.
+TEST(Study, OvershootZeroBehindATorqueLimitFindsADesignOffTheClamp) {
+  std::string text = kShaft;
+  text.replace(text.find("overshoot: 0.15"), 15, "overshoot: 0");
+  text.replace(text.find("settling_time_s: 0.4"), 20, "settling_time_s: 0.8");
+  text += "mpc: {prediction_horizon: auto, control_horizon: 1}\n"
+          "simulation: {scenarios: [{name: nominal, torque_limit_Nm: 10}]}\n"
+          "verify: {overshoot_tolerance: 0, settling_tolerance_s: 0}\n";
+  const Study s = run_study(StudyCommand::kTune, load_config("shaft.yaml", text).config, false);
+  ASSERT_EQ(s.verdict, Verdict::kPass) << s.failure;  // with no tolerance
+  EXPECT_LT(s.design->closed_loop->chosen.predicted.peak_torque_Nm, 10.0);
 }
 
 TEST(Study, RunsWithoutFilesAndGivesAVerdict) {

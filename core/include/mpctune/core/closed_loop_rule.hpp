@@ -28,7 +28,21 @@ struct ActuatorLimits {
   /// |u y| <= this, y the speed [rad/s] (a shaft): a motor limited by its power above its base
   /// speed [W]
   std::optional<double> power_max_W;
+  /// A disturbance torque of at most this size at every sample, which the design must ride
+  /// through within the limits too (the MPC alone, without the observer's compensation) [N m].
+  double disturbance_max_Nm = 0.0;
 };
+
+/// How much a disturbance moves the torque of the loop with gain K (the MPC alone, the
+/// disturbance entering through E_d): the l1 norms of the impulse responses from d to u and to
+/// u_k - u_(k-1), each with a bound on its tail beyond the samples summed, so that a disturbance
+/// of at most D moves the torque by at most D `torque` and its change per sample by at most
+/// D `change`. Infinite when the loop does not contract (|A_cl^N|_inf <= 1/2 for no N up to 2^12).
+struct DisturbanceGain {
+  double torque = HUGE_VAL;  ///< [N m per N m]
+  double change = HUGE_VAL;  ///< [N m per sample, per N m]
+};
+DisturbanceGain disturbance_gain(const DiscretePlant& discrete, const Eigen::RowVectorXd& K);
 
 /// What the nominal scenario runs: the rule predicts this step.
 struct NominalStep {
@@ -81,6 +95,9 @@ struct ClosedLoopCandidate {
   /// The least and the largest torque of the predicted nominal step and of the run from the same
   /// start with no step (with actuator limits: every step between stays within them) [N m].
   double torque_low_Nm = 0.0, torque_high_Nm = 0.0;
+  /// With actuator.disturbance_max_Nm D > 0: D times the disturbance gain, by which the torque
+  /// may leave [torque_low_Nm, torque_high_Nm] and which the limits keep room for [N m].
+  double disturbance_torque_Nm = 0.0;
   double extra_pole_radius = 0.0;  ///< placed by the weights: the bound on the other poles, |z| <= this
 };
 
@@ -127,6 +144,12 @@ struct ClosedLoopChoice {
   std::string why;      ///< the choice in words
 };
 
+/// Whether the design c keeps `run.actuator` (true without limits), as the search asks of every
+/// design: its nominal step and the run with no step from the same start, and room for the
+/// disturbance bound. Sets c's torque range and disturbance torque.
+bool keeps_actuator(const ContinuousPlant& plant, const DiscretePlant& discrete, const NominalStep& run,
+                    ClosedLoopCandidate& c);
+
 /// Why the search found no design. A value: the study loops on it, and no message or field is
 /// read back to decide what it means.
 enum class ClosedLoopRefusal {
@@ -139,9 +162,6 @@ enum class ClosedLoopRefusal {
   kSettling,     ///< no pair with the overshoot settles in time
   kActuator,     ///< designs meet the spec, and none of them stays within the actuator's limits
 };
-
-/// The refusals a longer prediction horizon may lift.
-bool horizon_limited(ClosedLoopRefusal refusal);
 
 /// The search's outcome: a design, or a refusal with its words.
 struct ClosedLoopSearch {
@@ -159,8 +179,9 @@ struct ClosedLoopSearch {
 /// The search: for each damping ratio on a fixed list (and the spec's own), the smallest
 /// natural frequency whose predicted step has a signed peak max sign (y - w) / |step| <=
 /// delta (1 - margin) - guard (so with delta = 0 it stays the guard below the target) and
-/// settles by t_s (1 - margin) in the band beta - guard; then, of those designs, the one with the
-/// smallest peak torque. With `realizable`, only designs the controller realizes count (on each
+/// settles by t_s (1 - margin) in the band beta - guard (with an overshoot at or below the guard,
+/// one shown not to overshoot in exact arithmetic), that keeps `run.actuator`'s limits; then, of
+/// those designs, the one of least spec.objective (peak torque, or peak torque rate). With `realizable`, only designs the controller realizes count (on each
 /// line the smallest frequency that meets the spec and is realized); `realized_where` says where
 /// in words ("at Np = 6"). The extra poles follow `extra` (with by_weights, `realizable` is not
 /// asked: the placement is realized). With `choice_test` (a test too costly for every candidate:

@@ -29,6 +29,8 @@ struct Disturbance {
   double constant = 0.0;
   std::vector<Sine> sines;
   double at(double t_s) const;
+  /// |d(t)| <= |constant| + sum |a| for every t [N m].
+  double bound() const;
   /// eq. 22: d(t) = 2 sin(20 pi t + 1) + 1.5 cos(4 pi t) + 2.1866.
   static Disturbance paper();
 };
