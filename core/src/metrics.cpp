@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "mpctune/core/error.hpp"
 #include "mpctune/core/text.hpp"
@@ -26,7 +27,11 @@ std::optional<double> time_to_stay_within(const Trace& tr, double tolerance) {
 }  // namespace
 
 long samples_within(double time_s, double T) {
-  return static_cast<long>(std::floor(time_s / T * (1.0 + kSampleTimeSlack)));
+  const double samples = std::floor(time_s / T * (1.0 + kSampleTimeSlack));
+  // Beyond any run either way (and no cast out of range): the extremes.
+  if (!(samples < 9.0e18)) return std::numeric_limits<long>::max();
+  if (!(samples > -9.0e18)) return std::numeric_limits<long>::min();
+  return static_cast<long>(samples);
 }
 
 bool within_samples(double measured_s, double allowed_s, double T) {
