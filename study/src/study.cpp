@@ -69,13 +69,16 @@ std::pair<int, std::optional<HorizonBelow>> smallest_realizing(const Design& d, 
 /// and the least cost jumps between lines), that design; else the refusal, with what the spec
 /// needs of the drive: the least peak torque and the least peak torque rate of the search
 /// without the limits.
-Design design_within_actuator(const Config& c, int bound, const Error& refused) {
+Design design_within_actuator(const Config& c, std::optional<int> horizon, const Error& refused) {
   Config free = c;
   free.actuator.reset();
   const auto gentlest = [&](DesignObjective objective) {
     std::get<TransientSpec>(free.design.spec).objective = objective;
-    return design_outcome(design_inputs(free, bound));
+    return design_outcome(design_inputs(free, horizon));
   };
+  // Where the search without the limits looked, in words.
+  const std::string where = !horizon ? "with no horizon" : c.control_horizon == 1 ? "at some Np up to " + std::to_string(*horizon)
+                                                                                 : "at Np = " + std::to_string(*horizon);
   const DesignObjective objective = std::get<TransientSpec>(c.design.spec).objective;
   DesignOutcome own = gentlest(objective);
   if (!own.design) throw *own.refused;  // the spec alone is refused: in its own words
@@ -88,9 +91,8 @@ Design design_within_actuator(const Config& c, int bound, const Error& refused) 
   if (!torque.design) throw *torque.refused;
   const DesignOutcome rate = gentlest(DesignObjective::kPeakTorqueRate);
   const ClosedLoopCandidate& t = torque.design->closed_loop->chosen;
-  std::string needs = "; without them, the design of least peak torque that meets the spec (at some Np up to " +
-                      std::to_string(bound) + ") needs " + readable(t.torque_low_Nm) + " to " +
-                      readable(t.torque_high_Nm) + " N m";
+  std::string needs = "; without them, the design of least peak torque that meets the spec (" + where + ") needs " +
+                      readable(t.torque_low_Nm) + " to " + readable(t.torque_high_Nm) + " N m";
   if (rate.design) {
     needs += ", and the design of least torque rate " +
              readable(rate.design->closed_loop->chosen.predicted.peak_torque_rate_Nm_per_s) + " N m/s";
@@ -114,7 +116,12 @@ Design design_of(const Config& c, HorizonChoice& out) {
   const auto* spec = std::get_if<TransientSpec>(&c.design.spec);
   if (!(spec && spec->rule == SettlingRule::kClosedLoop && c.control_horizon == 1 &&
         (c.auto_prediction_horizon || c.prediction_horizon))) {
-    return design(design_inputs(c, c.prediction_horizon));
+    DesignOutcome o = design_outcome(design_inputs(c, c.prediction_horizon));
+    if (!o.design && o.refusal == ClosedLoopRefusal::kActuator) {
+      return design_within_actuator(c, c.prediction_horizon, *o.refused);
+    }
+    if (!o.design) throw *o.refused;
+    return std::move(*o.design);
   }
   const int bound = std::max(c.horizon_bound, c.prediction_horizon.value_or(0));
   DesignOutcome widest = design_outcome(design_inputs(c, bound));
