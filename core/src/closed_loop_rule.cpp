@@ -283,7 +283,6 @@ class Searcher {
 
   const IncrementalModel& model() const { return model_; }
   bool by_weights() const { return by_weights_; }
-  double allowed_overshoot() const { return allowed_overshoot_; }
   bool exact_no_overshoot() const { return exact_no_overshoot_; }
   double allowed_settling() const { return allowed_settling_; }
   double cost(const ClosedLoopCandidate& c) const { return cost_of(c.predicted, objective_); }
