@@ -212,12 +212,6 @@ Shown shown_not_to_overshoot(const Poles& poles, const Trace& tr, const NominalS
   return Shown::kYes;
 }
 
-/// What the rule minimizes, of a candidate's predicted step (a lower bound when the prediction
-/// stopped early).
-double cost_of(const StepMetrics& m, DesignObjective objective) {
-  return objective == DesignObjective::kPeakTorqueRate ? m.peak_torque_rate_Nm_per_s : m.peak_torque_Nm;
-}
-
 /// Whether a predicted run keeps the actuator's limits; widens [low, high] by its torques.
 /// A run whose nominal torque_limit_Nm clamps it does not keep them either: its torque is then no
 /// longer affine in the step.
@@ -285,7 +279,8 @@ class Searcher {
   bool by_weights() const { return by_weights_; }
   bool exact_no_overshoot() const { return exact_no_overshoot_; }
   double allowed_settling() const { return allowed_settling_; }
-  double cost(const ClosedLoopCandidate& c) const { return cost_of(c.predicted, objective_); }
+  // A lower bound when the prediction stopped early.
+  double cost(const ClosedLoopCandidate& c) const { return objective_value(c.predicted, objective_); }
 
   /// Every line, the spec's own damping first: its design is usually a good bound for the others.
   LineSearch run(const TransientSpec& spec, double formula_zeta) {

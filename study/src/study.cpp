@@ -102,8 +102,15 @@ Design design_within_actuator(const Config& c, std::optional<int> horizon, const
 
 /// What the spec's objective measures of the design's predicted nominal step.
 double objective_of(const Design& d, DesignObjective objective) {
-  const StepMetrics& m = d.closed_loop->chosen.predicted;
-  return objective == DesignObjective::kPeakTorqueRate ? m.peak_torque_rate_Nm_per_s : m.peak_torque_Nm;
+  return objective_value(d.closed_loop->chosen.predicted, objective);
+}
+
+/// The design at `horizon`, or the search's refusal; a refusal by the actuator's limits is
+/// settled by design_within_actuator (its design, or its own refusal thrown).
+DesignOutcome outcome_at(const Config& c, std::optional<int> horizon) {
+  DesignOutcome o = design_outcome(design_inputs(c, horizon));
+  if (!o.design && o.refusal == ClosedLoopRefusal::kActuator) o.design = design_within_actuator(c, horizon, *o.refused);
+  return o;
 }
 
 /// The design. With the closed_loop rule at N_c = 1 (auto or a given Np): the gentlest design
@@ -116,15 +123,12 @@ Design design_of(const Config& c, HorizonChoice& out) {
   const auto* spec = std::get_if<TransientSpec>(&c.design.spec);
   if (!(spec && spec->rule == SettlingRule::kClosedLoop && c.control_horizon == 1 &&
         (c.auto_prediction_horizon || c.prediction_horizon))) {
-    DesignOutcome o = design_outcome(design_inputs(c, c.prediction_horizon));
-    if (!o.design && o.refusal == ClosedLoopRefusal::kActuator) {
-      return design_within_actuator(c, c.prediction_horizon, *o.refused);
-    }
+    DesignOutcome o = outcome_at(c, c.prediction_horizon);
     if (!o.design) throw *o.refused;
     return std::move(*o.design);
   }
   const int bound = std::max(c.horizon_bound, c.prediction_horizon.value_or(0));
-  DesignOutcome widest = design_outcome(design_inputs(c, bound));
+  DesignOutcome widest = outcome_at(c, bound);
   if (!widest.design && widest.refusal == ClosedLoopRefusal::kNotRealized) {
     // A spec no design meets is refused in its own words: the search without a horizon says so.
     DesignOutcome any = design_outcome(design_inputs(c, std::nullopt));
@@ -133,9 +137,6 @@ Design design_of(const Config& c, HorizonChoice& out) {
                      std::to_string(any.design->closed_loop->meeting) + " designs meet the spec, and diagonal "
                      "weights realize none of them at any prediction horizon up to " +
                          std::to_string(bound) + " (mpc.horizon_bound)");
-  }
-  if (!widest.design && widest.refusal == ClosedLoopRefusal::kActuator) {
-    widest.design = design_within_actuator(c, bound, *widest.refused);
   }
   if (!widest.design) throw *widest.refused;
   if (c.auto_prediction_horizon) {

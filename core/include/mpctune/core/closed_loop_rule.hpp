@@ -144,6 +144,11 @@ struct ClosedLoopChoice {
   std::string why;      ///< the choice in words
 };
 
+/// What spec.objective measures of a step: its peak torque, or its peak torque rate.
+inline double objective_value(const StepMetrics& step, DesignObjective objective) {
+  return objective == DesignObjective::kPeakTorqueRate ? step.peak_torque_rate_Nm_per_s : step.peak_torque_Nm;
+}
+
 /// Whether the design c keeps `run.actuator` (true without limits), as the search asks of every
 /// design: its nominal step and the run with no step from the same start, and room for the
 /// disturbance bound. Sets c's torque range and disturbance torque.
