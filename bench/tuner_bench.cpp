@@ -6,11 +6,11 @@
 
 #include "mpctune/config/config.hpp"
 #include "mpctune/core/simulation.hpp"
+#include "mpctune/core/units.hpp"
 #include "mpctune/study/closed_loop.hpp"
 #include "mpctune/study/study.hpp"
 #include "mpctune/study/sweep.hpp"
 #include "mpctune/tuner/tuner.hpp"
-#include "mpctune/core/units.hpp"
 
 namespace {
 
@@ -56,9 +56,17 @@ void BM_Tune(benchmark::State& state, TunerBackend backend) {
 BENCHMARK_CAPTURE(BM_PaperPipeline, nlopt, TunerBackend::kNlopt)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_PaperPipeline, ipopt, TunerBackend::kIpopt)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Tune, nlopt, TunerBackend::kNlopt)
-    ->Args({50, 1})->Args({200, 1})->Args({10, 3})->Args({20, 3})->Unit(benchmark::kMicrosecond);
+    ->Args({50, 1})
+    ->Args({200, 1})
+    ->Args({10, 3})
+    ->Args({20, 3})
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Tune, ipopt, TunerBackend::kIpopt)
-    ->Args({50, 1})->Args({200, 1})->Args({10, 3})->Args({20, 3})->Unit(benchmark::kMicrosecond);
+    ->Args({50, 1})
+    ->Args({200, 1})
+    ->Args({10, 3})
+    ->Args({20, 3})
+    ->Unit(benchmark::kMicrosecond);
 
 // The smallest-horizon search for a light shaft (J = 0.05, b = 0.004, T = 5 ms, 8 %/0.25 s/2 %,
 // envelope rule), from Np = 2: the simplex probes of N_c = 1 and the centre at the horizon found.

@@ -41,10 +41,12 @@ int fill_a2l_addresses(const A2lOptions& o) {
   std::size_t scalar_bytes = 0;
   for (const std::string& line : lines) {
     const std::vector<std::string> w = words(line);
-    if (w.size() >= 3 && w[0] == "FNC_VALUES") scalar_bytes = w[2] == "FLOAT64_IEEE" ? 8 : w[2] == "FLOAT32_IEEE" ? 4 : 0;
+    if (w.size() >= 3 && w[0] == "FNC_VALUES")
+      scalar_bytes = w[2] == "FLOAT64_IEEE" ? 8 : w[2] == "FLOAT32_IEEE" ? 4 : 0;
   }
   if (scalar_bytes == 0) {
-    throw Error(ErrorKind::kInvalidInput, "--a2l", quoted(o.a2l) + " without FNC_VALUES of FLOAT32_IEEE or FLOAT64_IEEE",
+    throw Error(ErrorKind::kInvalidInput, "--a2l",
+                quoted(o.a2l) + " without FNC_VALUES of FLOAT32_IEEE or FLOAT64_IEEE",
                 "an A2L file that mpctune tune --a2l wrote");
   }
   int filled = 0;
@@ -77,10 +79,10 @@ int fill_a2l_addresses(const A2lOptions& o) {
                   "the ECU image linked with the header's calibration source file");
     }
     if (offset + count * scalar_bytes > s->size) {
-      throw Error(ErrorKind::kInvalidInput, "--elf",
-                  fmt::format("{} of {} bytes in {}", symbol, s->size, quoted(o.elf)),
-                  fmt::format("at least {} bytes for {} ({} at offset {}): an image built with the header's runtime and scalar",
-                              offset + count * scalar_bytes, name, count, offset));
+      throw Error(
+          ErrorKind::kInvalidInput, "--elf", fmt::format("{} of {} bytes in {}", symbol, s->size, quoted(o.elf)),
+          fmt::format("at least {} bytes for {} ({} at offset {}): an image built with the header's runtime and scalar",
+                      offset + count * scalar_bytes, name, count, offset));
     }
     std::string& line = lines[kind_line];
     const std::size_t at = line.find("0x");

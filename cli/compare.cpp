@@ -4,10 +4,10 @@
 #include <iostream>
 #include <optional>
 
+#include "input.hpp"
 #include "mpctune/config/config.hpp"
 #include "mpctune/core/error.hpp"
 #include "mpctune/study/study.hpp"
-#include "input.hpp"
 #include "output.hpp"
 #include "plot.hpp"
 #include "report.hpp"
@@ -75,7 +75,8 @@ int run_compare_command(const CompareOptions& o) {
       designs.push_back({&r, label});
       if (!r.failure.empty()) failed += (failed.empty() ? "; failed: " : ", ") + label;
     }
-    const auto passed = std::count_if(reports.begin(), reports.end(), [](const Report& r) { return r.failure.empty(); });
+    const auto passed =
+        std::count_if(reports.begin(), reports.end(), [](const Report& r) { return r.failure.empty(); });
     const std::string title = "compare: the nominal runs of " + std::to_string(reports.size()) + " configs, " +
                               std::to_string(passed) + " pass" + failed + missing;
     if (!designs.empty()) write_overlay(o.plot, designs, title);

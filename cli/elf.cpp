@@ -23,7 +23,8 @@ class Reader {
     }
     std::uint64_t value = 0;
     for (int i = 0; i < size; ++i) {
-      const std::uint64_t byte = static_cast<unsigned char>(bytes_[at + static_cast<std::uint64_t>(big_ ? i : size - 1 - i)]);
+      const std::uint64_t byte =
+          static_cast<unsigned char>(bytes_[at + static_cast<std::uint64_t>(big_ ? i : size - 1 - i)]);
       value = (value << 8) | byte;
     }
     return value;
@@ -49,8 +50,11 @@ struct Section {
 }  // namespace
 
 std::optional<ElfSymbol> find_elf_symbol(const std::string& file, const std::string& bytes, const std::string& name) {
-  if (bytes.size() < 52 || bytes.compare(0, 4, "\x7f" "ELF") != 0 || (bytes[4] != 1 && bytes[4] != 2) ||
-      (bytes[5] != 1 && bytes[5] != 2)) {
+  if (bytes.size() < 52 ||
+      bytes.compare(0, 4,
+                    "\x7f"
+                    "ELF") != 0 ||
+      (bytes[4] != 1 && bytes[4] != 2) || (bytes[5] != 1 && bytes[5] != 2)) {
     throw Error(ErrorKind::kInvalidInput, "--elf", quoted(file) + " (not an ELF image)",
                 "the ECU's linked ELF image, with its symbol table");
   }

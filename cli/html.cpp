@@ -18,12 +18,23 @@ std::string escaped(std::string_view text) {
   out.reserve(text.size());
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -64,11 +75,14 @@ std::string scenario_table(const ClosedLoopReport& cl) {
       "<th>settling time [s]</th><th>rise time [s]</th><th>peak torque [N m]</th>"
       "<th>IAE [{} s]</th><th>ripple [{}]</th><th>meets the spec</th></tr>\n",
       speed, speed);
-  const auto time = [](const std::optional<double>& t, const char* none) { return t ? readable(*t, 4) : std::string(none); };
+  const auto time = [](const std::optional<double>& t, const char* none) {
+    return t ? readable(*t, 4) : std::string(none);
+  };
   for (const ScenarioResult& s : cl.scenarios) {
     const StepMetrics& m = s.metrics;
     std::string controller = s.scenario.pi ? "PI" : s.scenario.observer ? "MPC with observer" : "MPC";
-    if (s.scenario.torque_limit_Nm) controller += fmt::format(", |u| &le; {} N m", readable(*s.scenario.torque_limit_Nm));
+    if (s.scenario.torque_limit_Nm)
+      controller += fmt::format(", |u| &le; {} N m", readable(*s.scenario.torque_limit_Nm));
     std::string verdict = "<td>not judged</td>";
     if (s.trace.diverged_at_s) {
       verdict = fmt::format("<td class=\"fail\">diverged at {} s</td>", readable(*s.trace.diverged_at_s, 4));
@@ -80,10 +94,12 @@ std::string scenario_table(const ClosedLoopReport& cl) {
         "<td class=\"number\">{}</td><td class=\"number\">{}</td><td class=\"number\">{}</td>"
         "<td class=\"number\">{}</td>{}</tr>\n",
         escaped(s.scenario.name), controller, readable(m.overshoot, 4), time(m.settling_time_s, "not settled"),
-        time(m.rise_time_s, "never"), readable(m.peak_torque_Nm, 4), readable(m.iae, 4), readable(m.ripple, 3), verdict);
+        time(m.rise_time_s, "never"), readable(m.peak_torque_Nm, 4), readable(m.iae, 4), readable(m.ripple, 3),
+        verdict);
   }
-  return out + "</table>\n<p>The verdict judges the nominal run; the other scenarios are measured against the "
-               "same spec for review.</p>\n";
+  return out +
+         "</table>\n<p>The verdict judges the nominal run; the other scenarios are measured against the "
+         "same spec for review.</p>\n";
 }
 
 }  // namespace
@@ -98,8 +114,7 @@ std::string to_html(const Report& r, const std::string& figure_svg) {
   const ReportLine verdict = lines.back();
   lines.pop_back();
   const bool pass = r.failure.empty();
-  out += fmt::format("<p class=\"verdict {}\">{}</p>\n", pass ? "pass" : "fail",
-                     escaped(verdict.text));
+  out += fmt::format("<p class=\"verdict {}\">{}</p>\n", pass ? "pass" : "fail", escaped(verdict.text));
 
   out += "<h2>Design chain</h2>\n<table>\n";
   for (const ReportLine& l : lines) {

@@ -4,49 +4,49 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <chrono>
-#include <array>
-#include <optional>
-#include <vector>
 #include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
+#include <vector>
 
+#include "a2l.hpp"
+#include "built_with.hpp"
+#include "compare.hpp"
+#include "input.hpp"
 #include "mpctune/codegen/calibration.hpp"
 #include "mpctune/codegen/header.hpp"
 #include "mpctune/config/config.hpp"
 #include "mpctune/core/error.hpp"
 #include "mpctune/core/text.hpp"
+#include "mpctune/core/version.hpp"
 #include "mpctune/study/parallel.hpp"
 #include "mpctune/study/study.hpp"
-#include "a2l.hpp"
-#include "input.hpp"
-#include "compare.hpp"
 #include "output.hpp"
-#include "sweep.hpp"
 #include "plot.hpp"
 #include "report.hpp"
-#include "built_with.hpp"
-#include "mpctune/core/version.hpp"
+#include "sweep.hpp"
 
 namespace mpctune::cli {
 namespace {
 
 struct Options {
   std::string config;
-  std::string json;  // "" = none, "-" = stdout
-  std::string csv;   // tune, verify, sim: the traces
-  std::string plot;  // tune, verify, sim: .svg or .png
-  std::string header;  // tune: the C gain header
-  std::string report;  // tune, verify, sim: the HTML report
-  std::string dcm;     // tune: the calibration values as a DAMOS DCM file
-  std::string a2l;     // tune: the ASAP2 description of the calibration struct
-  std::vector<std::string> set;  // --set KEY=VALUE, in order
+  std::string json;                 // "" = none, "-" = stdout
+  std::string csv;                  // tune, verify, sim: the traces
+  std::string plot;                 // tune, verify, sim: .svg or .png
+  std::string header;               // tune: the C gain header
+  std::string report;               // tune, verify, sim: the HTML report
+  std::string dcm;                  // tune: the calibration values as a DAMOS DCM file
+  std::string a2l;                  // tune: the ASAP2 description of the calibration struct
+  std::vector<std::string> set;     // --set KEY=VALUE, in order
   std::optional<std::string> jobs;  // tune, verify, sim: threads for the robustness study (none: every core)
-  bool quiet = false;    // no readable report and no progress line
-  bool verbose = false;  // every stage on standard error, with its time
+  bool quiet = false;               // no readable report and no progress line
+  bool verbose = false;             // every stage on standard error, with its time
   // poles
   std::string overshoot, settling_time, sample_time, band = "0.02", rule = "envelope";
 };
@@ -102,8 +102,8 @@ void check_calibration_header(const std::string& header) {
 /// design, tune, verify and sim on a config with a schedule: every point through the study, a
 /// report per point, the worst point's verdict and exit code for the whole.
 void run_schedule_command(const Options& o, const LoadedConfig& loaded, Report& report, int jobs) {
-  for (const auto& [option, value] : {std::pair{"--csv", o.csv}, {"--plot", o.plot}, {"--report", o.report},
-                                      {"--dcm", o.dcm}, {"--a2l", o.a2l}}) {
+  for (const auto& [option, value] :
+       {std::pair{"--csv", o.csv}, {"--plot", o.plot}, {"--report", o.report}, {"--dcm", o.dcm}, {"--a2l", o.a2l}}) {
     if (!value.empty()) {
       throw Error(ErrorKind::kInvalidInput, option, quoted(value) + " with a schedule: section",
                   "no " + std::string(option) + " for a schedule (the JSON report holds every point)");
@@ -117,16 +117,19 @@ void run_schedule_command(const Options& o, const LoadedConfig& loaded, Report& 
     for (const SchedulePoint& p : loaded.config.schedule) {
       const std::string macro = loaded.config.header_prefix + "_POINT_" + upper_case(p.name);
       if (macro.size() > kMaxIdentifierLength) {
-        throw locate(Error(ErrorKind::kInvalidInput, p.path + ".name", quoted(p.name) + ", whose index macro " + macro + " has " +
-                           std::to_string(macro.size()) + " characters",
-                           "a name that keeps it within " + std::to_string(kMaxIdentifierLength) + " (or a shorter header.prefix)"),
+        throw locate(Error(ErrorKind::kInvalidInput, p.path + ".name",
+                           quoted(p.name) + ", whose index macro " + macro + " has " + std::to_string(macro.size()) +
+                               " characters",
+                           "a name that keeps it within " + std::to_string(kMaxIdentifierLength) +
+                               " (or a shorter header.prefix)"),
                      loaded.source);
       }
     }
   }
   ProgressLine progress(o);
-  const std::vector<PointStudy> points = run_schedule(study_command(report.command), loaded.config, !o.header.empty(),
-                                                      [&](const std::string& stage) { progress(stage); }, jobs);
+  const std::vector<PointStudy> points = run_schedule(
+      study_command(report.command), loaded.config, !o.header.empty(),
+      [&](const std::string& stage) { progress(stage); }, jobs);
   report.config = loaded.config;
   const Report* worst = nullptr;
   for (const PointStudy& p : points) {
@@ -147,9 +150,9 @@ void run_schedule_command(const Options& o, const LoadedConfig& loaded, Report& 
   if (o.header.empty() || !report.failure.empty()) return;  // a header only when every point passed
   std::vector<PointArtifact> artifacts;
   for (const PointStudy& p : points) artifacts.push_back({p.name, *p.study.artifact});
-  report.header_text = render_schedule_header(
-      artifacts, {std::filesystem::path(report.config_file).filename().string(), report.config_text,
-                  std::filesystem::path(o.header).filename().string()});
+  report.header_text =
+      render_schedule_header(artifacts, {std::filesystem::path(report.config_file).filename().string(),
+                                         report.config_text, std::filesystem::path(o.header).filename().string()});
 }
 
 /// design, tune, verify and sim: the config file, read once, through the study; an error the
@@ -174,8 +177,9 @@ void run_config_command(const Options& o, Report& report) {
   }
   try {
     ProgressLine progress(o);
-    static_cast<Study&>(report) = run_study(study_command(report.command), loaded.config, !o.header.empty() || !o.dcm.empty() || !o.a2l.empty(),
-                                            [&](const std::string& stage) { progress(stage); }, jobs);
+    static_cast<Study&>(report) = run_study(
+        study_command(report.command), loaded.config, !o.header.empty() || !o.dcm.empty() || !o.a2l.empty(),
+        [&](const std::string& stage) { progress(stage); }, jobs);
     report.exit_code = exit_code(report.verdict);
     if (report.artifact) {
       const HeaderSource source{std::filesystem::path(report.config_file).filename().string(), text,
@@ -231,7 +235,8 @@ void run_poles_command(const Options& o, Report& report) {
     // core names the config keys; here they are command-line options.
     for (const auto& [key, option] : {std::pair{"spec.overshoot", "--overshoot"},
                                       {"spec.settling_time_s", "--settling-time"},
-                                      {"spec.settling_band", "--band"}, {"spec.settling_rule", "--rule"},
+                                      {"spec.settling_band", "--band"},
+                                      {"spec.settling_rule", "--rule"},
                                       {"plant.sample_time_s", "--sample-time"}}) {
       if (e.field() == key) throw e.renamed(option);
     }
@@ -259,8 +264,8 @@ void check_row_outputs(const std::string& csv, const std::string& json, const st
 void check_outputs(const Options& o) {
   const int on_stdout = (o.json == "-") + (o.csv == "-") + (o.header == "-") + (o.dcm == "-") + (o.a2l == "-");
   if (on_stdout > 1) {
-    throw Error(ErrorKind::kInvalidInput, "--json, --csv, --header, --dcm, --a2l", "more than one of them as - (standard output)",
-                "at most one");
+    throw Error(ErrorKind::kInvalidInput, "--json, --csv, --header, --dcm, --a2l",
+                "more than one of them as - (standard output)", "at most one");
   }
   check_figure_name(o.plot);
   const std::size_t n = o.report.size();
@@ -271,7 +276,8 @@ void check_outputs(const Options& o) {
 
 void emit(const Options& o, const Report& report) {
   // Standard output carries either the readable report or one machine-readable stream.
-  if (!o.quiet && o.json != "-" && o.csv != "-" && o.header != "-" && o.dcm != "-" && o.a2l != "-") std::cout << to_text(report) << std::flush;
+  if (!o.quiet && o.json != "-" && o.csv != "-" && o.header != "-" && o.dcm != "-" && o.a2l != "-")
+    std::cout << to_text(report) << std::flush;
   // The JSON report goes last, so that it never claims a success a later write failed.
   if (!report.calibration_text.empty()) {
     write_outputs({{o.header, report.header_text}, {calibration_source_name(o.header), report.calibration_text}});
@@ -322,13 +328,18 @@ std::string bash_completion(const CLI::App& app) {
          "_mpctune() {\n"
          "  local cur=${COMP_WORDS[COMP_CWORD]} prev=${COMP_WORDS[COMP_CWORD-1]} options\n"
          "  if [ \"$COMP_CWORD\" -eq 1 ]; then\n"
-         "    COMPREPLY=($(compgen -W \"" + commands + "--help --version\" -- \"$cur\"))\n"
+         "    COMPREPLY=($(compgen -W \"" +
+         commands +
+         "--help --version\" -- \"$cur\"))\n"
          "    return\n"
          "  fi\n"
          "  case \"$prev\" in\n"
-         "    " + file_options + ") COMPREPLY=($(compgen -f -- \"$cur\")); return ;;\n"
+         "    " +
+         file_options +
+         ") COMPREPLY=($(compgen -f -- \"$cur\")); return ;;\n"
          "  esac\n"
-         "  case \"${COMP_WORDS[1]}\" in\n" + cases +
+         "  case \"${COMP_WORDS[1]}\" in\n" +
+         cases +
          "    *) options=\"\" ;;\n"
          "  esac\n"
          "  if [[ $cur == -* ]]; then\n"
@@ -355,16 +366,20 @@ int run(int argc, char** argv) {
     if (with_config) {
       sub->add_flag("--verbose", o.verbose, "every stage on standard error, with the time it started");
       sub->add_option("--set", o.set, "use VALUE for the config key KEY (a path such as spec.overshoot); repeatable")
-          ->type_name("KEY=VALUE")->take_all()->allow_extra_args(false);
+          ->type_name("KEY=VALUE")
+          ->take_all()
+          ->allow_extra_args(false);
     }
   };
   add_common(app.add_subcommand("design", "plant, discrete plant, poles and Ackermann gain"), true);
   auto add_outputs = [&](CLI::App* sub) {
     sub->add_option("--csv", o.csv, "write the simulated traces as CSV to FILE (- for stdout)")->type_name("FILE");
     sub->add_option("--plot", o.plot, "draw the simulated traces to FILE.svg or FILE.png")->type_name("FILE");
-    sub->add_option("--report", o.report, "write a self-contained HTML report (config, design, figure, verdict) to FILE.html")
+    sub->add_option("--report", o.report,
+                    "write a self-contained HTML report (config, design, figure, verdict) to FILE.html")
         ->type_name("FILE");
-    sub->add_option("--jobs", o.jobs, "threads to run the robustness: section's samples and corners on (default: every core)")
+    sub->add_option("--jobs", o.jobs,
+                    "threads to run the robustness: section's samples and corners on (default: every core)")
         ->type_name("INT");
   };
   CLI::App* tune = app.add_subcommand("tune", "design, weights Q and R that reproduce the gain, closed-loop check");
@@ -373,8 +388,10 @@ int run(int argc, char** argv) {
   tune->add_option("--header", o.header, "write the C gain header to FILE when everything passed")->type_name("FILE");
   tune->add_option("--dcm", o.dcm, "write the calibratable values as a DAMOS DCM file to FILE when everything passed")
       ->type_name("FILE");
-  tune->add_option("--a2l", o.a2l, "write the ASAP2 (A2L) description of the calibration struct to FILE when "
-                   "everything passed (header.storage: calibration)")->type_name("FILE");
+  tune->add_option("--a2l", o.a2l,
+                   "write the ASAP2 (A2L) description of the calibration struct to FILE when "
+                   "everything passed (header.storage: calibration)")
+      ->type_name("FILE");
   CLI::App* sim = app.add_subcommand("sim", "closed-loop scenarios with the config's weights (or the Ackermann gain)");
   add_common(sim, true);
   add_outputs(sim);
@@ -382,7 +399,9 @@ int run(int argc, char** argv) {
   add_common(verify, true);
   add_outputs(verify);
   CLI::App* poles = app.add_subcommand("poles", "discrete poles of a transient spec (no config)");
-  poles->add_option("--overshoot", o.overshoot, "maximum overshoot, a fraction in [0, 1)")->required()->type_name("FLOAT");
+  poles->add_option("--overshoot", o.overshoot, "maximum overshoot, a fraction in [0, 1)")
+      ->required()
+      ->type_name("FLOAT");
   poles->add_option("--settling-time", o.settling_time, "settling time [s]")->required()->type_name("FLOAT");
   poles->add_option("--sample-time", o.sample_time, "sample time [s]")->required()->type_name("FLOAT");
   poles->add_option("--band", o.band, "settling band, a fraction of the step (default 0.02)")->type_name("FLOAT");
@@ -390,29 +409,50 @@ int run(int argc, char** argv) {
   add_common(poles, false);
   SweepOptions sweep_options;
   CLI::App* sweep = app.add_subcommand("sweep", "tune at every point of a grid over config keys; one row per point");
-  sweep->add_option("CONFIG", sweep_options.config, "YAML configuration (- for standard input)")->required()->type_name("FILE");
-  sweep->add_option("--set", sweep_options.set,
-                    "sweep KEY over COUNT values from START to STOP (KEY=START:STOP:COUNT), or set it (KEY=VALUE); repeatable")
-      ->type_name("KEY=RANGE|VALUE")->take_all()->allow_extra_args(false)->required();
-  sweep->add_option("--jobs", sweep_options.jobs, "threads to run the points on (default: every core)")->type_name("INT");
-  sweep->add_option("--csv", sweep_options.csv, "write the rows as CSV to FILE (- for stdout; the default)")->type_name("FILE");
+  sweep->add_option("CONFIG", sweep_options.config, "YAML configuration (- for standard input)")
+      ->required()
+      ->type_name("FILE");
+  sweep
+      ->add_option(
+          "--set", sweep_options.set,
+          "sweep KEY over COUNT values from START to STOP (KEY=START:STOP:COUNT), or set it (KEY=VALUE); repeatable")
+      ->type_name("KEY=RANGE|VALUE")
+      ->take_all()
+      ->allow_extra_args(false)
+      ->required();
+  sweep->add_option("--jobs", sweep_options.jobs, "threads to run the points on (default: every core)")
+      ->type_name("INT");
+  sweep->add_option("--csv", sweep_options.csv, "write the rows as CSV to FILE (- for stdout; the default)")
+      ->type_name("FILE");
   sweep->add_option("--json", sweep_options.json, "write the rows as JSON to FILE (- for stdout)")->type_name("FILE");
-  sweep->add_option("--plot", sweep_options.plot, "draw the feasibility map over the first two keys to FILE.svg or FILE.png")
+  sweep
+      ->add_option("--plot", sweep_options.plot,
+                   "draw the feasibility map over the first two keys to FILE.svg or FILE.png")
       ->type_name("FILE");
   sweep->add_flag("--quiet", sweep_options.quiet, "no progress line on a terminal");
   CompareOptions compare_options;
-  CLI::App* compare = app.add_subcommand(
-      "compare", "tune several configs: their rows side by side, their nominal runs in one figure; exits with the worst config's code");
-  compare->add_option("CONFIG", compare_options.configs, "two or more YAML configurations (one may be - for standard input)")
-      ->required()->type_name("FILE");
+  CLI::App* compare = app.add_subcommand("compare",
+                                         "tune several configs: their rows side by side, their nominal runs in one "
+                                         "figure; exits with the worst config's code");
+  compare
+      ->add_option("CONFIG", compare_options.configs,
+                   "two or more YAML configurations (one may be - for standard input)")
+      ->required()
+      ->type_name("FILE");
   compare->add_option("--csv", compare_options.csv, "write the rows as CSV to FILE (- for stdout)")->type_name("FILE");
-  compare->add_option("--json", compare_options.json, "write the rows as JSON to FILE (- for stdout)")->type_name("FILE");
-  compare->add_option("--plot", compare_options.plot, "draw the nominal runs overlaid to FILE.svg or FILE.png")->type_name("FILE");
+  compare->add_option("--json", compare_options.json, "write the rows as JSON to FILE (- for stdout)")
+      ->type_name("FILE");
+  compare->add_option("--plot", compare_options.plot, "draw the nominal runs overlaid to FILE.svg or FILE.png")
+      ->type_name("FILE");
   compare->add_flag("--quiet", compare_options.quiet, "no table on standard output");
   A2lOptions a2l_options;
   CLI::App* a2l = app.add_subcommand("a2l", "fill in the addresses of an A2L file from the ECU's ELF image");
-  a2l->add_option("--elf", a2l_options.elf, "the linked ECU image (ELF) with the calibration struct")->required()->type_name("FILE");
-  a2l->add_option("--a2l", a2l_options.a2l, "the A2L file of tune --a2l, rewritten in place")->required()->type_name("FILE");
+  a2l->add_option("--elf", a2l_options.elf, "the linked ECU image (ELF) with the calibration struct")
+      ->required()
+      ->type_name("FILE");
+  a2l->add_option("--a2l", a2l_options.a2l, "the A2L file of tune --a2l, rewritten in place")
+      ->required()
+      ->type_name("FILE");
   for (CLI::App* sub : app.get_subcommands({})) sub->footer(kExitCodeHelp);
   if (argc == 2 && std::string(argv[1]) == "--bash-completion") {  // for the build; not in --help
     std::cout << bash_completion(app);
@@ -473,7 +513,8 @@ int run(int argc, char** argv) {
     }
     if (report.command == "a2l") {
       const int filled = fill_a2l_addresses(a2l_options);
-      std::cout << "mpctune a2l: " << filled << " addresses from " << a2l_options.elf << " written to " << a2l_options.a2l << "\n";
+      std::cout << "mpctune a2l: " << filled << " addresses from " << a2l_options.elf << " written to "
+                << a2l_options.a2l << "\n";
       return kSuccess;
     }
     if (report.command == "poles") {

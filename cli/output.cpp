@@ -211,8 +211,11 @@ StagedOutput StagedOutput::scratch(const std::string& suffix) {
 }
 
 StagedOutput::StagedOutput(StagedOutput&& other) noexcept
-    : target_(std::move(other.target_)), shown_(std::move(other.shown_)), through_(other.through_),
-      temp_(std::move(other.temp_)), fd_(other.fd_) {
+    : target_(std::move(other.target_)),
+      shown_(std::move(other.shown_)),
+      through_(other.through_),
+      temp_(std::move(other.temp_)),
+      fd_(other.fd_) {
   other.temp_.clear();
   other.fd_ = -1;
 }

@@ -81,8 +81,15 @@ void write_figure(const std::string& path, Draw draw) {
 /// A scenario's traces as the plot module's run, named `name`.
 mpctune_plot_run plot_run(const ScenarioResult& r, const char* name) {
   const Trace& t = r.trace;
-  return {name, r.scenario.observer, t.t_s.size(), t.t_s.data(), t.output.data(), t.torque_Nm.data(),
-          t.disturbance_Nm.data(), t.estimate_Nm.data(), r.scenario.torque_limit_Nm.value_or(0.0)};
+  return {name,
+          r.scenario.observer,
+          t.t_s.size(),
+          t.t_s.data(),
+          t.output.data(),
+          t.torque_Nm.data(),
+          t.disturbance_Nm.data(),
+          t.estimate_Nm.data(),
+          r.scenario.torque_limit_Nm.value_or(0.0)};
 }
 
 /// What the runs of `report` (which has a closed loop) are measured against: the target and
@@ -124,12 +131,14 @@ void write_plot(const std::string& path, const Report& report) {
 
 std::string figure_svg(const Report& report, const std::string& path) {
   StagedOutput scratch = StagedOutput::scratch(".svg");
-  draw_figure(scratch, "svg", path, [&](const char* file, const char* device) { draw_report(file, device, path, report); });
+  draw_figure(scratch, "svg", path,
+              [&](const char* file, const char* device) { draw_report(file, device, path, report); });
   return scratch.contents();
 }
 
 void write_overlay(const std::string& path, const std::vector<OverlayDesign>& designs, const std::string& title) {
-  const auto draw = reinterpret_cast<decltype(&mpctune_plot_draw_overlay)>(plot_function("mpctune_plot_draw_overlay", path));
+  const auto draw =
+      reinterpret_cast<decltype(&mpctune_plot_draw_overlay)>(plot_function("mpctune_plot_draw_overlay", path));
   std::vector<mpctune_plot_run> runs;
   std::vector<mpctune_plot_reference> references;
   for (const OverlayDesign& d : designs) {
@@ -143,8 +152,8 @@ void write_overlay(const std::string& path, const std::vector<OverlayDesign>& de
 
 void write_map(const std::string& path, const FeasibilityMap& map) {
   const auto draw = reinterpret_cast<decltype(&mpctune_plot_draw_map)>(plot_function("mpctune_plot_draw_map", path));
-  const mpctune_plot_map plain{map.title.c_str(), map.x_label.c_str(), map.y_label.c_str(), map.x.size(),
-                               map.x.data(), map.y.data(), map.exit_code.data(), map.horizon.data()};
+  const mpctune_plot_map plain{map.title.c_str(), map.x_label.c_str(), map.y_label.c_str(),  map.x.size(),
+                               map.x.data(),      map.y.data(),        map.exit_code.data(), map.horizon.data()};
   write_figure(path, [&](const char* file, const char* device) { draw(file, device, &plain); });
 }
 

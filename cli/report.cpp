@@ -62,11 +62,12 @@ std::string time_text(const std::optional<double>& t_s, int digits) {
 
 /// What rules out the chosen design at the horizon below auto's.
 std::string horizon_below_text(const HorizonBelow& b) {
-  const std::string at = "at Np = " + std::to_string(b.prediction_horizon) + " the simplex finds no diagonal weights "
+  const std::string at = "at Np = " + std::to_string(b.prediction_horizon) +
+                         " the simplex finds no diagonal weights "
                          "for this design's gain";
   if (b.certified) {
-    return at + ", and a Farkas certificate rules out any weights summing below " +
-           readable(kCertifiedWeightBound, 2) + " R";
+    return at + ", and a Farkas certificate rules out any weights summing below " + readable(kCertifiedWeightBound, 2) +
+           " R";
   }
   return at + (b.refuted_below > 0.0 ? ", with a Farkas certificate ruling out any weights summing below " +
                                            readable(b.refuted_below, 2) + " R"
@@ -79,7 +80,9 @@ std::string tuner_summary(const TunerResult& t) {
   std::string s = fmt::format("{}: {}", t.objective_balanced ? "balanced" : "residual", to_string(t.status));
   if (t.method == "newton") {
     s += fmt::format(", {} by mpctune's Newton method in {} {}",
-                     t.centred ? "the analytic centre" : t.local_centre ? "a local centre" : "an exact match",
+                     t.centred        ? "the analytic centre"
+                     : t.local_centre ? "a local centre"
+                                      : "an exact match",
                      t.newton_iterations, t.newton_iterations == 1 ? "step" : "steps");
   } else if (t.method == "simplex") {
     s += t.status == TunerStatus::kExact ? ", a basic exact match by mpctune's simplex"
@@ -108,22 +111,35 @@ Json robustness_json(const RobustnessReport& r) {
   const RobustnessOptions& o = r.options;
   const auto stats = [](const std::optional<RobustStatistics>& st) {
     if (!st) return Json(nullptr);
-    return Json{{"worst_overshoot", st->worst_overshoot}, {"p95_overshoot", st->p95_overshoot},
+    return Json{{"worst_overshoot", st->worst_overshoot},
+                {"p95_overshoot", st->p95_overshoot},
                 {"worst_settling_time_s", optional_json(st->worst_settling_time_s)},
-                {"p95_settling_time_s", optional_json(st->p95_settling_time_s)}, {"unsettled", st->unsettled}};
+                {"p95_settling_time_s", optional_json(st->p95_settling_time_s)},
+                {"unsettled", st->unsettled}};
   };
   const StabilityMargins& m = r.margins;
-  return {{"samples", o.samples}, {"seed", o.seed}, {"inertia", o.inertia}, {"damping", o.damping},
-          {"delay_samples", o.delay_samples}, {"noise_std", o.noise_std}, {"scalar", r.float_scalar ? "float" : "double"},
-          {"require", o.require}, {"samples_passed", r.samples_passed},
+  return {{"samples", o.samples},
+          {"seed", o.seed},
+          {"inertia", o.inertia},
+          {"damping", o.damping},
+          {"delay_samples", o.delay_samples},
+          {"noise_std", o.noise_std},
+          {"scalar", r.float_scalar ? "float" : "double"},
+          {"require", o.require},
+          {"samples_passed", r.samples_passed},
           {"pass_fraction", o.samples > 0 ? Json(double(r.samples_passed) / o.samples) : Json(nullptr)},
-          {"corners_run", r.corners.size()}, {"corners_passed", r.corners_passed},
-          {"sample_statistics", stats(r.sample_statistics)}, {"all_statistics", stats(r.all_statistics)},
+          {"corners_run", r.corners.size()},
+          {"corners_passed", r.corners_passed},
+          {"sample_statistics", stats(r.sample_statistics)},
+          {"all_statistics", stats(r.all_statistics)},
           {"inertia_error_below", optional_json(r.inertia_error_below)},
           {"inertia_error_above", optional_json(r.inertia_error_above)},
-          {"gain_margin_db", optional_json(m.gain_margin_db)}, {"phase_crossover_rad_s", optional_json(m.phase_crossover_rad_s)},
-          {"phase_margin_deg", optional_json(m.phase_margin_deg)}, {"gain_crossover_rad_s", optional_json(m.gain_crossover_rad_s)},
-          {"delay_margin_s", optional_json(m.delay_margin_s)}, {"pass", r.failure.empty()},
+          {"gain_margin_db", optional_json(m.gain_margin_db)},
+          {"phase_crossover_rad_s", optional_json(m.phase_crossover_rad_s)},
+          {"phase_margin_deg", optional_json(m.phase_margin_deg)},
+          {"gain_crossover_rad_s", optional_json(m.gain_crossover_rad_s)},
+          {"delay_margin_s", optional_json(m.delay_margin_s)},
+          {"pass", r.failure.empty()},
           {"failure", r.failure.empty() ? Json(nullptr) : Json(r.failure)}};
 }
 
@@ -146,7 +162,8 @@ void robustness_lines(std::vector<ReportLine>& out, const RobustnessReport& r) {
                         readable(100.0 * r.samples_passed / o.samples, 4));
   }
   line(out, "robustness", "{}", what);
-  if (!r.corners.empty()) line(out, "", "corners of the box: {} of {} meet the spec", r.corners_passed, r.corners.size());
+  if (!r.corners.empty())
+    line(out, "", "corners of the box: {} of {} meet the spec", r.corners_passed, r.corners.size());
   const auto stats = [&](const char* of, const std::optional<RobustStatistics>& st) {
     if (!st) return;
     line(out, "", "{}: overshoot worst {}, 95th percentile {}; settling worst {}, 95th percentile {}", of,
@@ -163,7 +180,8 @@ void robustness_lines(std::vector<ReportLine>& out, const RobustnessReport& r) {
   }
   const StabilityMargins& m = r.margins;
   line(out, "margins", "gain {}, phase {}, delay {} (the loop broken at the plant input, observer off)",
-       margin_text(m.gain_margin_db, " dB", m.phase_crossover_rad_s), margin_text(m.phase_margin_deg, " deg", m.gain_crossover_rad_s),
+       margin_text(m.gain_margin_db, " dB", m.phase_crossover_rad_s),
+       margin_text(m.phase_margin_deg, " deg", m.gain_crossover_rad_s),
        m.delay_margin_s ? fmt::format("{} s", readable(*m.delay_margin_s, 4)) : std::string("infinite (no crossing)"));
 }
 
@@ -171,17 +189,19 @@ void robustness_lines(std::vector<ReportLine>& out, const RobustnessReport& r) {
 
 int exit_code(Verdict verdict) {
   switch (verdict) {
-    case Verdict::kPass: return kSuccess;
-    case Verdict::kInfeasible: return kInfeasible;
-    case Verdict::kSolverFailure: return kSolverFailure;
-    case Verdict::kVerificationFailed: return kVerificationFailed;
+    case Verdict::kPass:
+      return kSuccess;
+    case Verdict::kInfeasible:
+      return kInfeasible;
+    case Verdict::kSolverFailure:
+      return kSolverFailure;
+    case Verdict::kVerificationFailed:
+      return kVerificationFailed;
   }
   return kInternal;
 }
 
-int exit_code(const Error& error) {
-  return error.kind() == ErrorKind::kInfeasible ? kInfeasible : kInvalidInput;
-}
+int exit_code(const Error& error) { return error.kind() == ErrorKind::kInfeasible ? kInfeasible : kInvalidInput; }
 
 Json sweep_row_json(const std::vector<std::string>& keys, const SweepRow& row, int exit_code) {
   Json j;
@@ -233,8 +253,10 @@ Json to_json(const Report& r) {
   j["shift"] = nullptr;
   if (r.config && r.config->shift) {
     const GearShift& s = *r.config->shift;
-    j["shift"] = {{"motor_speed_rpm", s.motor_speed_rpm}, {"from_ratio", s.from_ratio},
-                  {"to_ratio", s.to_ratio}, {"target_speed_rpm", target_speed_rpm(s)},
+    j["shift"] = {{"motor_speed_rpm", s.motor_speed_rpm},
+                  {"from_ratio", s.from_ratio},
+                  {"to_ratio", s.to_ratio},
+                  {"target_speed_rpm", target_speed_rpm(s)},
                   {"step_rpm", step_rpm(s)},
                   {"sync_tolerance_rpm", optional_json(r.config->sync_tolerance_rpm)}};
   }
@@ -253,10 +275,13 @@ Json to_json(const Report& r) {
   spec["closed_loop"] = nullptr;
   if (r.design && r.design->closed_loop) {
     const ClosedLoopChoice& c = *r.design->closed_loop;
-    spec["closed_loop"] = {{"margin", c.margin}, {"designs_meeting", c.meeting}, {"predicted_steps", c.evaluations},
+    spec["closed_loop"] = {{"margin", c.margin},
+                           {"designs_meeting", c.meeting},
+                           {"predicted_steps", c.evaluations},
                            {"predicted_overshoot", c.chosen.predicted.overshoot},
                            {"predicted_settling_time_s", optional_json(c.chosen.predicted.settling_time_s)},
-                           {"predicted_peak_torque_Nm", c.chosen.predicted.peak_torque_Nm}, {"why", c.why},
+                           {"predicted_peak_torque_Nm", c.chosen.predicted.peak_torque_Nm},
+                           {"why", c.why},
                            {"extra_poles_by_weights", c.placed_by_weights},
                            {"extra_pole_factor", c.placed_by_weights ? Json(c.extra_pole_factor) : Json(nullptr)},
                            {"extra_pole_bound", c.placed_by_weights ? Json(c.chosen.extra_pole_radius) : Json(nullptr)},
@@ -264,12 +289,14 @@ Json to_json(const Report& r) {
                            {"horizon_bound", r.config ? Json(r.config->horizon_bound) : Json(nullptr)},
                            {"objective", r.spec ? Json(to_string(r.spec->objective)) : Json(nullptr)},
                            {"predicted_peak_torque_rate_Nm_per_s", c.chosen.predicted.peak_torque_rate_Nm_per_s},
-                           {"torque_low_Nm", c.chosen.torque_low_Nm}, {"torque_high_Nm", c.chosen.torque_high_Nm},
+                           {"torque_low_Nm", c.chosen.torque_low_Nm},
+                           {"torque_high_Nm", c.chosen.torque_high_Nm},
                            {"disturbance_torque_Nm", c.chosen.disturbance_torque_Nm},
                            {"gentler", nullptr}};
     if (const auto& g = r.gentler) {
       spec["closed_loop"]["gentler"] = {{"prediction_horizon", g->prediction_horizon},
-                                        {"objective", to_string(g->objective)}, {"value", g->value},
+                                        {"objective", to_string(g->objective)},
+                                        {"value", g->value},
                                         {"here_value", g->here_value}};
     }
   }
@@ -278,16 +305,19 @@ Json to_json(const Report& r) {
   if (r.config && r.config->actuator) {
     const ActuatorLimits& a = *r.config->actuator;
     const auto bound = [](double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); };
-    j["actuator"] = {{"torque_min_Nm", bound(a.torque_min_Nm)}, {"torque_max_Nm", bound(a.torque_max_Nm)},
-                     {"torque_rate_max_Nm_per_s", a.torque_rate_max_Nm_per_s ? Json(*a.torque_rate_max_Nm_per_s) : Json(nullptr)},
-                     {"power_max_W", a.power_max_W ? Json(*a.power_max_W) : Json(nullptr)},
-                     {"disturbance_max_Nm", a.disturbance_max_Nm}};
+    j["actuator"] = {
+        {"torque_min_Nm", bound(a.torque_min_Nm)},
+        {"torque_max_Nm", bound(a.torque_max_Nm)},
+        {"torque_rate_max_Nm_per_s", a.torque_rate_max_Nm_per_s ? Json(*a.torque_rate_max_Nm_per_s) : Json(nullptr)},
+        {"power_max_W", a.power_max_W ? Json(*a.power_max_W) : Json(nullptr)},
+        {"disturbance_max_Nm", a.disturbance_max_Nm}};
   }
 
   j["ackermann"] = nullptr;
   if (r.design) {
     const AckermannResult& a = r.design->ackermann;
-    j["ackermann"] = {{"Kx", vector_json(a.K)}, {"Ky", a.Ky},
+    j["ackermann"] = {{"Kx", vector_json(a.K)},
+                      {"Ky", a.Ky},
                       {"controllability_condition", a.controllability_condition},
                       {"closed_loop_poles", poles_json(a.closed_loop_poles)},
                       {"placement_error", a.placement_error}};
@@ -296,9 +326,8 @@ Json to_json(const Report& r) {
   j["mpc"] = nullptr;
   if (r.mpc) {
     const MpcCheck& m = *r.mpc;
-    j["weights"] = {{"status", "given"}, {"Q", vector_json(m.q)}, {"R", vector_json(m.r)},
-                    {"residual", m.gain_residual}, {"exact", m.exact()},
-                    {"min_prediction_horizon", nullptr}};
+    j["weights"] = {{"status", "given"},           {"Q", vector_json(m.q)}, {"R", vector_json(m.r)},
+                    {"residual", m.gain_residual}, {"exact", m.exact()},    {"min_prediction_horizon", nullptr}};
     if (r.tuning) {
       const TunerResult& t = *r.tuning;
       Json forced = Json::array();
@@ -312,7 +341,8 @@ Json to_json(const Report& r) {
       j["weights"]["method"] = t.method;
       j["weights"]["centred"] = t.centred;
       j["weights"]["local_centre"] = t.local_centre;
-      j["weights"]["kkt"] = t.centred || t.local_centre ? Json{{"primal", t.kkt_primal}, {"dual", t.kkt_dual}} : Json(nullptr);
+      j["weights"]["kkt"] =
+          t.centred || t.local_centre ? Json{{"primal", t.kkt_primal}, {"dual", t.kkt_dual}} : Json(nullptr);
       j["weights"]["not_centred_reason"] = t.not_centred_reason.empty() ? Json(nullptr) : Json(t.not_centred_reason);
       Json floor = Json::array();
       for (int i : t.floor_zero) floor.push_back(i + 1);
@@ -326,14 +356,16 @@ Json to_json(const Report& r) {
     }
     Json below = nullptr;
     if (const auto& b = r.horizon_below) {
-      below = {{"prediction_horizon", b->prediction_horizon}, {"certified", b->certified},
+      below = {{"prediction_horizon", b->prediction_horizon},
+               {"certified", b->certified},
                {"refuted_below", std::isfinite(b->refuted_below) ? Json(b->refuted_below) : Json(nullptr)}};
     }
     j["mpc"] = {{"prediction_horizon", m.prediction_horizon},
                 {"prediction_horizon_auto", r.config && r.config->auto_prediction_horizon},
                 {"horizon_below", below},
                 {"control_horizon", m.control_horizon},
-                {"Kx", vector_json(m.gain.Kx)}, {"Ky", m.gain.Ky},
+                {"Kx", vector_json(m.gain.Kx)},
+                {"Ky", m.gain.Ky},
                 {"closed_loop_poles", poles_json(m.closed_loop_poles)},
                 {"pole_distance", m.pole_distance},
                 {"pole_tolerance", r.config ? Json(r.config->pole_tolerance) : Json(nullptr)}};
@@ -355,10 +387,12 @@ Json to_json(const Report& r) {
     Json scenarios = Json::array();
     for (const ScenarioResult& s : cl.scenarios) {
       const StepMetrics& m = s.metrics;
-      scenarios.push_back({{"name", s.scenario.name}, {"overshoot", m.overshoot},
+      scenarios.push_back({{"name", s.scenario.name},
+                           {"overshoot", m.overshoot},
                            {"settling_time_s", optional_json(m.settling_time_s)},
                            {"rise_time_s", optional_json(m.rise_time_s)},
-                           {"peak_torque_Nm", m.peak_torque_Nm}, {"iae", m.iae},
+                           {"peak_torque_Nm", m.peak_torque_Nm},
+                           {"iae", m.iae},
                            {"sync_time_s", optional_json(m.sync_time_s)},
                            {"ripple", m.ripple},
                            {"max_disturbance_change_Nm", optional_json(s.max_disturbance_change_Nm)},
@@ -366,13 +400,16 @@ Json to_json(const Report& r) {
                            {"diverged_at_s", optional_json(s.trace.diverged_at_s)},
                            {"pass", optional_json(s.meets_spec)}});
     }
-    j["simulation"] = {{"units", cl.units},
-                       {"observer_gain", cl.observer_gain ? vector_json(*cl.observer_gain) : Json(nullptr)},
-                       {"observer_contraction", optional_json(cl.observer_contraction)},
-                       {"overshoot_allowed", cl.allowed ? Json(cl.allowed->overshoot + cl.allowed->overshoot_tolerance) : Json(nullptr)},
-                       {"settling_time_allowed_s", cl.allowed ? Json(cl.allowed->settling_time_s + cl.allowed->settling_tolerance_s) : Json(nullptr)},
-                       {"overshoot_resolution", cl.allowed ? Json(cl.allowed->overshoot_resolution) : Json(nullptr)},
-                       {"scenarios", scenarios}};
+    j["simulation"] = {
+        {"units", cl.units},
+        {"observer_gain", cl.observer_gain ? vector_json(*cl.observer_gain) : Json(nullptr)},
+        {"observer_contraction", optional_json(cl.observer_contraction)},
+        {"overshoot_allowed",
+         cl.allowed ? Json(cl.allowed->overshoot + cl.allowed->overshoot_tolerance) : Json(nullptr)},
+        {"settling_time_allowed_s",
+         cl.allowed ? Json(cl.allowed->settling_time_s + cl.allowed->settling_tolerance_s) : Json(nullptr)},
+        {"overshoot_resolution", cl.allowed ? Json(cl.allowed->overshoot_resolution) : Json(nullptr)},
+        {"scenarios", scenarios}};
   }
   j["robustness"] = r.robustness ? robustness_json(*r.robustness) : Json(nullptr);
   if (!r.schedule.empty()) {
@@ -439,8 +476,8 @@ std::vector<ReportLine> report_lines(const Report& r) {
   if (r.sample_time_s) line(out, "sample time", "{} s", readable(*r.sample_time_s));
   if (r.design) {
     const DiscretePlant& d = r.design->discrete;
-    line(out, "discrete", "Ad = {}, Bd = {}, Ed = {}, Cd = {}", matrix_text(d.Ad), vector_text(d.Bd),
-         vector_text(d.Ed), vector_text(d.Cd));
+    line(out, "discrete", "Ad = {}, Bd = {}, Ed = {}, Cd = {}", matrix_text(d.Ad), vector_text(d.Bd), vector_text(d.Ed),
+         vector_text(d.Cd));
   }
   if (r.spec) {
     std::string band = r.spec->rule == SettlingRule::kClassic
@@ -454,8 +491,8 @@ std::vector<ReportLine> report_lines(const Report& r) {
   }
   if (r.second_order) {
     const SecondOrder& s = *r.second_order;
-    line(out, "", "zeta {}, sigma {} 1/s, omega_n {} rad/s, omega_d {} rad/s", readable(s.zeta),
-         readable(s.sigma), readable(s.omega_n), readable(s.omega_d));
+    line(out, "", "zeta {}, sigma {} 1/s, omega_n {} rad/s, omega_d {} rad/s", readable(s.zeta), readable(s.sigma),
+         readable(s.omega_n), readable(s.omega_d));
   }
   if (r.design && r.design->closed_loop) {
     const ClosedLoopChoice& c = *r.design->closed_loop;
@@ -470,39 +507,51 @@ std::vector<ReportLine> report_lines(const Report& r) {
         std::vector<std::string> parts;
         if (std::isfinite(a->torque_min_Nm)) parts.push_back("torque from " + readable(a->torque_min_Nm) + " N m");
         if (std::isfinite(a->torque_max_Nm)) parts.push_back("torque up to " + readable(a->torque_max_Nm) + " N m");
-        if (a->torque_rate_max_Nm_per_s) parts.push_back("rate up to " + readable(*a->torque_rate_max_Nm_per_s) + " N m/s");
-        if (a->power_max_W) parts.push_back("power up to " + readable(*a->power_max_W) + " W (checked at the two ends only)");
+        if (a->torque_rate_max_Nm_per_s)
+          parts.push_back("rate up to " + readable(*a->torque_rate_max_Nm_per_s) + " N m/s");
+        if (a->power_max_W)
+          parts.push_back("power up to " + readable(*a->power_max_W) + " W (checked at the two ends only)");
         const std::string limits = fmt::to_string(fmt::join(parts, ", "));
         const std::string disturbance =
             a->disturbance_max_Nm > 0.0
-                ? fmt::format(" and every disturbance up to {} N m (the MPC alone, without the observer's compensation: "
-                              "a further ±{} N m, from the l1 norm of its impulse response to the torque with a bound "
-                              "on its tail)", readable(a->disturbance_max_Nm), readable(k.disturbance_torque_Nm))
+                ? fmt::format(
+                      " and every disturbance up to {} N m (the MPC alone, without the observer's compensation: "
+                      "a further ±{} N m, from the l1 norm of its impulse response to the torque with a bound "
+                      "on its tail)",
+                      readable(a->disturbance_max_Nm), readable(k.disturbance_torque_Nm))
                 : std::string(" with no disturbance (actuator.disturbance_max_Nm 0, and no scenario runs one)");
-        line(out, "actuator", "{}: the torque stays within [{}, {}] N m, rate up to {} N m/s, for every step from 0 to "
+        line(out, "actuator",
+             "{}: the torque stays within [{}, {}] N m, rate up to {} N m/s, for every step from 0 to "
              "the nominal one{} (the torque is affine in the step; both ends predicted), so the runtime's clamp never "
-             "engages; noise is not covered", limits, readable(k.torque_low_Nm - k.disturbance_torque_Nm),
+             "engages; noise is not covered",
+             limits, readable(k.torque_low_Nm - k.disturbance_torque_Nm),
              readable(k.torque_high_Nm + k.disturbance_torque_Nm), readable(k.predicted.peak_torque_rate_Nm_per_s),
              disturbance);
       } else {
-        line(out, "actuator", "no limits given (actuator:): the design is bounded by the spec alone; its nominal step "
-             "needs {} to {} N m and up to {} N m/s", readable(k.torque_low_Nm), readable(k.torque_high_Nm),
-             readable(k.predicted.peak_torque_rate_Nm_per_s));
+        line(out, "actuator",
+             "no limits given (actuator:): the design is bounded by the spec alone; its nominal step "
+             "needs {} to {} N m and up to {} N m/s",
+             readable(k.torque_low_Nm), readable(k.torque_high_Nm), readable(k.predicted.peak_torque_rate_Nm_per_s));
       }
     }
     if (const auto& g = r.gentler) {
       const char* unit = g->objective == DesignObjective::kPeakTorqueRate ? "N m/s" : "N m";
-      line(out, "gentler", "a longer horizon admits a gentler design: from Np = {} one needs a {} of {} {}, {} % less "
-           "than this horizon's {} {} (mpc.prediction_horizon: auto takes it)", g->prediction_horizon,
-           g->objective == DesignObjective::kPeakTorqueRate ? "peak torque rate" : "peak", readable(g->value), unit,
-           readable(100.0 * (1.0 - g->value / g->here_value), 3), readable(g->here_value), unit);
+      line(out, "gentler",
+           "a longer horizon admits a gentler design: from Np = {} one needs a {} of {} {}, {} % less "
+           "than this horizon's {} {} (mpc.prediction_horizon: auto takes it)",
+           g->prediction_horizon, g->objective == DesignObjective::kPeakTorqueRate ? "peak torque rate" : "peak",
+           readable(g->value), unit, readable(100.0 * (1.0 - g->value / g->here_value), 3), readable(g->here_value),
+           unit);
     }
     if (c.placed_by_weights) {
       const Poles extra(c.chosen.poles.begin() + 2, c.chosen.poles.end());
-      line(out, "", "extra poles {} where the weights put them at Np = {}: of the loops they realize with this pair "
+      line(out, "",
+           "extra poles {} where the weights put them at Np = {}: of the loops they realize with this pair "
            "and every other pole within |z| <= {} (the pair's |z| = {} to the power {}), one within 1e-3 of the least "
-           "first move", poles_text(extra), c.placement_horizon, readable(c.chosen.extra_pole_radius),
-           readable(std::max(std::abs(c.chosen.dominant[0]), std::abs(c.chosen.dominant[1]))), readable(c.extra_pole_factor));
+           "first move",
+           poles_text(extra), c.placement_horizon, readable(c.chosen.extra_pole_radius),
+           readable(std::max(std::abs(c.chosen.dominant[0]), std::abs(c.chosen.dominant[1]))),
+           readable(c.extra_pole_factor));
     }
   }
   if (!r.poles.empty()) line(out, "poles", "{}", poles_text(r.poles));
@@ -526,18 +575,22 @@ std::vector<ReportLine> report_lines(const Report& r) {
     const MpcCheck& m = *r.mpc;
     if (r.config && r.config->auto_prediction_horizon && r.command == "tune" && r.design && r.design->closed_loop &&
         m.control_horizon == 1) {
-      line(out, "horizon", "Np = {} by mpc.prediction_horizon: auto, the smallest at which diagonal weights realize the "
-           "chosen design, the gentlest that they realize at some Np up to {} (mpc.horizon_bound){}", m.prediction_horizon,
-           r.config->horizon_bound,
+      line(out, "horizon",
+           "Np = {} by mpc.prediction_horizon: auto, the smallest at which diagonal weights realize the "
+           "chosen design, the gentlest that they realize at some Np up to {} (mpc.horizon_bound){}",
+           m.prediction_horizon, r.config->horizon_bound,
            r.horizon_below ? " (" + horizon_below_text(*r.horizon_below) + ")" : "");
     } else if (r.config && r.config->auto_prediction_horizon && r.command == "tune") {
-      line(out, "horizon", "Np = {} by mpc.prediction_horizon: auto, the smallest from Nc = {} at which the weights "
-           "reproduce the gain ({})", m.prediction_horizon, m.control_horizon,
-           m.prediction_horizon == m.control_horizon
-               ? "the first horizon tried"
-               : fmt::format("Np = {} is out of reach, and so is every smaller one: reachable gains only grow with Np{}",
-                             m.prediction_horizon - 1,
-                             m.control_horizon == 1 ? "; at Nc = 1 each probe is an exact LP feasibility check" : ""));
+      line(
+          out, "horizon",
+          "Np = {} by mpc.prediction_horizon: auto, the smallest from Nc = {} at which the weights "
+          "reproduce the gain ({})",
+          m.prediction_horizon, m.control_horizon,
+          m.prediction_horizon == m.control_horizon
+              ? "the first horizon tried"
+              : fmt::format("Np = {} is out of reach, and so is every smaller one: reachable gains only grow with Np{}",
+                            m.prediction_horizon - 1,
+                            m.control_horizon == 1 ? "; at Nc = 1 each probe is an exact LP feasibility check" : ""));
     }
     line(out, "mpc", "Np = {}, Nc = {}, Q = diag{}, R = diag{}", m.prediction_horizon, m.control_horizon,
          vector_text(m.q), vector_text(m.r));
@@ -560,11 +613,10 @@ std::vector<ReportLine> report_lines(const Report& r) {
     for (const ScenarioResult& s : cl.scenarios) {
       const StepMetrics& m = s.metrics;
       const char* judged = !s.meets_spec ? "" : *s.meets_spec ? "pass, " : "fail, ";
-      std::string text = fmt::format("{}: {}overshoot {} of the step, {}, rise {}, peak {} N m, IAE {} {} s",
-                                     s.scenario.name, judged, readable(m.overshoot, 4),
-                                     settling_text(m.settling_time_s, 4),
-                                     time_text(m.rise_time_s, 3), readable(m.peak_torque_Nm, 4),
-                                     readable(m.iae, 4), unit);
+      std::string text =
+          fmt::format("{}: {}overshoot {} of the step, {}, rise {}, peak {} N m, IAE {} {} s", s.scenario.name, judged,
+                      readable(m.overshoot, 4), settling_text(m.settling_time_s, 4), time_text(m.rise_time_s, 3),
+                      readable(m.peak_torque_Nm, 4), readable(m.iae, 4), unit);
       if (m.sync_time_s) text += fmt::format(", in sync from {} s", readable(*m.sync_time_s, 4));
       text += fmt::format(", ripple {} {}", readable(m.ripple, 3), unit);
       // Within the float rounding of the limit the runtime clamps to: the clamp engaged.
@@ -580,22 +632,27 @@ std::vector<ReportLine> report_lines(const Report& r) {
     }
     if (cl.allowed && r.command != "sim") {
       const ClosedLoopReport::Allowed& a = *cl.allowed;
-      line(out, "judged", "on the nominal run: overshoot <= {} (spec {} + verify.overshoot_tolerance {}), settled by "
+      line(out, "judged",
+           "on the nominal run: overshoot <= {} (spec {} + verify.overshoot_tolerance {}), settled by "
            "{} s (spec {} s + verify.settling_tolerance_s {} s), settled meaning inside the band from then on "
-           "and for at least the last {} % of the run", readable(a.overshoot + a.overshoot_tolerance), readable(a.overshoot),
-           readable(a.overshoot_tolerance), readable(a.settling_time_s + a.settling_tolerance_s),
-           readable(a.settling_time_s), readable(a.settling_tolerance_s), readable(100 * kSettledShare));
-      line(out, "", "a measured overshoot within {} of the step reads as 0: {} units in the last place of the runtime's "
-           "{} at the run's largest speed, how finely it resolves the speed", readable(a.overshoot_resolution, 3),
-           readable(kResolutionUlps), r.config && !r.config->header_float ? "double" : "float");
+           "and for at least the last {} % of the run",
+           readable(a.overshoot + a.overshoot_tolerance), readable(a.overshoot), readable(a.overshoot_tolerance),
+           readable(a.settling_time_s + a.settling_tolerance_s), readable(a.settling_time_s),
+           readable(a.settling_tolerance_s), readable(100 * kSettledShare));
+      line(out, "",
+           "a measured overshoot within {} of the step reads as 0: {} units in the last place of the runtime's "
+           "{} at the run's largest speed, how finely it resolves the speed",
+           readable(a.overshoot_resolution, 3), readable(kResolutionUlps),
+           r.config && !r.config->header_float ? "double" : "float");
       const StepMetrics& m = cl.scenarios.front().metrics;
       if (!cl.scenarios.front().trace.diverged_at_s && m.settling_time_s) {
         // In samples, as the run is judged: the spec's whole samples less the run's.
         const double T = r.sample_time_s.value_or(0.0);
         const double overshoot = a.overshoot - a.read(m.overshoot);
         const double settling =
-            T > 0.0 ? static_cast<double>(samples_within(a.settling_time_s, T) - std::lround(*m.settling_time_s / T)) * T
-                    : a.settling_time_s - *m.settling_time_s;
+            T > 0.0
+                ? static_cast<double>(samples_within(a.settling_time_s, T) - std::lround(*m.settling_time_s / T)) * T
+                : a.settling_time_s - *m.settling_time_s;
         line(out, "slack", "on the nominal run, the spec less the measured: overshoot {}, settling time {} s{}",
              readable(overshoot), readable(settling),
              overshoot < 0.0 || settling < 0.0 ? " (negative: beyond the spec, inside the tolerance above)" : "");
@@ -735,7 +792,8 @@ std::vector<std::string> design_cells(const Report& r, const CompareRow& row) {
       horizons += fmt::format(", needs Np {}", *row.min_prediction_horizon);
     }
   }
-  return {r.poles.empty() ? "-" : poles_text(r.poles, "+-"), horizons,
+  return {r.poles.empty() ? "-" : poles_text(r.poles, "+-"),
+          horizons,
           row.simulated ? readable(*row.overshoot, 4) : "-",
           row.simulated ? (row.settling_time_s ? time_text(row.settling_time_s, 4) : kNotSettledText) : "-",
           row.simulated ? fmt::format("{} N m", readable(*row.peak_torque_Nm, 4)) : "-",
@@ -772,7 +830,8 @@ std::string schedule_text(const Report& r) {
   for (const Report& point : r.schedule) {
     if (!point.failure.empty()) line(lines, "fail", "{}: {}", point.point, point.failure);
   }
-  line(lines, "verdict", "{}", r.failure.empty() ? "pass" : fmt::format("fail (exit {}, the worst point's)", r.exit_code));
+  line(lines, "verdict", "{}",
+       r.failure.empty() ? "pass" : fmt::format("fail (exit {}, the worst point's)", r.exit_code));
   for (const ReportLine& l : lines) out += labelled(l);
   return out;
 }
@@ -788,11 +847,12 @@ std::string compare_text(const std::vector<Report>& reports, int exit_code) {
     table.push_back({r.config_file, r.config ? r.config->name : ""});
     const std::vector<std::string> cells = design_cells(r, row);
     table.back().insert(table.back().end(), cells.begin(), cells.end());
-    table.back().insert(table.back().end(), {row.r ? vector_text(*row.r, 4) : "-", row.q ? vector_text(*row.q, 4) : "-"});
+    table.back().insert(table.back().end(),
+                        {row.r ? vector_text(*row.r, 4) : "-", row.q ? vector_text(*row.q, 4) : "-"});
   }
-  std::string out = fmt::format("mpctune {} compare: {} configs, the nominal scenario of each\n\n", MPCTUNE_VERSION,
-                                reports.size()) +
-                    table_text(table) + "\n";
+  std::string out =
+      fmt::format("mpctune {} compare: {} configs, the nominal scenario of each\n\n", MPCTUNE_VERSION, reports.size()) +
+      table_text(table) + "\n";
   std::vector<ReportLine> lines;
   for (const Report& r : reports) {
     if (!r.failure.empty()) line(lines, "fail", "{}: {}", r.config_file, r.failure);
@@ -809,9 +869,9 @@ std::string to_csv(const ClosedLoopReport& report) {
   for (const ScenarioResult& r : report.scenarios) {
     const Trace& t = r.trace;
     for (std::size_t k = 0; k < t.t_s.size(); ++k) {
-      out += fmt::format("{},{},{},{},{},{},{}\n", r.scenario.name, format_number(t.t_s[k]),
-                         format_number(t.output[k]), format_number(t.target[k]), format_number(t.torque_Nm[k]),
-                         format_number(t.disturbance_Nm[k]), format_number(t.estimate_Nm[k]));
+      out += fmt::format("{},{},{},{},{},{},{}\n", r.scenario.name, format_number(t.t_s[k]), format_number(t.output[k]),
+                         format_number(t.target[k]), format_number(t.torque_Nm[k]), format_number(t.disturbance_Nm[k]),
+                         format_number(t.estimate_Nm[k]));
     }
   }
   return out;

@@ -27,14 +27,14 @@ enum ExitCode : int {
 struct Report : Study {
   std::string command;                 ///< design | tune | verify | sim | poles
   std::string config_file;             ///< as given on the command line ("" for poles)
-  std::string header_text;  ///< tune --header: what is written when the verdict is pass
+  std::string header_text;             ///< tune --header: what is written when the verdict is pass
   std::string config_text;             ///< the config file's text, as read
   std::vector<std::string> overrides;  ///< --set KEY=VALUE, in order
-  std::string calibration_text;  ///< with header.storage: calibration, the FILE.c beside it
-  std::string dcm_text;          ///< tune --dcm: the calibratable values, on a pass
-  std::string a2l_text;          ///< tune --a2l: their ASAP2 description, on a pass
+  std::string calibration_text;        ///< with header.storage: calibration, the FILE.c beside it
+  std::string dcm_text;                ///< tune --dcm: the calibratable values, on a pass
+  std::string a2l_text;                ///< tune --a2l: their ASAP2 description, on a pass
   int exit_code = 0;
-  std::string point;            ///< a schedule point's report: the point's name
+  std::string point;  ///< a schedule point's report: the point's name
   /// A config with a schedule: a report per point (each a single design's), in its order. The
   /// report itself then holds the config, the worst point's verdict, reason and exit code.
   std::vector<Report> schedule;

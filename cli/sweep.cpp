@@ -11,11 +11,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "input.hpp"
 #include "mpctune/core/error.hpp"
 #include "mpctune/core/version.hpp"
 #include "mpctune/study/parallel.hpp"
 #include "mpctune/study/sweep.hpp"
-#include "input.hpp"
 #include "output.hpp"
 #include "plot.hpp"
 #include "report.hpp"
@@ -72,7 +72,8 @@ int run_sweep_command(const SweepOptions& o) {
   for (const std::string& item : o.set) {
     const Override set = parse_override(item);
     // A range is two numbers and a count between colons; anything else is one value.
-    if (std::count(set.value.begin(), set.value.end(), ':') == 2 && set.value.find_first_of(" {}[]") == std::string::npos) {
+    if (std::count(set.value.begin(), set.value.end(), ':') == 2 &&
+        set.value.find_first_of(" {}[]") == std::string::npos) {
       axes.push_back(parse_sweep_axis(set.key, set.value));
     } else {
       fixed.push_back(set);
@@ -116,12 +117,13 @@ int run_sweep_command(const SweepOptions& o) {
     if (first) {  // the headers, once the sweep is known to run
       if (csv) {
         for (const SweepAxis& a : axes) csv->out() << csv_field(a.key) << ",";
-        csv->out() << "verdict,exit_code,prediction_horizon,min_prediction_horizon,overshoot,settling_time_s,peak_torque_Nm,reason\n";
+        csv->out() << "verdict,exit_code,prediction_horizon,min_prediction_horizon,overshoot,settling_time_s,peak_"
+                      "torque_Nm,reason\n";
       }
       if (json) {
         json->out() << "{\n  \"tool\": " << Json({{"name", "mpctune"}, {"version", MPCTUNE_VERSION}}).dump()
-                    << ",\n  \"command\": \"sweep\",\n  \"config\": " << Json(name).dump() << ",\n  \"keys\": " << Json(keys).dump()
-                    << ",\n  \"rows\": [";
+                    << ",\n  \"command\": \"sweep\",\n  \"config\": " << Json(name).dump()
+                    << ",\n  \"keys\": " << Json(keys).dump() << ",\n  \"rows\": [";
       }
       first = false;
     }
@@ -159,7 +161,8 @@ int run_sweep_command(const SweepOptions& o) {
   if (csv) csv->commit();
   if (json) json->commit();
   if (!rows_to_stdout && o.csv != "-" && o.json != "-") {
-    std::cout << "sweep of " << name << ": " << rows << " points, " << passed << " pass, " << rows - passed << " fail\n";
+    std::cout << "sweep of " << name << ": " << rows << " points, " << passed << " pass, " << rows - passed
+              << " fail\n";
   }
   return kSuccess;
 }

@@ -10,10 +10,10 @@ namespace mpctune::cli {
 
 struct SweepOptions {
   std::string config;
-  std::vector<std::string> set;  ///< KEY=START:STOP:COUNT (swept) or KEY=VALUE (fixed), in order
+  std::vector<std::string> set;     ///< KEY=START:STOP:COUNT (swept) or KEY=VALUE (fixed), in order
   std::optional<std::string> jobs;  ///< as given; none: every core (parse_jobs)
-  std::string csv, json;         ///< "" none, "-" standard output
-  std::string plot;              ///< "" none, else FILE.svg or FILE.png: the feasibility map
+  std::string csv, json;            ///< "" none, "-" standard output
+  std::string plot;                 ///< "" none, else FILE.svg or FILE.png: the feasibility map
   bool quiet = false;
 };
 

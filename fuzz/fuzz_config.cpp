@@ -56,10 +56,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   // What reaches an ECU: a header only for a pass, from exact weights, with finite gains.
   if (!header.empty()) {
-    if (study.verdict != mpctune::Verdict::kPass || !study.failure.empty()) finding("a header for a run that did not pass");
-    if (!study.tuning || study.tuning->status != mpctune::TunerStatus::kExact) finding("a header without exact weights");
+    if (study.verdict != mpctune::Verdict::kPass || !study.failure.empty())
+      finding("a header for a run that did not pass");
+    if (!study.tuning || study.tuning->status != mpctune::TunerStatus::kExact)
+      finding("a header without exact weights");
     if (!study.mpc || !(study.mpc->pole_distance <= study.config->pole_tolerance)) finding("a header whose poles miss");
-    if (!study.mpc->gain.Kx.allFinite() || !std::isfinite(study.mpc->gain.Ky)) finding("a header with a non-finite gain");
+    if (!study.mpc->gain.Kx.allFinite() || !std::isfinite(study.mpc->gain.Ky))
+      finding("a header with a non-finite gain");
   }
   if (study.verdict == mpctune::Verdict::kPass && !study.failure.empty()) finding("a pass with a failure");
   if (study.verdict != mpctune::Verdict::kPass && study.failure.empty()) finding("a failure without a reason");

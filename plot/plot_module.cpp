@@ -16,7 +16,7 @@ namespace {
 // cmap0: 0 background, 1 axes and labels, then one colour per scenario: the Okabe-Ito palette,
 // which readers with any common colour-vision deficiency tell apart (blue, orange, bluish green,
 // vermillion, reddish purple, sky blue, yellow).
-constexpr int kScenarioColours[][3] = {{0, 114, 178}, {230, 159, 0},   {0, 158, 115}, {213, 94, 0},
+constexpr int kScenarioColours[][3] = {{0, 114, 178},   {230, 159, 0},  {0, 158, 115}, {213, 94, 0},
                                        {204, 121, 167}, {86, 180, 233}, {240, 228, 66}};
 constexpr int kColours = static_cast<int>(sizeof kScenarioColours / sizeof kScenarioColours[0]);
 
@@ -54,10 +54,9 @@ void legend(const std::vector<std::string>& names, const std::vector<PLINT>& col
   const std::vector<PLINT> text_colours(names.size(), 1);
   const std::vector<PLFLT> widths(names.size(), 1.0);
   PLFLT width = 0.0, height = 0.0;
-  pllegend(&width, &height, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-           PL_POSITION_RIGHT | PL_POSITION_OUTSIDE, 0.02, 0.0, 0.05, 0, 1, 1, 0, 0,
-           n, opts.data(), 1.0, 0.7, 1.8, 0.0, text_colours.data(), text.data(), nullptr, nullptr,
-           nullptr, nullptr, colours.data(), styles.data(), widths.data(), nullptr, nullptr, nullptr,
+  pllegend(&width, &height, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_RIGHT | PL_POSITION_OUTSIDE,
+           0.02, 0.0, 0.05, 0, 1, 1, 0, 0, n, opts.data(), 1.0, 0.7, 1.8, 0.0, text_colours.data(), text.data(),
+           nullptr, nullptr, nullptr, nullptr, colours.data(), styles.data(), widths.data(), nullptr, nullptr, nullptr,
            nullptr);
 }
 
@@ -92,7 +91,7 @@ void draw(const char* file, const char* device, const char* title, bool rpm, con
   double t1 = runs[0].t_s[runs[0].samples - 1];
   bool disturbed = false, shared_target = true, shared_band = true, shared_spec = true, all_spec = true;
   const mpctune_plot_reference* spec = nullptr;  // the first run's with a spec
-  std::string spec_runs;                          // " of a, b": the runs with a spec
+  std::string spec_runs;                         // " of a, b": the runs with a spec
   for (size_t i = 0; i < n; ++i) {
     t0 = std::min(t0, runs[i].t_s[0]);
     t1 = std::max(t1, runs[i].t_s[runs[i].samples - 1]);
@@ -160,8 +159,9 @@ void draw(const char* file, const char* device, const char* title, bool rpm, con
   const std::string speed_label = rpm ? "speed [rpm]" : "output y = C x [output units]";
   const std::string speed_title =
       spec == nullptr ? "target and settling band (dashed)"
-      : shared_spec   ? "target, settling band (dashed), the spec's overshoot limit and settling time (grey)" + spec_runs
-                      : std::string("target, settling band (dashed), each spec's overshoot limit and settling time (dotted)");
+      : shared_spec
+          ? "target, settling band (dashed), the spec's overshoot limit and settling time (grey)" + spec_runs
+          : std::string("target, settling band (dashed), each spec's overshoot limit and settling time (dotted)");
   panel(t0, t1, speed, speed_label.c_str(), speed_title.c_str());
   plcol0(1);
   plmtex("t", 4.4, 0.5, 0.5, title);
@@ -288,8 +288,8 @@ void draw_map(const std::string& file, const char* device, const mpctune_plot_ma
   plspage(0.0, 0.0, 1000, 800, 0, 0);
   plscol0(0, 255, 255, 255);
   plscol0(1, 30, 30, 30);
-  plscol0(2, 0, 114, 178);   // pass: blue
-  plscol0(3, 230, 159, 0);   // fail: orange
+  plscol0(2, 0, 114, 178);  // pass: blue
+  plscol0(3, 230, 159, 0);  // fail: orange
   plinit();
   plschr(0.0, 0.85);
   Range x, y;

@@ -63,8 +63,8 @@ std::vector<Override> overrides_of(const py::dict& set) {
   py::module_ json = py::module_::import("json");
   for (const auto& [key, value] : set) {
     // A Python value becomes YAML through JSON (which YAML reads); a string goes as it is.
-    const std::string text = py::isinstance<py::str>(value) ? value.cast<std::string>()
-                                                            : json.attr("dumps")(value).cast<std::string>();
+    const std::string text =
+        py::isinstance<py::str>(value) ? value.cast<std::string>() : json.attr("dumps")(value).cast<std::string>();
     out.push_back({key.cast<std::string>(), text});
   }
   return out;
@@ -84,7 +84,9 @@ LoadedSource load(const py::object& source, const py::dict& set) {
   return c;
 }
 
-py::array_t<double> array(const std::vector<double>& v) { return py::array_t<double>(static_cast<py::ssize_t>(v.size()), v.data()); }
+py::array_t<double> array(const std::vector<double>& v) {
+  return py::array_t<double>(static_cast<py::ssize_t>(v.size()), v.data());
+}
 
 /// The study as the program's JSON report, a dict; "traces" holds each scenario's samples.
 py::dict run(const LoadedSource& c, StudyCommand command, bool header) {
@@ -123,7 +125,8 @@ py::dict run(const LoadedSource& c, StudyCommand command, bool header) {
     out["traces"] = traces;
     out["traces_units"] = report.closed_loop->units;
   }
-  if (header) out["header_text"] = report.header_text.empty() ? py::object(py::none()) : py::object(py::str(report.header_text));
+  if (header)
+    out["header_text"] = report.header_text.empty() ? py::object(py::none()) : py::object(py::str(report.header_text));
   if (!report.calibration_text.empty()) out["calibration_text"] = report.calibration_text;
   return out;
 }
@@ -141,28 +144,36 @@ PYBIND11_MODULE(mpctune, m) {
   m.doc() = "mpctune: from a gear-shift speed requirement to verified MPC gains";
   m.attr("__version__") = MPCTUNE_VERSION;
   py::object builtins = py::module_::import("builtins");
-  error_type() = builtins.attr("type")("Error", py::make_tuple(builtins.attr("Exception")),
-                                       py::dict("__module__"_a = "mpctune",
-                                                "__doc__"_a = "Invalid input or an infeasible request, with the field, "
-                                                              "the value, what was expected and where"));
+  error_type() = builtins.attr("type")(
+      "Error", py::make_tuple(builtins.attr("Exception")),
+      py::dict("__module__"_a = "mpctune", "__doc__"_a = "Invalid input or an infeasible request, with the field, "
+                                                         "the value, what was expected and where"));
   m.attr("Error") = error_type();
   py::class_<LoadedSource>(m, "Config", "A config, read and checked (load_config)")
       .def_property_readonly("name", [](const LoadedSource& c) { return c.loaded.config.name; })
       .def_property_readonly("file", [](const LoadedSource& c) { return c.file; })
-      .def("__repr__", [](const LoadedSource& c) { return "<mpctune.Config " + c.loaded.config.name + " from " + c.file + ">"; });
+      .def("__repr__",
+           [](const LoadedSource& c) { return "<mpctune.Config " + c.loaded.config.name + " from " + c.file + ">"; });
   m.def("load_config", &load, py::arg("source"), py::arg("set") = py::dict(),
         "Reads a config from a path or a dict (the YAML's structure), with `set` giving key paths "
         "values as `mpctune --set` does. Raises mpctune.Error for invalid input.");
-  const char* returns = " Takes a Config or what load_config takes; returns the JSON report of the "
-                        "command as a dict, with the simulated traces as numpy arrays under 'traces'.";
-  m.def("design", [](const py::object& c) { return run(as_config(c), StudyCommand::kDesign, false); }, py::arg("config"),
-        (std::string("Plant, discrete plant, poles and Ackermann gain (mpctune design).") + returns).c_str());
-  m.def("tune", [](const py::object& c, bool header) { return run(as_config(c), StudyCommand::kTune, header); },
-        py::arg("config"), py::arg("header") = false,
-        (std::string("Design, weights, closed loop and verdict (mpctune tune); with header=True the gain "
-                     "header's text under 'header_text' when the verdict is pass.") + returns).c_str());
-  m.def("verify", [](const py::object& c) { return run(as_config(c), StudyCommand::kVerify, false); }, py::arg("config"),
-        (std::string("The config's weights checked (mpctune verify).") + returns).c_str());
-  m.def("simulate", [](const py::object& c) { return run(as_config(c), StudyCommand::kSim, false); }, py::arg("config"),
-        (std::string("The closed-loop scenarios, no verdict (mpctune sim).") + returns).c_str());
+  const char* returns =
+      " Takes a Config or what load_config takes; returns the JSON report of the "
+      "command as a dict, with the simulated traces as numpy arrays under 'traces'.";
+  m.def(
+      "design", [](const py::object& c) { return run(as_config(c), StudyCommand::kDesign, false); }, py::arg("config"),
+      (std::string("Plant, discrete plant, poles and Ackermann gain (mpctune design).") + returns).c_str());
+  m.def(
+      "tune", [](const py::object& c, bool header) { return run(as_config(c), StudyCommand::kTune, header); },
+      py::arg("config"), py::arg("header") = false,
+      (std::string("Design, weights, closed loop and verdict (mpctune tune); with header=True the gain "
+                   "header's text under 'header_text' when the verdict is pass.") +
+       returns)
+          .c_str());
+  m.def(
+      "verify", [](const py::object& c) { return run(as_config(c), StudyCommand::kVerify, false); }, py::arg("config"),
+      (std::string("The config's weights checked (mpctune verify).") + returns).c_str());
+  m.def(
+      "simulate", [](const py::object& c) { return run(as_config(c), StudyCommand::kSim, false); }, py::arg("config"),
+      (std::string("The closed-loop scenarios, no verdict (mpctune sim).") + returns).c_str());
 }

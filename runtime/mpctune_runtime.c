@@ -54,22 +54,19 @@ void mpctune_load(mpctune_params* p, const volatile mpctune_params* calibration)
 
 /* Row `point` of a table of rows of `size` entries into to[0 .. size - 1], zeros after it up to
  * `capacity`; all zeros without a table. */
-static void copy_row(mpctune_real* to, int capacity, const mpctune_real* table, int point,
-                     int size) {
+static void copy_row(mpctune_real* to, int capacity, const mpctune_real* table, int point, int size) {
   int i;
   for (i = 0; i < capacity; ++i) {
     to[i] = ((table != NULL) && (i < size)) ? table[(point * size) + i] : MPCTUNE_RT_ZERO;
   }
 }
 
-int mpctune_select(mpctune_params* p, int point, int points, int n,
-                   const mpctune_real* kx_table, const mpctune_real* ky_table,
-                   const mpctune_real* ad_table, const mpctune_real* bd_table,
+int mpctune_select(mpctune_params* p, int point, int points, int n, const mpctune_real* kx_table,
+                   const mpctune_real* ky_table, const mpctune_real* ad_table, const mpctune_real* bd_table,
                    const mpctune_real* ed_table, const mpctune_real* l_table) {
   int result = -1;
-  if ((p != NULL) && (point >= 0) && (point < points) && (n >= 1) && (n <= MPCTUNE_RT_MAX_N) &&
-      (kx_table != NULL) && (ky_table != NULL) && (ad_table != NULL) && (bd_table != NULL) &&
-      (ed_table != NULL)) {
+  if ((p != NULL) && (point >= 0) && (point < points) && (n >= 1) && (n <= MPCTUNE_RT_MAX_N) && (kx_table != NULL) &&
+      (ky_table != NULL) && (ad_table != NULL) && (bd_table != NULL) && (ed_table != NULL)) {
     p->format = MPCTUNE_RT_FORMAT;
     p->n = n;
     copy_row(p->kx, MPCTUNE_RT_MAX_N + 1, kx_table, point, n + 1);
@@ -83,8 +80,7 @@ int mpctune_select(mpctune_params* p, int point, int points, int n,
   return result;
 }
 
-int mpctune_start(const mpctune_params* p, mpctune_state* s, const mpctune_real* x,
-                  mpctune_real torque_Nm) {
+int mpctune_start(const mpctune_params* p, mpctune_state* s, const mpctune_real* x, mpctune_real torque_Nm) {
   int result = -1;
   s->n = 0;
   if ((p->format == MPCTUNE_RT_FORMAT) && (p->n >= 1) && (p->n <= MPCTUNE_RT_MAX_N)) {
@@ -111,12 +107,11 @@ int mpctune_start(const mpctune_params* p, mpctune_state* s, const mpctune_real*
 
 /* The first-order plant (the shaft) written out: the general code below without its loops,
  * since this runs every sample. */
-static mpctune_real step_first_order(const mpctune_params* p, mpctune_state* s, mpctune_real w,
-                                     mpctune_real x, mpctune_real y) {
+static mpctune_real step_first_order(const mpctune_params* p, mpctune_state* s, mpctune_real w, mpctune_real x,
+                                     mpctune_real y) {
   const mpctune_real dx = x - s->x_prev[0];
-  const mpctune_real d_hat = (p->use_observer != 0)
-                                 ? (s->estimate + (p->observer_gain[0] * (dx - s->predicted[0])))
-                                 : MPCTUNE_RT_ZERO;
+  const mpctune_real d_hat =
+      (p->use_observer != 0) ? (s->estimate + (p->observer_gain[0] * (dx - s->predicted[0]))) : MPCTUNE_RT_ZERO;
   mpctune_real applied;
   s->u += ((p->ky * w) - (p->kx[1] * y)) - (p->kx[0] * dx); /* eq. 12 */
   applied = limit(p, &s->u, s->compensation * d_hat);
@@ -127,8 +122,8 @@ static mpctune_real step_first_order(const mpctune_params* p, mpctune_state* s, 
   return applied;
 }
 
-static mpctune_real step_general(const mpctune_params* p, mpctune_state* s, mpctune_real w,
-                                 const mpctune_real* x, mpctune_real y) {
+static mpctune_real step_general(const mpctune_params* p, mpctune_state* s, mpctune_real w, const mpctune_real* x,
+                                 mpctune_real y) {
   const int n = s->n;
   mpctune_real du;
   mpctune_real applied;
@@ -164,8 +159,8 @@ static mpctune_real step_general(const mpctune_params* p, mpctune_state* s, mpct
   return applied;
 }
 
-mpctune_real mpctune_step(const mpctune_params* p, mpctune_state* s, mpctune_real w,
-                          const mpctune_real* x, mpctune_real y) {
+mpctune_real mpctune_step(const mpctune_params* p, mpctune_state* s, mpctune_real w, const mpctune_real* x,
+                          mpctune_real y) {
   mpctune_real applied = MPCTUNE_RT_ZERO; /* for a state that mpctune_start refused (n = 0) */
   if (s->n == 1) {
     applied = step_first_order(p, s, w, x[0], y);

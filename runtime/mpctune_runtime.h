@@ -39,34 +39,33 @@ typedef enum { MPCTUNE_RT_FORMAT_2_FLOAT = MPCTUNE_RT_FORMAT_VERSION } mpctune_f
 #define MPCTUNE_RT_MAX_N 12
 
 typedef struct {
-  mpctune_format format;                              /* MPCTUNE_RT_FORMAT */
-  int n;                                              /* P_N */
-  mpctune_real kx[MPCTUNE_RT_MAX_N + 1];              /* P_KX */
-  mpctune_real ky;                                    /* P_KY */
+  mpctune_format format;                                /* MPCTUNE_RT_FORMAT */
+  int n;                                                /* P_N */
+  mpctune_real kx[MPCTUNE_RT_MAX_N + 1];                /* P_KX */
+  mpctune_real ky;                                      /* P_KY */
   mpctune_real ad[MPCTUNE_RT_MAX_N * MPCTUNE_RT_MAX_N]; /* P_AD, n x n row-major */
-  mpctune_real bd[MPCTUNE_RT_MAX_N];                  /* P_BD */
-  mpctune_real ed[MPCTUNE_RT_MAX_N];                  /* P_ED */
-  mpctune_real observer_gain[MPCTUNE_RT_MAX_N];       /* P_OBSERVER_GAIN, or all zero */
-  int use_observer;                                   /* 1 when the header has an observer */
-  mpctune_real torque_limit_Nm;                       /* |torque| <= limit; 0 = no limit */
+  mpctune_real bd[MPCTUNE_RT_MAX_N];                    /* P_BD */
+  mpctune_real ed[MPCTUNE_RT_MAX_N];                    /* P_ED */
+  mpctune_real observer_gain[MPCTUNE_RT_MAX_N];         /* P_OBSERVER_GAIN, or all zero */
+  int use_observer;                                     /* 1 when the header has an observer */
+  mpctune_real torque_limit_Nm;                         /* |torque| <= limit; 0 = no limit */
 } mpctune_params;
 
 typedef struct {
-  mpctune_real x_prev[MPCTUNE_RT_MAX_N];     /* the previous measured state */
-  mpctune_real u;                            /* the incremental law's output u_(k-1) */
-  mpctune_real estimate;                     /* the disturbance estimate d_hat_k */
-  mpctune_real predicted[MPCTUNE_RT_MAX_N];  /* the observer's predicted x_(k+1) - x_k */
-  mpctune_real compensation;                 /* B_d^+ E_d, computed by mpctune_start */
-  mpctune_real a_minus_1;                    /* A_d - 1 for a first-order plant (start) */
-  int n;                                     /* the plant order, 0 when not started */
+  mpctune_real x_prev[MPCTUNE_RT_MAX_N];    /* the previous measured state */
+  mpctune_real u;                           /* the incremental law's output u_(k-1) */
+  mpctune_real estimate;                    /* the disturbance estimate d_hat_k */
+  mpctune_real predicted[MPCTUNE_RT_MAX_N]; /* the observer's predicted x_(k+1) - x_k */
+  mpctune_real compensation;                /* B_d^+ E_d, computed by mpctune_start */
+  mpctune_real a_minus_1;                   /* A_d - 1 for a first-order plant (start) */
+  int n;                                    /* the plant order, 0 when not started */
 } mpctune_state;
 
 /* Starts (or restarts) a controller from the measured state x (n entries) and the torque the
  * motor applies now, so that the first step continues from it (bumpless). Returns 0, or -1
  * (and leaves *s unusable) when p->format is not MPCTUNE_RT_FORMAT or p->n is outside
  * 1 .. MPCTUNE_RT_MAX_N. */
-int mpctune_start(const mpctune_params* p, mpctune_state* s, const mpctune_real* x,
-                  mpctune_real torque_Nm);
+int mpctune_start(const mpctune_params* p, mpctune_state* s, const mpctune_real* x, mpctune_real torque_Nm);
 
 /* Copies the parameters from calibration memory into *p, every field read once: the
  * P_CALIBRATION of a header with storage: calibration, a const volatile mpctune_params that a
@@ -85,15 +84,14 @@ void mpctune_load(mpctune_params* p, const volatile mpctune_params* calibration)
  * leaves *p as it was when point is outside 0 .. points - 1, n outside 1 .. MPCTUNE_RT_MAX_N
  * or p or a table other than l_table is NULL. Then mpctune_start continues from the applied
  * torque (no bump). */
-int mpctune_select(mpctune_params* p, int point, int points, int n,
-                   const mpctune_real* kx_table, const mpctune_real* ky_table,
-                   const mpctune_real* ad_table, const mpctune_real* bd_table,
+int mpctune_select(mpctune_params* p, int point, int points, int n, const mpctune_real* kx_table,
+                   const mpctune_real* ky_table, const mpctune_real* ad_table, const mpctune_real* bd_table,
                    const mpctune_real* ed_table, const mpctune_real* l_table);
 
 /* One sample: target w, measured state x (n entries; x[0] = speed for the shaft), measured
  * output y. Returns the torque to apply until the next sample (0 for a state that
  * mpctune_start refused). */
-mpctune_real mpctune_step(const mpctune_params* p, mpctune_state* s, mpctune_real w,
-                          const mpctune_real* x, mpctune_real y);
+mpctune_real mpctune_step(const mpctune_params* p, mpctune_state* s, mpctune_real w, const mpctune_real* x,
+                          mpctune_real y);
 
 #endif /* MPCTUNE_RUNTIME_H */

@@ -15,20 +15,22 @@ namespace mpctune::test {
 
 /// |a - b| <= tol * max(1, |b|) entrywise; on failure prints a, b and a - b.
 inline ::testing::AssertionResult MatrixNear(const char* a_expr, const char* b_expr, const char*,
-                                             const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
-                                             double tol) {
+                                             const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double tol) {
   if (a.rows() != b.rows() || a.cols() != b.cols()) {
-    return ::testing::AssertionFailure() << a_expr << " is " << a.rows() << "x" << a.cols()
-                                         << " but " << b_expr << " is " << b.rows() << "x" << b.cols();
+    return ::testing::AssertionFailure() << a_expr << " is " << a.rows() << "x" << a.cols() << " but " << b_expr
+                                         << " is " << b.rows() << "x" << b.cols();
   }
   for (Eigen::Index i = 0; i < a.rows(); ++i) {
     for (Eigen::Index j = 0; j < a.cols(); ++j) {
       if (!(std::abs(a(i, j) - b(i, j)) <= tol * std::max(1.0, std::abs(b(i, j))))) {
         std::ostringstream s;
         s.precision(17);
-        s << a_expr << " and " << b_expr << " differ at (" << i << ", " << j << ") beyond " << tol
-          << " relative\n" << a_expr << " =\n" << a << "\n" << b_expr << " =\n" << b
-          << "\ndifference =\n" << (a - b);
+        s << a_expr << " and " << b_expr << " differ at (" << i << ", " << j << ") beyond " << tol << " relative\n"
+          << a_expr << " =\n"
+          << a << "\n"
+          << b_expr << " =\n"
+          << b << "\ndifference =\n"
+          << (a - b);
         return ::testing::AssertionFailure() << s.str();
       }
     }

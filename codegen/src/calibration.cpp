@@ -18,9 +18,17 @@ namespace {
 /// ky, ad, bd, ed, observer_gain, use_observer, torque_limit_Nm; and the size last.
 std::vector<std::size_t> params_offsets(bool float_scalar) {
   const std::size_t real = float_scalar ? 4 : 8, max_n = kMaxPlantOrder;
-  const std::vector<std::pair<std::size_t, std::size_t>> fields = {  // size, alignment
-      {4, 4}, {4, 4}, {real * (max_n + 1), real}, {real, real}, {real * max_n * max_n, real},
-      {real * max_n, real}, {real * max_n, real}, {real * max_n, real}, {4, 4}, {real, real}};
+  const std::vector<std::pair<std::size_t, std::size_t>> fields = {// size, alignment
+                                                                   {4, 4},
+                                                                   {4, 4},
+                                                                   {real * (max_n + 1), real},
+                                                                   {real, real},
+                                                                   {real * max_n * max_n, real},
+                                                                   {real * max_n, real},
+                                                                   {real * max_n, real},
+                                                                   {real * max_n, real},
+                                                                   {4, 4},
+                                                                   {real, real}};
   std::vector<std::size_t> out;
   std::size_t at = 0;
   for (const auto& [size, align] : fields) {
@@ -85,7 +93,8 @@ std::string render_dcm(const GainArtifact& a, const HeaderSource& source) {
   for (const CalibrationParameter& p : calibration_parameters(a)) {
     std::vector<std::string> values;
     for (const double v : p.values) values.push_back(value_text(v, a.float_scalar));
-    const std::string head = p.array ? fmt::format("FESTWERTEBLOCK {} {}", p.name, values.size()) : "FESTWERT " + p.name;
+    const std::string head =
+        p.array ? fmt::format("FESTWERTEBLOCK {} {}", p.name, values.size()) : "FESTWERT " + p.name;
     fmt::format_to(std::back_inserter(out), "\n{}\n   LANGNAME \"{}\"\n   EINHEIT_W \"{}\"\n   WERT {}\nEND\n", head,
                    p.description, p.unit, fmt::join(values, " "));
   }
@@ -131,9 +140,9 @@ std::string render_a2l(const GainArtifact& a, const HeaderSource& source) {
   }
   for (const CalibrationParameter& p : parameters) {
     const std::string kind = p.array ? "VAL_BLK" : "VALUE";
-    fmt::format_to(std::back_inserter(out),
-                   "    /begin CHARACTERISTIC {} \"{}\"\n      {} 0x00000000 {} 0 {} {} {}\n", p.name, p.description,
-                   kind, layout, method(p.unit), value_text(p.lower, false), value_text(p.upper, false));
+    fmt::format_to(std::back_inserter(out), "    /begin CHARACTERISTIC {} \"{}\"\n      {} 0x00000000 {} 0 {} {} {}\n",
+                   p.name, p.description, kind, layout, method(p.unit), value_text(p.lower, false),
+                   value_text(p.upper, false));
     if (p.array) fmt::format_to(std::back_inserter(out), "      MATRIX_DIM {} 1 1\n", p.values.size());
     fmt::format_to(std::back_inserter(out), "      SYMBOL_LINK \"{}_CALIBRATION\" {}\n    /end CHARACTERISTIC\n",
                    a.prefix, p.offset);

@@ -8,32 +8,29 @@ namespace mpctune {
 bool is_c_identifier(const std::string& s) {
   static const char* const kKeywords[] = {
       // C (C89 to C11)
-      "auto", "break", "case", "char", "const", "continue", "default", "do", "double", "else",
-      "enum", "extern", "float", "for", "goto", "if", "inline", "int", "long", "register",
-      "restrict", "return", "short", "signed", "sizeof", "static", "struct", "switch",
-      "typedef", "union", "unsigned", "void", "volatile", "while",
+      "auto", "break", "case", "char", "const", "continue", "default", "do", "double", "else", "enum", "extern",
+      "float", "for", "goto", "if", "inline", "int", "long", "register", "restrict", "return", "short", "signed",
+      "sizeof", "static", "struct", "switch", "typedef", "union", "unsigned", "void", "volatile", "while",
       // C++ (to C++20), with the alternative tokens
-      "alignas", "alignof", "and", "and_eq", "asm", "bitand", "bitor", "bool", "catch", "char8_t",
-      "char16_t", "char32_t", "class", "co_await", "co_return", "co_yield", "compl", "concept",
-      "const_cast", "consteval", "constexpr", "constinit", "decltype", "delete", "dynamic_cast",
-      "explicit", "export", "false", "friend", "mutable", "namespace", "new", "noexcept", "not",
-      "not_eq", "nullptr", "operator", "or", "or_eq", "private", "protected", "public",
-      "reinterpret_cast", "requires", "static_assert", "static_cast", "template", "this",
-      "thread_local", "throw", "true", "try", "typeid", "typename", "using", "virtual",
-      "wchar_t", "xor", "xor_eq"};
+      "alignas", "alignof", "and", "and_eq", "asm", "bitand", "bitor", "bool", "catch", "char8_t", "char16_t",
+      "char32_t", "class", "co_await", "co_return", "co_yield", "compl", "concept", "const_cast", "consteval",
+      "constexpr", "constinit", "decltype", "delete", "dynamic_cast", "explicit", "export", "false", "friend",
+      "mutable", "namespace", "new", "noexcept", "not", "not_eq", "nullptr", "operator", "or", "or_eq", "private",
+      "protected", "public", "reinterpret_cast", "requires", "static_assert", "static_cast", "template", "this",
+      "thread_local", "throw", "true", "try", "typeid", "typename", "using", "virtual", "wchar_t", "xor", "xor_eq"};
   auto letter = [](char ch) { return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z'); };
   if (s.empty() || !letter(s[0])) return false;
   for (const char* k : kKeywords) {
     if (s == k) return false;
   }
-  return std::all_of(s.begin(), s.end(),
-                     [&](char ch) { return letter(ch) || ch == '_' || (ch >= '0' && ch <= '9'); });
+  return std::all_of(s.begin(), s.end(), [&](char ch) { return letter(ch) || ch == '_' || (ch >= '0' && ch <= '9'); });
 }
 
 std::string prefix_expected(const std::string& prefix) {
-  return "a C identifier of at most " + std::to_string(kMaxPrefixLength) + " characters (letters, digits and _, "
-         "starting with a letter), so that " + prefix + "_OBSERVER_GAIN and the other symbols stay within " +
-         std::to_string(kMaxIdentifierLength);
+  return "a C identifier of at most " + std::to_string(kMaxPrefixLength) +
+         " characters (letters, digits and _, "
+         "starting with a letter), so that " +
+         prefix + "_OBSERVER_GAIN and the other symbols stay within " + std::to_string(kMaxIdentifierLength);
 }
 
 bool is_symbol_prefix(const std::string& prefix) {

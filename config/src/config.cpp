@@ -14,17 +14,14 @@ namespace {
 
 using YAML::Node;
 
-std::string index_path(const std::string& path, std::size_t i) {
-  return path + "[" + std::to_string(i) + "]";
-}
+std::string index_path(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
 /// 'text' (N characters): a value whose length matters.
 std::string fmt_length(const std::string& text) {
   return quoted(text) + " (" + std::to_string(text.size()) + " characters)";
 }
 
-double positive(YamlReader& r, const Node& map, const char* key, const std::string& path,
-                const char* unit) {
+double positive(YamlReader& r, const Node& map, const char* key, const std::string& path, const char* unit) {
   const double v = r.number(YamlReader::child(map, key), path);
   if (!(v > 0.0)) r.fail(YamlReader::child(map, key), path, format_number(v), std::string("a value > 0") + unit);
   return v;
@@ -45,13 +42,14 @@ auto choice(YamlReader& r, const Node& map, const char* key, const std::string& 
 bool either(YamlReader& r, const Node& map, const char* key, const std::string& path, const std::string& yes,
             const std::string& no) {
   const std::string expected = yes + " or " + no;
-  return choice(r, map, key, path,
-                [&](const std::string& t) -> std::optional<bool> {
-                  if (t == yes) return true;
-                  if (t == no) return false;
-                  return std::nullopt;
-                },
-                expected.c_str());
+  return choice(
+      r, map, key, path,
+      [&](const std::string& t) -> std::optional<bool> {
+        if (t == yes) return true;
+        if (t == no) return false;
+        return std::nullopt;
+      },
+      expected.c_str());
 }
 
 double non_negative(YamlReader& r, const Node& map, const char* key, const std::string& path) {
@@ -73,13 +71,16 @@ void read_actuator(YamlReader& r, const Node& node, Config& c) {
                    {"torque_min_Nm", "torque_max_Nm", "torque_rate_max_Nm_per_s", "power_max_W", "disturbance_max_Nm"});
   const auto* spec = std::get_if<TransientSpec>(&c.design.spec);
   if (!(spec && spec->rule == SettlingRule::kClosedLoop)) {
-    r.fail_at("actuator", spec ? std::string("limits with settling_rule: ") + to_string(spec->rule) : "limits with spec.poles",
+    r.fail_at("actuator",
+              spec ? std::string("limits with settling_rule: ") + to_string(spec->rule) : "limits with spec.poles",
               "spec.settling_rule: closed_loop, the rule that designs for the limits (a formula or given poles "
               "would only be checked against them)");
   }
   ActuatorLimits a;
-  if (YamlReader::has(node, "torque_min_Nm")) a.torque_min_Nm = r.number(YamlReader::child(node, "torque_min_Nm"), "actuator.torque_min_Nm");
-  if (YamlReader::has(node, "torque_max_Nm")) a.torque_max_Nm = r.number(YamlReader::child(node, "torque_max_Nm"), "actuator.torque_max_Nm");
+  if (YamlReader::has(node, "torque_min_Nm"))
+    a.torque_min_Nm = r.number(YamlReader::child(node, "torque_min_Nm"), "actuator.torque_min_Nm");
+  if (YamlReader::has(node, "torque_max_Nm"))
+    a.torque_max_Nm = r.number(YamlReader::child(node, "torque_max_Nm"), "actuator.torque_max_Nm");
   if (YamlReader::has(node, "torque_min_Nm") && YamlReader::has(node, "torque_max_Nm") &&
       !(a.torque_min_Nm < a.torque_max_Nm)) {
     r.fail(YamlReader::child(node, "torque_max_Nm"), "actuator.torque_max_Nm",
@@ -92,7 +93,8 @@ void read_actuator(YamlReader& r, const Node& node, Config& c) {
   }
   if (YamlReader::has(node, "power_max_W")) {
     if (!c.shaft) {
-      r.fail(YamlReader::child(node, "power_max_W"), "actuator.power_max_W", "a power limit on a model given as A, B, C, E",
+      r.fail(YamlReader::child(node, "power_max_W"), "actuator.power_max_W",
+             "a power limit on a model given as A, B, C, E",
              "a shaft (plant.inertia and damping), whose output is the speed the power is the torque times");
     }
     a.power_max_W = positive(r, node, "power_max_W", "actuator.power_max_W", " [W]");
@@ -137,7 +139,8 @@ Disturbance read_disturbance(YamlReader& r, const Node& node, const std::string&
       Sine sine;
       sine.amplitude = r.number(YamlReader::child(list[i], "amplitude"), at + ".amplitude");
       sine.frequency_hz = r.number(YamlReader::child(list[i], "frequency_hz"), at + ".frequency_hz");
-      if (YamlReader::has(list[i], "phase_rad")) sine.phase_rad = r.number(YamlReader::child(list[i], "phase_rad"), at + ".phase_rad");
+      if (YamlReader::has(list[i], "phase_rad"))
+        sine.phase_rad = r.number(YamlReader::child(list[i], "phase_rad"), at + ".phase_rad");
       d.sines.push_back(sine);
     }
   }
@@ -145,8 +148,8 @@ Disturbance read_disturbance(YamlReader& r, const Node& node, const std::string&
 }
 
 const std::initializer_list<const char*> kScenarioKeys = {
-    "name", "disturbance", "observer", "observer_gain", "torque_limit_Nm", "inertia_scale",
-    "damping_scale", "noise_std", "noise_seed", "controller"};
+    "name",          "disturbance",   "observer",  "observer_gain", "torque_limit_Nm",
+    "inertia_scale", "damping_scale", "noise_std", "noise_seed",    "controller"};
 
 Scenario read_scenario(YamlReader& r, const Node& node, const std::string& at) {
   r.expect_mapping(node, at, kScenarioKeys);
@@ -159,7 +162,8 @@ Scenario read_scenario(YamlReader& r, const Node& node, const std::string& at) {
   if (!plain) r.fail(name, at + ".name", quoted(s.name), "letters, digits, _ and - only (it names CSV rows)");
   const std::string p = "simulation.scenarios." + s.name;
   r.expect_mapping(node, p, kScenarioKeys);  // again, to record its keys' lines under its name
-  if (YamlReader::has(node, "disturbance")) s.disturbance = read_disturbance(r, YamlReader::child(node, "disturbance"), p + ".disturbance");
+  if (YamlReader::has(node, "disturbance"))
+    s.disturbance = read_disturbance(r, YamlReader::child(node, "disturbance"), p + ".disturbance");
   if (YamlReader::has(node, "observer")) s.observer = r.boolean(YamlReader::child(node, "observer"), p + ".observer");
   if (YamlReader::has(node, "observer_gain")) {
     if (YamlReader::has(node, "observer") && !s.observer) {
@@ -169,13 +173,17 @@ Scenario read_scenario(YamlReader& r, const Node& node, const std::string& at) {
     s.observer_gain = read_gain(r, YamlReader::child(node, "observer_gain"), p + ".observer_gain");
     s.observer = true;
   }
-  if (YamlReader::has(node, "torque_limit_Nm")) s.torque_limit_Nm = positive(r, node, "torque_limit_Nm", p + ".torque_limit_Nm", " [N m]");
-  if (YamlReader::has(node, "inertia_scale")) s.inertia_scale = positive(r, node, "inertia_scale", p + ".inertia_scale", "");
-  if (YamlReader::has(node, "damping_scale")) s.damping_scale = non_negative(r, node, "damping_scale", p + ".damping_scale");
+  if (YamlReader::has(node, "torque_limit_Nm"))
+    s.torque_limit_Nm = positive(r, node, "torque_limit_Nm", p + ".torque_limit_Nm", " [N m]");
+  if (YamlReader::has(node, "inertia_scale"))
+    s.inertia_scale = positive(r, node, "inertia_scale", p + ".inertia_scale", "");
+  if (YamlReader::has(node, "damping_scale"))
+    s.damping_scale = non_negative(r, node, "damping_scale", p + ".damping_scale");
   if (YamlReader::has(node, "noise_std")) s.noise_std = non_negative(r, node, "noise_std", p + ".noise_std");
   if (YamlReader::has(node, "noise_seed")) {
     const int seed = r.integer(YamlReader::child(node, "noise_seed"), p + ".noise_seed");
-    if (seed < 0) r.fail(YamlReader::child(node, "noise_seed"), p + ".noise_seed", std::to_string(seed), "an integer >= 0");
+    if (seed < 0)
+      r.fail(YamlReader::child(node, "noise_seed"), p + ".noise_seed", std::to_string(seed), "an integer >= 0");
     s.noise_seed = static_cast<std::uint32_t>(seed);
   }
   if (YamlReader::has(node, "controller")) {
@@ -196,7 +204,8 @@ Scenario read_scenario(YamlReader& r, const Node& node, const std::string& at) {
 
 void read_simulation(YamlReader& r, const Node& node, Config& c) {
   r.expect_mapping(node, "simulation", {"duration_s", "substeps", "scenarios"});
-  if (YamlReader::has(node, "duration_s")) c.duration_s = positive(r, node, "duration_s", "simulation.duration_s", " [s]");
+  if (YamlReader::has(node, "duration_s"))
+    c.duration_s = positive(r, node, "duration_s", "simulation.duration_s", " [s]");
   if (YamlReader::has(node, "substeps")) {  // the RK4 of earlier builds; the plant is now integrated exactly
     const Node n = YamlReader::child(node, "substeps");
     r.fail(n, "simulation.substeps", describe(n),
@@ -209,7 +218,9 @@ void read_simulation(YamlReader& r, const Node& node, Config& c) {
     for (std::size_t i = 0; i < list.size(); ++i) {
       Scenario s = read_scenario(r, list[i], index_path("simulation.scenarios", i));
       for (const Scenario& other : c.scenarios) {
-        if (other.name == s.name) r.fail(list[i], index_path("simulation.scenarios", i) + ".name", quoted(s.name) + " again", "unique scenario names");
+        if (other.name == s.name)
+          r.fail(list[i], index_path("simulation.scenarios", i) + ".name", quoted(s.name) + " again",
+                 "unique scenario names");
       }
       c.scenarios.push_back(s);
     }
@@ -231,10 +242,11 @@ Poles read_poles(YamlReader& r, const Node& node, const std::string& path) {
   return poles;
 }
 
-const std::initializer_list<const char*> kShiftKeys = {"motor_speed_rpm", "from_ratio", "to_ratio", "sync_tolerance_rpm"};
-const std::initializer_list<const char*> kSpecKeys = {"overshoot", "settling_time_s", "settling_band", "settling_band_rpm",
-                                                       "settling_rule", "margin", "poles", "extra_poles",
-                                                       "extra_pole_factor", "objective"};
+const std::initializer_list<const char*> kShiftKeys = {"motor_speed_rpm", "from_ratio", "to_ratio",
+                                                       "sync_tolerance_rpm"};
+const std::initializer_list<const char*> kSpecKeys = {
+    "overshoot", "settling_time_s", "settling_band", "settling_band_rpm", "settling_rule",
+    "margin",    "poles",           "extra_poles",   "extra_pole_factor", "objective"};
 const std::initializer_list<const char*> kMpcKeys = {"prediction_horizon", "control_horizon", "horizon_bound"};
 /// What a schedule point may give of the plant: a shaft's inertia and damping.
 const std::initializer_list<const char*> kPointPlantKeys = {"inertia", "damping"};
@@ -242,8 +254,8 @@ const std::initializer_list<const char*> kPointPlantKeys = {"inertia", "damping"
 void read_plant(YamlReader& r, const Node& node, Config& c) {
   r.expect_mapping(node, "plant", {"inertia", "damping", "A", "B", "C", "E", "sample_time_s"});
   const bool shaft = YamlReader::has(node, "inertia") || YamlReader::has(node, "damping");
-  const bool model = YamlReader::has(node, "A") || YamlReader::has(node, "B") ||
-                     YamlReader::has(node, "C") || YamlReader::has(node, "E");
+  const bool model = YamlReader::has(node, "A") || YamlReader::has(node, "B") || YamlReader::has(node, "C") ||
+                     YamlReader::has(node, "E");
   if (shaft && model) {
     r.fail_at("plant", "both a shaft (inertia, damping) and a model (A, B, C, E)", "one of the two");
   }
@@ -307,8 +319,8 @@ void read_shift(YamlReader& r, const Node& node, Config& c) {
 void read_spec(YamlReader& r, const Node& node, Config& c) {
   r.expect_mapping(node, "spec", kSpecKeys);
   if (YamlReader::has(node, "poles")) {
-    for (const char* other : {"overshoot", "settling_time_s", "settling_band", "settling_band_rpm",
-                              "settling_rule", "margin", "extra_poles", "extra_pole_factor", "objective"}) {
+    for (const char* other : {"overshoot", "settling_time_s", "settling_band", "settling_band_rpm", "settling_rule",
+                              "margin", "extra_poles", "extra_pole_factor", "objective"}) {
       if (YamlReader::has(node, other)) {
         r.fail_at(std::string("spec.") + other, "it together with spec.poles",
                   "either poles (all of them, given directly) or a transient spec (overshoot, "
@@ -343,8 +355,8 @@ void read_spec(YamlReader& r, const Node& node, Config& c) {
                        "closed_loop, envelope, damped_envelope or classic");
   }
   if (YamlReader::has(node, "objective")) {
-    spec.objective = choice(r, node, "objective", "spec.objective", design_objective_from_string,
-                            "peak_torque or peak_torque_rate");
+    spec.objective =
+        choice(r, node, "objective", "spec.objective", design_objective_from_string, "peak_torque or peak_torque_rate");
     if (spec.rule != SettlingRule::kClosedLoop) {
       r.fail(YamlReader::child(node, "objective"), "spec.objective",
              std::string(to_string(spec.objective)) + " with settling_rule: " + to_string(spec.rule),
@@ -372,8 +384,7 @@ void read_spec(YamlReader& r, const Node& node, Config& c) {
       c.design.extra_poles = read_poles(r, extra, "spec.extra_poles");
       c.extra_pole_policy = ExtraPolePolicy::kGiven;
     } else {
-      r.fail(extra, "spec.extra_poles", describe(extra),
-             "weights, plant, or a list of [re, im] pairs in the z-plane");
+      r.fail(extra, "spec.extra_poles", describe(extra), "weights, plant, or a list of [re, im] pairs in the z-plane");
     }
   }
   if (YamlReader::has(node, "extra_pole_factor")) {
@@ -402,7 +413,8 @@ void resolve_extra_poles(YamlReader& r, const Node& spec_node, Config& c) {
     }
     if (c.control_horizon != 1) {
       r.fail(at, "spec.extra_poles", "weights with mpc.control_horizon: " + std::to_string(c.control_horizon),
-             "mpc.control_horizon: 1 (only there does a linear program decide what the weights realize), or plant, or a list");
+             "mpc.control_horizon: 1 (only there does a linear program decide what the weights realize), or plant, or "
+             "a list");
     }
   }
   if (c.design.plant.A.rows() == 1) {
@@ -459,8 +471,8 @@ void read_tuner(YamlReader& r, const Node& node, Config& c) {
     c.tuner.backend = choice(r, node, "backend", "tuner.backend", tuner_backend_from_string, "nlopt or ipopt");
   }
   if (YamlReader::has(node, "objective")) {
-    c.tuner.objective = choice(r, node, "objective", "tuner.objective", tuner_objective_from_string,
-                               "balanced or residual");
+    c.tuner.objective =
+        choice(r, node, "objective", "tuner.objective", tuner_objective_from_string, "balanced or residual");
   }
   if (YamlReader::has(node, "r")) c.tuner.r = positive(r, node, "r", "tuner.r", "");
   if (YamlReader::has(node, "max_iterations")) {
@@ -497,8 +509,9 @@ double fraction(YamlReader& r, const Node& map, const char* key, const std::stri
 }
 
 void read_robustness(YamlReader& r, const Node& node, Config& c) {
-  r.expect_mapping(node, "robustness", {"samples", "seed", "inertia", "damping", "delay_samples", "noise_std",
-                                        "float32", "corners", "require"});
+  r.expect_mapping(
+      node, "robustness",
+      {"samples", "seed", "inertia", "damping", "delay_samples", "noise_std", "float32", "corners", "require"});
   RobustnessOptions o;
   if (YamlReader::has(node, "samples")) {
     const Node n = YamlReader::child(node, "samples");
@@ -541,7 +554,8 @@ void cover_the_spec(YamlReader& r, const Node& root, const TransientSpec& spec, 
   const long samples = samples_within(ts, T);
   if (samples > kMaxSettlingSamples) {
     r.fail(YamlReader::child(spec_node, "settling_time_s"), "spec.settling_time_s",
-           format_number(ts) + " s, " + format_number(ts / T, kMessageDigits) + " samples at T = " + format_number(T) + " s",
+           format_number(ts) + " s, " + format_number(ts / T, kMessageDigits) + " samples at T = " + format_number(T) +
+               " s",
            "at most " + std::to_string(kMaxSettlingSamples) + " samples (" + format_number(kMaxSettlingSamples * T) +
                " s): a settling time in seconds, not milliseconds");
   }
@@ -549,31 +563,34 @@ void cover_the_spec(YamlReader& r, const Node& root, const TransientSpec& spec, 
   // N - k >= kSettledShare N.
   const long shortest_samples = static_cast<long>(std::ceil(static_cast<double>(samples) / (1.0 - kSettledShare)));
   const double shortest = static_cast<double>(shortest_samples) * T;
-  const bool given = YamlReader::has(root, "simulation") &&
-                     YamlReader::has(YamlReader::child(root, "simulation"), "duration_s");
+  const bool given =
+      YamlReader::has(root, "simulation") && YamlReader::has(YamlReader::child(root, "simulation"), "duration_s");
   if (!given) {
     c.duration_s = std::max(kDefaultDuration, 2.0 * ts);
   } else if (std::lround(c.duration_s / T) < shortest_samples) {
     r.fail(YamlReader::child(YamlReader::child(root, "simulation"), "duration_s"), "simulation.duration_s",
            format_number(c.duration_s) + " s with spec.settling_time_s " + format_number(ts) + " s",
-           "a run of at least " + format_number(shortest, kMessageDigits) + " s, so that a response settled by "
-           "spec.settling_time_s stays settled over the last " + format_number(100 * kSettledShare) +
-               " % of the run (or a shorter spec.settling_time_s)");
+           "a run of at least " + format_number(shortest, kMessageDigits) +
+               " s, so that a response settled by "
+               "spec.settling_time_s stays settled over the last " +
+               format_number(100 * kSettledShare) + " % of the run (or a shorter spec.settling_time_s)");
   }
 }
 
 /// Every section but the schedule, from a top level already checked to be a mapping of these keys.
 Config read_design(const Node& root, YamlReader& r) {
-  r.expect_mapping(root, "", {"name", "plant", "spec", "mpc", "tuner", "weights", "verify", "shift",
-                              "observer", "step", "simulation", "header", "robustness", "schedule", "actuator"});
+  r.expect_mapping(root, "",
+                   {"name", "plant", "spec", "mpc", "tuner", "weights", "verify", "shift", "observer", "step",
+                    "simulation", "header", "robustness", "schedule", "actuator"});
   Config c;
   c.header_section = kDefaultCalibrationSection;
   const Node name = YamlReader::child(root, "name");
   c.name = r.string(name, "name");
   if (!is_c_identifier(c.name) || c.name.size() > kMaxIdentifierLength) {
     r.fail(name, "name", quoted(c.name),
-           "a C identifier of at most " + std::to_string(kMaxIdentifierLength) + " characters (letters, digits and _, starting with a "
-           "letter; not a C or C++ keyword)");
+           "a C identifier of at most " + std::to_string(kMaxIdentifierLength) +
+               " characters (letters, digits and _, starting with a "
+               "letter; not a C or C++ keyword)");
   }
   read_plant(r, YamlReader::child(root, "plant"), c);
   if (YamlReader::has(root, "shift")) read_shift(r, YamlReader::child(root, "shift"), c);
@@ -669,7 +686,8 @@ bool displaced(const std::string& section, const std::string& key, const Node& o
   if (YamlReader::has(own, key.c_str())) return true;
   if (section != "spec") return false;
   const auto gives_any_but = [&](const std::initializer_list<const char*> keys, const char* but) {
-    return std::any_of(keys.begin(), keys.end(), [&](const char* k) { return std::string(k) != but && YamlReader::has(own, k); });
+    return std::any_of(keys.begin(), keys.end(),
+                       [&](const char* k) { return std::string(k) != but && YamlReader::has(own, k); });
   };
   if (key == "poles") return gives_any_but(kSpecKeys, "poles");
   if (YamlReader::has(own, "poles")) return true;
@@ -691,7 +709,8 @@ std::vector<SchedulePoint> read_schedule(const Node& root, YamlReader& r, const 
     const char* name;
     std::initializer_list<const char*> keys;
   };
-  const Section sections[] = {{"shift", kShiftKeys}, {"plant", kPointPlantKeys}, {"spec", kSpecKeys}, {"mpc", kMpcKeys}};
+  const Section sections[] = {
+      {"shift", kShiftKeys}, {"plant", kPointPlantKeys}, {"spec", kSpecKeys}, {"mpc", kMpcKeys}};
   std::vector<SchedulePoint> points;
   for (std::size_t i = 0; i < list.size(); ++i) {
     SchedulePoint p;
@@ -702,12 +721,14 @@ std::vector<SchedulePoint> read_schedule(const Node& root, YamlReader& r, const 
     p.name = r.string(name, p.path + ".name");
     if (!is_c_identifier(p.name) || p.name.size() > kMaxIdentifierLength) {
       r.fail(name, p.path + ".name", quoted(p.name),
-             "a C identifier of at most " + std::to_string(kMaxIdentifierLength) + " characters (it names the point's "
-             "index macro)");
+             "a C identifier of at most " + std::to_string(kMaxIdentifierLength) +
+                 " characters (it names the point's "
+                 "index macro)");
     }
     for (const SchedulePoint& q : points) {
       if (upper_case(q.name) == upper_case(p.name)) {
-        r.fail(name, p.path + ".name", quoted(p.name) + " again" + (q.name == p.name ? "" : " (as " + quoted(q.name) + " in upper case)"),
+        r.fail(name, p.path + ".name",
+               quoted(p.name) + " again" + (q.name == p.name ? "" : " (as " + quoted(q.name) + " in upper case)"),
                "a name of its own for each point, also in upper case (it names the point's index macro)");
       }
     }
@@ -732,8 +753,10 @@ std::vector<SchedulePoint> read_schedule(const Node& root, YamlReader& r, const 
       if (base.IsMap()) {
         for (const auto& entry : base) {
           const std::string key = entry.first.Scalar();
-          if (!displaced(section.name, key, own)) values[key] = entry.second;
-          else replaced.push_back(std::string(section.name) + "." + key);
+          if (!displaced(section.name, key, own))
+            values[key] = entry.second;
+          else
+            replaced.push_back(std::string(section.name) + "." + key);
         }
       }
       source.record(section.name, r.line_of(own_path));
@@ -746,7 +769,8 @@ std::vector<SchedulePoint> read_schedule(const Node& root, YamlReader& r, const 
       merged[section.name] = values;
     }
     const auto is_replaced = [&replaced](const std::string& path) {
-      return std::any_of(replaced.begin(), replaced.end(), [&](const std::string& key) { return key_path_within(path, key); });
+      return std::any_of(replaced.begin(), replaced.end(),
+                         [&](const std::string& key) { return key_path_within(path, key); });
     };
     for (const auto& [path, line] : r.source().lines()) {
       if (!key_path_within(path, "schedule") && !is_replaced(path)) source.record(path, line);
@@ -836,8 +860,8 @@ Error locate(const Error& error, const SourceMap& source) {
 
 void expect_no_schedule(const LoadedConfig& loaded, const std::string& command) {
   if (loaded.config.schedule.empty()) return;
-  throw locate(Error(ErrorKind::kInvalidInput, "schedule", "a schedule of " + std::to_string(loaded.config.schedule.size()) +
-                     " points for " + command,
+  throw locate(Error(ErrorKind::kInvalidInput, "schedule",
+                     "a schedule of " + std::to_string(loaded.config.schedule.size()) + " points for " + command,
                      "a config of one design (tune, verify, sim and design run every point of a schedule)"),
                loaded.source);
 }

@@ -4,8 +4,8 @@
 #include <cctype>
 #include <charconv>
 #include <climits>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 
 #include <yaml-cpp/anchor.h>
@@ -77,16 +77,17 @@ bool has_leading_zero(const std::string& text) {
 void check_limits(const std::string& text, const std::string& file) {
   if (text.size() > kMaxConfigBytes) {
     throw Error(ErrorKind::kInvalidInput, "the file is larger than " + std::to_string(kMaxConfigBytes) +
-                                              " bytes; expected a config of a few kilobytes").at(file, 0);
+                                              " bytes; expected a config of a few kilobytes")
+        .at(file, 0);
   }
   const auto fail = [&](int line_number, const std::string& what) {
     throw Error(ErrorKind::kInvalidInput, what).at(file, line_number);
   };
-  std::vector<std::size_t> indents;  // open block indentations, increasing
-  int flow = 0;                      // open [ and {
-  char quote = 0;                    // ' or " while inside a quoted scalar
+  std::vector<std::size_t> indents;         // open block indentations, increasing
+  int flow = 0;                             // open [ and {
+  char quote = 0;                           // ' or " while inside a quoted scalar
   std::optional<std::size_t> block_scalar;  // indentation of the line that opened | or >
-  int block_depth = 0;  // of the last line read in block context, with its indicators
+  int block_depth = 0;                      // of the last line read in block context, with its indicators
   int aliases = 0;
   int items = 0;  // keys and list entries
   std::size_t begin = 0;
@@ -112,10 +113,10 @@ void check_limits(const std::string& text, const std::string& file) {
     std::optional<std::size_t> first_node;  // column of the first token that is not "- " or "? "
     std::size_t last_token = i;             // column where the last token outside quotes began
     std::size_t content_end = line.size();  // before a comment
-    bool token_start = true;   // after white space: where a comment may begin
-    bool node_start = quote == 0;  // where a node, a quote, an anchor or an alias may begin
-    bool after_node = false;   // right after a quoted scalar or a [ ] or { } that ended
-    bool in_property = false;  // inside an anchor, alias or tag (from last_token), which a comma ends
+    bool token_start = true;                // after white space: where a comment may begin
+    bool node_start = quote == 0;           // where a node, a quote, an anchor or an alias may begin
+    bool after_node = false;                // right after a quoted scalar or a [ ] or { } that ended
+    bool in_property = false;               // inside an anchor, alias or tag (from last_token), which a comma ends
     for (; i < line.size(); ++i) {
       const char ch = line[i];
       if (quote == '\'') {
@@ -153,8 +154,9 @@ void check_limits(const std::string& text, const std::string& file) {
       // documents.)
       if (node_start) in_property = ch == '&' || ch == '*' || ch == '!';
       if (ch == ',' && flow == 0 && (node_start || after_node || in_property)) {
-        fail(number, "YAML syntax error: a ',' outside [ ] or { }; expected commas only between "
-                     "the items of a [ ] list or a { } mapping");
+        fail(number,
+             "YAML syntax error: a ',' outside [ ] or { }; expected commas only between "
+             "the items of a [ ] list or a { } mapping");
       }
       const bool indicator_space = i + 1 == line.size() || line[i + 1] == ' ' || line[i + 1] == '\t';
       const bool value_indicator = ch == ':' && (indicator_space || after_node || (flow > 0 && node_start));
@@ -203,8 +205,8 @@ void check_limits(const std::string& text, const std::string& file) {
     // line indented more than the node that holds it.
     const std::string_view tail = line.substr(last_token, content_end - last_token);
     const std::size_t tail_end = tail.find_last_not_of(" \t") + 1;
-    if (quote == 0 && flow == 0 && tail_end > 0 && (tail[0] == '|' || tail[0] == '>') &&
-        tail_end <= 3 && tail.substr(1, tail_end - 1).find_first_not_of("+-123456789") == std::string_view::npos) {
+    if (quote == 0 && flow == 0 && tail_end > 0 && (tail[0] == '|' || tail[0] == '>') && tail_end <= 3 &&
+        tail.substr(1, tail_end - 1).find_first_not_of("+-123456789") == std::string_view::npos) {
       block_scalar = (first_node && *first_node != last_token) ? *first_node : indent;
     }
   }
@@ -305,7 +307,8 @@ YAML::Node YamlReader::parse(const std::string& text) {
     throw Error(ErrorKind::kInvalidInput, "YAML syntax error: " + e.msg).at(file(), e.mark.line + 1);
   }
   if (!root.IsDefined() || root.IsNull()) {
-    throw Error(ErrorKind::kInvalidInput, "the file holds no configuration; expected a mapping with name, plant and spec")
+    throw Error(ErrorKind::kInvalidInput,
+                "the file holds no configuration; expected a mapping with name, plant and spec")
         .at(file(), 1);
   }
   if (second) {
@@ -316,9 +319,7 @@ YAML::Node YamlReader::parse(const std::string& text) {
   return root;
 }
 
-void YamlReader::record(const std::string& path, const YAML::Node& node) {
-  source_.record(path, line(node));
-}
+void YamlReader::record(const std::string& path, const YAML::Node& node) { source_.record(path, line(node)); }
 
 void YamlReader::fail(const YAML::Node& node, const std::string& path, const std::string& value,
                       const std::string& expected) const {
@@ -348,7 +349,8 @@ void YamlReader::apply(YAML::Node& root, const Override& o) {
     const std::string name = segment.substr(0, bracket);
     if (name.empty()) refuse(quoted(o.key), "a key path such as spec.overshoot or plant.A[0][1]");
     path += (path.empty() ? "" : ".") + name;
-    if (at.IsDefined() && !at.IsNull() && !at.IsMap()) refuse(quoted(o.key), path.substr(0, path.rfind('.')) + " to be a mapping");
+    if (at.IsDefined() && !at.IsNull() && !at.IsMap())
+      refuse(quoted(o.key), path.substr(0, path.rfind('.')) + " to be a mapping");
     YAML::Node next = at[name];
     at.reset(next);
     for (std::size_t i = bracket; i != std::string::npos && i < segment.size();) {
@@ -362,7 +364,8 @@ void YamlReader::apply(YAML::Node& root, const Override& o) {
       YAML::Node element = at[std::stoul(index)];
       at.reset(element);
       i = close + 1 < segment.size() && segment[close + 1] == '[' ? close + 1 : std::string::npos;
-      if (i == std::string::npos && close + 1 != segment.size()) refuse(quoted(o.key), "a key path such as spec.overshoot or plant.A[0][1]");
+      if (i == std::string::npos && close + 1 != segment.size())
+        refuse(quoted(o.key), "a key path such as spec.overshoot or plant.A[0][1]");
     }
     begin = dot + 1;
   }
@@ -390,7 +393,8 @@ bool key_path_within(const std::string& path, const std::string& key) {
 }
 
 bool SourceMap::overridden(const std::string& path) const {
-  return std::any_of(overrides_.begin(), overrides_.end(), [&](const std::string& key) { return key_path_within(path, key); });
+  return std::any_of(overrides_.begin(), overrides_.end(),
+                     [&](const std::string& key) { return key_path_within(path, key); });
 }
 
 std::optional<int> SourceMap::recorded(const std::string& path) const {
@@ -412,13 +416,12 @@ void YamlReader::expect_mapping(const YAML::Node& node, const std::string& path,
     if (!key.IsScalar()) fail(key, shown, "a key that is " + describe(key), "plain key names");
     const std::string name = key.Scalar();
     if (std::find(seen.begin(), seen.end(), name) != seen.end()) {
-      fail(key, where + name, "a second " + quoted(name) + " (first at line " +
-                                  std::to_string(*source_.recorded(where + name)) + ")",
+      fail(key, where + name,
+           "a second " + quoted(name) + " (first at line " + std::to_string(*source_.recorded(where + name)) + ")",
            "each key once (YAML parsers keep only one of duplicate keys)");
     }
     seen.push_back(name);
-    if (std::find_if(allowed.begin(), allowed.end(), [&](const char* a) { return name == a; }) ==
-        allowed.end()) {
+    if (std::find_if(allowed.begin(), allowed.end(), [&](const char* a) { return name == a; }) == allowed.end()) {
       const std::optional<std::string> near = closest_name(name, {allowed.begin(), allowed.end()});
       const std::string hint = near ? " (did you mean '" + *near + "'?)" : "";
       // A huge key is shown cut, like any value (quoted).
@@ -438,13 +441,13 @@ YAML::Node YamlReader::child(const YAML::Node& map, const char* key) {
 
 bool YamlReader::has(const YAML::Node& map, const char* key) { return child(map, key).IsDefined(); }
 
-std::string YamlReader::scalar_text(const YAML::Node& node, const std::string& path,
-                                    const char* what) {
+std::string YamlReader::scalar_text(const YAML::Node& node, const std::string& path, const char* what) {
   if (!node.IsDefined()) fail(node, path, "nothing (the key is missing)", what);
   if (!node.IsScalar()) fail(node, path, describe(node), what);
   if (node.Tag() != "?") {
-    fail(node, path, quoted(node.Scalar()) + " (" +
-                         (node.Tag() == "!" ? std::string("quoted, so a string") : "tagged " + node.Tag()) + ")",
+    fail(node, path,
+         quoted(node.Scalar()) + " (" +
+             (node.Tag() == "!" ? std::string("quoted, so a string") : "tagged " + node.Tag()) + ")",
          what);
   }
   record(path, node);
@@ -460,18 +463,18 @@ double YamlReader::number(const YAML::Node& node, const std::string& path) {
 }
 
 long long YamlReader::whole(const YAML::Node& node, const std::string& path, const char* what, long long lowest,
-                           long long highest) {
+                            long long highest) {
   const std::string text = scalar_text(node, path, what);
   if (!is_whole(text) || has_leading_zero(text)) {
     const bool octal = is_whole(text);
-    fail(node, path, quoted(text) + (octal ? " (a leading zero: YAML 1.1 reads it as octal)" : ""),
-         what);
+    fail(node, path, quoted(text) + (octal ? " (a leading zero: YAML 1.1 reads it as octal)" : ""), what);
   }
   const char* begin = text.c_str() + (text[0] == '+' ? 1 : 0);
   long long value = 0;
   const auto result = std::from_chars(begin, text.c_str() + text.size(), value);
   if (result.ec != std::errc() || value < lowest || value > highest) {
-    fail(node, path, quoted(text) + (result.ec != std::errc() || value > highest ? " (too large)" : " (too small)"), what);
+    fail(node, path, quoted(text) + (result.ec != std::errc() || value > highest ? " (too large)" : " (too small)"),
+         what);
   }
   return value;
 }

@@ -30,8 +30,7 @@ class YamlReader {
 
   /// `node` must be a mapping whose keys are unique plain strings from `allowed`; an unknown
   /// key gets a did-you-mean. Records the line of every key.
-  void expect_mapping(const YAML::Node& node, const std::string& path,
-                      std::initializer_list<const char*> allowed);
+  void expect_mapping(const YAML::Node& node, const std::string& path, std::initializer_list<const char*> allowed);
 
   /// Child `key` of a mapping already checked by expect_mapping (an invalid node if absent).
   static YAML::Node child(const YAML::Node& map, const char* key);

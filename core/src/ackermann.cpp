@@ -20,10 +20,11 @@ PolePlacer::PolePlacer(const IncrementalModel& model) : At_(model.At) {
   const double smin = sv(m - 1);
   condition_ = smin > 0.0 ? smax / smin : HUGE_VAL;
   if (!(smax > 0.0) || !(smin > kControllabilityRankTolerance * smax)) {
-    throw_infeasible("", "the incremental model is not controllable: its controllability matrix "
-                     "has condition number " + readable(condition_) +
-                     " (rank test: sigma_min <= " + readable(kControllabilityRankTolerance) +
-                     " sigma_max), so no gain can place its poles");
+    throw_infeasible("",
+                     "the incremental model is not controllable: its controllability matrix "
+                     "has condition number " +
+                         readable(condition_) + " (rank test: sigma_min <= " + readable(kControllabilityRankTolerance) +
+                         " sigma_max), so no gain can place its poles");
   }
   // e_m^T C^-1 as the solution v of C^T v = e_m.
   row_ = ctrb.transpose().fullPivLu().solve(Eigen::VectorXd::Unit(m, m - 1)).transpose();
@@ -40,7 +41,8 @@ Eigen::RowVectorXd PolePlacer::gain(const Poles& poles) const {
   return row_ * phi;
 }
 
-AckermannResult ackermann(const IncrementalModel& model, const Poles& poles, const std::optional<Eigen::RowVectorXd>& known) {
+AckermannResult ackermann(const IncrementalModel& model, const Poles& poles,
+                          const std::optional<Eigen::RowVectorXd>& known) {
   const Eigen::Index m = model.At.rows();
   if (static_cast<Eigen::Index>(poles.size()) != m) {
     throw_invalid("spec.poles", std::to_string(poles.size()) + (poles.size() == 1 ? " pole" : " poles"),
@@ -58,11 +60,10 @@ AckermannResult ackermann(const IncrementalModel& model, const Poles& poles, con
   double scale = 1.0;
   for (const Pole& p : poles) scale = std::max(scale, std::abs(p));
   if (!(r.placement_error <= kPlacementTolerance * scale)) {
-    throw_infeasible("", "Ackermann's gain misses the requested poles by " +
-                     readable(r.placement_error) + " (allowed " +
-                     readable(kPlacementTolerance * scale) +
-                     "); the controllability matrix is too ill-conditioned (condition number " +
-                     readable(r.controllability_condition) + ")");
+    throw_infeasible("", "Ackermann's gain misses the requested poles by " + readable(r.placement_error) +
+                             " (allowed " + readable(kPlacementTolerance * scale) +
+                             "); the controllability matrix is too ill-conditioned (condition number " +
+                             readable(r.controllability_condition) + ")");
   }
   return r;
 }

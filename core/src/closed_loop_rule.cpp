@@ -89,7 +89,8 @@ DisturbanceGain disturbance_gain(const DiscretePlant& d, const Eigen::RowVectorX
 }
 
 Trace predict_step(const DiscretePlant& d, const Eigen::VectorXd& x0, const Eigen::RowVectorXd& K,
-                   const NominalStep& run, std::optional<double> stop_above, std::optional<UnsettledStop> stop_unsettled) {
+                   const NominalStep& run, std::optional<double> stop_above,
+                   std::optional<UnsettledStop> stop_unsettled) {
   // Plain loops over copies of the matrices: this runs for every candidate of the search, and
   // Eigen's dynamic-size products cost more than the arithmetic at n = 1.
   const std::size_t n = static_cast<std::size_t>(d.Ad.rows());
@@ -98,7 +99,8 @@ Trace predict_step(const DiscretePlant& d, const Eigen::VectorXd& x0, const Eige
   const double w = run.target_output;
   std::vector<double> ad(n * n), bd(n), cd(n), k(n), x(n), previous(n), next(n);
   for (std::size_t r = 0; r < n; ++r) {
-    for (std::size_t c = 0; c < n; ++c) ad[r * n + c] = d.Ad(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c));
+    for (std::size_t c = 0; c < n; ++c)
+      ad[r * n + c] = d.Ad(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c));
     bd[r] = d.Bd(static_cast<Eigen::Index>(r));
     cd[r] = d.Cd(static_cast<Eigen::Index>(r));
     k[r] = K(static_cast<Eigen::Index>(r));
@@ -242,16 +244,17 @@ bool admissible(const DiscretePlant& d, const Eigen::VectorXd& x0, const Nominal
   c.torque_high_Nm = -HUGE_VAL;
   c.disturbance_torque_Nm = 0.0;
   bool keeps = keeps_limits(tr, a, run.torque_limit_Nm, T, c.torque_low_Nm, c.torque_high_Nm);
-  keeps = keeps_limits(predict_step(d, x0, c.K, still), a, run.torque_limit_Nm, T, c.torque_low_Nm,
-                       c.torque_high_Nm) && keeps;
+  keeps = keeps_limits(predict_step(d, x0, c.K, still), a, run.torque_limit_Nm, T, c.torque_low_Nm, c.torque_high_Nm) &&
+          keeps;
   if (keeps && a.disturbance_max_Nm > 0.0) {
     // A disturbance up to D moves the torque by at most D |h|_1 and its change by D |dh|_1.
     const DisturbanceGain g = disturbance_gain(d, c.K);
     c.disturbance_torque_Nm = a.disturbance_max_Nm * g.torque;
-    keeps = c.torque_low_Nm - c.disturbance_torque_Nm >= a.torque_min_Nm &&
-            c.torque_high_Nm + c.disturbance_torque_Nm <= a.torque_max_Nm &&
-            (!a.torque_rate_max_Nm_per_s ||
-             c.predicted.peak_torque_rate_Nm_per_s + a.disturbance_max_Nm * g.change / T <= *a.torque_rate_max_Nm_per_s);
+    keeps =
+        c.torque_low_Nm - c.disturbance_torque_Nm >= a.torque_min_Nm &&
+        c.torque_high_Nm + c.disturbance_torque_Nm <= a.torque_max_Nm &&
+        (!a.torque_rate_max_Nm_per_s ||
+         c.predicted.peak_torque_rate_Nm_per_s + a.disturbance_max_Nm * g.change / T <= *a.torque_rate_max_Nm_per_s);
   }
   return keeps;
 }
@@ -262,13 +265,20 @@ class Searcher {
  public:
   Searcher(const ContinuousPlant& plant, const DiscretePlant& d, const TransientSpec& spec, double margin,
            const NominalStep& run, const ExtraPoleRule& extra_rule, const GainTest& realizable)
-      : d_(d), run_(run), extra_rule_(extra_rule), realizable_(realizable), T_(d.sample_time_s),
-        model_(make_incremental(d)), placer_(model_), x0_(initial_state(plant, run.initial_output)),
+      : d_(d),
+        run_(run),
+        extra_rule_(extra_rule),
+        realizable_(realizable),
+        T_(d.sample_time_s),
+        model_(make_incremental(d)),
+        placer_(model_),
+        x0_(initial_state(plant, run.initial_output)),
         by_weights_(extra_rule.by_weights && !extra_rule.poles && d.order() > 1),
         allowed_overshoot_(spec.overshoot * (1.0 - margin) - kPredictionGuard),
         exact_no_overshoot_(allowed_overshoot_ <= 0.0),
         allowed_settling_(spec.settling_time_s * (1.0 - margin)),
-        band_(spec.settling_band - kPredictionGuard), objective_(spec.objective) {
+        band_(spec.settling_band - kPredictionGuard),
+        objective_(spec.objective) {
     if (!by_weights_) {
       extra_ = desired_poles(d, {Pole(0.5, 0.0), Pole(0.5, 0.0)}, extra_rule.poles);
       extra_.erase(extra_.begin(), extra_.begin() + 2);
@@ -290,7 +300,8 @@ class Searcher {
     }
     // A complex dominant pair is never shown not to overshoot: with an overshoot of 0 only the
     // real pairs are searched.
-    if (exact_no_overshoot_) lines.erase(std::remove_if(lines.begin(), lines.end(), [](double z) { return z < 1.0; }), lines.end());
+    if (exact_no_overshoot_)
+      lines.erase(std::remove_if(lines.begin(), lines.end(), [](double z) { return z < 1.0; }), lines.end());
     for (const double zeta : lines) search_line(spec, zeta);
     refine_damping(spec, lines);
     result_.lines = static_cast<int>(lines.size());
@@ -452,7 +463,7 @@ class Searcher {
     // Up from half the envelope formula's frequency to the first design that meets the spec.
     std::optional<double> unrealized_at;  // the last try that met the spec, not realized
     double unrealized_cost = 0.0;         // its cost
-    std::optional<double> slow_at;  // the last try that missed the spec
+    std::optional<double> slow_at;        // the last try that missed the spec
     double slow_cost = 0.0;
     while (!try_at(w)) {
       if (last_inadmissible_) {
@@ -564,13 +575,13 @@ class Searcher {
   Poles extra_;
   LineSearch result_;
   const DesignObjective objective_;
-  double best_cost_ = HUGE_VAL;  // the least cost of the designs found so far
-  bool line_unrealized_ = false;  // the current line has a design that meets the spec, not realized
-  bool last_unrealized_ = false;  // the last try met the spec and was not realized
-  bool line_unplaced_ = false;    // by_weights: the weights place no loop at some try on the line
-  bool line_passed_ = false;      // the current line has a design that meets the spec
-  bool line_inadmissible_ = false;  // the current line has a design that meets the spec, not the limits
-  bool last_inadmissible_ = false;  // the last try met the spec and not the limits
+  double best_cost_ = HUGE_VAL;               // the least cost of the designs found so far
+  bool line_unrealized_ = false;              // the current line has a design that meets the spec, not realized
+  bool last_unrealized_ = false;              // the last try met the spec and was not realized
+  bool line_unplaced_ = false;                // by_weights: the weights place no loop at some try on the line
+  bool line_passed_ = false;                  // the current line has a design that meets the spec
+  bool line_inadmissible_ = false;            // the current line has a design that meets the spec, not the limits
+  bool last_inadmissible_ = false;            // the last try met the spec and not the limits
   double least_over_limits_cost_ = HUGE_VAL;  // the least cost of a design over the limits, and its line
   double least_over_limits_zeta_ = 0.0;
 };
@@ -585,9 +596,9 @@ void word_refusal(const LineSearch& s, const Searcher& searcher, const Transient
   };
   const std::string samples = format_number(spec.settling_time_s / T, kMessageDigits);
   // With a margin the search asks for less than the spec: the refusals say what.
-  const std::string with_margin = margin > 0.0 ? " (" + readable(searcher.allowed_settling()) + " s with spec.margin " +
-                                                     format_number(margin) + ")"
-                                               : std::string();
+  const std::string with_margin =
+      margin > 0.0 ? " (" + readable(searcher.allowed_settling()) + " s with spec.margin " + format_number(margin) + ")"
+                   : std::string();
   const std::string overshoot = readable(spec.overshoot * (1.0 - margin));
   const std::string lines = std::to_string(s.lines);
   if (s.inadmissible > 0) {
@@ -609,18 +620,20 @@ void word_refusal(const LineSearch& s, const Searcher& searcher, const Transient
                                 count_of(std::lround(*s.fewest_settling / T), "sample") + " (" +
                                 readable(*s.fewest_settling) + " s), against the spec's " + samples + " (" +
                                 format_number(spec.settling_time_s) + " s)" + with_margin
-                          : s.settled_with_complex_poles > 0
-                                ? "the " + count_of(s.settled_with_complex_poles, "design") + " the search finds that "
-                                  "settle in time have complex poles beyond the dominant pair, which this proof does not "
-                                  "cover"
-                                : "the search finds no design that settles within the run and is shown not to overshoot";
+        : s.settled_with_complex_poles > 0
+            ? "the " + count_of(s.settled_with_complex_poles, "design") +
+                  " the search finds that "
+                  "settle in time have complex poles beyond the dominant pair, which this proof does not "
+                  "cover"
+            : "the search finds no design that settles within the run and is shown not to overshoot";
     return refuse(ClosedLoopRefusal::kBelowGuard, "spec.overshoot",
-                  "an overshoot of " + overshoot + " asks a nominal step that does not overshoot in exact "
-                  "arithmetic, shown from the loop's poles (all real and non-negative) and its first samples; " +
+                  "an overshoot of " + overshoot +
+                      " asks a nominal step that does not overshoot in exact "
+                      "arithmetic, shown from the loop's poles (all real and non-negative) and its first samples; " +
                       settles +
-                      (searcher.by_weights() ? " with the other poles placed by the weights at Np = " +
-                                                   std::to_string(extra_rule.horizon)
-                                             : std::string()) +
+                      (searcher.by_weights()
+                           ? " with the other poles placed by the weights at Np = " + std::to_string(extra_rule.horizon)
+                           : std::string()) +
                       "; expected a longer spec.settling_time_s or an overshoot of at least " +
                       readable(2 * kPredictionGuard));
   }
@@ -633,44 +646,45 @@ void word_refusal(const LineSearch& s, const Searcher& searcher, const Transient
     } else if (s.least_overshoot) {
       best = "; where they do, the least overshoot of the step is " + readable(*s.least_overshoot);
     }
-    const std::string what = "no design meets the spec: on " + std::to_string(s.unplaced) + " of the " + lines +
-                             " damping ratios searched, diagonal weights at Np = " + std::to_string(extra_rule.horizon) +
-                             (extra_rule.longest ? " (the longest searched)" : "") +
-                             " place the dominant pair with the other poles at least " +
-                             format_number(extra_rule.factor) + " times as fast only at some of the frequencies tried, "
-                             "or at none" + best + " (a settling time of " + format_number(spec.settling_time_s) +
-                             " s is " + samples + " samples)";
+    const std::string what =
+        "no design meets the spec: on " + std::to_string(s.unplaced) + " of the " + lines +
+        " damping ratios searched, diagonal weights at Np = " + std::to_string(extra_rule.horizon) +
+        (extra_rule.longest ? " (the longest searched)" : "") +
+        " place the dominant pair with the other poles at least " + format_number(extra_rule.factor) +
+        " times as fast only at some of the frequencies tried, "
+        "or at none" +
+        best + " (a settling time of " + format_number(spec.settling_time_s) + " s is " + samples + " samples)";
     const std::string others = "a smaller spec.extra_pole_factor, spec.extra_poles: plant or a list, or a looser spec";
     if (extra_rule.longest) {
       // The requirement the placed designs missed; with none placed, the bound itself.
       return refuse(ClosedLoopRefusal::kUnplacedAtLongest,
-                    s.fewest_settling ? "spec.settling_time_s" : s.least_overshoot ? "spec.overshoot"
-                                                                                  : "spec.extra_pole_factor",
+                    s.fewest_settling   ? "spec.settling_time_s"
+                    : s.least_overshoot ? "spec.overshoot"
+                                        : "spec.extra_pole_factor",
                     what + "; expected " + others);
     }
     return refuse(ClosedLoopRefusal::kUnplaced, "mpc.prediction_horizon",
                   what + "; expected a longer prediction horizon, " + others);
   }
   if (!s.fewest_settling) {
-    return refuse(ClosedLoopRefusal::kOvershoot, "spec.overshoot",
-                  "no dominant pole pair of this loop keeps the overshoot of the nominal step at or below " +
-                      overshoot + " and settles within the run" +
-                      (s.least_overshoot ? "; the least overshoot found is " + readable(*s.least_overshoot)
-                                         : std::string()) +
-                      "; expected a larger overshoot or a longer run");
+    return refuse(
+        ClosedLoopRefusal::kOvershoot, "spec.overshoot",
+        "no dominant pole pair of this loop keeps the overshoot of the nominal step at or below " + overshoot +
+            " and settles within the run" +
+            (s.least_overshoot ? "; the least overshoot found is " + readable(*s.least_overshoot) : std::string()) +
+            "; expected a larger overshoot or a longer run");
   }
   refuse(ClosedLoopRefusal::kSettling, "spec.settling_time_s",
-         "a settling time of " + format_number(spec.settling_time_s) + " s is " + samples + " samples at T = " +
-             format_number(T) + " s" + with_margin + "; with an overshoot of at most " + overshoot +
-             " the fastest design the search finds settles in " +
+         "a settling time of " + format_number(spec.settling_time_s) + " s is " + samples +
+             " samples at T = " + format_number(T) + " s" + with_margin + "; with an overshoot of at most " +
+             overshoot + " the fastest design the search finds settles in " +
              count_of(std::lround(*s.fewest_settling / T), "sample") + " (" + readable(*s.fewest_settling) +
              " s); expected a longer settling time or a larger overshoot");
 }
 
 /// Of the designs found, least aggressive first (the smallest peak torque, ties to the smaller
 /// omega_n): the first, or with `choice_test` the first that passes it.
-ClosedLoopChoice choose(std::vector<ClosedLoopCandidate> found, const Searcher& searcher,
-                        const GainTest& choice_test) {
+ClosedLoopChoice choose(std::vector<ClosedLoopCandidate> found, const Searcher& searcher, const GainTest& choice_test) {
   const IncrementalModel& model = searcher.model();
   std::stable_sort(found.begin(), found.end(), [&](const ClosedLoopCandidate& a, const ClosedLoopCandidate& b) {
     if (searcher.cost(a) != searcher.cost(b)) return searcher.cost(a) < searcher.cost(b);
@@ -744,21 +758,25 @@ ClosedLoopSearch closed_loop_search(const ContinuousPlant& plant, const Discrete
     choice.extra_pole_factor = extra_rule.factor;
     choice.placement_horizon = extra_rule.horizon;
   }
-  const std::string realized = searcher.by_weights()
-      ? " with the other poles where the weights put them, at least " + format_number(extra_rule.factor) +
-            " times as fast as the pair"
-      : realizable ? " and that diagonal weights realize" + (realized_where.empty() ? "" : " " + realized_where) : "";
+  const std::string realized =
+      searcher.by_weights() ? " with the other poles where the weights put them, at least " +
+                                  format_number(extra_rule.factor) + " times as fast as the pair"
+      : realizable ? " and that diagonal weights realize" + (realized_where.empty() ? "" : " " + realized_where)
+                   : "";
   const std::string limits = run.actuator ? " and the actuator's limits" : "";
-  const std::string least = spec.objective == DesignObjective::kPeakTorqueRate ? "smallest peak torque rate"
-                                                                               : "smallest peak torque";
+  const std::string least =
+      spec.objective == DesignObjective::kPeakTorqueRate ? "smallest peak torque rate" : "smallest peak torque";
   choice.why = "the least aggressive (" + least + ") design that meets the spec" + limits + realized + ", over the " +
                std::to_string(s.found.size()) + " of " + std::to_string(s.lines) +
                " damping ratios searched that have one";
   if (choice_test) {
-    choice.why += choice.choice_passed
-        ? "; of those, least aggressive first, the first for which the tuner's probe (its horizon search's solve) "
-          "finds exact weights (" + count_of(choice.choice_tests, "design") + " tried; at N_c > 1 not certified)"
-        : "; the tuner's probe finds exact weights for none of them at this horizon, so the least aggressive is kept";
+    choice.why +=
+        choice.choice_passed
+            ? "; of those, least aggressive first, the first for which the tuner's probe (its horizon search's solve) "
+              "finds exact weights (" +
+                  count_of(choice.choice_tests, "design") + " tried; at N_c > 1 not certified)"
+            : "; the tuner's probe finds exact weights for none of them at this horizon, so the least aggressive is "
+              "kept";
   }
   out.choice = std::move(choice);
   return out;

@@ -15,7 +15,8 @@ DesignOutcome design_outcome(const DesignInputs& inputs) {
   if (const auto* spec = std::get_if<TransientSpec>(&inputs.spec)) {
     d.second_order = second_order_from_spec(*spec);
     if (spec->rule == SettlingRule::kClosedLoop) {
-      if (!inputs.nominal) throw_invalid("spec.settling_rule", "closed_loop without a nominal step", "a shift or a step: section");
+      if (!inputs.nominal)
+        throw_invalid("spec.settling_rule", "closed_loop without a nominal step", "a shift or a step: section");
       ClosedLoopSearch search =
           closed_loop_search(inputs.plant, d.discrete, *spec, inputs.margin, *inputs.nominal,
                              ExtraPoleRule{inputs.extra_poles, inputs.by_weights, inputs.extra_pole_factor,
@@ -35,8 +36,8 @@ DesignOutcome design_outcome(const DesignInputs& inputs) {
       so.omega_d = c.omega_n * std::sqrt(std::max(0.0, 1.0 - c.zeta * c.zeta));
       d.requested_poles = c.poles;
     } else {
-      d.requested_poles = desired_poles(d.discrete, dominant_poles(*d.second_order, inputs.sample_time_s),
-                                        inputs.extra_poles);
+      d.requested_poles =
+          desired_poles(d.discrete, dominant_poles(*d.second_order, inputs.sample_time_s), inputs.extra_poles);
     }
   } else {
     d.requested_poles = std::get<Poles>(inputs.spec);
@@ -56,8 +57,8 @@ Design design(const DesignInputs& inputs) {
 
 bool MpcCheck::exact() const { return gain_residual <= kExactGainTolerance * ackermann_scale; }
 
-MpcCheck check_mpc(const Design& d, int prediction_horizon, int control_horizon,
-                   const Eigen::VectorXd& q, const Eigen::VectorXd& r) {
+MpcCheck check_mpc(const Design& d, int prediction_horizon, int control_horizon, const Eigen::VectorXd& q,
+                   const Eigen::VectorXd& r) {
   MpcCheck c;
   c.prediction_horizon = prediction_horizon;
   c.control_horizon = control_horizon;

@@ -42,8 +42,7 @@ void Error::compose() {
   text_ += message_.empty() ? "got " + value_ + "; expected " + expected_ : message_;
 }
 
-void throw_invalid(const std::string& field, const std::string& value,
-                   const std::string& expected) {
+void throw_invalid(const std::string& field, const std::string& value, const std::string& expected) {
   throw Error(ErrorKind::kInvalidInput, field, value, expected);
 }
 

@@ -54,7 +54,8 @@ StabilityMargins stability_margins(const IncrementalModel& m, const Eigen::RowVe
   double w_prev = kGridLowest * nyquist;
   std::complex<double> l_prev = L(w_prev);
   for (int i = 1; i < kGridPoints; ++i) {
-    const double w = i + 1 == kGridPoints ? nyquist : nyquist * std::pow(kGridLowest, 1.0 - double(i) / (kGridPoints - 1));
+    const double w =
+        i + 1 == kGridPoints ? nyquist : nyquist * std::pow(kGridLowest, 1.0 - double(i) / (kGridPoints - 1));
     const std::complex<double> l = L(w);
     const bool finite = std::isfinite(std::abs(l)) && std::isfinite(std::abs(l_prev));
     if (finite && i + 1 < kGridPoints && (l.imag() < 0.0) != (l_prev.imag() < 0.0)) {

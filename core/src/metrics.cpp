@@ -42,8 +42,7 @@ std::string settling_text(const std::optional<double>& settling_time_s, int digi
   return settling_time_s ? "settling " + readable(*settling_time_s, digits) + " s" : kNotSettledText;
 }
 
-StepMetrics step_metrics(const Trace& tr, double initial_output, double band,
-                         std::optional<double> sync_tolerance) {
+StepMetrics step_metrics(const Trace& tr, double initial_output, double band, std::optional<double> sync_tolerance) {
   if (tr.output.empty()) throw_invalid("trace", "no samples", "a simulated trace");
   if (!(band > 0.0 && band < 1.0)) throw_invalid("spec.settling_band", format_number(band), "a fraction in (0, 1)");
   const double target = tr.target.back();

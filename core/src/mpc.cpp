@@ -8,11 +8,10 @@
 namespace mpctune {
 namespace {
 
-void check_weights(const Eigen::VectorXd& w, Eigen::Index size, bool allow_zero,
-                   const std::string& field, const std::string& horizon) {
+void check_weights(const Eigen::VectorXd& w, Eigen::Index size, bool allow_zero, const std::string& field,
+                   const std::string& horizon) {
   if (w.size() != size) {
-    throw_invalid(field, std::to_string(w.size()) + " entries",
-                  std::to_string(size) + " entries (" + horizon + ")");
+    throw_invalid(field, std::to_string(w.size()) + " entries", std::to_string(size) + " entries (" + horizon + ")");
   }
   for (Eigen::Index i = 0; i < w.size(); ++i) {
     const bool ok = std::isfinite(w(i)) && (allow_zero ? w(i) >= 0.0 : w(i) > 0.0);
@@ -25,16 +24,14 @@ void check_weights(const Eigen::VectorXd& w, Eigen::Index size, bool allow_zero,
 
 }  // namespace
 
-Prediction make_prediction(const IncrementalModel& model, int prediction_horizon,
-                           int control_horizon) {
+Prediction make_prediction(const IncrementalModel& model, int prediction_horizon, int control_horizon) {
   if (prediction_horizon < 1 || prediction_horizon > kMaxPredictionHorizon) {
     throw_invalid("mpc.prediction_horizon", std::to_string(prediction_horizon),
                   "an integer in [1, " + std::to_string(kMaxPredictionHorizon) + "]");
   }
   if (control_horizon < 1 || control_horizon > prediction_horizon) {
     throw_invalid("mpc.control_horizon", std::to_string(control_horizon),
-                  "an integer in [1, " + std::to_string(prediction_horizon) +
-                      "] (at most the prediction horizon)");
+                  "an integer in [1, " + std::to_string(prediction_horizon) + "] (at most the prediction horizon)");
   }
   const Eigen::Index np = prediction_horizon;
   const Eigen::Index nc = control_horizon;
@@ -70,8 +67,10 @@ MpcGain mpc_gain(const Prediction& prediction, const Eigen::VectorXd& q, const E
   g.Kx = first * SuTQ * prediction.Sx;
   g.Ky = (first * SuTQ * Eigen::VectorXd::Ones(np))(0);
   if (llt.info() != Eigen::Success || !g.Kx.allFinite() || !std::isfinite(g.Ky)) {
-    throw_invalid("weights", "Q and R whose gain is not finite (H = Su^T Q Su + R is not "
-                  "numerically positive definite)", "weights within a few orders of magnitude of each other");
+    throw_invalid("weights",
+                  "Q and R whose gain is not finite (H = Su^T Q Su + R is not "
+                  "numerically positive definite)",
+                  "weights within a few orders of magnitude of each other");
   }
   return g;
 }

@@ -26,15 +26,13 @@ ContinuousPlant make_shaft(double inertia_kgm2, double damping_Nms) {
     throw_invalid("plant.inertia", format_number(inertia_kgm2), "a finite inertia > 0 [kg m^2]");
   }
   if (!std::isfinite(damping_Nms) || damping_Nms < 0.0) {
-    throw_invalid("plant.damping", format_number(damping_Nms),
-                  "a finite damping >= 0 [N m s/rad]");
+    throw_invalid("plant.damping", format_number(damping_Nms), "a finite damping >= 0 [N m s/rad]");
   }
   if (!std::isfinite(1.0 / inertia_kgm2)) {
     throw_invalid("plant.inertia", format_number(inertia_kgm2), "an inertia whose inverse 1/J is finite");
   }
   if (!std::isfinite(damping_Nms / inertia_kgm2)) {
-    throw_invalid("plant.damping", format_number(damping_Nms),
-                  "a damping whose ratio b/J to the inertia is finite");
+    throw_invalid("plant.damping", format_number(damping_Nms), "a damping whose ratio b/J to the inertia is finite");
   }
   ContinuousPlant plant;
   plant.A = Eigen::MatrixXd::Constant(1, 1, -damping_Nms / inertia_kgm2);

@@ -10,7 +10,6 @@
 namespace mpctune {
 namespace {
 
-
 /// "[re, im]": as given with digits = 0 (the shortest text that reads back), else rounded.
 std::string format_pole(const Pole& p, int digits = 0) {
   return "[" + format_number(p.real(), digits) + ", " + format_number(p.imag(), digits) + "]";
@@ -25,10 +24,14 @@ bool descending(const Pole& a, const Pole& b) {
 
 const char* to_string(SettlingRule rule) {
   switch (rule) {
-    case SettlingRule::kClosedLoop: return "closed_loop";
-    case SettlingRule::kEnvelope: return "envelope";
-    case SettlingRule::kDampedEnvelope: return "damped_envelope";
-    case SettlingRule::kClassic: return "classic";
+    case SettlingRule::kClosedLoop:
+      return "closed_loop";
+    case SettlingRule::kEnvelope:
+      return "envelope";
+    case SettlingRule::kDampedEnvelope:
+      return "damped_envelope";
+    case SettlingRule::kClassic:
+      return "classic";
   }
   return "envelope";
 }
@@ -57,13 +60,10 @@ SecondOrder second_order_from_spec(const TransientSpec& spec) {
     throw_invalid("spec.overshoot", format_number(spec.overshoot), "a fraction in [0, 1)");
   }
   if (!std::isfinite(spec.settling_time_s) || spec.settling_time_s <= 0.0) {
-    throw_invalid("spec.settling_time_s", format_number(spec.settling_time_s),
-                  "a finite time > 0 [s]");
+    throw_invalid("spec.settling_time_s", format_number(spec.settling_time_s), "a finite time > 0 [s]");
   }
-  if (!std::isfinite(spec.settling_band) || spec.settling_band <= 0.0 ||
-      spec.settling_band >= 1.0) {
-    throw_invalid("spec.settling_band", format_number(spec.settling_band),
-                  "a fraction of the step in (0, 1)");
+  if (!std::isfinite(spec.settling_band) || spec.settling_band <= 0.0 || spec.settling_band >= 1.0) {
+    throw_invalid("spec.settling_band", format_number(spec.settling_band), "a fraction of the step in (0, 1)");
   }
   SecondOrder so;
   so.settling_time_s = spec.settling_time_s;
@@ -84,8 +84,7 @@ SecondOrder second_order_from_spec(const TransientSpec& spec) {
                       "an overshoot > 0 for damped_envelope (it divides by sqrt(1 - zeta^2)); "
                       "use envelope or classic for a non-oscillating response");
       }
-      so.sigma = -std::log(spec.settling_band * std::sqrt(1.0 - so.zeta * so.zeta)) /
-                 spec.settling_time_s;
+      so.sigma = -std::log(spec.settling_band * std::sqrt(1.0 - so.zeta * so.zeta)) / spec.settling_time_s;
       break;
     case SettlingRule::kClassic:
       so.sigma = 4.0 / spec.settling_time_s;
@@ -99,8 +98,8 @@ SecondOrder second_order_from_spec(const TransientSpec& spec) {
 double settling_band_from_rpm(double band_rpm, double step_rpm) {
   const double step = std::abs(step_rpm);
   if (!std::isfinite(step) || step == 0.0) {
-    throw_invalid("spec.settling_band_rpm", "a shift whose step is " + format_number(step_rpm, kMessageDigits) +
-                  " rpm", "a shift with a non-zero speed step");
+    throw_invalid("spec.settling_band_rpm", "a shift whose step is " + format_number(step_rpm, kMessageDigits) + " rpm",
+                  "a shift with a non-zero speed step");
   }
   if (!std::isfinite(band_rpm) || band_rpm <= 0.0 || band_rpm >= step) {
     throw_invalid("spec.settling_band_rpm", format_number(band_rpm),
@@ -117,31 +116,37 @@ std::array<Pole, 2> dominant_poles(const SecondOrder& so, double sample_time_s) 
   // start cannot already be settled: a settling time under one sample cannot be shown.
   if (so.settling_time_s < sample_time_s) {
     throw_infeasible("spec.settling_time_s", "a settling time of " + format_number(so.settling_time_s) + " s is " +
-                     format_number(so.settling_time_s / sample_time_s, kMessageDigits) + " samples at T = " +
-                     format_number(sample_time_s) + " s, and a sampled loop settles in no fewer than 1 sample; "
-                     "expected a settling time of at least one sample");
+                                                 format_number(so.settling_time_s / sample_time_s, kMessageDigits) +
+                                                 " samples at T = " + format_number(sample_time_s) +
+                                                 " s, and a sampled loop settles in no fewer than 1 sample; "
+                                                 "expected a settling time of at least one sample");
   }
   const double angle = so.omega_d * sample_time_s;
   if (!(angle < kPi)) {
     throw_infeasible("spec.settling_time_s", "the spec needs omega_d = " + format_number(so.omega_d, kMessageDigits) +
-                     " rad/s, and omega_d T = " + format_number(angle, kMessageDigits) + " is not below pi at T = " +
-                     format_number(sample_time_s) + " s, so its poles would alias; expected a "
-                     "longer settling time or a shorter sample time");
+                                                 " rad/s, and omega_d T = " + format_number(angle, kMessageDigits) +
+                                                 " is not below pi at T = " + format_number(sample_time_s) +
+                                                 " s, so its poles would alias; expected a "
+                                                 "longer settling time or a shorter sample time");
   }
   // Re z <= 0: the poles ring at a quarter of the sample rate or faster (on the negative real
   // axis in the limit). A formula never means that; poles there come from an explicit list.
   if (!(angle < kPi / 2)) {
-    throw_infeasible("spec.settling_time_s", "the spec needs omega_d T = " + format_number(angle, kMessageDigits) +
-                     " at T = " + format_number(sample_time_s) + " s, at least pi/2: its poles would lie in the left "
-                     "half of the z-plane and ring at a quarter of the sample rate or faster; expected a longer "
-                     "settling time or a shorter sample time (or the poles given as spec.poles)");
+    throw_infeasible("spec.settling_time_s",
+                     "the spec needs omega_d T = " + format_number(angle, kMessageDigits) +
+                         " at T = " + format_number(sample_time_s) +
+                         " s, at least pi/2: its poles would lie in the left "
+                         "half of the z-plane and ring at a quarter of the sample rate or faster; expected a longer "
+                         "settling time or a shorter sample time (or the poles given as spec.poles)");
   }
   const Pole s(-so.sigma, so.omega_d);
   const Pole z = std::exp(s * sample_time_s);
   if (!(std::abs(z) < 1.0)) {
-    throw_invalid("spec.settling_time_s", "a decay sigma T = " + format_number(so.sigma * sample_time_s, kMessageDigits) +
-                  " per sample", "a settling time short enough that the poles lie inside the unit "
-                  "circle at T = " + format_number(sample_time_s) + " s (they round to |z| = 1)");
+    throw_invalid("spec.settling_time_s",
+                  "a decay sigma T = " + format_number(so.sigma * sample_time_s, kMessageDigits) + " per sample",
+                  "a settling time short enough that the poles lie inside the unit "
+                  "circle at T = " +
+                      format_number(sample_time_s) + " s (they round to |z| = 1)");
   }
   return {z, std::conj(z)};
 }
@@ -184,8 +189,8 @@ Poles desired_poles(const DiscretePlant& plant, const std::array<Pole, 2>& domin
   Poles result{dominant[0], dominant[1]};
   if (extra_poles) {
     if (static_cast<int>(extra_poles->size()) != n - 1) {
-      throw_invalid("spec.extra_poles", std::to_string(extra_poles->size()) +
-                    (extra_poles->size() == 1 ? " pole" : " poles"),
+      throw_invalid("spec.extra_poles",
+                    std::to_string(extra_poles->size()) + (extra_poles->size() == 1 ? " pole" : " poles"),
                     std::to_string(n - 1) + " poles (plant order " + std::to_string(n) +
                         " minus 1; the dominant pair takes the other two)");
     }
@@ -199,12 +204,11 @@ Poles desired_poles(const DiscretePlant& plant, const std::array<Pole, 2>& domin
   for (Pole& p : open) {
     if (std::abs(p.imag()) <= 1e-6 * std::max(1.0, std::abs(p))) p = Pole(p.real(), 0.0);
   }
-  const auto slowest = std::max_element(open.begin(), open.end(), [](const Pole& a, const Pole& b) {
-    return std::abs(a) < std::abs(b);
-  });
+  const auto slowest = std::max_element(open.begin(), open.end(),
+                                        [](const Pole& a, const Pole& b) { return std::abs(a) < std::abs(b); });
   if (slowest->imag() != 0.0) {
-    throw_invalid("spec.extra_poles", "plant (the slowest poles of Ad are the complex pair " +
-                  format_pole(*slowest, kMessageDigits) + ")",
+    throw_invalid("spec.extra_poles",
+                  "plant (the slowest poles of Ad are the complex pair " + format_pole(*slowest, kMessageDigits) + ")",
                   "an explicit list of " + std::to_string(n - 1) +
                       " extra poles: the dominant pair can replace only a real slowest pole");
   }

@@ -15,7 +15,6 @@
 namespace mpctune {
 namespace {
 
-
 /// Standard normal numbers from mt19937 by Box-Muller: mt19937 is fully specified, so the
 /// noise is the same on every standard library (std::normal_distribution is not).
 class Gaussian {
@@ -172,8 +171,7 @@ double observer_error_bound(const DiscretePlant& plant, const Eigen::RowVectorXd
   return c < 1.0 ? eps / (1.0 - c) : std::numeric_limits<double>::infinity();
 }
 
-void validate_observer_gain(const DiscretePlant& plant, const Eigen::RowVectorXd& L,
-                            const std::string& field) {
+void validate_observer_gain(const DiscretePlant& plant, const Eigen::RowVectorXd& L, const std::string& field) {
   if (L.size() != plant.order() || !L.allFinite()) {
     throw_invalid(field, std::to_string(L.size()) + " finite entries",
                   std::to_string(plant.order()) + " finite entries (the plant order)");
@@ -211,7 +209,8 @@ void validate(const ClosedLoopSetup& s, const Scenario& sc) {
     throw_invalid(field_of(sc, ".observer"), "true with a PI controller", "the observer with the MPC only");
   }
   if (sc.observer && !sc.observer_gain && !s.observer_gain) {
-    throw_invalid(field_of(sc, ".observer"), "true", "an observer: section (gain or pole) or the scenario's observer_gain");
+    throw_invalid(field_of(sc, ".observer"), "true",
+                  "an observer: section (gain or pole) or the scenario's observer_gain");
   }
   if (sc.observer) {
     validate_observer_gain(s.discrete, sc.observer_gain ? *sc.observer_gain : *s.observer_gain,
@@ -219,8 +218,8 @@ void validate(const ClosedLoopSetup& s, const Scenario& sc) {
   }
   if (sc.pi) {
     if (!(std::isfinite(sc.pi->kp) && std::isfinite(sc.pi->ki))) {
-      throw_invalid(field_of(sc, ".controller.pi"), "kp " + format_number(sc.pi->kp) + ", ki " + format_number(sc.pi->ki),
-                    "finite gains");
+      throw_invalid(field_of(sc, ".controller.pi"),
+                    "kp " + format_number(sc.pi->kp) + ", ki " + format_number(sc.pi->ki), "finite gains");
     }
   }
   if (!(std::isfinite(sc.inertia_scale) && sc.inertia_scale > 0.0)) {
@@ -301,7 +300,7 @@ Trace simulate(const ClosedLoopSetup& s, const Scenario& sc, Controller& control
   Trace tr;
   const auto length = static_cast<std::size_t>(samples) + 1;  // less if the run diverges
   const std::initializer_list<std::vector<double>*> columns = {&tr.t_s,       &tr.output,         &tr.target,
-                                                              &tr.torque_Nm, &tr.disturbance_Nm, &tr.estimate_Nm};
+                                                               &tr.torque_Nm, &tr.disturbance_Nm, &tr.estimate_Nm};
   for (std::vector<double>* v : columns) v->resize(length);
   const double* C = plant.C.data();
   for (int k = 0; k <= samples; ++k) {

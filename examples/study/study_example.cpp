@@ -34,13 +34,17 @@ int main(int argc, char** argv) {
       try {
         study = mpctune::run_study(mpctune::StudyCommand::kTune, config, false);
       } catch (const mpctune::Error& e) {
-        std::cout << "overshoot " << spec->overshoot * factor << ": invalid: " << mpctune::locate(e, loaded.source).what() << "\n";
+        std::cout << "overshoot " << spec->overshoot * factor
+                  << ": invalid: " << mpctune::locate(e, loaded.source).what() << "\n";
         continue;
       }
       std::cout << "overshoot limit " << spec->overshoot * factor << ": "
                 << (study.verdict == mpctune::Verdict::kPass ? "pass" : "fail: " + study.failure);
-      if (study.mpc) std::cout << ", Np " << study.mpc->prediction_horizon << ", Kx " << study.mpc->gain.Kx << ", Ky " << study.mpc->gain.Ky;
-      if (study.closed_loop) std::cout << ", simulated overshoot " << study.closed_loop->scenarios.front().metrics.overshoot;
+      if (study.mpc)
+        std::cout << ", Np " << study.mpc->prediction_horizon << ", Kx " << study.mpc->gain.Kx << ", Ky "
+                  << study.mpc->gain.Ky;
+      if (study.closed_loop)
+        std::cout << ", simulated overshoot " << study.closed_loop->scenarios.front().metrics.overshoot;
       std::cout << "\n";
       if (factor == 1.0) code = study.verdict == mpctune::Verdict::kPass ? 0 : 1;
     }

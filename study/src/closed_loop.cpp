@@ -13,7 +13,6 @@
 namespace mpctune {
 namespace {
 
-
 std::optional<Eigen::RowVectorXd> observer_gain(const Config& c, const DiscretePlant& plant) {
   if (c.observer_pole) {
     if (!(std::abs(*c.observer_pole) < 1.0)) {
@@ -34,9 +33,9 @@ std::optional<Eigen::RowVectorXd> observer_gain(const Config& c, const DiscreteP
 
 double speed_resolution(const ClosedLoopSetup& s, bool float_scalar) {
   const double top = std::max(std::abs(s.initial_output), std::abs(s.target_output));
-  const double ulp = float_scalar ? static_cast<double>(std::nextafter(static_cast<float>(top), HUGE_VALF) -
-                                                        static_cast<float>(top))
-                                  : std::nextafter(top, HUGE_VAL) - top;
+  const double ulp =
+      float_scalar ? static_cast<double>(std::nextafter(static_cast<float>(top), HUGE_VALF) - static_cast<float>(top))
+                   : std::nextafter(top, HUGE_VAL) - top;
   return kResolutionUlps * ulp;
 }
 
@@ -84,9 +83,8 @@ DesignInputs design_inputs(const Config& c, std::optional<int> prediction_horizo
     inputs.realizable = [np](const IncrementalModel& model, const Eigen::RowVectorXd& K) {
       return gain_realization(model, K, np).realized;
     };
-    inputs.realized_where = np == c.horizon_bound
-                                ? "at some Np up to " + std::to_string(np) + " (mpc.horizon_bound)"
-                                : "at Np = " + std::to_string(np);
+    inputs.realized_where = np == c.horizon_bound ? "at some Np up to " + std::to_string(np) + " (mpc.horizon_bound)"
+                                                  : "at Np = " + std::to_string(np);
   }
   return inputs;
 }
@@ -134,7 +132,8 @@ ScenarioResult run_scenario(const Config& c, const ClosedLoopSetup& setup, const
   r.trace = simulate(setup, scenario, controller);
   for (double& y : r.trace.output) y *= scale;
   for (double& w : r.trace.target) w *= scale;
-  r.metrics = step_metrics(r.trace, setup.initial_output * scale, spec ? spec->settling_band : 0.02, c.sync_tolerance_rpm);
+  r.metrics =
+      step_metrics(r.trace, setup.initial_output * scale, spec ? spec->settling_band : 0.02, c.sync_tolerance_rpm);
   if (r.trace.diverged_at_s) {
     r.meets_spec = false;
   } else if (allowed) {
@@ -170,8 +169,8 @@ ClosedLoopReport run_closed_loop(const Config& c, const Design& d, const MpcGain
 
   for (const Scenario& scenario : scenarios_to_run(c)) {
     report_progress(progress, "simulating the scenario " + scenario.name);
-    ScenarioResult r = run_scenario(c, setup, scenario, *make_controller(setup, scenario, c.header_float, c.header_calibration),
-                                    report.allowed);
+    ScenarioResult r = run_scenario(
+        c, setup, scenario, *make_controller(setup, scenario, c.header_float, c.header_calibration), report.allowed);
     if (scenario.observer) {
       double eps = 0.0;
       for (std::size_t k = 1; k < r.trace.disturbance_Nm.size(); ++k) {
@@ -188,10 +187,11 @@ ClosedLoopReport run_closed_loop(const Config& c, const Design& d, const MpcGain
     report.failure = "the nominal closed loop diverged at t = " + readable(*nominal.trace.diverged_at_s) + " s";
   } else if (const auto& a = report.allowed; a && !*nominal.meets_spec) {
     const StepMetrics& m = nominal.metrics;
-    report.failure = "the nominal closed loop misses the spec: overshoot " + readable(m.overshoot) +
-                     " (allowed " + readable(a->overshoot + a->overshoot_tolerance) + "), " +
-                     (m.settling_time_s ? "settling time " + readable(*m.settling_time_s) + " s" : std::string(kNotSettledText)) +
-                     " (allowed " + readable(a->settling_time_s + a->settling_tolerance_s) + " s)";
+    report.failure =
+        "the nominal closed loop misses the spec: overshoot " + readable(m.overshoot) + " (allowed " +
+        readable(a->overshoot + a->overshoot_tolerance) + "), " +
+        (m.settling_time_s ? "settling time " + readable(*m.settling_time_s) + " s" : std::string(kNotSettledText)) +
+        " (allowed " + readable(a->settling_time_s + a->settling_tolerance_s) + " s)";
   }
   return report;
 }

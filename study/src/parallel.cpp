@@ -13,7 +13,8 @@ static_assert(kMaxJobs == 1024, "kJobsExpected names kMaxJobs");
 
 /// Throws the --jobs error naming `text` (the value as given) unless 1 <= jobs <= kMaxJobs.
 void require_jobs(bool parsed, int jobs, const std::string& text) {
-  if (!parsed || jobs < 1 || jobs > kMaxJobs) throw Error(ErrorKind::kInvalidInput, "--jobs", quoted(text), kJobsExpected);
+  if (!parsed || jobs < 1 || jobs > kMaxJobs)
+    throw Error(ErrorKind::kInvalidInput, "--jobs", quoted(text), kJobsExpected);
 }
 
 }  // namespace
@@ -21,7 +22,8 @@ void require_jobs(bool parsed, int jobs, const std::string& text) {
 void check_jobs(int jobs) { require_jobs(true, jobs, std::to_string(jobs)); }
 
 int parse_jobs(const std::optional<std::string>& text) {
-  if (!text) return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, static_cast<unsigned>(kMaxJobs)));
+  if (!text)
+    return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, static_cast<unsigned>(kMaxJobs)));
   int jobs = 0;
   const char* end = text->data() + text->size();
   const auto [ptr, ec] = std::from_chars(text->data(), end, jobs);

@@ -125,8 +125,12 @@ RobustnessReport run_robustness(const Config& c, const Design& d, const MpcGain&
   out.options = c.robustness.value_or(RobustnessOptions{});
   const RobustnessOptions& o = out.options;
   out.float_scalar = c.header_float || o.float32;
-  const Runner runner{c, closed_loop_setup(c, d, gain), scenarios_to_run(c).front(), nominal.allowed,
-                      out.float_scalar, o.delay_samples};
+  const Runner runner{c,
+                      closed_loop_setup(c, d, gain),
+                      scenarios_to_run(c).front(),
+                      nominal.allowed,
+                      out.float_scalar,
+                      o.delay_samples};
   out.margins = stability_margins(d.model, gain.Kx, d.discrete.sample_time_s);
 
   // The runs' perturbations, the samples' then the corners' (run k from (seed, k) alone), run
@@ -161,7 +165,8 @@ RobustnessReport run_robustness(const Config& c, const Design& d, const MpcGain&
   out.all_statistics = statistics(runs);
   if (c.shaft) {
     report_progress(progress, "robustness: the largest inertia error");
-    const std::vector<double> errors = map_in_order(2, jobs, [&](std::size_t side) { return runner.inertia_error(side ? 1.0 : -1.0); });
+    const std::vector<double> errors =
+        map_in_order(2, jobs, [&](std::size_t side) { return runner.inertia_error(side ? 1.0 : -1.0); });
     out.inertia_error_below = errors[0];
     out.inertia_error_above = errors[1];
   }

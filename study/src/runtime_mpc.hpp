@@ -17,8 +17,8 @@ namespace mpctune {
 struct RuntimeMpcValues {
   Eigen::RowVectorXd kx;  ///< n + 1
   double ky = 0.0;
-  Eigen::MatrixXd ad;     ///< n x n
-  Eigen::VectorXd bd, ed; ///< n
+  Eigen::MatrixXd ad;                               ///< n x n
+  Eigen::VectorXd bd, ed;                           ///< n
   std::optional<Eigen::RowVectorXd> observer_gain;  ///< L; unset: the observer is off
   double torque_limit_Nm = 0.0;                     ///< 0: no limit
   /// header.storage: calibration: the values are read by mpctune_load at every start, as the

@@ -44,8 +44,8 @@ GainArtifact make_artifact(const Config& c, const Design& design, const MpcCheck
 
 /// What design_of found beyond the design.
 struct HorizonChoice {
-  std::optional<int> auto_np;              ///< mpc.prediction_horizon: auto
-  std::optional<HorizonBelow> below;       ///< what rules the design out at auto_np - 1
+  std::optional<int> auto_np;                   ///< mpc.prediction_horizon: auto
+  std::optional<HorizonBelow> below;            ///< what rules the design out at auto_np - 1
   std::optional<Study::GentlerDesign> gentler;  ///< a fixed Np: the gentler design a longer one admits
 };
 
@@ -77,8 +77,9 @@ Design design_within_actuator(const Config& c, std::optional<int> horizon, const
     return design_outcome(design_inputs(free, horizon));
   };
   // Where the search without the limits looked, in words.
-  const std::string where = !horizon ? "with no horizon" : c.control_horizon == 1 ? "at some Np up to " + std::to_string(*horizon)
-                                                                                 : "at Np = " + std::to_string(*horizon);
+  const std::string where = !horizon                 ? "with no horizon"
+                            : c.control_horizon == 1 ? "at some Np up to " + std::to_string(*horizon)
+                                                     : "at Np = " + std::to_string(*horizon);
   const DesignObjective objective = std::get<TransientSpec>(c.design.spec).objective;
   DesignOutcome own = gentlest(objective);
   if (!own.design) throw *own.refused;  // the spec alone is refused: in its own words
@@ -87,7 +88,8 @@ Design design_within_actuator(const Config& c, std::optional<int> horizon, const
     choice.why += "; it keeps the actuator's limits (the search without them found it)";
     return std::move(*own.design);
   }
-  const DesignOutcome torque = objective == DesignObjective::kPeakTorque ? std::move(own) : gentlest(DesignObjective::kPeakTorque);
+  const DesignOutcome torque =
+      objective == DesignObjective::kPeakTorque ? std::move(own) : gentlest(DesignObjective::kPeakTorque);
   if (!torque.design) throw *torque.refused;
   const DesignOutcome rate = gentlest(DesignObjective::kPeakTorqueRate);
   const ClosedLoopCandidate& t = torque.design->closed_loop->chosen;
@@ -97,7 +99,8 @@ Design design_within_actuator(const Config& c, std::optional<int> horizon, const
     needs += ", and the design of least torque rate " +
              readable(rate.design->closed_loop->chosen.predicted.peak_torque_rate_Nm_per_s) + " N m/s";
   }
-  throw_infeasible("actuator", refused.message() + needs + "; expected limits that admit such a design, or a looser spec");
+  throw_infeasible("actuator",
+                   refused.message() + needs + "; expected limits that admit such a design, or a looser spec");
 }
 
 /// What the spec's objective measures of the design's predicted nominal step.
@@ -133,10 +136,10 @@ Design design_of(const Config& c, HorizonChoice& out) {
     // A spec no design meets is refused in its own words: the search without a horizon says so.
     DesignOutcome any = design_outcome(design_inputs(c, std::nullopt));
     if (!any.design) throw *any.refused;
-    throw_infeasible("mpc.prediction_horizon",
-                     std::to_string(any.design->closed_loop->meeting) + " designs meet the spec, and diagonal "
-                     "weights realize none of them at any prediction horizon up to " +
-                         std::to_string(bound) + " (mpc.horizon_bound)");
+    throw_infeasible("mpc.prediction_horizon", std::to_string(any.design->closed_loop->meeting) +
+                                                   " designs meet the spec, and diagonal "
+                                                   "weights realize none of them at any prediction horizon up to " +
+                                                   std::to_string(bound) + " (mpc.horizon_bound)");
   }
   if (!widest.design) throw *widest.refused;
   if (c.auto_prediction_horizon) {
@@ -159,10 +162,11 @@ Design design_of(const Config& c, HorizonChoice& out) {
     return std::move(*widest.design);
   }
   if (!here.design) {
-    throw_infeasible(here.refused->field(),
-                     here.refused->message() + " (Np = " + std::to_string(np) + ", N_c = 1); the gentlest design "
-                     "over every Np up to " + std::to_string(bound) + " (mpc.horizon_bound) is realized from Np = " +
-                     std::to_string(widest_np) + " (mpc.prediction_horizon: auto takes it)");
+    throw_infeasible(here.refused->field(), here.refused->message() + " (Np = " + std::to_string(np) +
+                                                ", N_c = 1); the gentlest design "
+                                                "over every Np up to " +
+                                                std::to_string(bound) + " (mpc.horizon_bound) is realized from Np = " +
+                                                std::to_string(widest_np) + " (mpc.prediction_horizon: auto takes it)");
   }
   if (objective_of(*widest.design, objective) < objective_of(*here.design, objective)) {
     out.gentler = Study::GentlerDesign{widest_np, objective, objective_of(*widest.design, objective),
@@ -175,10 +179,14 @@ Design design_of(const Config& c, HorizonChoice& out) {
 
 const char* to_string(StudyCommand command) {
   switch (command) {
-    case StudyCommand::kDesign: return "design";
-    case StudyCommand::kTune: return "tune";
-    case StudyCommand::kVerify: return "verify";
-    case StudyCommand::kSim: return "sim";
+    case StudyCommand::kDesign:
+      return "design";
+    case StudyCommand::kTune:
+      return "tune";
+    case StudyCommand::kVerify:
+      return "verify";
+    case StudyCommand::kSim:
+      return "sim";
   }
   return "?";
 }
@@ -211,8 +219,7 @@ Study run_study(StudyCommand command, const Config& c, bool want_header, const P
     }
   }
   if (command == StudyCommand::kVerify && !c.weights_q) {
-    throw_invalid("weights", "nothing (the key is missing)",
-                  "weights.Q and weights.R (and mpc:) for verify to check");
+    throw_invalid("weights", "nothing (the key is missing)", "weights.Q and weights.R (and mpc:) for verify to check");
   }
   if (command == StudyCommand::kSim && c.weights_q && !c.prediction_horizon) {
     throw_invalid("weights", "weights without mpc:", "mpc.prediction_horizon");
@@ -221,7 +228,8 @@ Study run_study(StudyCommand command, const Config& c, bool want_header, const P
     throw_invalid("mpc", "nothing (the key is missing)", "mpc.prediction_horizon (and control_horizon) for tune");
   }
   if (command == StudyCommand::kTune && !is_symbol_prefix(c.header_prefix)) {  // a given prefix is checked on load
-    throw_invalid("name", quoted(c.name) + " (" + std::to_string(c.name.size()) + " characters) without a header.prefix",
+    throw_invalid("name",
+                  quoted(c.name) + " (" + std::to_string(c.name.size()) + " characters) without a header.prefix",
                   "at most " + std::to_string(kMaxPrefixLength) + " characters, or a header.prefix that is " +
                       prefix_expected(c.header_prefix));
   }
@@ -256,14 +264,12 @@ Study run_study(StudyCommand command, const Config& c, bool want_header, const P
   const bool judged = command != StudyCommand::kSim;  // sim runs the scenarios alone, no verdict
   if (judged && study.mpc && !(study.mpc->pole_distance <= c.pole_tolerance)) {
     study.verdict = Verdict::kVerificationFailed;
-    study.failure = "the MPC's closed-loop poles miss the requested poles by " +
-                    readable(study.mpc->pole_distance) + " (verify.pole_tolerance " +
-                    readable(c.pole_tolerance) + ")";
+    study.failure = "the MPC's closed-loop poles miss the requested poles by " + readable(study.mpc->pole_distance) +
+                    " (verify.pole_tolerance " + readable(c.pole_tolerance) + ")";
   }
   // The closed loop: the MPC's gain, or for sim without weights the Ackermann gain (which an
   // exact MPC reproduces).
-  const MpcGain gain = study.mpc ? study.mpc->gain
-                                 : MpcGain{study.design->ackermann.K, study.design->ackermann.Ky};
+  const MpcGain gain = study.mpc ? study.mpc->gain : MpcGain{study.design->ackermann.K, study.design->ackermann.Ky};
   study.closed_loop = run_closed_loop(c, *study.design, gain, progress);
   if (judged && study.failure.empty() && !study.closed_loop->failure.empty()) {
     study.verdict = Verdict::kVerificationFailed;
@@ -279,8 +285,8 @@ Study run_study(StudyCommand command, const Config& c, bool want_header, const P
     study.float_check = check;
     if (!check.pass && study.failure.empty()) {
       study.verdict = Verdict::kVerificationFailed;
-      study.failure = "with the gains rounded to float: the poles move " + readable(check.pole_distance) +
-                      " from the request";
+      study.failure =
+          "with the gains rounded to float: the poles move " + readable(check.pole_distance) + " from the request";
     }
   }
   if (c.robustness) {
@@ -299,9 +305,7 @@ std::vector<PointStudy> run_schedule(StudyCommand command, const Config& config,
                                      const Progress& progress, int jobs) {
   std::vector<PointStudy> points;
   for (const SchedulePoint& point : config.schedule) {
-    const Progress stage = [&](const std::string& what) {
-      report_progress(progress, point.name + ": " + what);
-    };
+    const Progress stage = [&](const std::string& what) { report_progress(progress, point.name + ": " + what); };
     try {
       points.push_back({point.name, run_study(command, point.config, want_header, stage, jobs)});
     } catch (const Error& e) {

@@ -1,8 +1,8 @@
 #include "mpctune/study/sweep.hpp"
 
+#include "mpctune/config/config.hpp"
 #include "mpctune/core/error.hpp"
 #include "mpctune/core/text.hpp"
-#include "mpctune/config/config.hpp"
 #include "mpctune/study/parallel.hpp"
 
 namespace mpctune {
@@ -88,7 +88,8 @@ void run_sweep(const std::string& file, const std::string& text, const std::vect
   for (const SweepAxis& axis : axes) {
     points *= static_cast<std::size_t>(axis.count);
     if (points > kMaxSweepPoints) {
-      throw Error(ErrorKind::kInvalidInput, "--set", "a grid of more than " + std::to_string(kMaxSweepPoints) + " points",
+      throw Error(ErrorKind::kInvalidInput, "--set",
+                  "a grid of more than " + std::to_string(kMaxSweepPoints) + " points",
                   "at most " + std::to_string(kMaxSweepPoints));
     }
   }
@@ -97,8 +98,9 @@ void run_sweep(const std::string& file, const std::string& text, const std::vect
   expect_no_schedule(load_config(file, text, overrides_at(fixed, axes, values_at(axes, 0))), "sweep");
 
   // The points on `jobs` threads, the rows handed on in grid order with at most 4 jobs held.
-  for_each_in_order(points, jobs, [&](std::size_t index) { return run_point(file, text, fixed, axes, index); },
-                    [&](std::size_t, const SweepRow& row) { on_row(row); });
+  for_each_in_order(
+      points, jobs, [&](std::size_t index) { return run_point(file, text, fixed, axes, index); },
+      [&](std::size_t, const SweepRow& row) { on_row(row); });
 }
 
 }  // namespace mpctune

@@ -7,17 +7,17 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
-#include <algorithm>
-#include <filesystem>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
-#include <vector>
 #include <utility>
+#include <vector>
 
 #include "run_mpctune.hpp"
 
@@ -31,8 +31,7 @@ using mpctune_test::slurp;
 const fs::path kSource = MPCTUNE_SOURCE_DIR;
 
 fs::path scratch_dir() {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("mpctune_cli_test_" + std::to_string(::getpid()));
+  const fs::path dir = fs::temp_directory_path() / ("mpctune_cli_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   return dir;
 }
@@ -70,10 +69,12 @@ TEST(Cli, DesignOfThePaperExample) {
 // shaft's rad/s without, and the model's output units for a model.
 TEST(Cli, ReportMetricsCarryTheirUnits) {
   const fs::path dir = scratch_dir();
-  const std::string shaft = "name: no_shift\nplant: {inertia: 0.0192, damping: 0.0011, sample_time_s: 0.01}\n"
-                            "spec: {overshoot: 0.15, settling_time_s: 0.4}\nstep: {initial: 0, target: 100}\n";
-  const std::string model = "name: no_shift\nplant: {A: [[-0.0573]], B: [52.08], C: [1], sample_time_s: 0.01}\n"
-                            "spec: {overshoot: 0.15, settling_time_s: 0.4}\n";
+  const std::string shaft =
+      "name: no_shift\nplant: {inertia: 0.0192, damping: 0.0011, sample_time_s: 0.01}\n"
+      "spec: {overshoot: 0.15, settling_time_s: 0.4}\nstep: {initial: 0, target: 100}\n";
+  const std::string model =
+      "name: no_shift\nplant: {A: [[-0.0573]], B: [52.08], C: [1], sample_time_s: 0.01}\n"
+      "spec: {overshoot: 0.15, settling_time_s: 0.4}\n";
   struct Case {
     std::string text, iae;
   };
@@ -90,7 +91,8 @@ TEST(Cli, ReportMetricsCarryTheirUnits) {
     EXPECT_EQ(line.substr(line.size() - unit.size() - 1), " " + unit) << "the ripple's unit ends the line: " << line;
   }
   const RunResult shifted = mpctune("sim examples/hdct_1to3_upshift.yaml");
-  EXPECT_NE(shifted.out.find("IAE 184.2 rpm s, in sync from 0.32 s, ripple 0.168 rpm\n"), std::string::npos) << shifted.out;
+  EXPECT_NE(shifted.out.find("IAE 184.2 rpm s, in sync from 0.32 s, ripple 0.168 rpm\n"), std::string::npos)
+      << shifted.out;
 }
 
 // The README shows the demo's reports (the paper's design, and the default rule's beside it);
@@ -114,10 +116,10 @@ TEST(Cli, ReadmeShowsTheRealOutput) {
 TEST(Cli, JsonHasTheKeysOfTheDesign) {
   const RunResult r = mpctune("design examples/hdct_1to3_upshift.yaml --json -");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* key : {"\"tool\"", "\"version\"", "\"name\": \"hdct_sync\"", "\"exit_code\": 0",
-                          "\"verdict\": \"pass\"", "\"sample_time_s\": 0.01", "\"Ad\"", "\"Bd\"",
-                          "\"Ed\"", "\"Cd\"", "\"zeta\"", "\"omega_n\"", "\"poles\"", "\"Kx\"",
-                          "\"Ky\"", "\"weights\": null", "\"mpc\": null"}) {
+  for (const char* key :
+       {"\"tool\"", "\"version\"", "\"name\": \"hdct_sync\"", "\"exit_code\": 0", "\"verdict\": \"pass\"",
+        "\"sample_time_s\": 0.01", "\"Ad\"", "\"Bd\"", "\"Ed\"", "\"Cd\"", "\"zeta\"", "\"omega_n\"", "\"poles\"",
+        "\"Kx\"", "\"Ky\"", "\"weights\": null", "\"mpc\": null"}) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key << "\n" << r.out;
   }
   EXPECT_EQ(r.out.find("mpctune 0.1.0 design"), std::string::npos) << "text report mixed into JSON";
@@ -136,7 +138,8 @@ TEST(Cli, JsonFileIsWrittenAndDeterministic) {
 // mpctune never reads the locale: a German locale (decimal comma) changes no byte.
 TEST(Cli, OutputDoesNotDependOnTheLocale) {
   const RunResult plain = mpctune("tune examples/hdct_1to3_upshift.yaml --json -");
-  const RunResult german = mpctune("tune examples/hdct_1to3_upshift.yaml --json -", "LC_ALL=de_DE.UTF-8 LANG=de_DE.UTF-8");
+  const RunResult german =
+      mpctune("tune examples/hdct_1to3_upshift.yaml --json -", "LC_ALL=de_DE.UTF-8 LANG=de_DE.UTF-8");
   ASSERT_EQ(plain.exit_code, 0);
   EXPECT_EQ(plain.out, german.out);
 }
@@ -150,8 +153,7 @@ TEST(Cli, VerifyTable2ReportsTheTruthWithExit5) {
 }
 
 /// A copy of an example with `from` replaced by `to` (which must occur), in the scratch folder.
-fs::path variant(const char* example, const std::string& from, const std::string& to,
-                 const std::string& name) {
+fs::path variant(const char* example, const std::string& from, const std::string& to, const std::string& name) {
   std::string text = slurp(kSource / "examples" / example);
   const std::size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
@@ -173,8 +175,7 @@ TEST(Cli, TuneThePaperExample) {
   const RunResult r = mpctune("tune examples/hdct_1to3_upshift.yaml --json -");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   for (const char* key : {"\"status\": \"exact\"", "\"backend\": \"nlopt\"", "\"centred\": true",
-                          "\"min_prediction_horizon\": null", "\"prediction_horizon\": 6",
-                          "\"verdict\": \"pass\""}) {
+                          "\"min_prediction_horizon\": null", "\"prediction_horizon\": 6", "\"verdict\": \"pass\""}) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key << "\n" << r.out;
   }
 }
@@ -200,7 +201,8 @@ TEST(Cli, TuneExits5WhenTheSimulationMissesTheSpec) {
 
 // The motor's torque limit in the nominal run makes the spec unreachable: exit 5.
 TEST(Cli, TuneExits5UnderATorqueLimit) {
-  const fs::path config = variant("hdct_1to3_upshift.yaml", "{name: nominal}", "{name: nominal, torque_limit_Nm: 15}", "limited.yaml");
+  const fs::path config =
+      variant("hdct_1to3_upshift.yaml", "{name: nominal}", "{name: nominal, torque_limit_Nm: 15}", "limited.yaml");
   const RunResult r = mpctune("tune '" + config.string() + "'");
   EXPECT_EQ(r.exit_code, 5) << r.err;
   EXPECT_NE(r.err.find("settling time 0.43 s"), std::string::npos) << r.err;
@@ -211,8 +213,8 @@ TEST(Cli, SimWritesCsvAndPlots) {
   for (const char* ext : {"svg", "png"}) {
     const fs::path plot = dir / (std::string("sim.") + ext), csv = dir / "sim.csv";
     fs::remove(plot);
-    const RunResult r = mpctune("sim examples/hdct_1to3_upshift.yaml --csv '" + csv.string() +
-                                "' --plot '" + plot.string() + "'");
+    const RunResult r =
+        mpctune("sim examples/hdct_1to3_upshift.yaml --csv '" + csv.string() + "' --plot '" + plot.string() + "'");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(r.err.empty()) << r.err;  // PLplot says nothing
     ASSERT_TRUE(fs::exists(plot));
@@ -272,7 +274,8 @@ TEST(Cli, ReportsTheDisturbanceErrorBound) {
     EXPECT_TRUE(scenario(j, name)["max_disturbance_change_Nm"].is_null()) << name;
   }
   const RunResult text = mpctune("sim examples/paper_fig5.yaml");
-  EXPECT_NE(text.out.find("observer_L2: fail, overshoot 0.1479 of the step, settling 0.43 s"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("observer_L2: fail, overshoot 0.1479 of the step, settling 0.43 s"), std::string::npos)
+      << text.out;
   EXPECT_NE(text.out.find(", disturbance-error bound 1.48 N m\n"), std::string::npos) << text.out;
   EXPECT_EQ(text.out.find("eq. 20"), std::string::npos) << text.out;
 }
@@ -293,7 +296,8 @@ TEST(Cli, PiBaselinesAreSlower) {
 TEST(Cli, MismatchAndNoiseScenarios) {
   const fs::path config = variant("hdct_1to3_upshift.yaml", "    - {name: nominal}",
                                   "    - {name: nominal}\n    - {name: heavy, inertia_scale: 1.3, damping_scale: 2}\n"
-                                  "    - {name: noisy, noise_std: 2.0, noise_seed: 3}", "robust.yaml");
+                                  "    - {name: noisy, noise_std: 2.0, noise_seed: 3}",
+                                  "robust.yaml");
   const RunResult a = mpctune("sim '" + config.string() + "' --csv -");
   const RunResult b = mpctune("sim '" + config.string() + "' --csv -");
   ASSERT_EQ(a.exit_code, 0) << a.err;
@@ -319,8 +323,8 @@ TEST(Cli, BadOutputOptionsAreUsageErrors) {
 TEST(Cli, UnwritablePlotExits6AndWritesNoReport) {
   const fs::path json = scratch_dir() / "late.json";
   fs::remove(json);
-  const RunResult r = mpctune("sim examples/hdct_1to3_upshift.yaml --json '" + json.string() +
-                              "' --plot /nonexistent/dir/figure.svg");
+  const RunResult r =
+      mpctune("sim examples/hdct_1to3_upshift.yaml --json '" + json.string() + "' --plot /nonexistent/dir/figure.svg");
   EXPECT_EQ(r.exit_code, 6) << r.err;
   EXPECT_EQ(r.err.find("PLPLOT"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(json));
@@ -328,8 +332,9 @@ TEST(Cli, UnwritablePlotExits6AndWritesNoReport) {
 
 // A scenario that diverges is a result: the others are still reported, and sim exits 0.
 TEST(Cli, DivergingScenarioIsReportedNotFatal) {
-  const fs::path config = variant("hdct_1to3_upshift.yaml", "    - {name: nominal}",
-                                  "    - {name: nominal}\n    - {name: hot, controller: {pi: {kp: 100, ki: 0}}}", "hot.yaml");
+  const fs::path config =
+      variant("hdct_1to3_upshift.yaml", "    - {name: nominal}",
+              "    - {name: nominal}\n    - {name: hot, controller: {pi: {kp: 100, ki: 0}}}", "hot.yaml");
   const RunResult r = mpctune("sim '" + config.string() + "' --json -");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
@@ -355,14 +360,16 @@ TEST(Cli, TuneWithIpoptGivesTheSameCentre) {
   EXPECT_TRUE(ja["weights"]["solver_status"].is_null()) << "no backend solve was needed";
   const RunResult text = mpctune("tune '" + ipopt.string() + "'");
   EXPECT_NE(text.out.find("tuner        balanced: exact, the analytic centre by mpctune's Newton method"),
-            std::string::npos) << text.out;
+            std::string::npos)
+      << text.out;
   EXPECT_NE(text.out.find("certified by mpctune's own KKT check"), std::string::npos) << text.out;
 }
 
 // At Np = 5 the paper's poles are out of reach: exit 3, and the smallest horizon is named.
 // (The demo config: the Table 2 example's weights are for Np = 6, and tune checks them.)
 TEST(Cli, TuneBelowTheSmallestHorizonExits3) {
-  const fs::path config = variant("hdct_1to3_upshift.yaml", "prediction_horizon: 6", "prediction_horizon: 5", "np5.yaml");
+  const fs::path config =
+      variant("hdct_1to3_upshift.yaml", "prediction_horizon: 6", "prediction_horizon: 5", "np5.yaml");
   const RunResult r = mpctune("tune '" + config.string() + "' --json -");
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_NE(r.out.find("\"min_prediction_horizon\": 6"), std::string::npos) << r.out;
@@ -389,7 +396,8 @@ TEST(Cli, SolverFaultsAreNamedStatusesAndWriteNoHeader) {
       {"{backend: nlopt}", "prediction_horizon: 6", "prediction_horizon: 5", 3, "unreachable", ""},
   };
   for (const Case& c : cases) {
-    fs::path config = variant("hdct_1to3_upshift.yaml", "mpc:", std::string("tuner: ") + c.tuner + "\nmpc:", "fault.yaml");
+    fs::path config =
+        variant("hdct_1to3_upshift.yaml", "mpc:", std::string("tuner: ") + c.tuner + "\nmpc:", "fault.yaml");
     if (*c.from) {
       std::string text = slurp(config);
       text.replace(text.find(c.from), std::string(c.from).size(), c.to);
@@ -416,16 +424,19 @@ TEST(Cli, SolverFaultsAreNamedStatusesAndWriteNoHeader) {
 // weights; 22 is out of reach on both backends. (Probes on NLopt, tried for speed, named 31:
 // at Nc = 2 SLSQP misses exact matches that Ipopt finds; found in review.)
 TEST(Cli, HorizonSearchOnTheThirdOrderPlant) {
-  const fs::path config = variant("two_inertia_upshift.yaml", "  settling_band_rpm: 50\nmpc:\n  prediction_horizon: 25\n  control_horizon: 1",
-                                  "  settling_band_rpm: 50\n  extra_poles: [[0.76, 0.52], [0.76, -0.52]]\n  settling_rule: envelope\n"
-                                  "mpc:\n  prediction_horizon: 2\n  control_horizon: 2", "search.yaml");
+  const fs::path config = variant(
+      "two_inertia_upshift.yaml", "  settling_band_rpm: 50\nmpc:\n  prediction_horizon: 25\n  control_horizon: 1",
+      "  settling_band_rpm: 50\n  extra_poles: [[0.76, 0.52], [0.76, -0.52]]\n  settling_rule: envelope\n"
+      "mpc:\n  prediction_horizon: 2\n  control_horizon: 2",
+      "search.yaml");
   const RunResult r = mpctune("tune '" + config.string() + "' --json -");
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_NE(r.out.find("\"min_prediction_horizon\": 23"), std::string::npos) << r.err;
 }
 
 TEST(Cli, TuneNeedsHorizons) {
-  const fs::path config = variant("hdct_1to3_upshift.yaml", "mpc:\n  prediction_horizon: 6\n  control_horizon: 1\n", "", "nompc.yaml");
+  const fs::path config =
+      variant("hdct_1to3_upshift.yaml", "mpc:\n  prediction_horizon: 6\n  control_horizon: 1\n", "", "nompc.yaml");
   const RunResult r = mpctune("tune '" + config.string() + "'");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("mpc"), std::string::npos) << r.err;
@@ -448,12 +459,11 @@ TEST(Cli, PolesCommand) {
 }
 
 TEST(Cli, PolesCommandRejectsBadNumbers) {
-  for (const char* args : {"--overshoot 1.5 --settling-time 0.4 --sample-time 0.01",
-                           "--overshoot 0.1 --settling-time nan --sample-time 0.01",
-                           "--overshoot 0.1 --settling-time 0.4 --sample-time 0",
-                           "--overshoot 0.1 --settling-time 0.4 --sample-time 0.01 --rule fast",
-                           "--overshoot 0x1 --settling-time 0.4 --sample-time 0.01",
-                           "--overshoot 0.1 --settling-time 0.4"}) {
+  for (const char* args :
+       {"--overshoot 1.5 --settling-time 0.4 --sample-time 0.01",
+        "--overshoot 0.1 --settling-time nan --sample-time 0.01", "--overshoot 0.1 --settling-time 0.4 --sample-time 0",
+        "--overshoot 0.1 --settling-time 0.4 --sample-time 0.01 --rule fast",
+        "--overshoot 0x1 --settling-time 0.4 --sample-time 0.01", "--overshoot 0.1 --settling-time 0.4"}) {
     const RunResult r = mpctune(std::string("poles ") + args);
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
     EXPECT_FALSE(r.err.empty()) << args;
@@ -479,7 +489,8 @@ TEST(Cli, HelpVersionAndMistypedCommands) {
   EXPECT_NE(help.out.find("CONFIG FILE REQUIRED"), std::string::npos) << help.out;
   EXPECT_NE(help.out.find("--header FILE"), std::string::npos) << help.out;
   EXPECT_EQ(help.out.find(" TEXT "), std::string::npos) << help.out;
-  for (const char* code : {"  0  pass", "  2  invalid input", "  3  infeasible", "  5  verification failed", "  6  an output"}) {
+  for (const char* code :
+       {"  0  pass", "  2  invalid input", "  3  infeasible", "  5  verification failed", "  6  an output"}) {
     EXPECT_NE(help.out.find(code), std::string::npos) << code << "\n" << help.out;
   }
   EXPECT_NE(mpctune("poles --help").out.find("--overshoot FLOAT REQUIRED"), std::string::npos);
@@ -511,24 +522,30 @@ TEST(Cli, SetOverridesAConfigKey) {
   const RunResult set = mpctune("tune examples/hdct_1to3_upshift.yaml --set spec.overshoot=0.2 --json -");
   ASSERT_EQ(set.exit_code, 0) << set.err;
   const auto a = nlohmann::json::parse(edited.out), b = nlohmann::json::parse(set.out);
-  for (const char* key : {"spec", "ackermann", "weights", "mpc", "simulation", "verdict"}) EXPECT_EQ(a[key], b[key]) << key;
+  for (const char* key : {"spec", "ackermann", "weights", "mpc", "simulation", "verdict"})
+    EXPECT_EQ(a[key], b[key]) << key;
   // A key the file lacks, with the section above it, and an element of a list.
   const RunResult added = mpctune("design examples/hdct_1to3_upshift.yaml --set tuner.backend=ipopt --json -");
   EXPECT_EQ(added.exit_code, 0) << added.err;
   const RunResult element = mpctune("design examples/two_inertia_upshift.yaml --set 'plant.A[0][0]=-0.5' --json -");
   ASSERT_EQ(element.exit_code, 0) << element.err;
   EXPECT_EQ(nlohmann::json::parse(element.out)["plant"]["A"][0][0], -0.5);
-  struct Bad { const char* set; const char* message; };
-  for (const Bad& bad : {Bad{"spec.overshot=0.2", "mpctune: error: --set: spec.overshot: got an unknown key (did you mean 'overshoot'?)"},
-                         Bad{"spec.overshoot=abc", "mpctune: error: --set: spec.overshoot: got 'abc'; expected a finite decimal"},
-                         Bad{"plant.inertia=-1", "mpctune: error: --set: plant.inertia: got -1; expected a finite inertia > 0"},
-                         Bad{"observer.gain=9", "mpctune: error: --set: observer.gain: got L E_d = "},
-                         Bad{"'plant.A[5]=1'", "mpctune: error: --set: plant.A[5]: got 'plant.A[5]'; expected [i] only after a list"},
-                         Bad{"name.x=1", "mpctune: error: --set: name.x: got 'name.x'; expected name to be a mapping"},
-                         Bad{"novalue", "mpctune: error: --set: got 'novalue'; expected KEY=VALUE"}}) {
+  struct Bad {
+    const char* set;
+    const char* message;
+  };
+  for (const Bad& bad :
+       {Bad{"spec.overshot=0.2",
+            "mpctune: error: --set: spec.overshot: got an unknown key (did you mean 'overshoot'?)"},
+        Bad{"spec.overshoot=abc", "mpctune: error: --set: spec.overshoot: got 'abc'; expected a finite decimal"},
+        Bad{"plant.inertia=-1", "mpctune: error: --set: plant.inertia: got -1; expected a finite inertia > 0"},
+        Bad{"observer.gain=9", "mpctune: error: --set: observer.gain: got L E_d = "},
+        Bad{"'plant.A[5]=1'", "mpctune: error: --set: plant.A[5]: got 'plant.A[5]'; expected [i] only after a list"},
+        Bad{"name.x=1", "mpctune: error: --set: name.x: got 'name.x'; expected name to be a mapping"},
+        Bad{"novalue", "mpctune: error: --set: got 'novalue'; expected KEY=VALUE"}}) {
     fs::remove(dir / "out.json");
-    const RunResult r = mpctune(std::string("tune examples/hdct_1to3_upshift.yaml --json '") + (dir / "out.json").string() +
-                                "' --set " + bad.set);
+    const RunResult r = mpctune(std::string("tune examples/hdct_1to3_upshift.yaml --json '") +
+                                (dir / "out.json").string() + "' --set " + bad.set);
     EXPECT_EQ(r.exit_code, 2) << bad.set;
     EXPECT_EQ(r.err.rfind(bad.message, 0), 0u) << bad.set << "\n" << r.err;
     const auto error = nlohmann::json::parse(slurp(dir / "out.json"))["error"];
@@ -540,13 +557,17 @@ TEST(Cli, SetOverridesAConfigKey) {
 // config is invalid is a row (exit 2 and its reason), and the sweep still exits 0.
 TEST(Cli, SweepRowsEqualSingleRuns) {
   const fs::path dir = scratch_dir();
-  const std::string sweep = "sweep examples/hdct_1to3_upshift.yaml --set spec.overshoot=0.1:1:3 --set spec.settling_time_s=0.3:0.5:3 --quiet";
-  const RunResult one = mpctune(sweep + " --jobs 1 --csv '" + (dir / "one.csv").string() + "' --json '" + (dir / "one.json").string() + "'");
+  const std::string sweep =
+      "sweep examples/hdct_1to3_upshift.yaml --set spec.overshoot=0.1:1:3 --set spec.settling_time_s=0.3:0.5:3 --quiet";
+  const RunResult one = mpctune(sweep + " --jobs 1 --csv '" + (dir / "one.csv").string() + "' --json '" +
+                                (dir / "one.json").string() + "'");
   ASSERT_EQ(one.exit_code, 0) << one.err;
-  EXPECT_EQ(one.out, "sweep of examples/hdct_1to3_upshift.yaml: 9 points, " +
-                         std::to_string(nlohmann::json::parse(slurp(dir / "one.json"))["passed"].get<int>()) + " pass, " +
-                         std::to_string(9 - nlohmann::json::parse(slurp(dir / "one.json"))["passed"].get<int>()) + " fail\n");
-  const RunResult map = mpctune(sweep + " --json '" + (dir / "map.json").string() + "' --plot '" + (dir / "map.png").string() + "'");
+  EXPECT_EQ(one.out,
+            "sweep of examples/hdct_1to3_upshift.yaml: 9 points, " +
+                std::to_string(nlohmann::json::parse(slurp(dir / "one.json"))["passed"].get<int>()) + " pass, " +
+                std::to_string(9 - nlohmann::json::parse(slurp(dir / "one.json"))["passed"].get<int>()) + " fail\n");
+  const RunResult map =
+      mpctune(sweep + " --json '" + (dir / "map.json").string() + "' --plot '" + (dir / "map.png").string() + "'");
   ASSERT_EQ(map.exit_code, 0) << map.err;
   EXPECT_EQ(slurp(dir / "map.png").substr(1, 3), "PNG");  // the feasibility map
   const RunResult two = mpctune(sweep + " --jobs 2");
@@ -591,15 +612,18 @@ TEST(Cli, CompareRowsEqualSingleTuneRuns) {
   const fs::path dir = scratch_dir() / "compare";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const fs::path limited =
-      variant("hdct_1to3_upshift.yaml", "{name: nominal}", "{name: nominal, torque_limit_Nm: 15}", "compare_limited.yaml");
-  const std::vector<std::string> configs{"examples/hdct_1to3_upshift.yaml", "examples/paper_table2.yaml", limited.string()};
+  const fs::path limited = variant("hdct_1to3_upshift.yaml", "{name: nominal}", "{name: nominal, torque_limit_Nm: 15}",
+                                   "compare_limited.yaml");
+  const std::vector<std::string> configs{"examples/hdct_1to3_upshift.yaml", "examples/paper_table2.yaml",
+                                         limited.string()};
   const std::string list = "compare " + configs[0] + " " + configs[1] + " '" + configs[2] + "'";
   const RunResult r = mpctune(list + " --json '" + (dir / "c.json").string() + "' --csv '" + (dir / "c.csv").string() +
                               "' --plot '" + (dir / "c.png").string() + "'");
   EXPECT_EQ(r.exit_code, 5) << r.err;  // the torque-limited config's, the worst
-  EXPECT_EQ(r.err, "mpctune: fail: " + configs[2] + ": " +
-                       nlohmann::json::parse(mpctune("tune '" + configs[2] + "' --json -").out)["failure"].get<std::string>() + "\n");
+  EXPECT_EQ(r.err,
+            "mpctune: fail: " + configs[2] + ": " +
+                nlohmann::json::parse(mpctune("tune '" + configs[2] + "' --json -").out)["failure"].get<std::string>() +
+                "\n");
   for (const char* word : {"hdct_sync ", "paper_table2 ", "0.902395 +- 0.137397i", "0.8971 +- 0.1434i", "6/1",
                            "fail (exit 5)", "36.53 N m", "verdict      fail (exit 5, the worst config's)"}) {
     EXPECT_NE(r.out.find(word), std::string::npos) << word << "\n" << r.out;
@@ -631,10 +655,16 @@ TEST(Cli, CompareRowsEqualSingleTuneRuns) {
     EXPECT_EQ(row["peak_torque_Nm"], nominal["peak_torque_Nm"]);
   }
   const std::string csv = slurp(dir / "c.csv");
-  EXPECT_EQ(csv.rfind("config,name,verdict,exit_code,poles,prediction_horizon,min_prediction_horizon,control_horizon,Q,R,"
-                      "overshoot,settling_time_s,peak_torque_Nm,reason\n", 0), 0u) << csv;
+  EXPECT_EQ(
+      csv.rfind("config,name,verdict,exit_code,poles,prediction_horizon,min_prediction_horizon,control_horizon,Q,R,"
+                "overshoot,settling_time_s,peak_torque_Nm,reason\n",
+                0),
+      0u)
+      << csv;
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 3);
-  EXPECT_NE(csv.find("\nexamples/paper_table2.yaml,paper_table2,pass,0,0.8971+0.1434i 0.8971-0.1434i,6,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\nexamples/paper_table2.yaml,paper_table2,pass,0,0.8971+0.1434i 0.8971-0.1434i,6,"),
+            std::string::npos)
+      << csv;
   // The figure: a PNG, and the same bytes again, as PNG and as SVG.
   EXPECT_EQ(slurp(dir / "c.png").substr(1, 3), "PNG");
   EXPECT_GT(fs::file_size(dir / "c.png"), 20000u);
@@ -674,10 +704,11 @@ TEST(Cli, CompareWithABrokenConfigWritesNothing) {
     const char* config;
     const char* message;
   };
-  for (const Broken& bad : {Broken{"tests/bad_configs/35_negative_inertia.yaml",
-                                   "mpctune: error: tests/bad_configs/35_negative_inertia.yaml:5: plant.inertia: got -0.0192"},
-                            Broken{"tests/bad_configs/95_observer_gain_unstable.yaml",  // found by the study
-                                   "mpctune: error: tests/bad_configs/95_observer_gain_unstable.yaml:13: observer.gain"}}) {
+  for (const Broken& bad :
+       {Broken{"tests/bad_configs/35_negative_inertia.yaml",
+               "mpctune: error: tests/bad_configs/35_negative_inertia.yaml:5: plant.inertia: got -0.0192"},
+        Broken{"tests/bad_configs/95_observer_gain_unstable.yaml",  // found by the study
+               "mpctune: error: tests/bad_configs/95_observer_gain_unstable.yaml:13: observer.gain"}}) {
     fs::remove_all(dir);
     fs::create_directories(dir);
     for (const char* name : {"c.png", "c.csv", "c.json"}) std::ofstream(dir / name) << "before " << name;
@@ -699,8 +730,9 @@ TEST(Cli, CompareWithABrokenConfigWritesNothing) {
     EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 3);  // no temporary file
   }
   // Usage errors: nothing runs and nothing is written, not even the JSON.
-  for (const char* usage : {"compare examples/hdct_1to3_upshift.yaml", "compare - - < examples/hdct_1to3_upshift.yaml",
-                            "compare", "compare examples/hdct_1to3_upshift.yaml examples/paper_table2.yaml --plot c.pdf"}) {
+  for (const char* usage :
+       {"compare examples/hdct_1to3_upshift.yaml", "compare - - < examples/hdct_1to3_upshift.yaml", "compare",
+        "compare examples/hdct_1to3_upshift.yaml examples/paper_table2.yaml --plot c.pdf"}) {
     const RunResult r = mpctune(std::string(usage) + " --json '" + (dir / "c.json").string() + "'");
     EXPECT_EQ(r.exit_code, 2) << usage << "\n" << r.err;
     EXPECT_EQ(r.err.rfind("mpctune: error: ", 0), 0u) << r.err;
@@ -741,7 +773,8 @@ TEST(Cli, QuietAndVerbose) {
   if (std::system("command -v script > /dev/null") == 0) {
     const fs::path out = scratch_dir() / "pty.out";
     const std::string command = "cd '" MPCTUNE_SOURCE_DIR "' && script -qec \"'" MPCTUNE_EXE
-                                "' sim examples/robustness_study.yaml --set simulation.duration_s=100 --set robustness.samples=4000 --jobs 1 --json /dev/null\" /dev/null > '" +
+                                "' sim examples/robustness_study.yaml --set simulation.duration_s=100 --set "
+                                "robustness.samples=4000 --jobs 1 --json /dev/null\" /dev/null > '" +
                                 out.string() + "'";
     ASSERT_EQ(std::system(command.c_str()), 0);
     const std::string screen = slurp(out);
@@ -784,10 +817,11 @@ TEST(Cli, BadInputWritesOnlyTheJsonError) {
     fs::remove_all(dir);
     fs::create_directories(dir);
     const bool design = std::string(command) == "design";  // it takes --json only
-    const RunResult r = mpctune(std::string(command) + " tests/bad_configs/95_observer_gain_unstable.yaml --json '" +
-                                (dir / "r.json").string() + "'" +
-                                (design ? "" : " --csv '" + (dir / "r.csv").string() + "' --plot '" + (dir / "r.png").string() + "'") +
-                                (std::string(command) == "tune" ? " --header '" + (dir / "r.h").string() + "'" : ""));
+    const RunResult r =
+        mpctune(std::string(command) + " tests/bad_configs/95_observer_gain_unstable.yaml --json '" +
+                (dir / "r.json").string() + "'" +
+                (design ? "" : " --csv '" + (dir / "r.csv").string() + "' --plot '" + (dir / "r.png").string() + "'") +
+                (std::string(command) == "tune" ? " --header '" + (dir / "r.h").string() + "'" : ""));
     EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.err;
     EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1) << command;
     const auto j = nlohmann::json::parse(slurp(dir / "r.json"));
@@ -796,7 +830,8 @@ TEST(Cli, BadInputWritesOnlyTheJsonError) {
     EXPECT_EQ(j["verdict"], "error");
     EXPECT_EQ(j["error"]["kind"], "invalid_input");
     EXPECT_EQ(j["error"]["field"], "observer.gain");
-    EXPECT_EQ(j["error"]["value"].get<std::string>().rfind("L E_d = 2.08", 0), 0u) << j.dump();  // the corpus's fragment
+    EXPECT_EQ(j["error"]["value"].get<std::string>().rfind("L E_d = 2.08", 0), 0u)
+        << j.dump();  // the corpus's fragment
     EXPECT_NE(j["error"]["message"].get<std::string>().find(j["error"]["value"].get<std::string>() + "; expected " +
                                                             j["error"]["expected"].get<std::string>()),
               std::string::npos);
@@ -827,7 +862,9 @@ TEST(Header, Deterministic) {
   const fs::path a = scratch_dir() / "a.h", b = scratch_dir() / "b.h";
   ASSERT_EQ(mpctune("tune examples/hdct_1to3_upshift.yaml --header '" + a.string() + "'").exit_code, 0);
   ASSERT_EQ(mpctune("tune examples/hdct_1to3_upshift.yaml --header '" + b.string() + "'",
-                    "LC_ALL=de_DE.UTF-8 LANG=de_DE.UTF-8").exit_code, 0);
+                    "LC_ALL=de_DE.UTF-8 LANG=de_DE.UTF-8")
+                .exit_code,
+            0);
   EXPECT_EQ(slurp(a), slurp(b));
   EXPECT_EQ(slurp(a).find(','), slurp(a).find(", "));  // no decimal commas: every comma separates
 }
@@ -839,10 +876,11 @@ TEST(Header, FailureSafety) {
   const fs::path header = dir / "gains.h";
   std::ofstream(header) << "/* the header an ECU build has now */\n";
   const std::string before = slurp(header);
-  const fs::path limited = variant("hdct_1to3_upshift.yaml", "{name: nominal}", "{name: nominal, torque_limit_Nm: 15}", "fail5.yaml");
+  const fs::path limited =
+      variant("hdct_1to3_upshift.yaml", "{name: nominal}", "{name: nominal, torque_limit_Nm: 15}", "fail5.yaml");
   for (const std::string& args : {std::string("'tests/bad_configs/95_observer_gain_unstable.yaml'"),  // exit 2
-                                   "'" + limited.string() + "'",                          // exit 5
-                                   std::string("examples/hdct_1to3_upshift.yaml --bogus")}) {  // usage
+                                  "'" + limited.string() + "'",                                       // exit 5
+                                  std::string("examples/hdct_1to3_upshift.yaml --bogus")}) {          // usage
     const RunResult r = mpctune("tune " + args + " --header '" + header.string() + "'");
     EXPECT_NE(r.exit_code, 0) << args;
     EXPECT_EQ(slurp(header), before) << args;
@@ -861,13 +899,16 @@ TEST(Header, FileNameIsNotTemplate) {
   const std::string text = slurp(header);
   EXPECT_NE(text.find("config       @OBSERVER@.yaml (FNV-1a 64"), std::string::npos) << text;
   EXPECT_EQ(text.find("#define HDCT_SYNC_OBSERVER_GAIN"), text.rfind("#define HDCT_SYNC_OBSERVER_GAIN"));
-  EXPECT_EQ(std::system(("bash '" + (kSource / "tests/codegen/compile_matrix.sh").string() + "' '" +
-                         header.string() + "' > /dev/null").c_str()), 0);
+  EXPECT_EQ(std::system(("bash '" + (kSource / "tests/codegen/compile_matrix.sh").string() + "' '" + header.string() +
+                         "' > /dev/null")
+                            .c_str()),
+            0);
 }
 
 // A value a float cannot hold, too large or too small, is refused before anything is written.
 TEST(Header, FloatRangeIsChecked) {
-  const fs::path config = variant("two_inertia_upshift.yaml", "  E: [0.0, 20.0, 0.0]", "  E: [0.0, 1.0e-50, 0.0]", "tiny.yaml");
+  const fs::path config =
+      variant("two_inertia_upshift.yaml", "  E: [0.0, 20.0, 0.0]", "  E: [0.0, 1.0e-50, 0.0]", "tiny.yaml");
   std::string text = slurp(config);
   text.replace(text.find("scalar: double"), 14, "scalar: float");
   std::ofstream(config) << text;
@@ -883,13 +924,15 @@ TEST(Header, FloatRangeIsChecked) {
 // header.prefix is refused by tune, with or without --header, before any work; the commands
 // that emit no symbol take it.
 TEST(Header, NameShortEnoughForItsSymbols) {
-  const fs::path config = variant("hdct_1to3_upshift.yaml", "name: hdct_sync", "name: hdct_sync_1to3_upsh", "long_name.yaml");
+  const fs::path config =
+      variant("hdct_1to3_upshift.yaml", "name: hdct_sync", "name: hdct_sync_1to3_upsh", "long_name.yaml");
   const fs::path header = scratch_dir() / "long_name.h";
   fs::remove(header);
-  const std::string message = "long_name.yaml:4: name: got 'hdct_sync_1to3_upsh' (19 characters) without a header.prefix; "
-                              "expected at most 17 characters, or a header.prefix that is a C identifier of at most 17 "
-                              "characters (letters, digits and _, starting with a letter), so that "
-                              "HDCT_SYNC_1TO3_UPSH_OBSERVER_GAIN and the other symbols stay within 31";
+  const std::string message =
+      "long_name.yaml:4: name: got 'hdct_sync_1to3_upsh' (19 characters) without a header.prefix; "
+      "expected at most 17 characters, or a header.prefix that is a C identifier of at most 17 "
+      "characters (letters, digits and _, starting with a letter), so that "
+      "HDCT_SYNC_1TO3_UPSH_OBSERVER_GAIN and the other symbols stay within 31";
   for (const std::string& outputs : {" --header '" + header.string() + "'", std::string()}) {
     const RunResult r = mpctune("tune '" + config.string() + "'" + outputs);
     EXPECT_EQ(r.exit_code, 2) << r.err;
@@ -903,18 +946,22 @@ TEST(Header, NameShortEnoughForItsSymbols) {
 // header.prefix sets every symbol's prefix, the include guard's too, whatever the name; the
 // default is the name in upper case.
 TEST(Header, PrefixKeyNamesTheSymbols) {
-  const RunResult r = mpctune("tune examples/hdct_1to3_upshift.yaml --header - --set name=hdct_sync_1to3_upshift "
-                              "--set header.prefix=SYNC13");
+  const RunResult r = mpctune(
+      "tune examples/hdct_1to3_upshift.yaml --header - --set name=hdct_sync_1to3_upshift "
+      "--set header.prefix=SYNC13");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out.rfind("/* SYNC13_GAINS_H: MPC gains for hdct_sync_1to3_upshift,", 0), 0u) << r.out.substr(0, 80);
-  for (const char* symbol : {"#define SYNC13_KX {", "#define SYNC13_OBSERVER_GAIN {", "#define SYNC13_PARAMS(", "#endif /* SYNC13_GAINS_H */"}) {
+  for (const char* symbol : {"#define SYNC13_KX {", "#define SYNC13_OBSERVER_GAIN {", "#define SYNC13_PARAMS(",
+                             "#endif /* SYNC13_GAINS_H */"}) {
     EXPECT_NE(r.out.find(symbol), std::string::npos) << symbol;
   }
   EXPECT_EQ(r.out.find("HDCT_SYNC"), std::string::npos);
   const RunResult bad = mpctune("design examples/hdct_1to3_upshift.yaml --set header.prefix=SYNC_OF_THE_1TO3_UPSHIFT");
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_NE(bad.err.find("--set: header.prefix: got 'SYNC_OF_THE_1TO3_UPSHIFT' (24 characters); expected a C identifier"),
-            std::string::npos) << bad.err;
+  EXPECT_NE(
+      bad.err.find("--set: header.prefix: got 'SYNC_OF_THE_1TO3_UPSHIFT' (24 characters); expected a C identifier"),
+      std::string::npos)
+      << bad.err;
 }
 
 // header.storage: calibration: --header FILE.h also writes FILE.c; both equal the golden pair
@@ -936,15 +983,20 @@ TEST(Calibration, GoldenCopies) {
 // The section is configurable; the struct stays one, and the header no longer has the gain
 // macros. A section only with calibration storage, and a name a linker takes.
 TEST(Calibration, SectionAndBadInput) {
-  const RunResult r = mpctune("tune examples/hdct_1to3_upshift.yaml --set header.storage=calibration "
-                              "--set header.section=.cal_ram.sync --header '" + (scratch_dir() / "sec.h").string() + "'");
+  const RunResult r = mpctune(
+      "tune examples/hdct_1to3_upshift.yaml --set header.storage=calibration "
+      "--set header.section=.cal_ram.sync --header '" +
+      (scratch_dir() / "sec.h").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string c = slurp(scratch_dir() / "sec.c"), h = slurp(scratch_dir() / "sec.h");
-  EXPECT_NE(c.find("const volatile mpctune_params HDCT_SYNC_CALIBRATION __attribute__((section(\".cal_ram.sync\"))) = {"),
-            std::string::npos) << c;
+  EXPECT_NE(
+      c.find("const volatile mpctune_params HDCT_SYNC_CALIBRATION __attribute__((section(\".cal_ram.sync\"))) = {"),
+      std::string::npos)
+      << c;
   EXPECT_NE(c.find("#include \"sec.h\""), std::string::npos);
   EXPECT_NE(h.find("extern const volatile mpctune_params HDCT_SYNC_CALIBRATION;"), std::string::npos);
-  for (const char* gone : {"#define HDCT_SYNC_KX", "#define HDCT_SYNC_KY", "#define HDCT_SYNC_OBSERVER_GAIN", "#define HDCT_SYNC_PARAMS"}) {
+  for (const char* gone : {"#define HDCT_SYNC_KX", "#define HDCT_SYNC_KY", "#define HDCT_SYNC_OBSERVER_GAIN",
+                           "#define HDCT_SYNC_PARAMS"}) {
     EXPECT_EQ(h.find(gone), std::string::npos) << gone;
   }
   struct Case {
@@ -957,7 +1009,8 @@ TEST(Calibration, SectionAndBadInput) {
       {"--set header.section=.cal --header x.h", "header.section: got '.cal' with storage: define"},
       {"--set header.storage=eeprom --header x.h", "header.storage: got 'eeprom'; expected define or calibration"},
       {"--set header.storage=calibration --header -", "--header: got '-'; expected a file FILE.h"},
-      {"--set header.storage=calibration --header 'gains file.h'", "--header: got 'gains file.h'; expected a file FILE.h"},
+      {"--set header.storage=calibration --header 'gains file.h'",
+       "--header: got 'gains file.h'; expected a file FILE.h"},
       {"--set header.storage=calibration --header gains.hpp", "--header: got 'gains.hpp'; expected a file FILE.h"},
   };
   for (const Case& k : cases) {
@@ -982,8 +1035,10 @@ TEST(Calibration, BothFilesOrNeither) {
   fs::remove(dir / "gains.c");
   std::ofstream(dir / "gains.h") << "old h\n";
   std::ofstream(dir / "gains.c") << "old c\n";
-  const RunResult fails = mpctune("tune examples/hdct_1to3_upshift.yaml --set header.storage=calibration "
-                                  "--set simulation.scenarios[0].torque_limit_Nm=15 --header '" + (dir / "gains.h").string() + "'");
+  const RunResult fails = mpctune(
+      "tune examples/hdct_1to3_upshift.yaml --set header.storage=calibration "
+      "--set simulation.scenarios[0].torque_limit_Nm=15 --header '" +
+      (dir / "gains.h").string() + "'");
   EXPECT_NE(fails.exit_code, 0);
   EXPECT_EQ(slurp(dir / "gains.h"), "old h\n");
   EXPECT_EQ(slurp(dir / "gains.c"), "old c\n");
@@ -1032,7 +1087,8 @@ TEST(Dcm, ValuesReadBackToTheHeaderLiterals) {
   int compared = 0;
   for (const std::string name : {"hdct_1to3_upshift", "paper_fig5", "two_inertia_upshift"}) {
     const fs::path h = scratch_dir() / (name + "_dcm.h"), dcm = scratch_dir() / (name + ".dcm");
-    const RunResult r = mpctune("tune examples/" + name + ".yaml --header '" + h.string() + "' --dcm '" + dcm.string() + "'");
+    const RunResult r =
+        mpctune("tune examples/" + name + ".yaml --header '" + h.string() + "' --dcm '" + dcm.string() + "'");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const std::string header = slurp(h), text = slurp(dcm);
     const bool is_float = header.find(" * scalar       float") != std::string::npos;
@@ -1054,9 +1110,11 @@ TEST(Dcm, ValuesReadBackToTheHeaderLiterals) {
       for (std::size_t i = 0; i < literals.size(); ++i) {
         if (is_float) {
           EXPECT_EQ(literals[i].back(), 'f');
-          EXPECT_EQ(std::strtof(entries[i + 1].c_str(), nullptr), std::strtof(literals[i].c_str(), nullptr)) << symbol << i;
+          EXPECT_EQ(std::strtof(entries[i + 1].c_str(), nullptr), std::strtof(literals[i].c_str(), nullptr))
+              << symbol << i;
         } else {
-          EXPECT_EQ(std::strtod(entries[i + 1].c_str(), nullptr), std::strtod(literals[i].c_str(), nullptr)) << symbol << i;
+          EXPECT_EQ(std::strtod(entries[i + 1].c_str(), nullptr), std::strtod(literals[i].c_str(), nullptr))
+              << symbol << i;
         }
         ++compared;
       }
@@ -1072,8 +1130,8 @@ TEST(Dcm, CalibrationStorageNamesTheFields) {
   const RunResult r = mpctune("tune examples/hdct_1to3_upshift.yaml --set header.storage=calibration --dcm -");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto values = dcm_values(r.out);
-  for (const char* field : {"HDCT_SYNC_CALIBRATION.ky", "HDCT_SYNC_CALIBRATION.kx", "HDCT_SYNC_CALIBRATION.observer_gain",
-                            "HDCT_SYNC_CALIBRATION.torque_limit_Nm"}) {
+  for (const char* field : {"HDCT_SYNC_CALIBRATION.ky", "HDCT_SYNC_CALIBRATION.kx",
+                            "HDCT_SYNC_CALIBRATION.observer_gain", "HDCT_SYNC_CALIBRATION.torque_limit_Nm"}) {
     EXPECT_EQ(values.count(field), 1u) << field << "\n" << r.out;
   }
   const RunResult fail = mpctune("tune examples/hdct_1to3_upshift.yaml --set mpc.prediction_horizon=3 --dcm '" +
@@ -1087,7 +1145,8 @@ TEST(Dcm, CalibrationStorageNamesTheFields) {
 // define storage, which has no addresses; deterministic in any locale; the a2l command's bad
 // input exits 2.
 TEST(A2l, NeedsCalibrationStorageAndIsDeterministic) {
-  const RunResult define = mpctune("tune examples/hdct_1to3_upshift.yaml --a2l '" + (scratch_dir() / "d.a2l").string() + "'");
+  const RunResult define =
+      mpctune("tune examples/hdct_1to3_upshift.yaml --a2l '" + (scratch_dir() / "d.a2l").string() + "'");
   EXPECT_EQ(define.exit_code, 2);
   EXPECT_NE(define.err.find("--a2l: got '"), std::string::npos) << define.err;
   EXPECT_NE(define.err.find("expected header.storage: calibration"), std::string::npos) << define.err;
@@ -1098,11 +1157,13 @@ TEST(A2l, NeedsCalibrationStorageAndIsDeterministic) {
   EXPECT_EQ(a.out, b.out);
   EXPECT_EQ(a.out.find("ASAP2_VERSION 1 71"), a.out.find("ASAP2_VERSION"));
   for (const char* name : {"CHARACTERISTIC HDCT_SYNC_CALIBRATION.ky ", "CHARACTERISTIC HDCT_SYNC_CALIBRATION.kx ",
-                           "CHARACTERISTIC HDCT_SYNC_CALIBRATION.observer_gain ", "CHARACTERISTIC HDCT_SYNC_CALIBRATION.torque_limit_Nm "}) {
+                           "CHARACTERISTIC HDCT_SYNC_CALIBRATION.observer_gain ",
+                           "CHARACTERISTIC HDCT_SYNC_CALIBRATION.torque_limit_Nm "}) {
     EXPECT_NE(a.out.find(name), std::string::npos) << name;
   }
   // eq. 21 for the shaft: 0 < L < 2 / Ed = 3.84.
-  EXPECT_NE(a.out.find("VAL_BLK 0x00000000 RL_FLOAT32 0 CM_Nm_s_rad 0.0 3.841099973201707\n"), std::string::npos) << a.out;
+  EXPECT_NE(a.out.find("VAL_BLK 0x00000000 RL_FLOAT32 0 CM_Nm_s_rad 0.0 3.841099973201707\n"), std::string::npos)
+      << a.out;
   const RunResult missing = mpctune("a2l --elf /nonexistent.elf --a2l x.a2l");
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("--elf: got '/nonexistent.elf' (cannot be read)"), std::string::npos) << missing.err;
@@ -1128,9 +1189,17 @@ TEST(Cli, HugeInputsAreRefusedBeforeParsing) {
       {"ten_megabytes.yaml", "name: x\n" + std::string(10 << 20, '#') + "\n", "larger than 1048576 bytes"},
       {"flow_100k_deep.yaml", "name: x\nplant: " + std::string(100000, '[') + std::string(100000, ']') + "\n",
        "nesting is deeper than 40 levels"},
-      {"many_items.yaml", "name: [" + [] { std::string s; for (int i = 0; i < 524000; ++i) s += ":,"; return s; }() + "]\n",
+      {"many_items.yaml",
+       "name: [" +
+           [] {
+             std::string s;
+             for (int i = 0; i < 524000; ++i) s += ":,";
+             return s;
+           }() +
+           "]\n",
        "more than 20000 YAML items"},
-      {"long_scalar.yaml", "name: x\nplant:\n  inertia: 0.1\n  damping: 0.01\n  sample_time_s: " + std::string(900000, '1') + "\n",
+      {"long_scalar.yaml",
+       "name: x\nplant:\n  inertia: 0.1\n  damping: 0.01\n  sample_time_s: " + std::string(900000, '1') + "\n",
        "(900000 characters)"},
   };
   for (const Case& c : cases) {
@@ -1180,8 +1249,8 @@ TEST(Cli, JsonStyleConfigIsAccepted) {
 // A bad weights: section is refused by every command that reads a config, tune included
 // (which finds weights of its own and once ignored these): exit 2, the same message.
 TEST(Cli, BadWeightsAreRefusedByEveryCommand) {
-  for (const char* name : {"43_Q_wrong_length", "44_R_zero", "45_negative_Q_entry", "66_R_list_wrong_length",
-                           "110_weights_overflow"}) {
+  for (const char* name :
+       {"43_Q_wrong_length", "44_R_zero", "45_negative_Q_entry", "66_R_list_wrong_length", "110_weights_overflow"}) {
     const std::string file = std::string("tests/bad_configs/") + name + ".yaml";
     const RunResult design = mpctune("design " + file);
     ASSERT_EQ(design.exit_code, 2) << name << "\n" << design.err;
@@ -1210,8 +1279,7 @@ TEST(Cli, BadConfigCorpus) {
     const std::string name = entry.path().filename().string();
     const RunResult r = mpctune("design tests/bad_configs/" + name);
     EXPECT_EQ(r.exit_code, expected_exit) << name << "\n" << r.err;
-    EXPECT_NE(r.err.find(fragment), std::string::npos)
-        << name << ": stderr lacks \"" << fragment << "\"\n" << r.err;
+    EXPECT_NE(r.err.find(fragment), std::string::npos) << name << ": stderr lacks \"" << fragment << "\"\n" << r.err;
     if (r.exit_code == 2) {  // invalid input: located, and no report
       EXPECT_NE(r.err.find(name + ":"), std::string::npos) << name << ": no file:line\n" << r.err;
       EXPECT_TRUE(r.out.empty()) << name << ": printed a report for bad input\n" << r.out;
@@ -1260,19 +1328,21 @@ TEST(Cli, DefaultScenariosAndTheStatedLimits) {
 TEST(Cli, AutoPredictionHorizonIsTheSmallestThatReaches) {
   for (const char* overshoot : {"0.15", "0.1"}) {
     const std::string set = std::string(" --set spec.overshoot=") + overshoot;
-    const RunResult a = mpctune("tune examples/hdct_1to3_upshift.yaml --set mpc.prediction_horizon=auto" + set + " --json -");
+    const RunResult a =
+        mpctune("tune examples/hdct_1to3_upshift.yaml --set mpc.prediction_horizon=auto" + set + " --json -");
     ASSERT_EQ(a.exit_code, 0) << a.err;
     const auto ja = nlohmann::json::parse(a.out);
     const int np = ja["mpc"]["prediction_horizon"];
     EXPECT_TRUE(ja["mpc"]["prediction_horizon_auto"].get<bool>());
-    const RunResult at = mpctune("tune examples/hdct_1to3_upshift.yaml --set mpc.prediction_horizon=" +
-                                 std::to_string(np) + set + " --json -");
+    const RunResult at = mpctune(
+        "tune examples/hdct_1to3_upshift.yaml --set mpc.prediction_horizon=" + std::to_string(np) + set + " --json -");
     ASSERT_EQ(at.exit_code, 0) << at.err;
     const auto jat = nlohmann::json::parse(at.out);
     EXPECT_EQ(ja["weights"]["Q"], jat["weights"]["Q"]) << overshoot;
     EXPECT_EQ(ja["mpc"]["Kx"], jat["mpc"]["Kx"]) << overshoot;
-    const RunResult below = mpctune("tune examples/hdct_1to3_upshift.yaml --set mpc.prediction_horizon=" +
-                                    std::to_string(np - 1) + set + " --json -");
+    const RunResult below =
+        mpctune("tune examples/hdct_1to3_upshift.yaml --set mpc.prediction_horizon=" + std::to_string(np - 1) + set +
+                " --json -");
     EXPECT_EQ(below.exit_code, 3) << overshoot << ": Np = " << np - 1 << "\n" << below.out;
     EXPECT_TRUE(ja["mpc"]["horizon_below"].is_null()) << "the envelope rule's horizon is the tuner's search";
   }
@@ -1281,7 +1351,8 @@ TEST(Cli, AutoPredictionHorizonIsTheSmallestThatReaches) {
   // same design at that Np given is the same gains; at a shorter Np the design needs more
   // torque, and the JSON says a gentler one exists and where.
   const std::string rule_set = "--set spec.settling_rule=closed_loop ";
-  const RunResult rule = mpctune("tune examples/hdct_1to3_upshift.yaml " + rule_set + "--set mpc.prediction_horizon=auto --json -");
+  const RunResult rule =
+      mpctune("tune examples/hdct_1to3_upshift.yaml " + rule_set + "--set mpc.prediction_horizon=auto --json -");
   ASSERT_EQ(rule.exit_code, 0) << rule.err;
   const auto jr = nlohmann::json::parse(rule.out);
   const int rule_np = jr["mpc"]["prediction_horizon"].get<int>();
@@ -1291,8 +1362,8 @@ TEST(Cli, AutoPredictionHorizonIsTheSmallestThatReaches) {
   EXPECT_TRUE(below["certified"].get<bool>());
   EXPECT_EQ(jr["spec"]["closed_loop"]["horizon_bound"], 60);
   EXPECT_TRUE(jr["spec"]["closed_loop"]["gentler"].is_null());
-  const RunResult same = mpctune("tune examples/hdct_1to3_upshift.yaml " + rule_set + "--set mpc.prediction_horizon=" +
-                                 std::to_string(rule_np) + " --json -");
+  const RunResult same = mpctune("tune examples/hdct_1to3_upshift.yaml " + rule_set +
+                                 "--set mpc.prediction_horizon=" + std::to_string(rule_np) + " --json -");
   ASSERT_EQ(same.exit_code, 0) << same.err;
   const auto js = nlohmann::json::parse(same.out);
   EXPECT_EQ(js["mpc"]["Kx"], jr["mpc"]["Kx"]);
@@ -1325,16 +1396,20 @@ TEST(Cli, RobustnessRequireFailsAndWritesNoHeader) {
                                    " --set robustness.require=true --header '" + header.string() + "' --json -");
   EXPECT_EQ(strict.exit_code, 5) << strict.err;
   EXPECT_FALSE(fs::exists(header));
-  EXPECT_NE(strict.err.find("mpctune: fail: robustness.require: the robustness study misses the spec"), std::string::npos) << strict.err;
+  EXPECT_NE(strict.err.find("mpctune: fail: robustness.require: the robustness study misses the spec"),
+            std::string::npos)
+      << strict.err;
   const nlohmann::json j = nlohmann::json::parse(strict.out);
   EXPECT_EQ(j["verdict"], "fail");
   const auto& r = j["robustness"];
   EXPECT_EQ(r["samples"], 30);
   EXPECT_LT(r["samples_passed"].get<int>() + r["corners_passed"].get<int>(), 30 + 4);
   EXPECT_EQ(r["pass"], false);
-  for (const char* key : {"gain_margin_db", "phase_margin_deg", "delay_margin_s"}) EXPECT_TRUE(r[key].is_number()) << key;
+  for (const char* key : {"gain_margin_db", "phase_margin_deg", "delay_margin_s"})
+    EXPECT_TRUE(r[key].is_number()) << key;
 
-  const RunResult loose = mpctune("tune examples/hdct_1to3_upshift.yaml " + box + " --header '" + header.string() + "'");
+  const RunResult loose =
+      mpctune("tune examples/hdct_1to3_upshift.yaml " + box + " --header '" + header.string() + "'");
   EXPECT_EQ(loose.exit_code, 0) << loose.err;
   EXPECT_TRUE(fs::exists(header));
   EXPECT_NE(loose.out.find("robustness   30 samples (seed 1)"), std::string::npos) << loose.out;
@@ -1347,11 +1422,13 @@ TEST(Cli, RobustnessRequireFailsAndWritesNoHeader) {
 // exit 2 naming the option and the value, for these commands and for sweep, with the JSON error.
 TEST(Cli, RobustnessIsTheSameOnAnyNumberOfJobs) {
   const fs::path dir = scratch_dir();
-  const std::string weights = "--set 'weights={Q: [0.000688872242, 0.000430162676, 0.000381656864, 0.000427533523, "
-                              "0.000674662704, 0.0196786802], R: 1}'";
+  const std::string weights =
+      "--set 'weights={Q: [0.000688872242, 0.000430162676, 0.000381656864, 0.000427533523, "
+      "0.000674662704, 0.0196786802], R: 1}'";
   const std::string box = " --set 'robustness={samples: 24, seed: 5, inertia: 0.3, damping: 0.5, noise_std: 0.5}'";
   for (const std::string command : {"tune", "verify", "sim"}) {
-    const std::string run = command + " examples/hdct_1to3_upshift.yaml" + (command == "tune" ? "" : " " + weights) + box;
+    const std::string run =
+        command + " examples/hdct_1to3_upshift.yaml" + (command == "tune" ? "" : " " + weights) + box;
     std::string json, text;
     for (const char* jobs : {"1", "2", "3"}) {
       const fs::path file = dir / ("jobs" + std::string(jobs) + ".json");
@@ -1369,7 +1446,8 @@ TEST(Cli, RobustnessIsTheSameOnAnyNumberOfJobs) {
     }
     const RunResult other = mpctune(run + " --set robustness.seed=6 --jobs 3 --json -");
     EXPECT_NE(nlohmann::json::parse(other.out)["robustness"]["sample_statistics"],
-              nlohmann::json::parse(json)["robustness"]["sample_statistics"]) << command;
+              nlohmann::json::parse(json)["robustness"]["sample_statistics"])
+        << command;
   }
   for (const std::string command : {"tune", "verify", "sim", "sweep"}) {
     const std::string run = command + " examples/hdct_1to3_upshift.yaml" +
@@ -1379,8 +1457,11 @@ TEST(Cli, RobustnessIsTheSameOnAnyNumberOfJobs) {
       fs::remove(file);
       const RunResult r = mpctune(run + " --jobs=" + bad + " --json '" + file.string() + "'");
       EXPECT_EQ(r.exit_code, 2) << command << " --jobs " << bad;
-      EXPECT_EQ(r.err.rfind("mpctune: error: --jobs: got '" + bad + "'; expected a whole number of threads from 1 to 1024", 0), 0u)
-          << command << "\n" << r.err;
+      EXPECT_EQ(r.err.rfind(
+                    "mpctune: error: --jobs: got '" + bad + "'; expected a whole number of threads from 1 to 1024", 0),
+                0u)
+          << command << "\n"
+          << r.err;
       EXPECT_EQ(r.out, "") << command << " --jobs " << bad;
       ASSERT_TRUE(fs::exists(file)) << command << " --jobs " << bad;
       EXPECT_EQ(nlohmann::json::parse(slurp(file))["error"]["field"], "--jobs") << command;
@@ -1445,11 +1526,12 @@ TEST(Cli, ScheduleReportsATableAndEachPointAsASingleDesign) {
 // The schedule's verdict and exit code are the worst point's, and each failure is named.
 TEST(Cli, ScheduleExitsWithTheWorstPointsCode) {
   const fs::path dir = scratch_dir();
-  std::ofstream(dir / "schedule_fail.yaml") << std::string(kScheduleConfig) +
-                                                   "  - {name: fixed_np, mpc: {prediction_horizon: 6}, shift: "
-                                                   "{motor_speed_rpm: 4000, from_ratio: 10.318, to_ratio: 6.5}, plant: {inertia: 0.025}}\n"
-                                                   "  - {name: misses, mpc: {prediction_horizon: 6}, shift: "
-                                                   "{motor_speed_rpm: 1500, from_ratio: 10.318, to_ratio: 27.806}}\n";
+  std::ofstream(dir / "schedule_fail.yaml")
+      << std::string(kScheduleConfig) +
+             "  - {name: fixed_np, mpc: {prediction_horizon: 6}, shift: "
+             "{motor_speed_rpm: 4000, from_ratio: 10.318, to_ratio: 6.5}, plant: {inertia: 0.025}}\n"
+             "  - {name: misses, mpc: {prediction_horizon: 6}, shift: "
+             "{motor_speed_rpm: 1500, from_ratio: 10.318, to_ratio: 27.806}}\n";
   const RunResult r = mpctune("tune '" + (dir / "schedule_fail.yaml").string() + "' --json -");
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["schedule"].size(), 5u);
@@ -1468,13 +1550,14 @@ TEST(Cli, ScheduleExitsWithTheWorstPointsCode) {
   EXPECT_NE(csv.err.find("mpctune: error: --csv: got '-' with a schedule: section"), std::string::npos) << csv.err;
   EXPECT_TRUE(csv.out.empty()) << csv.out;
   // compare and sweep run one design per config: a schedule is refused at its line.
-  for (const std::string& command : {std::string("compare examples/hdct_1to3_upshift.yaml"),
-                                     std::string("sweep --set spec.overshoot=0.1:0.2:2")}) {
-    const RunResult refused = mpctune(command.substr(0, command.find(' ')) + " '" + (dir / "schedule_fail.yaml").string() +
-                                      "'" + command.substr(command.find(' ')));
+  for (const std::string& command :
+       {std::string("compare examples/hdct_1to3_upshift.yaml"), std::string("sweep --set spec.overshoot=0.1:0.2:2")}) {
+    const RunResult refused = mpctune(command.substr(0, command.find(' ')) + " '" +
+                                      (dir / "schedule_fail.yaml").string() + "'" + command.substr(command.find(' ')));
     EXPECT_EQ(refused.exit_code, 2) << command << "\n" << refused.err;
     EXPECT_NE(refused.err.find("schedule_fail.yaml:6: schedule: got a schedule of 5 points for "), std::string::npos)
-        << command << "\n" << refused.err;
+        << command << "\n"
+        << refused.err;
   }
 }
 
@@ -1501,9 +1584,11 @@ TEST(Header, ScheduleTablesHoldEachPointAlone) {
   EXPECT_EQ(macro_value(text, "FOUR_SHIFT_POINTS"), "4");
   EXPECT_EQ(macro_value(text, "FOUR_SHIFT_POINT_DOWN_5_3"), "3");
   // down_5_3 alone: its values at the top level (the rest of the file as it is).
-  const RunResult alone = mpctune("tune examples/four_shift_schedule.yaml --set shift.motor_speed_rpm=1800 "
-                                  "--set shift.from_ratio=6.2 --set shift.to_ratio=10.318 --set plant.inertia=0.0214 "
-                                  "--set spec.overshoot=0.1 --set 'schedule=[{name: x}]' --header '" + single.string() + "'");
+  const RunResult alone = mpctune(
+      "tune examples/four_shift_schedule.yaml --set shift.motor_speed_rpm=1800 "
+      "--set shift.from_ratio=6.2 --set shift.to_ratio=10.318 --set plant.inertia=0.0214 "
+      "--set spec.overshoot=0.1 --set 'schedule=[{name: x}]' --header '" +
+      single.string() + "'");
   ASSERT_EQ(alone.exit_code, 0) << alone.err;
   const std::string one = slurp(single);
   const std::string kx = macro_value(text, "FOUR_SHIFT_KX_TABLE"), ky = macro_value(text, "FOUR_SHIFT_KY_TABLE");
@@ -1517,15 +1602,20 @@ TEST(Header, ScheduleTablesHoldEachPointAlone) {
                                       << "  - {name: short_np, mpc: {prediction_horizon: 6}, shift: "
                                          "{motor_speed_rpm: 1800, from_ratio: 6.2, to_ratio: 10.318}}\n";
   std::ofstream(dir / "kept.h") << "kept";
-  const RunResult failed = mpctune("tune '" + (dir / "failing.yaml").string() + "' --header '" + (dir / "kept.h").string() + "'");
+  const RunResult failed =
+      mpctune("tune '" + (dir / "failing.yaml").string() + "' --header '" + (dir / "kept.h").string() + "'");
   EXPECT_NE(failed.exit_code, 0);
   EXPECT_EQ(slurp(dir / "kept.h"), "kept");
   // An index macro beyond 31 characters is refused before any work, at the point's name.
-  const RunResult longer = mpctune("tune examples/four_shift_schedule.yaml --set header.prefix=FOUR_SHIFT_SCHEDU "
-                                   "--header '" + (dir / "long.h").string() + "'");
+  const RunResult longer = mpctune(
+      "tune examples/four_shift_schedule.yaml --set header.prefix=FOUR_SHIFT_SCHEDU "
+      "--header '" +
+      (dir / "long.h").string() + "'");
   EXPECT_EQ(longer.exit_code, 2);
   EXPECT_NE(longer.err.find("four_shift_schedule.yaml:36: schedule[2].name: got 'down_3_1', whose index macro "
-                            "FOUR_SHIFT_SCHEDU_POINT_DOWN_3_1 has 32 characters"), std::string::npos) << longer.err;
+                            "FOUR_SHIFT_SCHEDU_POINT_DOWN_3_1 has 32 characters"),
+            std::string::npos)
+      << longer.err;
   EXPECT_FALSE(fs::exists(dir / "long.h"));
 }
 

@@ -27,12 +27,11 @@ inline std::string slurp(const std::filesystem::path& p) {
 
 /// Runs mpctune with `args` (shell words) from the source folder, with `env` (e.g.
 /// "LC_ALL=de_DE.UTF-8") added to its environment; its output goes to files in `dir`.
-inline RunResult run_mpctune(const std::filesystem::path& dir, const std::string& args,
-                             const std::string& env = "") {
+inline RunResult run_mpctune(const std::filesystem::path& dir, const std::string& args, const std::string& env = "") {
   const std::filesystem::path out = dir / "stdout", err = dir / "stderr";
   std::filesystem::create_directories(dir);
-  const std::string command = "cd '" MPCTUNE_SOURCE_DIR "' && env " + env + " '" MPCTUNE_EXE "' " + args +
-                              " >'" + out.string() + "' 2>'" + err.string() + "'";
+  const std::string command = "cd '" MPCTUNE_SOURCE_DIR "' && env " + env + " '" MPCTUNE_EXE "' " + args + " >'" +
+                              out.string() + "' 2>'" + err.string() + "'";
   const int status = std::system(command.c_str());
   RunResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);

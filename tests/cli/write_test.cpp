@@ -97,7 +97,8 @@ TEST_F(Writes, DevFullIsWrittenThroughAndStaysADevice) {
   EXPECT_NE(r.err.find("cannot write /dev/full"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(std::strerror(ENOSPC)), std::string::npos) << r.err;
   EXPECT_TRUE(S_ISCHR(lstat_mode("/dev/full"))) << "/dev/full is no longer a character device";
-  for (const std::string& name : names_in("/dev")) EXPECT_NE(name.rfind("full.tmp", 0), 0u) << "left behind: /dev/" << name;
+  for (const std::string& name : names_in("/dev"))
+    EXPECT_NE(name.rfind("full.tmp", 0), 0u) << "left behind: /dev/" << name;
 }
 
 // A named pipe is opened and written, not replaced: the report arrives at its reader.

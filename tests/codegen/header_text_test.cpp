@@ -124,21 +124,24 @@ void params_problems(const std::string& name, const std::vector<Token>& value, c
       if (at + 1 < value.size() && value[at + 1].text == ",") ++at;
       ++at;
     }
-    if (count != size) return fail(macro + ": " + std::to_string(count) + " entries; the runtime holds " + std::to_string(size));
+    if (count != size)
+      return fail(macro + ": " + std::to_string(count) + " entries; the runtime holds " + std::to_string(size));
     return expect("}");
   };
   const long max_n = runtime_max_n();
   const bool observer = macros.count(prefix + "_OBSERVER_GAIN") > 0;
   const std::string tag = "MPCTUNE_RT_FORMAT_" + std::to_string(format) + (is_float ? "_FLOAT" : "_DOUBLE");
   const std::string flag = observer ? "1" : "0";
-  for (const char* t : {"(", "torque_limit_Nm", ")", "{"}) if (!expect(t)) return;
+  for (const char* t : {"(", "torque_limit_Nm", ")", "{"})
+    if (!expect(t)) return;
   if (!expect(tag) || !expect(",") || !expect(prefix + "_N") || !expect(",") || !group("KX", max_n + 1, true) ||
       !expect(",") || !expect(prefix + "_KY") || !expect(",") || !group("AD", max_n * max_n, true) || !expect(",") ||
       !group("BD", max_n, true) || !expect(",") || !group("ED", max_n, true) || !expect(",") ||
       !group("OBSERVER_GAIN", max_n, observer) || !expect(",") || !expect(flag) || !expect(",")) {
     return;
   }
-  for (const char* t : {"(", "torque_limit_Nm", ")", "}"}) if (!expect(t)) return;
+  for (const char* t : {"(", "torque_limit_Nm", ")", "}"})
+    if (!expect(t)) return;
   if (at != value.size()) fail("more after the closing brace");
 }
 
@@ -154,7 +157,8 @@ std::vector<std::string> header_problems(const std::string& text) {
   std::map<std::string, std::vector<Token>> macros;
   for (std::size_t i = 0; i < tokens.size(); ++i) {
     const Token& t = tokens[i];
-    if (t.kind == Token::kIdentifier && t.text.size() > 31) problem(t, "identifier " + t.text + " is longer than 31 characters");
+    if (t.kind == Token::kIdentifier && t.text.size() > 31)
+      problem(t, "identifier " + t.text + " is longer than 31 characters");
     if (t.kind == Token::kPunct && t.text == "[" && i + 1 < tokens.size() && tokens[i + 1].text == "]") {
       problem(t, "an array without an explicit size");
     }
@@ -197,17 +201,27 @@ std::vector<std::string> header_problems(const std::string& text) {
     return it == macros.end() || it->second.size() != 1 ? -1 : std::stol(it->second[0].text);
   };
   const long n = size_of("N"), format = size_of("FORMAT"), points = size_of("POINTS");
-  const std::map<std::string, long> sizes = {{"KX", size_of("NX")}, {"AD", n * n}, {"BD", n}, {"ED", n}, {"CD", n},
-                                             {"OBSERVER_GAIN", n}, {"Q", size_of("NP")}, {"R", size_of("NC")},
-                                             {"KY_TABLE", points}, {"KX_TABLE", points * size_of("NX")},
-                                             {"AD_TABLE", points * n * n}, {"BD_TABLE", points * n},
-                                             {"ED_TABLE", points * n}, {"L_TABLE", points * n}};
+  const std::map<std::string, long> sizes = {{"KX", size_of("NX")},
+                                             {"AD", n * n},
+                                             {"BD", n},
+                                             {"ED", n},
+                                             {"CD", n},
+                                             {"OBSERVER_GAIN", n},
+                                             {"Q", size_of("NP")},
+                                             {"R", size_of("NC")},
+                                             {"KY_TABLE", points},
+                                             {"KX_TABLE", points * size_of("NX")},
+                                             {"AD_TABLE", points * n * n},
+                                             {"BD_TABLE", points * n},
+                                             {"ED_TABLE", points * n},
+                                             {"L_TABLE", points * n}};
   // A value literal: floating, with an f exactly in a float header.
   const auto check_value = [&](const std::string& name, const Token& t) {
     if (t.text.find_first_of(".eE") == std::string::npos) {
       problem(t, name + ": " + t.text + " is an integer literal; expected a floating literal");
     } else if (is_float != (t.text.back() == 'f')) {
-      problem(t, name + ": " + t.text + (is_float ? " lacks the f of a float header" : " carries an f in a double header"));
+      problem(
+          t, name + ": " + t.text + (is_float ? " lacks the f of a float header" : " carries an f in a double header"));
     }
   };
   // A schedule: one index macro P_POINT_<NAME> per point, numbering them 0 to POINTS - 1 once each.
@@ -218,15 +232,15 @@ std::vector<std::string> header_problems(const std::string& text) {
     ++index_macros;
     const long i = value.size() == 1 && value[0].kind == Token::kNumber ? std::stol(value[0].text) : -1;
     if (i < 0 || i >= points || indexed[static_cast<std::size_t>(i)]) {
-      problems.push_back(name + ": index " + (value.empty() ? std::string("none") : value[0].text) + " is not a new one below " +
-                         prefix + "_POINTS");
+      problems.push_back(name + ": index " + (value.empty() ? std::string("none") : value[0].text) +
+                         " is not a new one below " + prefix + "_POINTS");
     } else {
       indexed[static_cast<std::size_t>(i)] = true;
     }
   }
   if (points >= 0 && index_macros != points) {
-    problems.push_back(std::to_string(index_macros) + " index macros " + prefix + "_POINT_*; " + prefix + "_POINTS is " +
-                       std::to_string(points));
+    problems.push_back(std::to_string(index_macros) + " index macros " + prefix + "_POINT_*; " + prefix +
+                       "_POINTS is " + std::to_string(points));
   }
   for (const auto& [name, value] : macros) {
     if (name.rfind(prefix + "_", 0) != 0) continue;  // the include guard
@@ -235,8 +249,8 @@ std::vector<std::string> header_problems(const std::string& text) {
       params_problems(name, value, prefix, macros, format, is_float, check_value, problem);
       continue;
     }
-    const bool size_macro = key == "FORMAT" || key == "N" || key == "NX" || key == "NP" || key == "NC" || key == "POINTS" ||
-                            key.rfind("POINT_", 0) == 0;
+    const bool size_macro = key == "FORMAT" || key == "N" || key == "NX" || key == "NP" || key == "NC" ||
+                            key == "POINTS" || key.rfind("POINT_", 0) == 0;
     long elements = 0;
     for (const Token& t : value) {
       if (t.kind != Token::kNumber) continue;
@@ -281,13 +295,15 @@ std::vector<std::string> source_problems(const std::string& text) {
   bool inside = false;
   for (std::size_t i = 0; i < tokens.size(); ++i) {
     const Token& t = tokens[i];
-    if (t.kind == Token::kIdentifier && t.text.size() > 31) problems.push_back("identifier " + t.text + " is longer than 31 characters");
+    if (t.kind == Token::kIdentifier && t.text.size() > 31)
+      problems.push_back("identifier " + t.text + " is longer than 31 characters");
     if (t.text == "=" && i + 1 < tokens.size() && tokens[i + 1].text == "{") inside = true;
     if (!inside || t.kind != Token::kNumber) continue;
     if (t.text.find_first_of(".eE") == std::string::npos) {
       ++integers;
     } else if (is_float != (t.text.back() == 'f')) {
-      problems.push_back("line " + std::to_string(t.line) + ": " + t.text + (is_float ? " lacks the f" : " carries an f"));
+      problems.push_back("line " + std::to_string(t.line) + ": " + t.text +
+                         (is_float ? " lacks the f" : " carries an f"));
     } else {
       ++reals;
     }
@@ -367,7 +383,8 @@ TEST(HeaderText, SourceRuleCatchesEachViolation) {
       {with("  1,\n", "  1, " + std::string(510, ' ') + "\n"), "more than C90's 509 characters"},
   };
   for (const auto& [text, expected] : cases) {
-    EXPECT_NE(join(source_problems(text)).find(expected), std::string::npos) << expected << "\n" << join(source_problems(text));
+    EXPECT_NE(join(source_problems(text)).find(expected), std::string::npos) << expected << "\n"
+                                                                             << join(source_problems(text));
   }
 }
 
@@ -383,11 +400,14 @@ TEST(HeaderText, EachRuleCatchesItsViolation) {
       "#define X_AD { 1.0f, 0.0f, 0.0f, 1 }\n"
       "#define X_A_VERY_LONG_NAME_FOR_A_SINGLE_GAIN 1.0f\n"
       "extern const float x_q[];\n"
-      "/* " + std::string(520, 'x') + " */\n";
+      "/* " +
+      std::string(520, 'x') + " */\n";
   const std::string found = join(header_problems(bad));
-  for (const char* expected : {"X_FORMAT: size 2.0 is not a plain integer", "line 5: a // comment", "X_KY: 0.5 lacks the f", "X_KX: 2 elements; its size macros give 3",
-                               "X_AD: 1 is an integer literal", "X_A_VERY_LONG_NAME_FOR_A_SINGLE_GAIN is longer than 31",
-                               "line 13: an array without an explicit size", "line 14: 526 characters, more than C90's 509"}) {
+  for (const char* expected :
+       {"X_FORMAT: size 2.0 is not a plain integer", "line 5: a // comment", "X_KY: 0.5 lacks the f",
+        "X_KX: 2 elements; its size macros give 3", "X_AD: 1 is an integer literal",
+        "X_A_VERY_LONG_NAME_FOR_A_SINGLE_GAIN is longer than 31", "line 13: an array without an explicit size",
+        "line 14: 526 characters, more than C90's 509"}) {
     EXPECT_NE(found.find(expected), std::string::npos) << "missing: " << expected << "\nfound:\n" << found;
   }
   std::string as_double = bad;

@@ -64,7 +64,8 @@ const mpctune_params kGolden = G(PARAMS)(MPCTUNE_RT_ZERO);
 /// A row of the header's values (a {...} macro) as doubles.
 template <std::size_t N>
 Eigen::RowVectorXd row(const mpctune_real (&values)[N]) {
-  return Eigen::Map<const Eigen::Matrix<mpctune_real, 1, Eigen::Dynamic>>(values, static_cast<Eigen::Index>(N)).template cast<double>();
+  return Eigen::Map<const Eigen::Matrix<mpctune_real, 1, Eigen::Dynamic>>(values, static_cast<Eigen::Index>(N))
+      .template cast<double>();
 }
 
 /// The runtime with the golden header's P_PARAMS, as the scenario runs it: the observer on or
@@ -74,7 +75,8 @@ class GoldenRuntime final : public Controller {
   explicit GoldenRuntime(const Scenario& sc, const mpctune_params& params = kGolden) : p_(params) {
     p_.use_observer = sc.observer ? 1 : 0;
     if (sc.observer_gain) {
-      for (Eigen::Index i = 0; i < sc.observer_gain->size(); ++i) p_.observer_gain[i] = static_cast<mpctune_real>((*sc.observer_gain)(i));
+      for (Eigen::Index i = 0; i < sc.observer_gain->size(); ++i)
+        p_.observer_gain[i] = static_cast<mpctune_real>((*sc.observer_gain)(i));
     }
     p_.torque_limit_Nm = static_cast<mpctune_real>(sc.torque_limit_Nm.value_or(0.0));
   }
@@ -82,7 +84,8 @@ class GoldenRuntime final : public Controller {
     ASSERT_EQ(mpctune_start(&p_, &s_, measured(x), static_cast<mpctune_real>(torque_Nm)), 0);
   }
   double step(double w, const Eigen::VectorXd& x, double y) override {
-    return static_cast<double>(mpctune_step(&p_, &s_, static_cast<mpctune_real>(w), measured(x), static_cast<mpctune_real>(y)));
+    return static_cast<double>(
+        mpctune_step(&p_, &s_, static_cast<mpctune_real>(w), measured(x), static_cast<mpctune_real>(y)));
   }
   double estimate() const override { return static_cast<double>(s_.estimate); }
 
@@ -112,8 +115,10 @@ class ZFormReference final : public Controller {
     ad_ = Eigen::Map<const Eigen::MatrixXd>(row(ad).data(), n, n).transpose();  // row-major
     bd_ = row(bd).transpose();
     ed_ = row(ed).transpose();
-    if (sc.observer) L_ = sc.observer_gain ? *sc.observer_gain : row(l);
-    else L_ = Eigen::RowVectorXd::Zero(n);
+    if (sc.observer)
+      L_ = sc.observer_gain ? *sc.observer_gain : row(l);
+    else
+      L_ = Eigen::RowVectorXd::Zero(n);
     observer_ = sc.observer;
     limit_ = sc.torque_limit_Nm;
     compensation_ = bd_.dot(ed_) / bd_.squaredNorm();
@@ -205,8 +210,8 @@ TEST(SoftwareInTheLoop, RuntimeMatchesTheReferenceLaw) {
     EXPECT_LE(speed_error, kTolerance) << sc.name;
     EXPECT_LE(torque_error, kTolerance) << sc.name;
     EXPECT_LE(estimate_error, kTolerance) << sc.name;
-    std::cout << sc.name << ": largest difference of speed " << speed_error << " (of the step), torque "
-              << torque_error << ", estimate " << estimate_error << " (of the peak torque)\n";
+    std::cout << sc.name << ": largest difference of speed " << speed_error << " (of the step), torque " << torque_error
+              << ", estimate " << estimate_error << " (of the peak torque)\n";
   }
   EXPECT_GT(limited_samples, 5) << "the torque limit should act for a while";
 }
@@ -348,8 +353,8 @@ const mpctune_real kScheduleL[FOUR_SHIFT_POINTS][FOUR_SHIFT_N] = FOUR_SHIFT_L_TA
 
 /// The runtime's selection of `point` into *p, with the golden schedule's tables.
 int select_point(mpctune_params* p, int point) {
-  return mpctune_select(p, point, FOUR_SHIFT_POINTS, FOUR_SHIFT_N, &kScheduleKx[0][0], kScheduleKy,
-                        &kScheduleAd[0][0], &kScheduleBd[0][0], &kScheduleEd[0][0], &kScheduleL[0][0]);
+  return mpctune_select(p, point, FOUR_SHIFT_POINTS, FOUR_SHIFT_N, &kScheduleKx[0][0], kScheduleKy, &kScheduleAd[0][0],
+                        &kScheduleBd[0][0], &kScheduleEd[0][0], &kScheduleL[0][0]);
 }
 
 /// Point i's parameters as the runtime selects them (the observer as `observer`).
@@ -399,7 +404,8 @@ TEST(SoftwareInTheLoop, ScheduleSelectCopiesThePointsRows) {
     EXPECT_EQ(p.ky, kScheduleKy[i]);
     EXPECT_EQ(p.use_observer, 1);
     EXPECT_EQ(p.torque_limit_Nm, mpctune_real{30});
-    for (int k = 0; k <= MPCTUNE_RT_MAX_N; ++k) EXPECT_EQ(p.kx[k], k <= n ? kScheduleKx[i][k] : MPCTUNE_RT_ZERO) << i << " " << k;
+    for (int k = 0; k <= MPCTUNE_RT_MAX_N; ++k)
+      EXPECT_EQ(p.kx[k], k <= n ? kScheduleKx[i][k] : MPCTUNE_RT_ZERO) << i << " " << k;
     for (int k = 0; k < MPCTUNE_RT_MAX_N * MPCTUNE_RT_MAX_N; ++k) {
       EXPECT_EQ(p.ad[k], k < n * n ? kScheduleAd[i][k] : MPCTUNE_RT_ZERO) << i << " " << k;
     }
@@ -409,9 +415,12 @@ TEST(SoftwareInTheLoop, ScheduleSelectCopiesThePointsRows) {
       EXPECT_EQ(p.observer_gain[k], k < n ? kScheduleL[i][k] : MPCTUNE_RT_ZERO) << i << " " << k;
     }
     ASSERT_EQ(mpctune_select(&p, i, FOUR_SHIFT_POINTS, n, &kScheduleKx[0][0], kScheduleKy, &kScheduleAd[0][0],
-                             &kScheduleBd[0][0], &kScheduleEd[0][0], nullptr), 0) << i;
-    EXPECT_TRUE(std::all_of(std::begin(p.observer_gain), std::end(p.observer_gain),
-                            [](mpctune_real v) { return v == MPCTUNE_RT_ZERO; })) << i;
+                             &kScheduleBd[0][0], &kScheduleEd[0][0], nullptr),
+              0)
+        << i;
+    EXPECT_TRUE(std::all_of(std::begin(p.observer_gain), std::end(p.observer_gain), [](mpctune_real v) {
+      return v == MPCTUNE_RT_ZERO;
+    })) << i;
     EXPECT_EQ(p.use_observer, 1) << i;
   }
 }
@@ -517,7 +526,8 @@ TEST(SoftwareInTheLoop, ScheduleRunsASequenceOfShiftsWithoutABump) {
   double applied = 0.0;
   Scenario nominal;
   nominal.name = "nominal";
-  for (int point : {FOUR_SHIFT_POINT_UP_1_3, FOUR_SHIFT_POINT_UP_3_5, FOUR_SHIFT_POINT_DOWN_5_3, FOUR_SHIFT_POINT_DOWN_3_1}) {
+  for (int point :
+       {FOUR_SHIFT_POINT_UP_1_3, FOUR_SHIFT_POINT_UP_3_5, FOUR_SHIFT_POINT_DOWN_5_3, FOUR_SHIFT_POINT_DOWN_3_1}) {
     const std::size_t i = static_cast<std::size_t>(point);
     const Study& study = points[i].study;
     ASSERT_EQ(study.verdict, Verdict::kPass) << points[i].name;
@@ -525,11 +535,13 @@ TEST(SoftwareInTheLoop, ScheduleRunsASequenceOfShiftsWithoutABump) {
     runtime.select(point, applied);
     const Trace trace = simulate(setup, nominal, runtime);
     const mpctune_params& p = runtime.params();
-    const mpctune_real w = static_cast<mpctune_real>(setup.target_output), y = static_cast<mpctune_real>(setup.initial_output);
+    const mpctune_real w = static_cast<mpctune_real>(setup.target_output),
+                       y = static_cast<mpctune_real>(setup.initial_output);
     const mpctune_real first = static_cast<mpctune_real>(applied) + (p.ky * w - p.kx[FOUR_SHIFT_NX - 1] * y);
     EXPECT_EQ(trace.torque_Nm.front(), static_cast<double>(first)) << points[i].name;
     const StepMetrics m = step_metrics(trace, setup.initial_output, study.spec->settling_band, std::nullopt);
-    EXPECT_TRUE(m.settling_time_s.has_value()) << points[i].name << " does not settle after a start at " << applied << " N m";
+    EXPECT_TRUE(m.settling_time_s.has_value())
+        << points[i].name << " does not settle after a start at " << applied << " N m";
     applied = trace.torque_Nm.back();
   }
   EXPECT_NE(applied, 0.0) << "the sequence should carry a torque from shift to shift";

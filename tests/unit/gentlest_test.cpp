@@ -55,7 +55,7 @@ struct PaperShift {
   Plant1 plant = gentlest_ref::shaft(0.0192, 0.0011, 0.01);
   double initial_rpm = 3058.0;
   double target_rpm = 3058.0 * 10.318 / 27.806;
-  Step step{initial_rpm * kRadPerRpm, target_rpm * kRadPerRpm, 2.0};
+  Step step{initial_rpm * kRadPerRpm, target_rpm* kRadPerRpm, 2.0};
   Spec spec{0.15, 0.4, 50.0 / std::abs(target_rpm - initial_rpm)};
   int np_bound = 60;
 };
@@ -136,11 +136,13 @@ TEST(GentlestReference, ShaftMatchesTheIntegratedOde) {
 
 TEST(GentlestReference, PlaceGivesTheRequestedPoles) {
   const std::vector<Plant1> plants = {PaperShift().plant, {0.8, 0.3, 0.1}, {1.0, 2.0, 0.5}, {0.2, -1.5, 1.0}};
-  const std::vector<std::pair<Pole, Pole>> pairs = {
-      {std::polar(0.9, 0.2), std::polar(0.9, -0.2)},       {std::polar(0.5, 1.4), std::polar(0.5, -1.4)},
-      {std::polar(0.9999, 1e-3), std::polar(0.9999, -1e-3)}, {Pole(0.95, 0.0), Pole(0.3, 0.0)},
-      {Pole(0.7, 0.0), Pole(0.7, 0.0)},                      {Pole(0.01, 0.0), Pole(0.999, 0.0)},
-      {Pole(0.875208, 0.141673), Pole(0.875208, -0.141673)}};
+  const std::vector<std::pair<Pole, Pole>> pairs = {{std::polar(0.9, 0.2), std::polar(0.9, -0.2)},
+                                                    {std::polar(0.5, 1.4), std::polar(0.5, -1.4)},
+                                                    {std::polar(0.9999, 1e-3), std::polar(0.9999, -1e-3)},
+                                                    {Pole(0.95, 0.0), Pole(0.3, 0.0)},
+                                                    {Pole(0.7, 0.0), Pole(0.7, 0.0)},
+                                                    {Pole(0.01, 0.0), Pole(0.999, 0.0)},
+                                                    {Pole(0.875208, 0.141673), Pole(0.875208, -0.141673)}};
   for (const Plant1& p : plants) {
     for (const auto& [z1, z2] : pairs) {
       const Gain K = gentlest_ref::place(p, z1, z2);
@@ -223,12 +225,12 @@ TEST(GentlestReference, MeetsReadsTheSpec) {
   const Response overshoots = run_of({0.0, 0.5, 0.8, 1.1, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0});
   EXPECT_EQ(gentlest_ref::signed_peak(overshoots, up), 1.1 - 1.0);
   EXPECT_TRUE(gentlest_ref::meets(overshoots, up, {0.11, 0.4, 0.02}, T));
-  EXPECT_FALSE(gentlest_ref::meets(overshoots, up, {0.1, 0.4, 0.02}, T));              // 0.1 > 0.1 - guard
-  EXPECT_TRUE(gentlest_ref::meets(overshoots, up, {0.1 + 2e-5, 0.4, 0.02}, T));        // 0.1 <= 0.1 + 1e-5
-  EXPECT_EQ(gentlest_ref::settling_sample(overshoots, up, 0.15, T), 3);                 // 1.1 inside a 0.15 band
-  EXPECT_TRUE(gentlest_ref::meets(overshoots, up, {0.11, 0.3, 0.15 + 2e-5}, T));       // settled at sample 3
-  EXPECT_FALSE(gentlest_ref::meets(overshoots, up, {0.11, 0.29, 0.15 + 2e-5}, T));     // 3 > 2.9 samples
-  EXPECT_FALSE(gentlest_ref::meets(overshoots, up, {0.11, 0.399, 0.02}, T));           // settles at 4
+  EXPECT_FALSE(gentlest_ref::meets(overshoots, up, {0.1, 0.4, 0.02}, T));           // 0.1 > 0.1 - guard
+  EXPECT_TRUE(gentlest_ref::meets(overshoots, up, {0.1 + 2e-5, 0.4, 0.02}, T));     // 0.1 <= 0.1 + 1e-5
+  EXPECT_EQ(gentlest_ref::settling_sample(overshoots, up, 0.15, T), 3);             // 1.1 inside a 0.15 band
+  EXPECT_TRUE(gentlest_ref::meets(overshoots, up, {0.11, 0.3, 0.15 + 2e-5}, T));    // settled at sample 3
+  EXPECT_FALSE(gentlest_ref::meets(overshoots, up, {0.11, 0.29, 0.15 + 2e-5}, T));  // 3 > 2.9 samples
+  EXPECT_FALSE(gentlest_ref::meets(overshoots, up, {0.11, 0.399, 0.02}, T));        // settles at 4
 
   // Overshoot 0: a run that ends exactly at the target fails, one that stays 2e-5 below passes.
   const Response at_target = run_of({0.0, 0.6, 0.9, 0.99, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0});
@@ -406,7 +408,7 @@ TEST(GentlestReference, ConeTestAgreesWithTheClosedForm) {
     }
   }
   EXPECT_GT(compared, 6000);
-  EXPECT_GT(in, 1000);             // both answers occur often
+  EXPECT_GT(in, 1000);  // both answers occur often
   EXPECT_GT(compared - in, 1000);
 }
 

@@ -90,7 +90,8 @@ TEST_P(MarginReference, TheMarginsPutAClosedLoopPoleOnTheUnitCircle) {
   // The delay margin is the phase margin spent at a crossover frequency, the smallest over the
   // crossovers, so at most that of the phase margin's own crossover (the two-inertia loop has a
   // second crossover at its torsional mode, where a smaller delay suffices).
-  EXPECT_LE(*m.delay_margin_s, *m.phase_margin_deg * 3.14159265358979323846 / 180.0 / *m.gain_crossover_rad_s * (1 + 1e-15));
+  EXPECT_LE(*m.delay_margin_s,
+            *m.phase_margin_deg * 3.14159265358979323846 / 180.0 / *m.gain_crossover_rad_s * (1 + 1e-15));
 }
 
 INSTANTIATE_TEST_SUITE_P(Octave, MarginReference, ::testing::ValuesIn(kMarginCases),

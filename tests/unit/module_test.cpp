@@ -19,8 +19,10 @@ const std::string kWrong = MPCTUNE_WRONG_ABI_DIR "/" MPCTUNE_WRONG_ABI_NAME;
 
 TEST(Modules, TheBuiltModulesLoad) {
   std::string error;
-  EXPECT_NE(load_module_symbol(MPCTUNE_IPOPT_MODULE_NAME, {MPCTUNE_MODULE_BUILD_DIR}, kIpopt,
-                               "mpctune_ipopt_solve", &error), nullptr) << error;
+  EXPECT_NE(
+      load_module_symbol(MPCTUNE_IPOPT_MODULE_NAME, {MPCTUNE_MODULE_BUILD_DIR}, kIpopt, "mpctune_ipopt_solve", &error),
+      nullptr)
+      << error;
   for (const char* draw : {"mpctune_plot_draw", "mpctune_plot_draw_overlay", "mpctune_plot_draw_map"}) {
     EXPECT_NE(load_module_symbol(MPCTUNE_PLOT_MODULE_NAME, {MPCTUNE_MODULE_BUILD_DIR}, kPlot, draw, &error), nullptr)
         << draw << ": " << error;
@@ -30,8 +32,8 @@ TEST(Modules, TheBuiltModulesLoad) {
 
 TEST(Modules, AnotherAbiVersionIsRefused) {
   std::string error;
-  EXPECT_EQ(load_module_symbol(MPCTUNE_WRONG_ABI_NAME, {MPCTUNE_WRONG_ABI_DIR}, kIpopt,
-                               "mpctune_ipopt_solve", &error), nullptr);
+  EXPECT_EQ(load_module_symbol(MPCTUNE_WRONG_ABI_NAME, {MPCTUNE_WRONG_ABI_DIR}, kIpopt, "mpctune_ipopt_solve", &error),
+            nullptr);
   EXPECT_EQ(error, kWrong + " speaks ABI version " + std::to_string(MPCTUNE_IPOPT_ABI_VERSION + 1) +
                        "; this mpctune needs version " + std::to_string(MPCTUNE_IPOPT_ABI_VERSION));
   for (const char* draw : {"mpctune_plot_draw", "mpctune_plot_draw_overlay"}) {
@@ -44,10 +46,11 @@ TEST(Modules, AnotherAbiVersionIsRefused) {
 
 TEST(Modules, AModuleWithoutTheVersionSymbolIsRefused) {
   std::string error;  // the plotter asked for the Ipopt module's ABI
-  EXPECT_EQ(load_module_symbol(MPCTUNE_PLOT_MODULE_NAME, {MPCTUNE_MODULE_BUILD_DIR}, kIpopt,
-                               "mpctune_ipopt_solve", &error), nullptr);
-  EXPECT_EQ(error, std::string(MPCTUNE_MODULE_BUILD_DIR "/" MPCTUNE_PLOT_MODULE_NAME) +
-                       " has no mpctune_ipopt_abi_version");
+  EXPECT_EQ(
+      load_module_symbol(MPCTUNE_PLOT_MODULE_NAME, {MPCTUNE_MODULE_BUILD_DIR}, kIpopt, "mpctune_ipopt_solve", &error),
+      nullptr);
+  EXPECT_EQ(error,
+            std::string(MPCTUNE_MODULE_BUILD_DIR "/" MPCTUNE_PLOT_MODULE_NAME) + " has no mpctune_ipopt_abi_version");
 }
 
 TEST(Modules, TheSearchGoesOnPastARefusedModule) {
@@ -59,7 +62,9 @@ TEST(Modules, TheSearchGoesOnPastARefusedModule) {
   fs::copy_file(kWrong, dir + "/" MPCTUNE_IPOPT_MODULE_NAME);
   std::string error;
   EXPECT_NE(load_module_symbol(MPCTUNE_IPOPT_MODULE_NAME, {dir, MPCTUNE_MODULE_BUILD_DIR}, kIpopt,
-                               "mpctune_ipopt_solve", &error), nullptr) << error;
+                               "mpctune_ipopt_solve", &error),
+            nullptr)
+      << error;
   EXPECT_EQ(error, dir + "/" MPCTUNE_IPOPT_MODULE_NAME " speaks ABI version " +
                        std::to_string(MPCTUNE_IPOPT_ABI_VERSION + 1) + "; this mpctune needs version " +
                        std::to_string(MPCTUNE_IPOPT_ABI_VERSION));

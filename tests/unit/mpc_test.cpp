@@ -57,11 +57,9 @@ TEST(MpcGain, FirstMoveOfTheLeastSquaresMinimizer) {
       Eigen::MatrixXd M(np + nc, nc);
       M << q.cwiseSqrt().asDiagonal() * p.Su, Eigen::MatrixXd(r.cwiseSqrt().asDiagonal());
       Eigen::VectorXd rhs(np + nc);
-      rhs << q.cwiseSqrt().asDiagonal() * (Eigen::VectorXd::Constant(np, w) - p.Sx * x),
-          Eigen::VectorXd::Zero(nc);
+      rhs << q.cwiseSqrt().asDiagonal() * (Eigen::VectorXd::Constant(np, w) - p.Sx * x), Eigen::VectorXd::Zero(nc);
       const Eigen::VectorXd dU = M.colPivHouseholderQr().solve(rhs);
-      EXPECT_NEAR(g.Ky * w - g.Kx.dot(x), dU(0), 1e-10 * std::max(1.0, std::abs(dU(0))))
-          << "n=" << n << " nc=" << nc;
+      EXPECT_NEAR(g.Ky * w - g.Kx.dot(x), dU(0), 1e-10 * std::max(1.0, std::abs(dU(0)))) << "n=" << n << " nc=" << nc;
     }
   }
 }

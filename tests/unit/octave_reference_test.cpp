@@ -26,8 +26,7 @@ struct OctaveCase {
 #include "reference/octave_reference.inc"
 
 Eigen::MatrixXd matrix(const std::vector<double>& v, int rows, int cols) {
-  return Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-      v.data(), rows, cols);
+  return Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(v.data(), rows, cols);
 }
 
 Eigen::VectorXd vec(const std::vector<double>& v) {

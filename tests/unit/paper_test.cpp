@@ -103,8 +103,9 @@ TEST(Paper, NoSettlingRuleReproducesThePrintedPolesExactly) {
 // difference above): envelope at T = 10.50 ms, damped_envelope at 10.07 ms, classic at
 // 9.58 ms. One pole cannot tell the rules apart without an independent T.
 TEST(Paper, WithTFreeEveryRuleComesWithin2e4) {
-  const std::pair<SettlingRule, double> rules[] = {
-      {SettlingRule::kEnvelope, 10.498e-3}, {SettlingRule::kDampedEnvelope, 10.069e-3}, {SettlingRule::kClassic, 9.579e-3}};
+  const std::pair<SettlingRule, double> rules[] = {{SettlingRule::kEnvelope, 10.498e-3},
+                                                   {SettlingRule::kDampedEnvelope, 10.069e-3},
+                                                   {SettlingRule::kClassic, 9.579e-3}};
   for (const auto& [rule, expected_T] : rules) {
     const SecondOrder so = second_order_from_spec(paper_spec(rule));
     double best = 1.0, best_T = 0.0;

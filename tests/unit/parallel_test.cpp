@@ -55,7 +55,8 @@ TEST(Parallel, AWorkersErrorReachesTheCallerAsItWasThrown) {
       for_each_in_order(
           30, jobs,
           [](std::size_t i) {
-            if (i == 12 || i == 7) throw Error(ErrorKind::kInfeasible, "robustness.inertia", std::to_string(i), "a run");
+            if (i == 12 || i == 7)
+              throw Error(ErrorKind::kInfeasible, "robustness.inertia", std::to_string(i), "a run");
             std::this_thread::sleep_for(std::chrono::microseconds(i < 7 ? 2000 : 10));
             return i;
           },
@@ -69,10 +70,10 @@ TEST(Parallel, AWorkersErrorReachesTheCallerAsItWasThrown) {
     }
     EXPECT_EQ(handed, (std::vector<std::size_t>{0, 1, 2, 3, 4, 5, 6})) << jobs;
     // Any other exception keeps its type too; and one from on_result stops the workers.
-    EXPECT_THROW(for_each_in_order(
-                     9, jobs, [](std::size_t i) -> int { throw std::out_of_range(std::to_string(i)); },
-                     [](std::size_t, int) {}),
-                 std::out_of_range);
+    EXPECT_THROW(
+        for_each_in_order(
+            9, jobs, [](std::size_t i) -> int { throw std::out_of_range(std::to_string(i)); }, [](std::size_t, int) {}),
+        std::out_of_range);
     EXPECT_THROW(for_each_in_order(
                      50, jobs, [](std::size_t i) { return i; },
                      [](std::size_t i, std::size_t) {
@@ -92,7 +93,9 @@ TEST(Parallel, TheJobCountRule) {
       EXPECT_EQ(e.field(), "--jobs");
       EXPECT_EQ(e.value(), "'" + std::to_string(bad) + "'");
     }
-    EXPECT_THROW(for_each_in_order(3, bad, [](std::size_t i) { return i; }, [](std::size_t, std::size_t) {}), Error);
+    EXPECT_THROW(for_each_in_order(
+                     3, bad, [](std::size_t i) { return i; }, [](std::size_t, std::size_t) {}),
+                 Error);
   }
   for (const char* bad : {"", "0", "00", "-1", "abc", "1.5", "2x", " 2", "1025", "99999999999999"}) {
     try {

@@ -48,7 +48,8 @@ std::vector<Case> cases() {
   c2 << 1.0, 0.0;
   c3 << 1.0, 0.0, 0.0;
   c4 << 1.0, 0.0, 0.0, 0.0;
-  return {{"torque_lag", plant_of(lag, b2, c2)}, {"two_inertia", plant_of(two, b3, c3)},
+  return {{"torque_lag", plant_of(lag, b2, c2)},
+          {"two_inertia", plant_of(two, b3, c3)},
           {"two_inertia_lag", plant_of(four, b4, c4)}};
 }
 
@@ -141,8 +142,8 @@ TEST(Placement, OneExtraPoleAgreesWithAScanOfAckermannGains) {
         }
         const auto loop = gain_with_dominant_pair(m, pair, radius, kLeast, np);
         const std::optional<Eigen::RowVectorXd> K = loop ? std::optional<Eigen::RowVectorXd>(loop->K) : std::nullopt;
-        const std::string what = "zeta " + std::to_string(zeta) + " omega_n " + std::to_string(omega_n) +
-                                 " Np " + std::to_string(np);
+        const std::string what =
+            "zeta " + std::to_string(zeta) + " omega_n " + std::to_string(omega_n) + " Np " + std::to_string(np);
         if (some) {
           EXPECT_TRUE(K) << what << ": the scan realizes a third pole, the placement none";
         }

@@ -11,7 +11,6 @@
 namespace mpctune {
 namespace {
 
-
 double overshoot_of(double zeta) { return std::exp(-kPi * zeta / std::sqrt(1.0 - zeta * zeta)); }
 
 TransientSpec spec(double overshoot, double ts, double band, SettlingRule rule) {

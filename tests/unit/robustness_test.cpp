@@ -22,8 +22,8 @@ spec: {overshoot: 0.15, settling_time_s: 0.4, settling_band_rpm: 50, settling_ru
 mpc: {prediction_horizon: 6, control_horizon: 1}
 )";
 
-Study study_of(const std::string& robustness, const std::string& extra = "",
-               StudyCommand command = StudyCommand::kTune, bool header = false, int jobs = 1) {
+Study study_of(const std::string& robustness, const std::string& extra = "", StudyCommand command = StudyCommand::kTune,
+               bool header = false, int jobs = 1) {
   const LoadedConfig loaded = load_config("robust.yaml", kPaper + extra + "robustness: " + robustness + "\n");
   return run_study(command, loaded.config, header, {}, jobs);
 }
@@ -65,7 +65,8 @@ TEST(Robustness, TheRunsAreTheSameOnAnyNumberOfJobs) {
   const auto same_runs = [](const std::vector<RobustRun>& a, const std::vector<RobustRun>& b) {
     if (a.size() != b.size()) return false;
     for (std::size_t i = 0; i < a.size(); ++i) {
-      if (!same(a[i], b[i]) || a[i].diverged != b[i].diverged || a[i].metrics.peak_torque_Nm != b[i].metrics.peak_torque_Nm) {
+      if (!same(a[i], b[i]) || a[i].diverged != b[i].diverged ||
+          a[i].metrics.peak_torque_Nm != b[i].metrics.peak_torque_Nm) {
         return false;
       }
     }
@@ -85,7 +86,8 @@ TEST(Robustness, TheRunsAreTheSameOnAnyNumberOfJobs) {
     EXPECT_EQ(r.failure, one.failure) << jobs;
   }
   const RobustnessReport other =
-      *study_of("{samples: 40, seed: 8, inertia: 0.3, damping: 0.5, noise_std: 0.5}", "", StudyCommand::kTune, false, 3).robustness;
+      *study_of("{samples: 40, seed: 8, inertia: 0.3, damping: 0.5, noise_std: 0.5}", "", StudyCommand::kTune, false, 3)
+           .robustness;
   EXPECT_FALSE(same_runs(other.samples, one.samples));
   for (int bad : {0, -1}) {
     try {
@@ -101,7 +103,8 @@ TEST(Robustness, TheRunsAreTheSameOnAnyNumberOfJobs) {
 // samples of a run that asks for 10, so any split of the samples over jobs gives the same runs.
 TEST(Robustness, ASampleDependsOnlyOnTheSeedAndItsIndex) {
   const RobustnessReport all = *study_of(kBox).robustness;
-  const RobustnessReport few = *study_of("{samples: 10, seed: 7, inertia: 0.3, damping: 0.5, noise_std: 0.5}").robustness;
+  const RobustnessReport few =
+      *study_of("{samples: 10, seed: 7, inertia: 0.3, damping: 0.5, noise_std: 0.5}").robustness;
   for (std::size_t i = 0; i < few.samples.size(); ++i) EXPECT_TRUE(same(all.samples[i], few.samples[i])) << i;
 }
 
@@ -191,8 +194,8 @@ TEST(Robustness, TheInertiaErrorIsTheBoundaryOfTheSpec) {
   ASSERT_GT(*r.inertia_error_above, 0.0);
   ASSERT_LT(*r.inertia_error_above, 0.9);
   const auto meets = [](double scale) {
-    const LoadedConfig loaded = load_config("robust.yaml", kPaper + "simulation: {scenarios: [{name: nominal, inertia_scale: " +
-                                                               exact(scale) + "}]}\n");
+    const LoadedConfig loaded = load_config(
+        "robust.yaml", kPaper + "simulation: {scenarios: [{name: nominal, inertia_scale: " + exact(scale) + "}]}\n");
     return run_study(StudyCommand::kTune, loaded.config, false).verdict == Verdict::kPass;
   };
   EXPECT_TRUE(meets(1.0 + *r.inertia_error_above - 1e-6));
@@ -232,8 +235,9 @@ TEST(Robustness, Float32RunsTheControllerInFloat) {
 // verify runs the study too, and require fails it; a model plant runs it without the inertia
 // search, with the margins.
 TEST(Robustness, VerifyAndModelPlants) {
-  const std::string weights = "weights: {Q: [0.000688872242, 0.000430162676, 0.000381656864, 0.000427533523, "
-                              "0.000674662704, 0.0196786802], R: 1}\n";
+  const std::string weights =
+      "weights: {Q: [0.000688872242, 0.000430162676, 0.000381656864, 0.000427533523, "
+      "0.000674662704, 0.0196786802], R: 1}\n";
   const Study verify = study_of("{samples: 20, inertia: 0.3, require: true}", weights, StudyCommand::kVerify);
   EXPECT_EQ(verify.verdict, Verdict::kVerificationFailed) << verify.failure;
   const LoadedConfig model = load_config("model.yaml", R"(name: model

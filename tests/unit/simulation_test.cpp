@@ -91,7 +91,9 @@ TEST(Simulation, DisturbedRunIsTheContinuousPlantExactlyOverEachSample) {
     double forced = (tr.torque_Nm[k] + sc.disturbance.constant) * (1.0 - decay) / a;
     for (const Sine& sine : sc.disturbance.sines) {
       const double omega = 2.0 * kPi * sine.frequency_hz;
-      auto part = [&](double t) { return a * std::sin(omega * t + sine.phase_rad) - omega * std::cos(omega * t + sine.phase_rad); };
+      auto part = [&](double t) {
+        return a * std::sin(omega * t + sine.phase_rad) - omega * std::cos(omega * t + sine.phase_rad);
+      };
       forced += sine.amplitude * (part(t0 + kT) - decay * part(t0)) / (a * a + omega * omega);
     }
     w = decay * w + forced / kJ;
@@ -246,13 +248,16 @@ TEST(Observer, ErrorBoundIsSharpForRampAndAlternatingDisturbances) {
     const double a = 1.0 - LEd, bound = observer_error_bound(plant, L, eps);
     EXPECT_NEAR(bound, eps / (1.0 - std::abs(a)), 1e-12 * bound);
     double ramp_peak = 0.0, alt_peak = 0.0, random_peak = 0.0;
-    const double ramp = settle(a, [&](int) { return eps; }, 2000, &ramp_peak);
-    const double alternating = settle(a, [&](int k) { return k % 2 ? -eps : eps; }, 2000, &alt_peak);
+    const double ramp = settle(
+        a, [&](int) { return eps; }, 2000, &ramp_peak);
+    const double alternating = settle(
+        a, [&](int k) { return k % 2 ? -eps : eps; }, 2000, &alt_peak);
     EXPECT_LE(ramp_peak, bound * (1 + 1e-12)) << "L Ed = " << LEd;
     EXPECT_LE(alt_peak, bound * (1 + 1e-12)) << "L Ed = " << LEd;
     for (int run = 0; run < 20; ++run) {
       double peak = 0.0;
-      settle(a, [&](int) { return change(rng); }, 500, &peak);
+      settle(
+          a, [&](int) { return change(rng); }, 500, &peak);
       random_peak = std::max(random_peak, peak);
     }
     EXPECT_LE(random_peak, bound) << "L Ed = " << LEd;
@@ -309,11 +314,11 @@ TEST(Observer, SimulatedErrorStaysWithinTheBoundAndReachesIt) {
     Expect expect;
   };
   const Disturbance paper = Disturbance::paper();
-  for (const Case& c : {Case{"alternating", 1.5, &alternating, kReachesTheBound},
-                        Case{"alternating", 0.5, &alternating, kStaysWellBelow},
-                        Case{"ramp", 0.5, &ramp, kReachesTheBound}, Case{"ramp", 1.5, &ramp, kStaysWellBelow},
-                        Case{"eq. 22", 2.0 * 0.52068416, &paper, kReportBound},     // L = 2
-                        Case{"eq. 22", 0.5 * 0.52068416, &paper, kReportBound}}) {  // L = 0.5
+  for (const Case& c :
+       {Case{"alternating", 1.5, &alternating, kReachesTheBound},
+        Case{"alternating", 0.5, &alternating, kStaysWellBelow}, Case{"ramp", 0.5, &ramp, kReachesTheBound},
+        Case{"ramp", 1.5, &ramp, kStaysWellBelow}, Case{"eq. 22", 2.0 * 0.52068416, &paper, kReportBound},  // L = 2
+        Case{"eq. 22", 0.5 * 0.52068416, &paper, kReportBound}}) {                                          // L = 0.5
     SCOPED_TRACE(std::string(c.name) + ", L Ed = " + std::to_string(c.LEd));
     ClosedLoopSetup s = paper_setup();
     const Eigen::RowVectorXd L = Eigen::RowVectorXd::Constant(1, c.LEd / s.discrete.Ed(0));
@@ -349,7 +354,7 @@ TEST(Observer, SimulatedErrorStaysWithinTheBoundAndReachesIt) {
       EXPECT_GE(late_min, 0.99 * bound);
     } else if (c.expect == kStaysWellBelow) {
       EXPECT_LT(late_max, 0.5 * bound);  // these settle at eps / (1 + |1 - L Ed|)
-    } else {  // the report's bound, eps from the samples d(kT), holds too
+    } else {                             // the report's bound, eps from the samples d(kT), holds too
       EXPECT_LT(eps, eps_samples);
       EXPECT_LE(late_max, observer_error_bound(s.discrete, L, eps_samples));
     }

@@ -16,8 +16,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdint>
 #include <complex>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -48,7 +48,8 @@ const PlantCase kPlants[] = {
      "  C: [1.0, 0.0]\n  E: [52.083333333333336, 0.0]\n  sample_time_s: 0.01\n",
      2, 0.01},
     {"two_inertia",
-     "plant:\n  A: [[-2.6041666666666665, 2.6041666666666665, -2604.1666666666665], [1.0, -1.022, 1000.0], [1.0, -1.0, 0.0]]\n"
+     "plant:\n  A: [[-2.6041666666666665, 2.6041666666666665, -2604.1666666666665], [1.0, -1.022, 1000.0], [1.0, -1.0, "
+     "0.0]]\n"
      "  B: [52.083333333333336, 0.0, 0.0]\n  C: [1.0, 0.0, 0.0]\n  E: [0.0, 20.0, 0.0]\n  sample_time_s: 0.01\n",
      3, 0.01},
 };
@@ -56,7 +57,8 @@ const PlantCase kPlants[] = {
 std::string config_text(const PlantCase& p, const std::string& spec) {
   return std::string("name: grid\n") + p.plant +
          "shift: {motor_speed_rpm: 3058, from_ratio: 27.806, to_ratio: 10.318}\n"
-         "spec:\n" + spec +
+         "spec:\n" +
+         spec +
          "mpc: {prediction_horizon: auto, control_horizon: 1}\n"
          "verify: {overshoot_tolerance: 0, settling_tolerance_s: 0}\nheader: {scalar: double}\n";
 }
@@ -109,8 +111,8 @@ bool some_pair_meets(const PlantCase& p, double overshoot, double settling_s, do
   const std::string limits = "  overshoot: " + number(overshoot) + "\n  settling_time_s: " + number(settling_s) +
                              "\n  settling_band: " + number(band) + "\n";
   for (const auto& [a, b] : pairs) {
-    std::string poles = "[[" + number(a.real()) + ", " + number(a.imag()) + "], [" + number(b.real()) + ", " +
-                        number(b.imag()) + "]";
+    std::string poles =
+        "[[" + number(a.real()) + ", " + number(a.imag()) + "], [" + number(b.real()) + ", " + number(b.imag()) + "]";
     poles += "]";  // spec.poles lists all n + 1 = 2
     const std::string text = config_text(p, "  poles: " + poles + "\n");
     Config c = load_config("grid.yaml", text).config;
@@ -211,7 +213,7 @@ bool some_weights_meet(const PlantCase& p, double overshoot, double settling_s, 
 
 TEST(SpecGrid, EverySpecPassesWithNoToleranceOrNoDesignMeetsIt) {
   int passed = 0, refused = 0, confirmed = 0;  // confirmed: passes the independent search also finds
-  double placed_excess = 0.0;  // order above 1: the most auto's peak torque exceeds a shorter horizon's
+  double placed_excess = 0.0;                  // order above 1: the most auto's peak torque exceeds a shorter horizon's
   for (const PlantCase& p : kPlants) {
     const double T = p.sample_time_s;
     for (const double overshoot : {0.0, 0.05, 0.15, 0.3}) {
@@ -261,11 +263,11 @@ TEST(SpecGrid, EverySpecPassesWithNoToleranceOrNoDesignMeetsIt) {
           EXPECT_EQ(s.verdict, Verdict::kInfeasible) << what << ": " << s.failure;
           EXPECT_FALSE(s.failure.empty()) << what;
           if (p.order == 1) {
-            EXPECT_FALSE(some_pair_meets(p, overshoot, ts, band)) << what << " was refused (" << s.failure
-                                                                 << "), but a pole pair of the test's own grid meets it";
+            EXPECT_FALSE(some_pair_meets(p, overshoot, ts, band))
+                << what << " was refused (" << s.failure << "), but a pole pair of the test's own grid meets it";
           } else {
-            EXPECT_FALSE(some_weights_meet(p, overshoot, ts, band)) << what << " was refused (" << s.failure
-                                                                   << "), but weights of the test's own search meet it";
+            EXPECT_FALSE(some_weights_meet(p, overshoot, ts, band))
+                << what << " was refused (" << s.failure << "), but weights of the test's own search meet it";
           }
           ++refused;
         }
@@ -289,8 +291,7 @@ TEST(SpecGrid, EverySpecPassesWithNoToleranceOrNoDesignMeetsIt) {
 TEST(SpecGrid, RoundingDecidesTheSignOfASettledLoopsLastSamples) {
   int above = 0;
   for (const char* pole : {"0.8", "0.85", "0.9"}) {
-    const std::string text =
-        config_text(kPlants[0], std::string("  poles: [[") + pole + ", 0], [" + pole + ", 0]]\n");
+    const std::string text = config_text(kPlants[0], std::string("  poles: [[") + pole + ", 0], [" + pole + ", 0]]\n");
     Config c = load_config("grid.yaml", text).config;
     const Study in_double = run_study(StudyCommand::kTune, c, false);
     c.header_float = true;
@@ -315,7 +316,8 @@ TEST(SpecGrid, RoundingDecidesTheSignOfASettledLoopsLastSamples) {
 TEST(SpecGrid, AShortHorizonsSingleExactMatchIsKept) {
   const Study s = tune(
       "name: single\nplant:\n"
-      "  A: [[-108.77381341705966, -0.031338662903938115, 17.991328349520142], [-4.733266441229103, -78.60442473291495, "
+      "  A: [[-108.77381341705966, -0.031338662903938115, 17.991328349520142], [-4.733266441229103, "
+      "-78.60442473291495, "
       "4.630221281170753], [14.003035023013009, 13.273151420348132, -26.567849176652274]]\n"
       "  B: [-29.62050498764663, -6.2989594993321365, -3.6249272809906024]\n"
       "  C: [0.10873738347811868, -0.03002781322943489, 0.1739659388962034]\n"
@@ -342,7 +344,9 @@ TEST(SpecGrid, RandomPlantsPassWithNoToleranceOrAreRefused) {
     z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
     return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
   };
-  const auto normal = [&uniform]() { return std::sqrt(-2.0 * std::log(1.0 - uniform())) * std::cos(2.0 * kPi * uniform()); };
+  const auto normal = [&uniform]() {
+    return std::sqrt(-2.0 * std::log(1.0 - uniform())) * std::cos(2.0 * kPi * uniform());
+  };
   int passed = 0, refused = 0;
   for (int trial = 0; trial < 40; ++trial) {
     const int n = 2 + static_cast<int>(uniform() * 3.0);
@@ -369,11 +373,13 @@ TEST(SpecGrid, RandomPlantsPassWithNoToleranceOrAreRefused) {
     const double overshoot = std::array<double, 4>{0.02, 0.05, 0.15, 0.3}[static_cast<std::size_t>(uniform() * 4.0)];
     const double ts = std::array<double, 5>{0.05, 0.1, 0.2, 0.4, 1.0}[static_cast<std::size_t>(uniform() * 5.0)];
     const double band = std::array<double, 3>{0.01, 0.02, 0.05}[static_cast<std::size_t>(uniform() * 3.0)];
-    const std::string text = "name: random\nplant:\n  A: [" + a + "]\n  B: [" + rows[1] + "]\n  C: [" + rows[2] +
-                             "]\n  E: [" + rows[3] + "]\n  sample_time_s: 0.01\nstep: {initial: 0, target: 1}\n"
-                             "spec: {overshoot: " + number(overshoot) + ", settling_time_s: " + number(ts) +
-                             ", settling_band: " + number(band) + "}\nmpc: {prediction_horizon: auto, control_horizon: 1}\n"
-                             "verify: {overshoot_tolerance: 0, settling_tolerance_s: 0}\nheader: {scalar: double}\n";
+    const std::string text =
+        "name: random\nplant:\n  A: [" + a + "]\n  B: [" + rows[1] + "]\n  C: [" + rows[2] + "]\n  E: [" + rows[3] +
+        "]\n  sample_time_s: 0.01\nstep: {initial: 0, target: 1}\n"
+        "spec: {overshoot: " +
+        number(overshoot) + ", settling_time_s: " + number(ts) + ", settling_band: " + number(band) +
+        "}\nmpc: {prediction_horizon: auto, control_horizon: 1}\n"
+        "verify: {overshoot_tolerance: 0, settling_tolerance_s: 0}\nheader: {scalar: double}\n";
     const Study s = tune(text);
     const std::string what = "trial " + std::to_string(trial) + ":\n" + text;
     if (s.verdict == Verdict::kPass) {

@@ -5,8 +5,8 @@
 
 #include <cmath>
 #include <functional>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include "mpctune/config/config.hpp"
 #include "mpctune/core/error.hpp"
@@ -68,7 +68,8 @@ TEST(Config, AnErrorOfCorePlacedAtItsKeyCarriesFileLineAndValue) {
 }
 
 TEST(Config, AReaderErrorCarriesItsKeyAndLine) {
-  const Error e = error_of([&] { load_config("shaft.yaml", std::string(kShaft) + "mpc: {prediction_horizon: 6, control_horizon: x}\n"); });
+  const Error e = error_of(
+      [&] { load_config("shaft.yaml", std::string(kShaft) + "mpc: {prediction_horizon: 6, control_horizon: x}\n"); });
   EXPECT_EQ(e.field(), "mpc.control_horizon");
   EXPECT_EQ(e.value(), "'x'");
   EXPECT_EQ(e.line(), 11);
@@ -83,7 +84,8 @@ TEST(Study, AStudyErrorIsPlacedByItsField) {
   EXPECT_EQ(e.file(), "");
   const Error placed = locate(e, loaded.source);
   EXPECT_EQ(placed.line(), 11);
-  const Error misleading = locate(Error::about(ErrorKind::kInvalidInput, "observer.gain", "plant.inertia: text"), loaded.source);
+  const Error misleading =
+      locate(Error::about(ErrorKind::kInvalidInput, "observer.gain", "plant.inertia: text"), loaded.source);
   EXPECT_EQ(misleading.line(), 11);
 }
 
@@ -188,21 +190,24 @@ TEST(Study, ActuatorLimitsAreKeptOrRefusedWithWhatTheSpecNeeds) {
 
   // Limits just outside what the gentlest design needs keep it (its damping lies between the
   // fixed lines of the search, which only the refinement around the best line reaches).
-  const Study tight = study("actuator: {torque_min_Nm: " + format_number(1.001 * f.torque_low_Nm) +
-                            ", torque_rate_max_Nm_per_s: " + format_number(1.001 * f.predicted.peak_torque_rate_Nm_per_s) +
-                            "}\n");
+  const Study tight =
+      study("actuator: {torque_min_Nm: " + format_number(1.001 * f.torque_low_Nm) +
+            ", torque_rate_max_Nm_per_s: " + format_number(1.001 * f.predicted.peak_torque_rate_Nm_per_s) + "}\n");
   ASSERT_EQ(tight.verdict, Verdict::kPass) << tight.failure;
   EXPECT_EQ(tight.design->closed_loop->chosen.K, f.K);
 
   // A given Np whose designs all need more than the limits allow: refused, naming the horizon
   // from which the gentlest design, which keeps them, is realized.
   const std::string short_np = std::string(kShaft) + "mpc: {prediction_horizon: 4, control_horizon: 1}\n";
-  const Study at_four = run_study(StudyCommand::kTune, load_config("shaft.yaml", short_np + "actuator: {torque_min_Nm: " +
-                                                                   format_number(f.torque_low_Nm - 1.0) + "}\n").config,
-                                  false);
+  const Study at_four = run_study(
+      StudyCommand::kTune,
+      load_config("shaft.yaml", short_np + "actuator: {torque_min_Nm: " + format_number(f.torque_low_Nm - 1.0) + "}\n")
+          .config,
+      false);
   EXPECT_EQ(at_four.verdict, Verdict::kInfeasible);
   EXPECT_NE(at_four.failure.find("(Np = 4, N_c = 1); the gentlest design over every Np up to 60 (mpc.horizon_bound) is "
-                                 "realized from Np = " + std::to_string(*free.auto_prediction_horizon)),
+                                 "realized from Np = " +
+                                 std::to_string(*free.auto_prediction_horizon)),
             std::string::npos)
       << at_four.failure;
 
@@ -264,7 +269,8 @@ TEST(Study, DisturbanceGainBoundsTheWorstDisturbance) {
   std::vector<double> worst(L), worst_change(L);
   for (int k = 0; k < L; ++k) {
     worst[static_cast<std::size_t>(k)] = h[static_cast<std::size_t>(L - 1 - k)] >= 0.0 ? 1.0 : -1.0;
-    const double change = h[static_cast<std::size_t>(L - 1 - k)] - (L - 2 - k >= 0 ? h[static_cast<std::size_t>(L - 2 - k)] : 0.0);
+    const double change =
+        h[static_cast<std::size_t>(L - 1 - k)] - (L - 2 - k >= 0 ? h[static_cast<std::size_t>(L - 2 - k)] : 0.0);
     worst_change[static_cast<std::size_t>(k)] = change >= 0.0 ? 1.0 : -1.0;
   }
   const double reached = torques(worst).back();
@@ -286,9 +292,10 @@ TEST(Study, OvershootZeroBehindATorqueLimitFindsADesignOffTheClamp) {
   std::string text = kShaft;
   text.replace(text.find("overshoot: 0.15"), 15, "overshoot: 0");
   text.replace(text.find("settling_time_s: 0.4"), 20, "settling_time_s: 0.8");
-  text += "mpc: {prediction_horizon: auto, control_horizon: 1}\n"
-          "simulation: {scenarios: [{name: nominal, torque_limit_Nm: 10}]}\n"
-          "verify: {overshoot_tolerance: 0, settling_tolerance_s: 0}\n";
+  text +=
+      "mpc: {prediction_horizon: auto, control_horizon: 1}\n"
+      "simulation: {scenarios: [{name: nominal, torque_limit_Nm: 10}]}\n"
+      "verify: {overshoot_tolerance: 0, settling_tolerance_s: 0}\n";
   const Study s = run_study(StudyCommand::kTune, load_config("shaft.yaml", text).config, false);
   ASSERT_EQ(s.verdict, Verdict::kPass) << s.failure;  // with no tolerance
   EXPECT_LT(s.design->closed_loop->chosen.predicted.peak_torque_Nm, 10.0);
@@ -330,7 +337,8 @@ simulation:
 )";
 
 std::string alone(const std::string& plant, const std::string& shift, const std::string& spec, const std::string& mpc) {
-  return "name: sched_test\nplant:\n" + plant + "  sample_time_s: 0.01\nshift: " + shift + "\nspec:\n" + spec + "mpc: " + mpc +
+  return "name: sched_test\nplant:\n" + plant + "  sample_time_s: 0.01\nshift: " + shift + "\nspec:\n" + spec +
+         "mpc: " + mpc +
          "\nobserver: {gain: 2.0}\nsimulation:\n  scenarios:\n    - {name: nominal}\n"
          "    - {name: compensated, disturbance: paper, observer: true}\n";
 }
@@ -388,16 +396,20 @@ TEST(Schedule, EachPointEqualsTheSameDesignRunAlone) {
     spec: {settling_time_s: 0.05}
 )";
   const std::vector<std::string> standalone = {
-      alone("  inertia: 0.0192\n  damping: 0.0011\n", "{motor_speed_rpm: 3058, from_ratio: 27.806, to_ratio: 10.318, sync_tolerance_rpm: 50}",
+      alone("  inertia: 0.0192\n  damping: 0.0011\n",
+            "{motor_speed_rpm: 3058, from_ratio: 27.806, to_ratio: 10.318, sync_tolerance_rpm: 50}",
             "  overshoot: 0.15\n  settling_time_s: 0.4\n  settling_band_rpm: 50\n  settling_rule: envelope\n",
             "{prediction_horizon: 6, control_horizon: 1}"),
-      alone("  inertia: 0.025\n  damping: 0.0011\n", "{motor_speed_rpm: 4000, from_ratio: 10.318, to_ratio: 6.5, sync_tolerance_rpm: 50}",
+      alone("  inertia: 0.025\n  damping: 0.0011\n",
+            "{motor_speed_rpm: 4000, from_ratio: 10.318, to_ratio: 6.5, sync_tolerance_rpm: 50}",
             "  overshoot: 0.15\n  settling_time_s: 0.4\n  settling_band_rpm: 50\n  settling_rule: envelope\n",
             "{prediction_horizon: 6, control_horizon: 1}"),
-      alone("  inertia: 0.0192\n  damping: 0.0011\n", "{motor_speed_rpm: 1500, from_ratio: 10.318, to_ratio: 27.806, sync_tolerance_rpm: 50}",
+      alone("  inertia: 0.0192\n  damping: 0.0011\n",
+            "{motor_speed_rpm: 1500, from_ratio: 10.318, to_ratio: 27.806, sync_tolerance_rpm: 50}",
             "  overshoot: 0.1\n  settling_time_s: 0.4\n  settling_band: 0.02\n  settling_rule: envelope\n",
             "{prediction_horizon: 8, control_horizon: 1}"),
-      alone("  inertia: 0.0192\n  damping: 0.0011\n", "{motor_speed_rpm: 3058, from_ratio: 27.806, to_ratio: 10.318, sync_tolerance_rpm: 50}",
+      alone("  inertia: 0.0192\n  damping: 0.0011\n",
+            "{motor_speed_rpm: 3058, from_ratio: 27.806, to_ratio: 10.318, sync_tolerance_rpm: 50}",
             "  overshoot: 0.15\n  settling_time_s: 0.05\n  settling_band_rpm: 50\n  settling_rule: envelope\n",
             "{prediction_horizon: 6, control_horizon: 1}")};
   const LoadedConfig loaded = load_config("schedule.yaml", text);
@@ -413,7 +425,8 @@ TEST(Schedule, EachPointEqualsTheSameDesignRunAlone) {
     // verify with the weights tune found, given at the point and at the top level alike
     if (!tuned[i].study.mpc || tuned[i].study.verdict != Verdict::kPass) continue;
     std::string q;
-    for (Eigen::Index k = 0; k < tuned[i].study.mpc->q.size(); ++k) q += (k ? ", " : "") + format_number(tuned[i].study.mpc->q[k]);
+    for (Eigen::Index k = 0; k < tuned[i].study.mpc->q.size(); ++k)
+      q += (k ? ", " : "") + format_number(tuned[i].study.mpc->q[k]);
     const std::string weights = "weights: {Q: [" + q + "], R: " + format_number(tuned[i].study.mpc->r[0]) + "}\n";
     const Config point_verify = load_config("schedule.yaml", text + weights).config.schedule[i].config;
     expect_same_bits(run_study(StudyCommand::kVerify, point_verify, false),
@@ -441,16 +454,19 @@ TEST(Schedule, ASpecInTheOtherFormReplacesTheTopLevels) {
   EXPECT_EQ(std::get<TransientSpec>(band.design.spec).overshoot, 0.15);  // inherited
   const std::string back = std::string(kScheduleTop) + "schedule:\n  - {name: transient, spec: {overshoot: 0.1}}\n";
   std::string poles_top = back;
-  poles_top.replace(poles_top.find("  overshoot: 0.15\n  settling_time_s: 0.4\n  settling_band_rpm: 50\n  settling_rule: envelope\n"),
-                    91, "  poles: [[0.8971, 0.1434], [0.8971, -0.1434]]\n");
-  const Error e = error_of([&] { load_config("schedule.yaml", poles_top); });  // a transient spec needs its settling time
+  poles_top.replace(
+      poles_top.find("  overshoot: 0.15\n  settling_time_s: 0.4\n  settling_band_rpm: 50\n  settling_rule: envelope\n"),
+      91, "  poles: [[0.8971, 0.1434], [0.8971, -0.1434]]\n");
+  const Error e =
+      error_of([&] { load_config("schedule.yaml", poles_top); });  // a transient spec needs its settling time
   EXPECT_EQ(e.field(), "schedule[0].spec.settling_time_s") << e.what();
 }
 
 // An error the study finds at a point is placed at the key's line (here the inherited
 // observer gain's, which the point's lighter shaft makes unstable) and named under the point.
 TEST(Schedule, AStudyErrorOfAPointNamesThePointAndItsLine) {
-  const std::string text = std::string(kScheduleTop) + "schedule:\n  - {name: a}\n  - name: b\n    plant: {inertia: 0.005}\n";
+  const std::string text =
+      std::string(kScheduleTop) + "schedule:\n  - {name: a}\n  - name: b\n    plant: {inertia: 0.005}\n";
   const LoadedConfig loaded = load_config("schedule.yaml", text);
   const Error e = error_of([&] { run_schedule(StudyCommand::kTune, loaded.config, false); });
   EXPECT_EQ(e.file(), "schedule.yaml");

@@ -115,11 +115,11 @@ void expect_reference_centre(const Design& d, int np, const double* K, const dou
 
 TEST(Tuner, ShaftCentresEqualAnIndependentReference) {
   const double band_50rpm = 50.0 / (3058.0 - 3058.0 * 10.318 / 27.806);
-  expect_reference_centre(shaft_spec_design(0.05, 0.004, 0.005, 0.08, 0.25, 0.02), 11,
-                          kShaftCentreA_K, kShaftCentreA_Q);
+  expect_reference_centre(shaft_spec_design(0.05, 0.004, 0.005, 0.08, 0.25, 0.02), 11, kShaftCentreA_K,
+                          kShaftCentreA_Q);
   expect_reference_centre(paper_design(), 6, kShaftCentreB_K, kShaftCentreB_Q);
-  expect_reference_centre(shaft_spec_design(0.0192, 0.0011, 0.01, 0.15, 0.4, band_50rpm), 6,
-                          kShaftCentreC_K, kShaftCentreC_Q);
+  expect_reference_centre(shaft_spec_design(0.0192, 0.0011, 0.01, 0.15, 0.4, band_50rpm), 6, kShaftCentreC_K,
+                          kShaftCentreC_Q);
 }
 
 // No emitted weight lies in (0, floor x largest); at N_c > 1 the same rule (the case:
@@ -133,7 +133,8 @@ TEST(Tuner, NoWeightBelowTheFloor) {
       const double top = t.check.q.maxCoeff();
       for (Eigen::Index i = 0; i < t.check.q.size(); ++i) {
         const double q = t.check.q(i);
-        EXPECT_TRUE(q == 0.0 || q >= kWeightFloor * top) << "Nc " << nc << " " << to_string(b) << " q" << i + 1 << " = " << q;
+        EXPECT_TRUE(q == 0.0 || q >= kWeightFloor * top)
+            << "Nc " << nc << " " << to_string(b) << " q" << i + 1 << " = " << q;
       }
       EXPECT_EQ(t.centred, nc == 1) << t.message;
     }
@@ -157,7 +158,8 @@ TEST(Tuner, CentreMatchesTable2ButForItsThirdWeight) {
   const Design d = paper_design();
   const TunerResult t = tune_weights(d, 6, 1, options(TunerBackend::kIpopt));
   ASSERT_EQ(t.status, TunerStatus::kExact);
-  const Eigen::VectorXd table2 = (Eigen::VectorXd(6) << 0.0198, 0.0124, 0.110, 0.0123, 0.0192, 0.1672).finished() / 8.7829;
+  const Eigen::VectorXd table2 =
+      (Eigen::VectorXd(6) << 0.0198, 0.0124, 0.110, 0.0123, 0.0192, 0.1672).finished() / 8.7829;
   // Measured: the other five ratios lie between 0.99 and 1.031 (Table 2 prints 3 digits).
   for (Eigen::Index i : {0, 1, 3, 4, 5}) EXPECT_NEAR(table2(i) / t.check.q(i), 1.0, 0.035) << "q" << i + 1;
   EXPECT_NEAR(table2(2) / t.check.q(2), 10.0, 0.3);
@@ -314,7 +316,8 @@ TEST(Tuner, WeightScaleIsFree) {
       o.r = r;
       const TunerResult t = tune_weights(d, 6, 1, o);
       expect_reproduces(d, t, 6, 1);
-      EXPECT_LE((t.check.q / r - unit.check.q).lpNorm<Eigen::Infinity>(), 1e-12 * unit.check.q.lpNorm<Eigen::Infinity>())
+      EXPECT_LE((t.check.q / r - unit.check.q).lpNorm<Eigen::Infinity>(),
+                1e-12 * unit.check.q.lpNorm<Eigen::Infinity>())
           << to_string(b) << " r = " << r;
       EXPECT_EQ(t.check.r(0), r);
     }

@@ -17,12 +17,10 @@ __attribute__((visibility("default"))) void mpctune_ipopt_solve(const mpctune_ip
   abort();
 }
 
-__attribute__((visibility("default"))) unsigned mpctune_plot_abi_version(void) {
-  return MPCTUNE_PLOT_ABI_VERSION + 1u;
-}
+__attribute__((visibility("default"))) unsigned mpctune_plot_abi_version(void) { return MPCTUNE_PLOT_ABI_VERSION + 1u; }
 
 __attribute__((visibility("default"))) void mpctune_plot_draw(const char* file, const char* device,
-                                                               const mpctune_plot_figure* figure) {
+                                                              const mpctune_plot_figure* figure) {
   (void)file;
   (void)device;
   (void)figure;
@@ -30,7 +28,7 @@ __attribute__((visibility("default"))) void mpctune_plot_draw(const char* file, 
 }
 
 __attribute__((visibility("default"))) void mpctune_plot_draw_map(const char* file, const char* device,
-                                                                   const mpctune_plot_map* map) {
+                                                                  const mpctune_plot_map* map) {
   (void)file;
   (void)device;
   (void)map;
@@ -38,7 +36,7 @@ __attribute__((visibility("default"))) void mpctune_plot_draw_map(const char* fi
 }
 
 __attribute__((visibility("default"))) void mpctune_plot_draw_overlay(const char* file, const char* device,
-                                                                       const mpctune_plot_overlay* overlay) {
+                                                                      const mpctune_plot_overlay* overlay) {
   (void)file;
   (void)device;
   (void)overlay;

@@ -20,8 +20,7 @@ struct Problem {
   /// f(x); writes the gradient when `gradient` is not null.
   std::function<double(const Eigen::VectorXd& x, Eigen::VectorXd* gradient)> objective;
   /// c(x) (size equalities + inequalities); writes the Jacobian when `jacobian` is not null.
-  std::function<void(const Eigen::VectorXd& x, Eigen::VectorXd* c, Eigen::MatrixXd* jacobian)>
-      constraints;
+  std::function<void(const Eigen::VectorXd& x, Eigen::VectorXd* c, Eigen::MatrixXd* jacobian)> constraints;
   /// Hessian of f only (the constraints' second derivatives are zero when this is set, i.e. the
   /// constraints are linear). Empty: the backend approximates (quasi-Newton).
   std::function<Eigen::MatrixXd(const Eigen::VectorXd& x)> objective_hessian;
@@ -35,12 +34,12 @@ struct Settings {
 
 /// The values are those of the Ipopt module's C ABI (ipopt_abi.h), which returns them.
 enum class Outcome {
-  kConverged = MPCTUNE_IPOPT_CONVERGED,            ///< the solver reports a (local) optimum
+  kConverged = MPCTUNE_IPOPT_CONVERGED,             ///< the solver reports a (local) optimum
   kIterationLimit = MPCTUNE_IPOPT_ITERATION_LIMIT,  ///< iteration or evaluation limit reached
-  kInfeasible = MPCTUNE_IPOPT_INFEASIBLE,          ///< the solver reports the constraints infeasible
-  kNumerical = MPCTUNE_IPOPT_NUMERICAL,            ///< NaN/Inf met, or a numerical breakdown
-                                                   ///< (round-off, restoration failure)
-  kFailed = MPCTUNE_IPOPT_FAILED,                  ///< anything else
+  kInfeasible = MPCTUNE_IPOPT_INFEASIBLE,           ///< the solver reports the constraints infeasible
+  kNumerical = MPCTUNE_IPOPT_NUMERICAL,             ///< NaN/Inf met, or a numerical breakdown
+                                                    ///< (round-off, restoration failure)
+  kFailed = MPCTUNE_IPOPT_FAILED,                   ///< anything else
 };
 
 struct Solution {

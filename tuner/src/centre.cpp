@@ -1,8 +1,8 @@
 #include "centre.hpp"
 
 #include <algorithm>
-#include <functional>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -145,9 +145,7 @@ double dual_residual(const Eigen::MatrixXd& J, const Eigen::VectorXd& q) {
   return worst;
 }
 
-bool CentreKkt::passed() const {
-  return positive && primal <= kCentreKktTolerance && dual <= kCentreKktTolerance;
-}
+bool CentreKkt::passed() const { return positive && primal <= kCentreKktTolerance && dual <= kCentreKktTolerance; }
 
 CentreKkt centre_kkt(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& q) {
   CentreKkt k;
@@ -162,8 +160,8 @@ CentreKkt centre_kkt(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const E
   return k;
 }
 
-CentreSolve newton_centre(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
-                          const Eigen::VectorXd& q0, int max_iterations) {
+CentreSolve newton_centre(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& q0,
+                          int max_iterations) {
   CentreSolve s = newton_centre(
       [&A, &b](const Eigen::VectorXd& q, Eigen::VectorXd* F, Eigen::MatrixXd* J) {
         *F = times(A, q) - b;
@@ -174,8 +172,7 @@ CentreSolve newton_centre(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
   return s;
 }
 
-CentreSolve newton_centre(const MatchingEquations& equations, const Eigen::VectorXd& q0,
-                          int max_iterations) {
+CentreSolve newton_centre(const MatchingEquations& equations, const Eigen::VectorXd& q0, int max_iterations) {
   // Primal-dual Newton on the centre's optimality conditions
   //   F(q) = 0,  J(q)^T y - s = 0,  q_i s_i = 1,  q, s > 0
   // from q = q0, s = 1/q0, y = 0, with F linearized at each step (for F = A q - b this is
@@ -318,13 +315,16 @@ Outcome optimize(Tableau& t, const std::function<double(Index)>& cost, Index ent
 /// Phase I: the artificials' sum minimized. Returns that sum and the basic solution's x.
 double phase_one(Tableau& t, int max_pivots, Eigen::VectorXd* x) {
   const Index p = t.p;
-  optimize(t, [p](Index j) { return j >= p ? 1.0 : 0.0; }, t.p + t.m, max_pivots);  // bounded below by 0
+  optimize(
+      t, [p](Index j) { return j >= p ? 1.0 : 0.0; }, t.p + t.m, max_pivots);  // bounded below by 0
   *x = Eigen::VectorXd::Zero(t.p);
   double infeasibility = 0.0;
   for (Index i = 0; i < t.m; ++i) {
     const Index j = t.basis[static_cast<std::size_t>(i)];
-    if (j < t.p) (*x)(j) = std::max(0.0, t.T(i, t.rhs()));
-    else infeasibility += t.T(i, t.rhs());
+    if (j < t.p)
+      (*x)(j) = std::max(0.0, t.T(i, t.rhs()));
+    else
+      infeasibility += t.T(i, t.rhs());
   }
   return infeasibility;
 }
@@ -351,7 +351,8 @@ LpMinimum minimize(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eig
   }
   // Phase II on the columns of A alone.
   const Index p = t.p;
-  const Outcome o = optimize(t, [&c, p](Index j) { return j < p ? c(j) : 0.0; }, t.p, max_pivots);
+  const Outcome o = optimize(
+      t, [&c, p](Index j) { return j < p ? c(j) : 0.0; }, t.p, max_pivots);
   out.bounded = o != Outcome::kUnbounded;
   out.optimal = o == Outcome::kOptimal;
   out.x = Eigen::VectorXd::Zero(t.p);

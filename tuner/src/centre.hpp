@@ -48,8 +48,7 @@ using MatchingEquations = std::function<void(const Eigen::VectorXd& q, Eigen::Ve
 
 /// The same iteration for nonlinear equations (N_c > 1): a point where the KKT conditions hold
 /// (a local centre). kkt.primal is then max |F|, unscaled.
-CentreSolve newton_centre(const MatchingEquations& equations, const Eigen::VectorXd& q0,
-                          int max_iterations);
+CentreSolve newton_centre(const MatchingEquations& equations, const Eigen::VectorXd& q0, int max_iterations);
 
 /// max_i |q_i (J^T y)_i - 1| for the best multiplier y (least squares).
 double dual_residual(const Eigen::MatrixXd& J, const Eigen::VectorXd& q);
@@ -57,8 +56,8 @@ double dual_residual(const Eigen::MatrixXd& J, const Eigen::VectorXd& q);
 /// The analytic centre of {q > 0 : A q = b} by a primal-dual Newton method from q0 > 0 (which
 /// need not satisfy A q = b). A is m x p with m <= p. Each step solves an m x m system
 /// A D A^T by Cholesky: O(p m^2) per step.
-CentreSolve newton_centre(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
-                          const Eigen::VectorXd& q0, int max_iterations);
+CentreSolve newton_centre(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& q0,
+                          int max_iterations);
 
 /// min ||B x - rhs|| for a p x m matrix B of full column rank (p >= m), by Householder QR;
 /// false when B is numerically rank deficient.
@@ -87,10 +86,10 @@ Feasibility find_feasible(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, in
 /// min c^T x over {x >= 0 : A x = b} by the same simplex (phase I, then phase II, Bland's rule).
 struct LpMinimum {
   bool feasible = false;
-  bool bounded = true;  ///< false: c^T x falls without bound (x is then the last vertex)
-  bool optimal = false; ///< x is an optimal vertex, and solves A x = b to kCentreKktTolerance
-  Eigen::VectorXd x;    ///< feasible: the last vertex (optimal when `optimal`)
-  double value = 0.0;   ///< c^T x
+  bool bounded = true;   ///< false: c^T x falls without bound (x is then the last vertex)
+  bool optimal = false;  ///< x is an optimal vertex, and solves A x = b to kCentreKktTolerance
+  Eigen::VectorXd x;     ///< feasible: the last vertex (optimal when `optimal`)
+  double value = 0.0;    ///< c^T x
 };
 LpMinimum minimize(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& c, int max_pivots);
 

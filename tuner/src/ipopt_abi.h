@@ -42,11 +42,11 @@ typedef struct mpctune_ipopt_problem {
 } mpctune_ipopt_problem;
 
 typedef struct mpctune_ipopt_solution {
-  int outcome;      /* MPCTUNE_IPOPT_* */
-  char status[64];  /* Ipopt's name for its result, e.g. "Solve_Succeeded" */
+  int outcome;     /* MPCTUNE_IPOPT_* */
+  char status[64]; /* Ipopt's name for its result, e.g. "Solve_Succeeded" */
   int iterations;
   double objective;
-  double* x;        /* n values: x0 on entry, the solution on return */
+  double* x; /* n values: x0 on entry, the solution on return */
 } mpctune_ipopt_solution;
 
 /* The module's exports, looked up by these names. */

@@ -71,9 +71,9 @@ struct Module {
 
 Module load() {
   Module m;
-  m.solve = reinterpret_cast<decltype(&mpctune_ipopt_solve)>(load_module_symbol(
-      MPCTUNE_IPOPT_MODULE_NAME, module_folders(reinterpret_cast<const void*>(&solve_ipopt)),
-      {"mpctune_ipopt_abi_version", MPCTUNE_IPOPT_ABI_VERSION}, "mpctune_ipopt_solve", &m.error));
+  m.solve = reinterpret_cast<decltype(&mpctune_ipopt_solve)>(
+      load_module_symbol(MPCTUNE_IPOPT_MODULE_NAME, module_folders(reinterpret_cast<const void*>(&solve_ipopt)),
+                         {"mpctune_ipopt_abi_version", MPCTUNE_IPOPT_ABI_VERSION}, "mpctune_ipopt_solve", &m.error));
   return m;
 }
 
@@ -88,11 +88,18 @@ Solution solve_ipopt(const Problem& problem, const Settings& settings) {
     return s;
   }
   // The callbacks only read the Problem; the ABI's user pointer is not const.
-  const mpctune_ipopt_problem p{problem.size(), problem.equalities, problem.inequalities,
-                                problem.x0.data(), problem.lower.data(), problem.upper.data(),
-                                const_cast<Problem*>(&problem), &objective, &constraints,
+  const mpctune_ipopt_problem p{problem.size(),
+                                problem.equalities,
+                                problem.inequalities,
+                                problem.x0.data(),
+                                problem.lower.data(),
+                                problem.upper.data(),
+                                const_cast<Problem*>(&problem),
+                                &objective,
+                                &constraints,
                                 problem.objective_hessian ? &objective_hessian : nullptr,
-                                settings.max_iterations, settings.tolerance};
+                                settings.max_iterations,
+                                settings.tolerance};
   mpctune_ipopt_solution out{};
   out.outcome = static_cast<int>(Outcome::kFailed);
   out.x = s.x.data();

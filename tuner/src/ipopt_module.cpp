@@ -26,8 +26,7 @@ class DenseNlp : public Ipopt::TNLP {
  public:
   explicit DenseNlp(const mpctune_ipopt_problem& p) : p_(p), n_(p.n), m_(p.equalities + p.inequalities) {}
 
-  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
-                    IndexStyleEnum& index_style) override {
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& index_style) override {
     n = n_;
     m = m_;
     nnz_jac_g = n_ * m_;
@@ -36,8 +35,7 @@ class DenseNlp : public Ipopt::TNLP {
     return true;
   }
 
-  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l,
-                       Number* g_u) override {
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l, Number* g_u) override {
     std::copy(p_.lower, p_.lower + n, x_l);
     std::copy(p_.upper, p_.upper + n, x_u);
     for (Index j = 0; j < m; ++j) {
@@ -47,8 +45,7 @@ class DenseNlp : public Ipopt::TNLP {
     return true;
   }
 
-  bool get_starting_point(Index n, bool, Number* x, bool, Number*, Number*, Index, bool,
-                          Number*) override {
+  bool get_starting_point(Index n, bool, Number* x, bool, Number*, Number*, Index, bool, Number*) override {
     std::copy(p_.x0, p_.x0 + n, x);
     return true;
   }
@@ -67,8 +64,7 @@ class DenseNlp : public Ipopt::TNLP {
   }
 
   // The Jacobian is dense, row after row: the order in which the ABI hands it over.
-  bool eval_jac_g(Index n, const Number* x, bool, Index m, Index, Index* iRow, Index* jCol,
-                  Number* values) override {
+  bool eval_jac_g(Index n, const Number* x, bool, Index m, Index, Index* iRow, Index* jCol, Number* values) override {
     if (values == nullptr) {
       Index k = 0;
       for (Index j = 0; j < m; ++j) {
@@ -83,8 +79,8 @@ class DenseNlp : public Ipopt::TNLP {
     return p_.constraints(p_.user, x, scratch_.data(), values) && all_finite(values, n * m);
   }
 
-  bool eval_h(Index n, const Number* x, bool, Number obj_factor, Index, const Number*, bool,
-              Index, Index* iRow, Index* jCol, Number* values) override {
+  bool eval_h(Index n, const Number* x, bool, Number obj_factor, Index, const Number*, bool, Index, Index* iRow,
+              Index* jCol, Number* values) override {
     if (p_.objective_hessian == nullptr) return false;
     if (values == nullptr) {
       Index k = 0;
@@ -105,9 +101,9 @@ class DenseNlp : public Ipopt::TNLP {
     return true;
   }
 
-  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*,
-                         const Number*, Index, const Number*, const Number*, Number obj_value,
-                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index,
+                         const Number*, const Number*, Number obj_value, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
     x_.assign(x, x + n);
     objective_ = obj_value;
   }
@@ -189,8 +185,8 @@ extern "C" __attribute__((visibility("default"))) unsigned mpctune_ipopt_abi_ver
 }
 
 // No exception leaves the module: one ends the solve as a failure.
-extern "C" __attribute__((visibility("default"))) void mpctune_ipopt_solve(
-    const mpctune_ipopt_problem* problem, mpctune_ipopt_solution* solution) {
+extern "C" __attribute__((visibility("default"))) void mpctune_ipopt_solve(const mpctune_ipopt_problem* problem,
+                                                                           mpctune_ipopt_solution* solution) {
   try {
     solve(*problem, *solution);
   } catch (...) {

@@ -87,12 +87,12 @@ Solution solve_nlopt(const Problem& problem, const Settings& settings) {
   const std::vector<double> tol_eq(static_cast<std::size_t>(problem.equalities), settings.tolerance);
   const std::vector<double> tol_in(static_cast<std::size_t>(problem.inequalities), 0.0);
   if (problem.equalities > 0) {
-    nlopt_add_equality_mconstraint(opt, static_cast<unsigned>(problem.equalities), constraints,
-                                   &equalities, tol_eq.data());
+    nlopt_add_equality_mconstraint(opt, static_cast<unsigned>(problem.equalities), constraints, &equalities,
+                                   tol_eq.data());
   }
   if (problem.inequalities > 0) {
-    nlopt_add_inequality_mconstraint(opt, static_cast<unsigned>(problem.inequalities), constraints,
-                                     &inequalities, tol_in.data());
+    nlopt_add_inequality_mconstraint(opt, static_cast<unsigned>(problem.inequalities), constraints, &inequalities,
+                                     tol_in.data());
   }
   nlopt_set_maxeval(opt, settings.max_iterations);
   nlopt_set_xtol_rel(opt, settings.tolerance);

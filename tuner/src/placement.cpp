@@ -32,13 +32,13 @@ void divide(const Eigen::VectorXd& c, double d1, double d0, Eigen::VectorXd* quo
 }  // namespace
 
 std::optional<PlacedLoop> gain_with_dominant_pair(const IncrementalModel& model, const std::array<Pole, 2>& pair,
-                                                        double radius, double least, int prediction_horizon) {
+                                                  double radius, double least, int prediction_horizon) {
   const Index N = model.size(), m = N - 2;
   if (m < 1 || !(radius > least) || !(least >= 0.0)) return std::nullopt;
   const Prediction pr = make_prediction(model, prediction_horizon, 1);
   // Faddeev-LeVerrier: det(zI - At) = z^N + a_1 z^(N-1) + ... + a_N and
   // adj(zI - At) = sum_k M_k z^(N-1-k), so det(zI - At + Bt K) = det(zI - At) + sum_k z^(N-1-k) K M_k Bt.
-  std::vector<Eigen::VectorXd> MkB;  // M_k Bt, k = 0 .. N-1
+  std::vector<Eigen::VectorXd> MkB;                  // M_k Bt, k = 0 .. N-1
   Eigen::VectorXd a = Eigen::VectorXd::Zero(N + 1);  // by power
   a(N) = 1.0;
   {
@@ -134,7 +134,8 @@ std::optional<PlacedLoop> gain_with_dominant_pair(const IncrementalModel& model,
   if (m == 1) {
     nonnegative = {plus(one, h(0, -1.0)), plus(one, h(0, 1.0))};
   } else if (m == 2) {
-    nonnegative = {plus(one, h(0, -1.0)), plus(plus(one, h(0, 1.0)), h(1, 1.0)), plus(plus(one, h(0, 1.0)), h(1, -1.0))};
+    nonnegative = {plus(one, h(0, -1.0)), plus(plus(one, h(0, 1.0)), h(1, 1.0)),
+                   plus(plus(one, h(0, 1.0)), h(1, -1.0))};
   } else {
     auto budget = one;  // 1 - sum t_j
     for (Index j = 0; j < m; ++j) {

@@ -161,8 +161,7 @@ class MatchingMap {
 Solution run(const Problem& p, const TunerOptions& o) {
   Settings s;
   s.max_iterations = o.max_iterations;
-  return o.backend == TunerBackend::kIpopt ? tuner_detail::solve_ipopt(p, s)
-                                           : tuner_detail::solve_nlopt(p, s);
+  return o.backend == TunerBackend::kIpopt ? tuner_detail::solve_ipopt(p, s) : tuner_detail::solve_nlopt(p, s);
 }
 
 /// Least squares 1/2 ||F(w)||^2 s.t. w >= 0 (bounds only).
@@ -219,17 +218,14 @@ Problem residual_problem(const MatchingMap& map, const Eigen::VectorXd& w0) {
     }
   };
   if (map.linear()) {
-    p.objective_hessian = [nw, m](const Eigen::VectorXd&) {
-      return Eigen::MatrixXd::Zero(nw + m, nw + m).eval();
-    };
+    p.objective_hessian = [nw, m](const Eigen::VectorXd&) { return Eigen::MatrixXd::Zero(nw + m, nw + m).eval(); };
   }
   return p;
 }
 
 /// The analytic centre: max sum log w_i over the free entries s.t. F(w) = 0, the other
 /// entries fixed at zero.
-Problem balanced_problem(const MatchingMap& map, const std::vector<int>& free,
-                         const Eigen::VectorXd& w0) {
+Problem balanced_problem(const MatchingMap& map, const std::vector<int>& free, const Eigen::VectorXd& w0) {
   const int nf = static_cast<int>(free.size());
   const double floor = 1e-12 * std::max(1.0, w0.cwiseAbs().maxCoeff());
   Problem p;
@@ -257,11 +253,15 @@ Problem balanced_problem(const MatchingMap& map, const std::vector<int>& free,
 
 TunerStatus failure_status(Outcome outcome) {
   switch (outcome) {
-    case Outcome::kIterationLimit: return TunerStatus::kIterationLimit;
-    case Outcome::kNumerical: return TunerStatus::kNumericalFailure;
+    case Outcome::kIterationLimit:
+      return TunerStatus::kIterationLimit;
+    case Outcome::kNumerical:
+      return TunerStatus::kNumericalFailure;
     case Outcome::kConverged:
-    case Outcome::kInfeasible: return TunerStatus::kUnreachable;
-    case Outcome::kFailed: break;
+    case Outcome::kInfeasible:
+      return TunerStatus::kUnreachable;
+    case Outcome::kFailed:
+      break;
   }
   return TunerStatus::kSolverFailure;
 }
@@ -269,8 +269,7 @@ TunerStatus failure_status(Outcome outcome) {
 /// The relaxation each backend solves: the paper's LP (eq. 17) on Ipopt; on NLopt, whose
 /// SLSQP stalls on that LP, the least-squares form. Both are zero exactly at the exact matches.
 Problem relaxation_problem(const MatchingMap& map, TunerBackend backend) {
-  return backend == TunerBackend::kIpopt ? residual_problem(map, map.start())
-                                         : least_squares_problem(map, map.start());
+  return backend == TunerBackend::kIpopt ? residual_problem(map, map.start()) : least_squares_problem(map, map.start());
 }
 
 /// Rounds to 8 significant digits: solver points that differ in their last bits (another BLAS,
@@ -359,8 +358,9 @@ Centre newton_centre_on_faces(const MatchingMap& map, double gain_scale, int max
       continue;
     }
     if (s.unbounded) {
-      c.reason = "the exact matches are unbounded (K is a convex combination of the v_i), so no "
-                 "centre exists";
+      c.reason =
+          "the exact matches are unbounded (K is a convex combination of the v_i), so no "
+          "centre exists";
       break;
     }
     if (c.iterations >= max_iterations) {
@@ -383,8 +383,8 @@ Centre newton_centre_on_faces(const MatchingMap& map, double gain_scale, int max
       break;
     }
     if (!dropped) {
-      c.reason = "Newton's method did not converge (KKT residuals " + readable(s.kkt.primal) +
-                 ", " + readable(s.kkt.dual) + ")";
+      c.reason = "Newton's method did not converge (KKT residuals " + readable(s.kkt.primal) + ", " +
+                 readable(s.kkt.dual) + ")";
       break;
     }
   }
@@ -443,9 +443,7 @@ TunerResult solve_at(const Design& d, int np, int nc, const TunerOptions& o, boo
     ++t.solves;
     t.solver_status = s.status;
   };
-  auto forward = [&](const Eigen::VectorXd& q) {
-    return check_mpc(d, np, nc, o.r * q.cwiseMax(0.0), o.r * map.r());
-  };
+  auto forward = [&](const Eigen::VectorXd& q) { return check_mpc(d, np, nc, o.r * q.cwiseMax(0.0), o.r * map.r()); };
   auto exact = [&](const Eigen::VectorXd& q) { return forward(q).exact(); };
   bool try_newton = t.objective_balanced;
   tuner_detail::Feasibility f;
@@ -502,8 +500,10 @@ TunerResult solve_at(const Design& d, int np, int nc, const TunerOptions& o, boo
     if (auto q = settle(map, s.x, exact, &t.floor_zero)) {
       t.status = TunerStatus::kExact;
       t.check = forward(*q);
-      t.not_centred_reason = "at N_c > 1 the problem is not convex: the weights are a local "
-                             "centre found by " + t.backend + ", rounded and projected back onto the exact matches";
+      t.not_centred_reason =
+          "at N_c > 1 the problem is not convex: the weights are a local "
+          "centre found by " +
+          t.backend + ", rounded and projected back onto the exact matches";
       return t;
     }
   }
@@ -556,8 +556,8 @@ std::string describe(const TunerResult& t, int np) {
   const std::string residual = "||Kx - K||_inf = " + readable(t.check.gain_residual);
   switch (t.status) {
     case TunerStatus::kExact: {
-      std::string m = "the weights reproduce the Ackermann gain at Np = " + std::to_string(np) + " (" +
-                      residual + ", checked by the forward map on the values as emitted)";
+      std::string m = "the weights reproduce the Ackermann gain at Np = " + std::to_string(np) + " (" + residual +
+                      ", checked by the forward map on the values as emitted)";
       if (t.centred) {
         m += "; they are the analytic centre, certified by mpctune's own KKT check (residuals " +
              format_number(t.kkt_primal, 2) + ", " + format_number(t.kkt_dual, 2) + ")";
@@ -579,31 +579,28 @@ std::string describe(const TunerResult& t, int np) {
       if (t.unreachable_weight_bound > 0.0) {
         m += " (a Farkas certificate rules out every match with weights up to " +
              (std::isinf(t.unreachable_weight_bound) ? std::string("any size")
-                                                      : format_number(t.unreachable_weight_bound, 2) + " R") + ")";
+                                                     : format_number(t.unreachable_weight_bound, 2) + " R") +
+             ")";
       }
       m += "; the nearest match found leaves " + residual;
       if (t.horizon_searched) {
         m += t.min_prediction_horizon
-                 ? "; the smallest prediction horizon that reaches it is " +
-                       std::to_string(*t.min_prediction_horizon)
-                 : "; no prediction horizon up to " + std::to_string(kMaxHorizonSearch) +
-                       " reaches it";
+                 ? "; the smallest prediction horizon that reaches it is " + std::to_string(*t.min_prediction_horizon)
+                 : "; no prediction horizon up to " + std::to_string(kMaxHorizonSearch) + " reaches it";
       }
       return m;
     }
     default:
-      return t.backend + " stopped with " + t.solver_status + " after " +
-             std::to_string(t.iterations) + " iterations; " + residual +
-             (t.check.exact() ? " is an exact match, but " + t.not_centred_reason
-                              : " is not an exact match") + ", so no weights are claimed";
+      return t.backend + " stopped with " + t.solver_status + " after " + std::to_string(t.iterations) +
+             " iterations; " + residual +
+             (t.check.exact() ? " is an exact match, but " + t.not_centred_reason : " is not an exact match") +
+             ", so no weights are claimed";
   }
 }
 
 }  // namespace
 
-const char* to_string(TunerBackend backend) {
-  return backend == TunerBackend::kIpopt ? "ipopt" : "nlopt";
-}
+const char* to_string(TunerBackend backend) { return backend == TunerBackend::kIpopt ? "ipopt" : "nlopt"; }
 
 const char* to_string(TunerObjective objective) {
   return objective == TunerObjective::kBalanced ? "balanced" : "residual";
@@ -623,11 +620,16 @@ std::optional<TunerObjective> tuner_objective_from_string(const std::string& tex
 
 const char* to_string(TunerStatus status) {
   switch (status) {
-    case TunerStatus::kExact: return "exact";
-    case TunerStatus::kUnreachable: return "unreachable";
-    case TunerStatus::kIterationLimit: return "iteration_limit";
-    case TunerStatus::kNumericalFailure: return "numerical_failure";
-    case TunerStatus::kSolverFailure: return "solver_failure";
+    case TunerStatus::kExact:
+      return "exact";
+    case TunerStatus::kUnreachable:
+      return "unreachable";
+    case TunerStatus::kIterationLimit:
+      return "iteration_limit";
+    case TunerStatus::kNumericalFailure:
+      return "numerical_failure";
+    case TunerStatus::kSolverFailure:
+      return "solver_failure";
   }
   return "solver_failure";
 }
@@ -680,8 +682,8 @@ bool realizes_gain(const IncrementalModel& model, const Eigen::RowVectorXd& K, i
   return probe_reaches(d, prediction_horizon, control_horizon, TunerOptions(), unused);
 }
 
-TunerResult tune_weights(const Design& design, int prediction_horizon, int control_horizon,
-                         const TunerOptions& options, const Progress& progress) {
+TunerResult tune_weights(const Design& design, int prediction_horizon, int control_horizon, const TunerOptions& options,
+                         const Progress& progress) {
   validate(options);
   make_prediction(design.model, prediction_horizon, control_horizon);  // validates the horizons
   report_progress(progress, "tuning the weights at Np = " + std::to_string(prediction_horizon));

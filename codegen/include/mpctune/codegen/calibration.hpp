@@ -14,9 +14,9 @@ namespace mpctune {
 
 /// One parameter a calibration engineer may change, named as the C symbol that holds it.
 struct CalibrationParameter {
-  std::string name;         ///< P_KY (macros) or P_CALIBRATION.ky (calibration storage)
-  std::string description;  ///< what it is, in a few words
-  std::string unit;         ///< its physical unit
+  std::string name;           ///< P_KY (macros) or P_CALIBRATION.ky (calibration storage)
+  std::string description;    ///< what it is, in a few words
+  std::string unit;           ///< its physical unit
   Eigen::RowVectorXd values;  ///< as the header emits them (emitted_value)
   bool array = false;         ///< a block of values (else one value)
   /// Calibration storage: the field's byte offset in P_CALIBRATION, with the natural alignment

@@ -36,15 +36,15 @@ struct GainArtifact {
   Poles poles;                              ///< the requested closed-loop poles
   int prediction_horizon = 0;
   int control_horizon = 0;
-  Eigen::VectorXd q, r;       ///< the weights' diagonals
-  double gain_residual = 0.0; ///< ||Kx - K_ackermann||_inf
+  Eigen::VectorXd q, r;        ///< the weights' diagonals
+  double gain_residual = 0.0;  ///< ||Kx - K_ackermann||_inf
   MpcGain gain;
   std::optional<Eigen::RowVectorXd> observer_gain;  ///< L, with its contraction |1 - L Ed|
   std::optional<double> observer_contraction;
   std::vector<SimulatedSummary> simulated;
-  bool float_scalar = true;  ///< header.scalar: float, else double
-  bool calibration = false;  ///< header.storage: calibration: the parameters in a struct, not macros
-  std::string section;       ///< header.section: the calibration struct's linker section
+  bool float_scalar = true;               ///< header.scalar: float, else double
+  bool calibration = false;               ///< header.storage: calibration: the parameters in a struct, not macros
+  std::string section;                    ///< header.section: the calibration struct's linker section
   std::optional<double> torque_limit_Nm;  ///< the calibration struct's limit: the nominal run's
 };
 

@@ -22,15 +22,15 @@ namespace mpctune {
 /// The robustness: section (docs/config.md, docs/design.md §2.12): what tune, verify and sim
 /// check beyond the nominal plant.
 struct RobustnessOptions {
-  int samples = 100;           ///< Monte Carlo samples (0: the corners and the margins only)
-  std::uint32_t seed = 1;      ///< the samples' random numbers follow from (seed, sample index)
-  double inertia = 0.0;        ///< J varies uniformly in [1 - inertia, 1 + inertia] J, in [0, 1)
-  double damping = 0.0;        ///< b likewise, in [0, 1)
-  int delay_samples = 0;       ///< 0 or 1: the torque applied one sample late
-  double noise_std = 0.0;      ///< measurement noise on y (output units, rad/s for the shaft)
-  bool float32 = false;        ///< run the samples' controller in float whatever header.scalar
-  bool corners = true;         ///< also run the 2^k corners of the inertia/damping box
-  bool require = false;        ///< tune and verify fail (exit 5) unless every run meets the spec
+  int samples = 100;       ///< Monte Carlo samples (0: the corners and the margins only)
+  std::uint32_t seed = 1;  ///< the samples' random numbers follow from (seed, sample index)
+  double inertia = 0.0;    ///< J varies uniformly in [1 - inertia, 1 + inertia] J, in [0, 1)
+  double damping = 0.0;    ///< b likewise, in [0, 1)
+  int delay_samples = 0;   ///< 0 or 1: the torque applied one sample late
+  double noise_std = 0.0;  ///< measurement noise on y (output units, rad/s for the shaft)
+  bool float32 = false;    ///< run the samples' controller in float whatever header.scalar
+  bool corners = true;     ///< also run the 2^k corners of the inertia/damping box
+  bool require = false;    ///< tune and verify fail (exit 5) unless every run meets the spec
 };
 
 struct SchedulePoint;
@@ -49,11 +49,11 @@ inline constexpr int kMaxSettlingSamples = 1000;
 inline constexpr int kDefaultHorizonBound = 60;
 
 struct Config {
-  std::string name;            ///< C identifier, at most 31 characters
-  DesignInputs design;         ///< plant, sample time and spec, ready for mpctune::design
-  bool shaft = false;          ///< the plant was given as inertia and damping
-  double inertia = 0.0;        ///< [kg m^2], when shaft
-  double damping = 0.0;        ///< [N m s/rad], when shaft
+  std::string name;                         ///< C identifier, at most 31 characters
+  DesignInputs design;                      ///< plant, sample time and spec, ready for mpctune::design
+  bool shaft = false;                       ///< the plant was given as inertia and damping
+  double inertia = 0.0;                     ///< [kg m^2], when shaft
+  double damping = 0.0;                     ///< [N m s/rad], when shaft
   std::optional<double> settling_band_rpm;  ///< the band as given in rpm, if it was
   ExtraPolePolicy extra_pole_policy = ExtraPolePolicy::kDefault;  ///< as written (kGiven: design.extra_poles)
   /// The closed_loop rule at N_c = 1 searches the dominant pair and the weights place the other
@@ -73,23 +73,24 @@ struct Config {
   std::optional<Eigen::VectorXd> weights_q;  ///< Np entries
   std::optional<Eigen::VectorXd> weights_r;  ///< Nc entries (a scalar R is r I)
   double pole_tolerance = 1.0e-3;
-  TunerOptions tuner;  ///< the tuner: section (defaults: nlopt, balanced, r = 1)
-  double overshoot_tolerance = 0.005;          ///< verify.overshoot_tolerance
-  std::optional<double> settling_tolerance_s;  ///< verify.settling_tolerance_s (default: T)
+  TunerOptions tuner;                               ///< the tuner: section (defaults: nlopt, balanced, r = 1)
+  double overshoot_tolerance = 0.005;               ///< verify.overshoot_tolerance
+  std::optional<double> settling_tolerance_s;       ///< verify.settling_tolerance_s (default: T)
   std::optional<Eigen::RowVectorXd> observer_gain;  ///< observer.gain (n entries)
   std::optional<double> observer_pole;              ///< observer.pole
   std::optional<ActuatorLimits> actuator;           ///< actuator: the drive's limits
   std::optional<double> step_initial, step_target;  ///< step: (models without a shift)
-  double duration_s = kDefaultDuration;  ///< simulation.duration_s (default: the longer of 2 s and twice the settling time)
-  std::vector<Scenario> scenarios;                  ///< simulation.scenarios (see defaults)
-  bool header_float = true;                         ///< header.scalar: float (default) or double
+  double duration_s =
+      kDefaultDuration;             ///< simulation.duration_s (default: the longer of 2 s and twice the settling time)
+  std::vector<Scenario> scenarios;  ///< simulation.scenarios (see defaults)
+  bool header_float = true;         ///< header.scalar: float (default) or double
   /// header.prefix, or the name in upper case: the prefix of every emitted C symbol. A given
   /// prefix is checked when the config is read (is_symbol_prefix); the default one by the
   /// commands that emit symbols (tune), since a name may be longer than a prefix.
   std::string header_prefix;
   bool header_prefix_given = false;
-  bool header_calibration = false;  ///< header.storage: calibration (else define, the default)
-  std::string header_section;       ///< header.section (calibration only; kDefaultCalibrationSection)
+  bool header_calibration = false;              ///< header.storage: calibration (else define, the default)
+  std::string header_section;                   ///< header.section (calibration only; kDefaultCalibrationSection)
   std::optional<RobustnessOptions> robustness;  ///< the robustness: section, when present
   /// The schedule: section (docs/config.md), its points in the file's order; empty without one.
   /// A point's own config has no schedule.
@@ -164,8 +165,7 @@ struct LoadedConfig {
 /// Reads `text` as the config in `file` (the name used in messages), the whole file, every
 /// section. Throws Error of kind kInvalidInput with "file:line: key: got ...; expected ..." for
 /// any problem.
-LoadedConfig load_config(const std::string& file, const std::string& text,
-                         const std::vector<Override>& overrides = {});
+LoadedConfig load_config(const std::string& file, const std::string& text, const std::vector<Override>& overrides = {});
 
 /// Reads "KEY=VALUE" (the text of a --set option) as an Override; throws Error about `--set`
 /// when there is no '=' or the key is empty.

@@ -21,11 +21,11 @@ inline constexpr double kControllabilityRankTolerance = 1e-10;
 inline constexpr double kPlacementTolerance = 1e-6;
 
 struct AckermannResult {
-  Eigen::RowVectorXd K;           ///< 1 x (n+1) gain on [dx; y]
-  double Ky = 0.0;                ///< last entry of K, the reference gain (eq. 12)
+  Eigen::RowVectorXd K;                    ///< 1 x (n+1) gain on [dx; y]
+  double Ky = 0.0;                         ///< last entry of K, the reference gain (eq. 12)
   double controllability_condition = 0.0;  ///< sigma_max / sigma_min of C
-  Poles closed_loop_poles;        ///< eig(At - Bt K), sorted (poles.hpp)
-  double placement_error = 0.0;   ///< max distance between closed_loop_poles and the request
+  Poles closed_loop_poles;                 ///< eig(At - Bt K), sorted (poles.hpp)
+  double placement_error = 0.0;            ///< max distance between closed_loop_poles and the request
 };
 
 /// Ackermann's formula split in two: the part that depends on the model only (the row

@@ -24,7 +24,7 @@ namespace mpctune {
 /// the MPC).
 struct ActuatorLimits {
   double torque_min_Nm = -HUGE_VAL, torque_max_Nm = HUGE_VAL;  ///< [N m]
-  std::optional<double> torque_rate_max_Nm_per_s;               ///< max |u_k - u_(k-1)| / T [N m/s]
+  std::optional<double> torque_rate_max_Nm_per_s;              ///< max |u_k - u_(k-1)| / T [N m/s]
   /// |u y| <= this, y the speed [rad/s] (a shaft): a motor limited by its power above its base
   /// speed [W]
   std::optional<double> power_max_W;
@@ -46,10 +46,10 @@ DisturbanceGain disturbance_gain(const DiscretePlant& discrete, const Eigen::Row
 
 /// What the nominal scenario runs: the rule predicts this step.
 struct NominalStep {
-  double initial_output = 0.0;  ///< y at t = 0 [output units]
-  double target_output = 1.0;   ///< w
-  double duration_s = 2.0;      ///< the run's length (a settled response stays to its end)
-  std::optional<double> torque_limit_Nm;  ///< the nominal run's limit, with anti-windup
+  double initial_output = 0.0;             ///< y at t = 0 [output units]
+  double target_output = 1.0;              ///< w
+  double duration_s = 2.0;                 ///< the run's length (a settled response stays to its end)
+  std::optional<double> torque_limit_Nm;   ///< the nominal run's limit, with anti-windup
   std::optional<ActuatorLimits> actuator;  ///< the drive's limits, which a design must keep
 };
 
@@ -89,9 +89,9 @@ struct ClosedLoopCandidate {
   double zeta = 0.0;     ///< of the continuous pair the dominant poles map from (> 1: two real poles)
   double omega_n = 0.0;  ///< [rad/s]
   std::array<Pole, 2> dominant;
-  Poles poles;           ///< all n + 1: the dominant pair, then the extra poles
-  Eigen::RowVectorXd K;  ///< the gain that places them
-  StepMetrics predicted; ///< of predict_step
+  Poles poles;            ///< all n + 1: the dominant pair, then the extra poles
+  Eigen::RowVectorXd K;   ///< the gain that places them
+  StepMetrics predicted;  ///< of predict_step
   /// The least and the largest torque of the predicted nominal step and of the run from the same
   /// start with no step (with actuator limits: every step between stays within them) [N m].
   double torque_low_Nm = 0.0, torque_high_Nm = 0.0;
@@ -122,9 +122,9 @@ struct ExtraPoleRule {
   /// as the dominant pair, |z| <= |z_d|^factor with z_d the slower dominant pole, and on no
   /// smaller a magnitude than kSmallestSearchedPole. Empty: the plant's own (desired_poles).
   PairPlacement by_weights;
-  double factor = 3.0;  ///< spec.extra_pole_factor
-  int horizon = 0;      ///< the N_p by_weights places at, for the words of a refusal and the report
-  bool longest = false; ///< no longer N_p is searched: a refusal names the spec, not the horizon
+  double factor = 3.0;   ///< spec.extra_pole_factor
+  int horizon = 0;       ///< the N_p by_weights places at, for the words of a refusal and the report
+  bool longest = false;  ///< no longer N_p is searched: a refusal names the spec, not the horizon
 };
 
 /// No pole the rule searches lies closer to the origin than this (a real pole there is dead
@@ -133,15 +133,15 @@ inline constexpr double kSmallestSearchedPole = 1e-3;
 
 struct ClosedLoopChoice {
   ClosedLoopCandidate chosen;
-  int meeting = 0;      ///< how many of the searched lines of damping had a design that meets the spec
-  int evaluations = 0;  ///< predicted steps
-  int choice_tests = 0;  ///< designs asked of choice_test
-  bool choice_passed = false;  ///< with choice_test: the chosen design passed it
+  int meeting = 0;                 ///< how many of the searched lines of damping had a design that meets the spec
+  int evaluations = 0;             ///< predicted steps
+  int choice_tests = 0;            ///< designs asked of choice_test
+  bool choice_passed = false;      ///< with choice_test: the chosen design passed it
   bool placed_by_weights = false;  ///< the extra poles are where the weights put them
   double extra_pole_factor = 0.0;  ///< then: spec.extra_pole_factor
   int placement_horizon = 0;       ///< then: the N_p the weights placed at
-  double margin = 0.0;  ///< spec.margin: the share of each requirement kept as slack
-  std::string why;      ///< the choice in words
+  double margin = 0.0;             ///< spec.margin: the share of each requirement kept as slack
+  std::string why;                 ///< the choice in words
 };
 
 /// What spec.objective measures of a step: its peak torque, or its peak torque rate.
@@ -159,13 +159,13 @@ bool keeps_actuator(const ContinuousPlant& plant, const DiscretePlant& discrete,
 /// read back to decide what it means.
 enum class ClosedLoopRefusal {
   kNone,
-  kNotRealized,  ///< designs meet the spec, and the controller realizes none of them at this horizon
-  kUnplaced,     ///< the weights place no loop that meets the spec at this horizon (a longer one may)
+  kNotRealized,        ///< designs meet the spec, and the controller realizes none of them at this horizon
+  kUnplaced,           ///< the weights place no loop that meets the spec at this horizon (a longer one may)
   kUnplacedAtLongest,  ///< nor at the longest horizon searched: the spec, the factor or the policy must give
-  kBelowGuard,   ///< an overshoot below the guard: no loop found stays below the target to the end of the run
-  kOvershoot,    ///< no pair keeps the overshoot and settles within the run
-  kSettling,     ///< no pair with the overshoot settles in time
-  kActuator,     ///< designs meet the spec, and none of them stays within the actuator's limits
+  kBelowGuard,         ///< an overshoot below the guard: no loop found stays below the target to the end of the run
+  kOvershoot,          ///< no pair keeps the overshoot and settles within the run
+  kSettling,           ///< no pair with the overshoot settles in time
+  kActuator,           ///< designs meet the spec, and none of them stays within the actuator's limits
 };
 
 /// The search's outcome: a design, or a refusal with its words.
@@ -186,14 +186,13 @@ struct ClosedLoopSearch {
 /// delta (1 - margin) - guard (so with delta = 0 it stays the guard below the target) and
 /// settles by t_s (1 - margin) in the band beta - guard (with an overshoot at or below the guard,
 /// one shown not to overshoot in exact arithmetic), that keeps `run.actuator`'s limits; then, of
-/// those designs, the one of least spec.objective (peak torque, or peak torque rate). With `realizable`, only designs the controller realizes count (on each
-/// line the smallest frequency that meets the spec and is realized); `realized_where` says where
-/// in words ("at Np = 6"). The extra poles follow `extra` (with by_weights, `realizable` is not
-/// asked: the placement is realized). With `choice_test` (a test too costly for every candidate:
-/// N_c > 1), the designs found, one per line of damping, are tried least aggressive first, and the
-/// first that passes is chosen; when none passes, the least aggressive is, and the tuner has the
-/// last word. A search that finds no design returns its refusal; invalid input throws
-/// Error(kInvalidInput).
+/// those designs, the one of least spec.objective (peak torque, or peak torque rate). With `realizable`, only designs
+/// the controller realizes count (on each line the smallest frequency that meets the spec and is realized);
+/// `realized_where` says where in words ("at Np = 6"). The extra poles follow `extra` (with by_weights, `realizable` is
+/// not asked: the placement is realized). With `choice_test` (a test too costly for every candidate: N_c > 1), the
+/// designs found, one per line of damping, are tried least aggressive first, and the first that passes is chosen; when
+/// none passes, the least aggressive is, and the tuner has the last word. A search that finds no design returns its
+/// refusal; invalid input throws Error(kInvalidInput).
 ClosedLoopSearch closed_loop_search(const ContinuousPlant& plant, const DiscretePlant& discrete,
                                     const TransientSpec& spec, double margin, const NominalStep& run,
                                     const ExtraPoleRule& extra, const GainTest& realizable,

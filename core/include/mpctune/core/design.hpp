@@ -34,15 +34,15 @@ struct DesignInputs {
   /// empty: the plant's own), each at least extra_pole_factor times as fast as the pair.
   PairPlacement by_weights;
   double extra_pole_factor = 3.0;
-  int placement_horizon = 0;  ///< the N_p by_weights places at (for words)
+  int placement_horizon = 0;       ///< the N_p by_weights places at (for words)
   bool placement_longest = false;  ///< that N_p is the longest searched (a refusal is then the spec's)
 };
 
 struct Design {
   DiscretePlant discrete;
   IncrementalModel model;
-  std::optional<SecondOrder> second_order;  ///< set when the spec was a TransientSpec
-  Poles requested_poles;                    ///< the n + 1 poles asked of At - Bt K
+  std::optional<SecondOrder> second_order;      ///< set when the spec was a TransientSpec
+  Poles requested_poles;                        ///< the n + 1 poles asked of At - Bt K
   std::optional<ClosedLoopChoice> closed_loop;  ///< set by the closed_loop rule
   AckermannResult ackermann;
 };
@@ -70,8 +70,8 @@ inline constexpr double kExactGainTolerance = 1e-9;
 struct MpcCheck {
   int prediction_horizon = 0;
   int control_horizon = 0;
-  Eigen::VectorXd q;         ///< Np diagonal entries of Q
-  Eigen::VectorXd r;         ///< Nc diagonal entries of R
+  Eigen::VectorXd q;  ///< Np diagonal entries of Q
+  Eigen::VectorXd r;  ///< Nc diagonal entries of R
   MpcGain gain;
   Poles closed_loop_poles;   ///< eig(At - Bt Kx), sorted
   double gain_residual = 0;  ///< ||Kx - K_ackermann||_inf
@@ -81,7 +81,7 @@ struct MpcCheck {
   double ackermann_scale = 1;  ///< max(1, ||K_ackermann||_inf)
 };
 
-MpcCheck check_mpc(const Design& d, int prediction_horizon, int control_horizon,
-                   const Eigen::VectorXd& q, const Eigen::VectorXd& r);
+MpcCheck check_mpc(const Design& d, int prediction_horizon, int control_horizon, const Eigen::VectorXd& q,
+                   const Eigen::VectorXd& r);
 
 }  // namespace mpctune

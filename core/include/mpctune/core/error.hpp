@@ -54,8 +54,7 @@ class Error : public std::exception {
 };
 
 /// Throws Error(kInvalidInput, field, value, expected).
-[[noreturn]] void throw_invalid(const std::string& field, const std::string& value,
-                                const std::string& expected);
+[[noreturn]] void throw_invalid(const std::string& field, const std::string& value, const std::string& expected);
 
 /// Throws Error::about(kInfeasible, field, message).
 [[noreturn]] void throw_infeasible(const std::string& field, const std::string& message);

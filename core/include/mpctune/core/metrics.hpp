@@ -37,14 +37,13 @@ struct StepMetrics {
   /// max |u_k - u_(k-1)| / T over the run, the first from the start torque u_(-1) = 0 the
   /// runtime starts from
   double peak_torque_rate_Nm_per_s = 0.0;
-  double iae = 0.0;                       ///< sum |w - y_k| T
-  std::optional<double> sync_time_s;      ///< first k after which |y - w| <= sync tolerance
-  double ripple = 0.0;                    ///< max y - min y over the second half of the run
+  double iae = 0.0;                   ///< sum |w - y_k| T
+  std::optional<double> sync_time_s;  ///< first k after which |y - w| <= sync tolerance
+  double ripple = 0.0;                ///< max y - min y over the second half of the run
 };
 
 /// band: a fraction of the step in (0, 1); sync_tolerance in output units (> 0) or nullopt.
 /// settling and sync times are nullopt when the last sample is still outside.
-StepMetrics step_metrics(const Trace& trace, double initial_output, double band,
-                         std::optional<double> sync_tolerance);
+StepMetrics step_metrics(const Trace& trace, double initial_output, double band, std::optional<double> sync_tolerance);
 
 }  // namespace mpctune

@@ -22,8 +22,7 @@ inline constexpr int kMaxPredictionHorizon = 1000;
 
 /// Requires 1 <= control_horizon <= prediction_horizon <= kMaxPredictionHorizon; throws Error(kInvalidInput) naming
 /// mpc.prediction_horizon / mpc.control_horizon otherwise.
-Prediction make_prediction(const IncrementalModel& model, int prediction_horizon,
-                           int control_horizon);
+Prediction make_prediction(const IncrementalModel& model, int prediction_horizon, int control_horizon);
 
 /// Gains of the law du_k = Ky w_k - Kx x_k (eq. 12).
 struct MpcGain {

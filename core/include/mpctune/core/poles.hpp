@@ -42,19 +42,19 @@ const char* to_string(DesignObjective objective);
 std::optional<DesignObjective> design_objective_from_string(const std::string& text);
 
 struct TransientSpec {
-  double overshoot = 0.0;        ///< delta, a fraction in [0, 1); 0 means zeta = 1
-  double settling_time_s = 0.0;  ///< t_s > 0 [s]
-  double settling_band = 0.02;   ///< beta, a fraction of the step in (0, 1)
-  SettlingRule rule = SettlingRule::kEnvelope;  ///< a config's default is kClosedLoop
+  double overshoot = 0.0;                                    ///< delta, a fraction in [0, 1); 0 means zeta = 1
+  double settling_time_s = 0.0;                              ///< t_s > 0 [s]
+  double settling_band = 0.02;                               ///< beta, a fraction of the step in (0, 1)
+  SettlingRule rule = SettlingRule::kEnvelope;               ///< a config's default is kClosedLoop
   DesignObjective objective = DesignObjective::kPeakTorque;  ///< the closed_loop rule's
 };
 
 /// The continuous second-order system that meets a TransientSpec.
 struct SecondOrder {
-  double zeta = 0.0;     ///< damping ratio in (0, 1]
-  double sigma = 0.0;    ///< decay rate zeta omega_n [1/s]
-  double omega_n = 0.0;  ///< natural frequency [rad/s]
-  double omega_d = 0.0;  ///< damped frequency omega_n sqrt(1 - zeta^2) [rad/s]
+  double zeta = 0.0;             ///< damping ratio in (0, 1]
+  double sigma = 0.0;            ///< decay rate zeta omega_n [1/s]
+  double omega_n = 0.0;          ///< natural frequency [rad/s]
+  double omega_d = 0.0;          ///< damped frequency omega_n sqrt(1 - zeta^2) [rad/s]
   double settling_time_s = 0.0;  ///< the spec's settling time [s]
 };
 

@@ -45,35 +45,35 @@ struct PiGains {
 struct Scenario {
   std::string name;
   Disturbance disturbance;
-  bool observer = false;                  ///< add the disturbance observer (MPC only)
+  bool observer = false;                            ///< add the disturbance observer (MPC only)
   std::optional<Eigen::RowVectorXd> observer_gain;  ///< this run's L instead of the setup's
-  std::optional<double> torque_limit_Nm;  ///< |applied torque| <= limit, with anti-windup
-  double inertia_scale = 1.0;             ///< true J = scale * J (shaft plants only)
-  double damping_scale = 1.0;             ///< true b = scale * b (shaft plants only)
-  double noise_std = 0.0;                 ///< measurement noise on y, standard deviation
-  std::uint32_t noise_seed = 1;           ///< the noise is the same for the same seed
-  std::optional<PiGains> pi;              ///< the PI baseline instead of the MPC
+  std::optional<double> torque_limit_Nm;            ///< |applied torque| <= limit, with anti-windup
+  double inertia_scale = 1.0;                       ///< true J = scale * J (shaft plants only)
+  double damping_scale = 1.0;                       ///< true b = scale * b (shaft plants only)
+  double noise_std = 0.0;                           ///< measurement noise on y, standard deviation
+  std::uint32_t noise_seed = 1;                     ///< the noise is the same for the same seed
+  std::optional<PiGains> pi;                        ///< the PI baseline instead of the MPC
 };
 
 /// What all scenarios of one design share. simulate() uses the plant and the run's numbers;
 /// the gain and L are for the MPC controller that drives it.
 struct ClosedLoopSetup {
-  ContinuousPlant plant;   ///< the design model
+  ContinuousPlant plant;                            ///< the design model
   std::optional<double> inertia_kgm2, damping_Nms;  ///< set for a shaft (enables mismatch)
-  DiscretePlant discrete;  ///< discretize(plant, T): the nominal runs integrate with it
-  MpcGain gain;            ///< the MPC's gain
+  DiscretePlant discrete;                           ///< discretize(plant, T): the nominal runs integrate with it
+  MpcGain gain;                                     ///< the MPC's gain
   std::optional<Eigen::RowVectorXd> observer_gain;  ///< L (1 x n), required by observer runs
-  double initial_output = 0.0;  ///< y at t = 0 (omega_0 for a shift) [output units]
-  double target_output = 1.0;   ///< w (omega_T for a shift)
+  double initial_output = 0.0;                      ///< y at t = 0 (omega_0 for a shift) [output units]
+  double target_output = 1.0;                       ///< w (omega_T for a shift)
   double duration_s = 2.0;
 };
 
 /// Samples k = 0 .. round(duration / T) at t = kT.
 struct Trace {
   std::vector<double> t_s;
-  std::vector<double> output;    ///< true plant output y (before measurement noise)
-  std::vector<double> target;    ///< w
-  std::vector<double> torque_Nm; ///< applied torque over [kT, (k+1)T)
+  std::vector<double> output;          ///< true plant output y (before measurement noise)
+  std::vector<double> target;          ///< w
+  std::vector<double> torque_Nm;       ///< applied torque over [kT, (k+1)T)
   std::vector<double> disturbance_Nm;  ///< d(kT)
   std::vector<double> estimate_Nm;     ///< observer estimate d_hat_k (0 without an observer)
   /// Set when the state stopped being finite; the trace ends at the last finite sample.
@@ -153,7 +153,6 @@ double observer_error_bound(const DiscretePlant& plant, const Eigen::RowVectorXd
 
 /// Throws Error(kInvalidInput) naming `field` unless L has n finite entries and
 /// |1 - L E_d| < 1 (eq. 21; for the shaft 0 < L < 2 / E_d).
-void validate_observer_gain(const DiscretePlant& plant, const Eigen::RowVectorXd& L,
-                            const std::string& field);
+void validate_observer_gain(const DiscretePlant& plant, const Eigen::RowVectorXd& L, const std::string& field);
 
 }  // namespace mpctune

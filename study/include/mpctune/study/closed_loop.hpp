@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "mpctune/config/config.hpp"
-#include "mpctune/core/progress.hpp"
 #include "mpctune/core/design.hpp"
 #include "mpctune/core/metrics.hpp"
+#include "mpctune/core/progress.hpp"
 #include "mpctune/core/simulation.hpp"
 
 namespace mpctune {
@@ -37,7 +37,7 @@ struct ClosedLoopReport {
   std::optional<double> observer_contraction;  ///< |1 - L E_d|
   std::string units;                           ///< "rpm" with a shift, else "output"
   double band = 0.0;                           ///< the settling band, in those units
-  std::string failure;  ///< why the nominal run misses the spec ("" when it meets it)
+  std::string failure;                         ///< why the nominal run misses the spec ("" when it meets it)
   /// With a transient spec: what a run must meet, the spec's numbers and the verify: section's
   /// tolerances on them (a run meets the spec when overshoot <= overshoot + its tolerance and it
   /// settles by settling_time_s + its tolerance).

@@ -35,7 +35,7 @@ struct RobustStatistics {
 
 struct RobustnessReport {
   RobustnessOptions options;
-  bool float_scalar = false;     ///< the runs' controller computes in float
+  bool float_scalar = false;       ///< the runs' controller computes in float
   std::vector<RobustRun> samples;  ///< Monte Carlo, in sample order
   std::vector<RobustRun> corners;  ///< (J-, b-), (J+, b-), (J-, b+), (J+, b+) of the box's varied axes
   int samples_passed = 0, corners_passed = 0;

@@ -37,9 +37,9 @@ enum class Verdict {
 
 struct Study {
   std::optional<Config> config;
-  std::optional<TransientSpec> spec;   ///< the transient spec used
+  std::optional<TransientSpec> spec;  ///< the transient spec used
   std::optional<SecondOrder> second_order;
-  Poles poles;                         ///< requested closed-loop poles (all n + 1 with a plant)
+  Poles poles;  ///< requested closed-loop poles (all n + 1 with a plant)
   std::optional<double> sample_time_s;
   /// closed_loop rule with mpc.prediction_horizon: auto at N_c = 1: the smallest Np at which
   /// diagonal weights realize the design, the gentlest over every Np up to mpc.horizon_bound
@@ -57,8 +57,8 @@ struct Study {
   };
   std::optional<GentlerDesign> gentler;
   std::optional<Design> design;
-  std::optional<MpcCheck> mpc;         ///< verify: the config's weights; tune: the tuner's
-  std::optional<TunerResult> tuning;   ///< tune only
+  std::optional<MpcCheck> mpc;        ///< verify: the config's weights; tune: the tuner's
+  std::optional<TunerResult> tuning;  ///< tune only
   /// tune, verify and sim: the scenarios, the MPC in header.scalar as the ECU runs it
   std::optional<ClosedLoopReport> closed_loop;
   /// tune and verify with header.scalar: float: the poles of the gains as the header emits

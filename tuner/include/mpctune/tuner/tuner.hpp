@@ -39,9 +39,9 @@ struct TunerOptions {
   /// iteration in MUMPS's set-up (docs/performance.md).
   TunerBackend backend = TunerBackend::kNlopt;
   TunerObjective objective = TunerObjective::kBalanced;
-  double r = 1.0;             ///< normalization: R = r I (the tuner searches Q only); > 0
-  int max_iterations = 3000;  ///< per solve: Ipopt iterations / NLopt evaluations; >= 1
-  bool search_horizon = true; ///< when unreachable, search the smallest Np that reaches K
+  double r = 1.0;              ///< normalization: R = r I (the tuner searches Q only); > 0
+  int max_iterations = 3000;   ///< per solve: Ipopt iterations / NLopt evaluations; >= 1
+  bool search_horizon = true;  ///< when unreachable, search the smallest Np that reaches K
 };
 
 /// Throws Error(kInvalidInput) naming tuner.r (outside [1e-150, 1e150]) or
@@ -49,11 +49,11 @@ struct TunerOptions {
 void validate(const TunerOptions& options);
 
 enum class TunerStatus {
-  kExact,           ///< the forward check passed: ||Kx(Q,R) - K||_inf <= 1e-9 max(1, ||K||_inf)
-  kUnreachable,     ///< the solver converged, but no weights give K at this Np (exit 3)
-  kIterationLimit,  ///< the solver stopped at its iteration/evaluation limit (exit 4)
-  kNumericalFailure,///< NaN/Inf or a numerical breakdown in the solver (exit 4)
-  kSolverFailure,   ///< any other solver failure (exit 4)
+  kExact,             ///< the forward check passed: ||Kx(Q,R) - K||_inf <= 1e-9 max(1, ||K||_inf)
+  kUnreachable,       ///< the solver converged, but no weights give K at this Np (exit 3)
+  kIterationLimit,    ///< the solver stopped at its iteration/evaluation limit (exit 4)
+  kNumericalFailure,  ///< NaN/Inf or a numerical breakdown in the solver (exit 4)
+  kSolverFailure,     ///< any other solver failure (exit 4)
 };
 const char* to_string(TunerStatus status);
 
@@ -63,7 +63,7 @@ inline constexpr double kWeightFloor = 1e-9;
 
 struct TunerResult {
   TunerStatus status = TunerStatus::kSolverFailure;
-  std::string message;        ///< one sentence on the outcome, with the numbers
+  std::string message;  ///< one sentence on the outcome, with the numbers
   /// How the weights were found: "newton" (mpctune's own analytic-centre solve, N_c = 1),
   /// "simplex" (its phase-I simplex, a basic exact match), "ipopt" or "nlopt".
   std::string method;
@@ -82,11 +82,11 @@ struct TunerResult {
   /// N_c > 1: the weights are a local centre, mpctune's KKT check on them passed (the problem
   /// is not convex there, so another local centre may exist).
   bool local_centre = false;
-  double kkt_primal = 0.0;  ///< with centred or local_centre: the relative residual of the matching equations
-  double kkt_dual = 0.0;    ///< with centred or local_centre: max |q_i (A^T y)_i - 1|
-  std::string not_centred_reason;   ///< balanced but not centred: why, in words
-  std::vector<int> forced_zero;  ///< 0-based indices of q that every exact match sets to 0 (proven)
-  std::vector<int> floor_zero;   ///< 0-based indices set to 0 by the floor rule (not proven)
+  double kkt_primal = 0.0;         ///< with centred or local_centre: the relative residual of the matching equations
+  double kkt_dual = 0.0;           ///< with centred or local_centre: max |q_i (A^T y)_i - 1|
+  std::string not_centred_reason;  ///< balanced but not centred: why, in words
+  std::vector<int> forced_zero;    ///< 0-based indices of q that every exact match sets to 0 (proven)
+  std::vector<int> floor_zero;     ///< 0-based indices set to 0 by the floor rule (not proven)
   /// kUnreachable at N_c = 1 with a Farkas certificate: no exact match with sum q below this
   /// (relative to R) exists; 0 when unreachability rests on a solver's relaxation.
   double unreachable_weight_bound = 0.0;
@@ -129,10 +129,10 @@ GainRealization gain_realization(const IncrementalModel& model, const Eigen::Row
 /// docs/theory.md §9, "Extra poles placed by the weights"), one near the least first move Ky:
 /// a point strictly inside the loops whose Ky is within 1e-3 of the least, on the way to their
 /// analytic centre. std::nullopt when there is none (the simplex's verdict) or when the model has
-/// no pole beyond the pair. The returned loop (the gain and its poles beyond the pair) is checked: the pair within 1e-6 max(1, |p|), the
-/// other poles in the disc.
+/// no pole beyond the pair. The returned loop (the gain and its poles beyond the pair) is checked: the pair within 1e-6
+/// max(1, |p|), the other poles in the disc.
 std::optional<PlacedLoop> gain_with_dominant_pair(const IncrementalModel& model, const std::array<Pole, 2>& pair,
-                                                        double radius, double least, int prediction_horizon);
+                                                  double radius, double least, int prediction_horizon);
 
 /// The smallest Np in (lo, kMaxHorizonSearch] for which `reaches(Np)` holds, where it does not
 /// hold at lo; std::nullopt when none does. `reaches` must be monotone in Np, as reachable
@@ -143,7 +143,7 @@ std::optional<int> smallest_horizon(int lo, const std::function<bool(int)>& reac
 /// Finds Q (Np entries) and R (Nc entries) for the design's Ackermann gain.
 /// Throws Error(kInvalidInput) for invalid horizons or options; solver outcomes are results.
 /// `progress` hears of the solve and of every horizon the search tries.
-TunerResult tune_weights(const Design& design, int prediction_horizon, int control_horizon,
-                         const TunerOptions& options, const Progress& progress = {});
+TunerResult tune_weights(const Design& design, int prediction_horizon, int control_horizon, const TunerOptions& options,
+                         const Progress& progress = {});
 
 }  // namespace mpctune
