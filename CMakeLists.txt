@@ -13,6 +13,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# The compile commands, for clang-tidy (tests/lint/tidy.sh).
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 include(GNUInstallDirs)
 # The date of this version (2026-12-15), for generated pages that carry one (the man page).
@@ -67,6 +69,7 @@ set(CPACK_SOURCE_DATE_EPOCH ${MPCTUNE_VERSION_EPOCH})
 include(CPack)
 
 option(MPCTUNE_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ON)
+option(MPCTUNE_LINT "clang-format and clang-tidy as tests (tests/lint/; the ci preset)" OFF)
 option(MPCTUNE_BUILD_FUZZERS "Build the libFuzzer harness in fuzz/ (clang; the fuzz preset)" OFF)
 
 if(PROJECT_IS_TOP_LEVEL)

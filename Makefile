@@ -11,23 +11,32 @@
 #   make golden rewrite the golden gain headers in tests/golden/ from the examples
 #   make package build the Debian package build/default/mpctune_VERSION_ARCH.deb (CPack)
 
+# What the build needs (make demo), and what only the suite needs besides (make test): the fuzz
+# harness's compiler, the MISRA checker, the formatter and linter, the browser that renders the
+# HTML report, the Python example's plotting.
 PACKAGES := cmake ninja-build g++ pkg-config libeigen3-dev libyaml-cpp-dev libcli11-dev \
             libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libfmt-dev coinor-libipopt-dev \
-            libnlopt-dev libplplot-dev plplot-driver-cairo clang libclang-rt-14-dev cppcheck \
+            libnlopt-dev libplplot-dev plplot-driver-cairo \
             libblas3 liblapack3 libopenblas0-pthread python3 help2man \
-            pybind11-dev python3-pybind11 python3-dev python3-numpy python3-matplotlib python3-pil chromium
+            pybind11-dev python3-pybind11 python3-dev python3-numpy
+TEST_PACKAGES := clang libclang-rt-14-dev cppcheck clang-format clang-tidy python3-matplotlib python3-pil chromium
 BENCH_PACKAGES := octave octave-control python3-scipy hyperfine
+# ctest runs this many tests at once (the ones that must run alone say so: RUN_SERIAL).
+JOBS ?= $(shell nproc)
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 DEMO_OUT := build/default/demo
 
 FUZZ_SECONDS ?= 600
 FUZZ_DIRS := ../../fuzz/regressions ../../examples ../../tests/bad_configs
 
-.PHONY: all deps bench-deps install-missing demo test test-sanitize test-fuzz fuzz bench golden package clean
+.PHONY: all deps test-deps bench-deps install-missing demo test test-sanitize test-fuzz fuzz bench golden package clean
 all: demo
 
 deps:
 	@$(MAKE) --no-print-directory install-missing WANTED="$(PACKAGES)"
+
+test-deps:
+	@$(MAKE) --no-print-directory install-missing WANTED="$(PACKAGES) $(TEST_PACKAGES)"
 
 bench-deps:
 	@$(MAKE) --no-print-directory install-missing WANTED="$(PACKAGES) $(BENCH_PACKAGES)"
@@ -58,26 +67,26 @@ demo: deps
 	  | grep -E '^(chosen|actuator|horizon|mpc|simulation|verdict) '
 	@echo "wrote $(DEMO_OUT)/hdct_sync_gentlest_gains.h"
 
-test: deps
+test: test-deps
 	cmake --preset ci
 	cmake --build --preset ci
-	ctest --preset ci
+	ctest --preset ci -j $(JOBS)
 	$(MAKE) --no-print-directory test-sanitize
 	$(MAKE) --no-print-directory test-fuzz
 
-test-sanitize: deps
+test-sanitize: test-deps
 	cmake --preset sanitize
 	cmake --build --preset sanitize
-	ctest --preset sanitize
+	ctest --preset sanitize -j $(JOBS)
 
-test-fuzz: deps
+test-fuzz: test-deps
 	cmake --preset fuzz
 	cmake --build --preset fuzz
-	ctest --preset fuzz
+	ctest --preset fuzz -j $(JOBS)
 
 # An input that runs longer than -timeout seconds counts as a finding (Ipopt under the
 # sanitizers takes up to about 35 s on the slowest known input; docs/fuzzing.md).
-fuzz: deps
+fuzz: test-deps
 	cmake --preset fuzz
 	cmake --build --preset fuzz
 	mkdir -p build/fuzz/corpus build/fuzz/findings

@@ -552,4 +552,11 @@ int run(int argc, char** argv) {
 }  // namespace
 }  // namespace mpctune::cli
 
-int main(int argc, char** argv) { return mpctune::cli::run(argc, argv); }
+int main(int argc, char** argv) {
+  try {
+    return mpctune::cli::run(argc, argv);
+  } catch (...) {  // run catches every std::exception; anything else is a bug too
+    std::cerr << "mpctune: internal error: an exception of unknown type\n";
+    return mpctune::cli::kInternal;
+  }
+}

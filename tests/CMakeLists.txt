@@ -221,3 +221,20 @@ add_test(NAME docs.theory_checks_output
 # and every page and example that README.md and docs/*.md name exists.
 add_test(NAME docs.repository_stands_alone
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/stands_alone.sh ${PROJECT_SOURCE_DIR})
+
+# The sources against .clang-format, and clang-tidy on the product's sources with the build's
+# compile commands (tests/lint/); each with proof that it can fail. In the ci preset only: the
+# other builds compile the same sources.
+if(MPCTUNE_LINT)
+  add_test(NAME lint.format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/format.sh ${PROJECT_SOURCE_DIR})
+  add_test(NAME lint.format_refuses COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/format.sh ${PROJECT_SOURCE_DIR} --refuses)
+  add_test(NAME lint.tidy COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/tidy.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  add_test(NAME lint.tidy_refuses
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/tidy.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} --refuses)
+  set_tests_properties(lint.format lint.tidy PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
+  # clang-tidy runs on every core itself, and is the longest test: started first, alone.
+  set_tests_properties(lint.tidy PROPERTIES COST 1000 PROCESSORS 2)
+endif()
+# The longest tests start first when ctest runs several at once (ctest's own timings take over
+# after the first run of a build folder).
+set_tests_properties(determinism.blas_matrix codegen.misra PROPERTIES COST 500)

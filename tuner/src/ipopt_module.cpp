@@ -92,11 +92,13 @@ class DenseNlp : public Ipopt::TNLP {
       }
       return true;
     }
-    scratch_.resize(static_cast<std::size_t>(n * n));
+    scratch_.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(n));
     if (!p_.objective_hessian(p_.user, x, scratch_.data()) || !all_finite(scratch_.data(), n * n)) return false;
     Index k = 0;
     for (Index r = 0; r < n; ++r) {
-      for (Index c = 0; c <= r; ++c, ++k) values[k] = obj_factor * scratch_[static_cast<std::size_t>(r * n + c)];
+      for (Index c = 0; c <= r; ++c, ++k)
+        values[k] = obj_factor *
+                    scratch_[static_cast<std::size_t>(r) * static_cast<std::size_t>(n) + static_cast<std::size_t>(c)];
     }
     return true;
   }

@@ -206,11 +206,11 @@ Problem residual_problem(const MatchingMap& map, const Eigen::VectorXd& w0) {
     Eigen::VectorXd F;
     Eigen::MatrixXd J;
     map.evaluate(x.head(nw), &F, jac ? &J : nullptr);
-    c->resize(2 * m);
+    c->resize(Eigen::Index{2} * m);
     c->head(m) = F - x.tail(m);
     c->tail(m) = -F - x.tail(m);
     if (jac) {
-      jac->resize(2 * m, nw + m);
+      jac->resize(Eigen::Index{2} * m, nw + m);
       jac->topLeftCorner(m, nw) = J;
       jac->bottomLeftCorner(m, nw) = -J;
       jac->topRightCorner(m, m) = -Eigen::MatrixXd::Identity(m, m);
