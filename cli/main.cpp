@@ -99,6 +99,17 @@ void check_calibration_header(const std::string& header) {
   }
 }
 
+/// The files a design, tune, verify, sim or poles run reads and writes (check_distinct_files);
+/// with `calibration_source`, FILE.c beside --header's FILE.h too.
+void check_files(const Options& o, bool calibration_source) {
+  std::vector<NamedFile> outputs{{"--json", o.json},     {"--csv", o.csv}, {"--plot", o.plot}, {"--report", o.report},
+                                 {"--header", o.header}, {"--dcm", o.dcm}, {"--a2l", o.a2l}};
+  if (calibration_source && !o.header.empty()) {
+    outputs.push_back({"--header's .c", calibration_source_name(o.header)});
+  }
+  check_distinct_files({{"CONFIG", o.config}}, outputs);
+}
+
 /// design, tune, verify and sim on a config with a schedule: every point through the study, a
 /// report per point, the worst point's verdict and exit code for the whole.
 void run_schedule_command(const Options& o, const LoadedConfig& loaded, Report& report, int jobs) {
@@ -166,7 +177,10 @@ void run_config_command(const Options& o, Report& report) {
   std::vector<Override> overrides;
   for (const std::string& item : o.set) overrides.push_back(parse_override(item));
   const LoadedConfig loaded = load_config(report.config_file, text, overrides);
-  if (loaded.config.header_calibration) check_calibration_header(o.header);
+  if (loaded.config.header_calibration) {
+    check_calibration_header(o.header);
+    check_files(o, true);
+  }
   if (!o.a2l.empty() && !loaded.config.header_calibration) {
     throw Error(ErrorKind::kInvalidInput, "--a2l", quoted(o.a2l) + " with header.storage: define",
                 "header.storage: calibration (an A2L describes the calibration struct, which has addresses)");
@@ -496,11 +510,15 @@ int run(int argc, char** argv) {
   bool outputs_checked = false;  // a usage error of the output options themselves writes nothing
   try {
     check_outputs(o);
+    check_files(o, false);
     outputs_checked = true;
     if (report.command == "sweep") {
       report.config_file = config_name(sweep_options.config);
       outputs_checked = false;
       check_row_outputs(sweep_options.csv, sweep_options.json, sweep_options.plot);
+      check_distinct_files(
+          {{"CONFIG", sweep_options.config}},
+          {{"--csv", sweep_options.csv}, {"--json", sweep_options.json}, {"--plot", sweep_options.plot}});
       outputs_checked = true;
       return run_sweep_command(sweep_options);
     }
@@ -508,10 +526,16 @@ int run(int argc, char** argv) {
       outputs_checked = false;
       check_row_outputs(compare_options.csv, compare_options.json, compare_options.plot);
       check_compare_configs(compare_options.configs);
+      std::vector<NamedFile> configs;
+      for (const std::string& c : compare_options.configs) configs.push_back({"CONFIG", c});
+      check_distinct_files(
+          configs,
+          {{"--csv", compare_options.csv}, {"--json", compare_options.json}, {"--plot", compare_options.plot}});
       outputs_checked = true;
       return run_compare_command(compare_options);
     }
-    if (report.command == "a2l") {
+    if (report.command == "a2l") {  // --a2l is rewritten in place; it must not be the image
+      check_distinct_files({{"--elf", a2l_options.elf}}, {{"--a2l", a2l_options.a2l}});
       const int filled = fill_a2l_addresses(a2l_options);
       std::cout << "mpctune a2l: " << filled << " addresses from " << a2l_options.elf << " written to "
                 << a2l_options.a2l << "\n";

@@ -12,6 +12,9 @@
 #include <memory>
 #include <utility>
 
+#include "mpctune/core/error.hpp"
+#include "mpctune/core/text.hpp"
+
 namespace mpctune::cli {
 namespace {
 
@@ -83,6 +86,36 @@ Target resolve_target(const std::string& path) {
   t.exists = !t.through;
   t.mode = st.st_mode & 0777;  // not set-user-ID and the like: the new file may have a new owner
   return t;
+}
+
+/// What makes two paths one file (check_distinct_files).
+struct FileIdentity {
+  dev_t device = 0;
+  ino_t inode = 0;
+  std::string name;  // "" for a file that exists; else the name in the folder (device, inode)
+  bool operator==(const FileIdentity& o) const { return device == o.device && inode == o.inode && name == o.name; }
+};
+
+/// None for "-", a character device, or a path that cannot be looked up.
+std::optional<FileIdentity> identity(const std::string& path) {
+  if (path.empty() || path == "-") return std::nullopt;
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0) {
+    if (S_ISCHR(st.st_mode)) return std::nullopt;
+    return FileIdentity{st.st_dev, st.st_ino, ""};
+  }
+  if (errno != ENOENT) return std::nullopt;
+  std::string target;
+  try {
+    target = resolve_target(path).path;  // what a dangling link names
+  } catch (const WriteError&) {
+    return std::nullopt;
+  }
+  const auto slash = target.rfind('/');
+  const std::string folder = slash == std::string::npos ? "." : slash == 0 ? "/" : target.substr(0, slash);
+  const std::string name = slash == std::string::npos ? target : target.substr(slash + 1);
+  if (name.empty() || ::stat(folder.c_str(), &st) != 0) return std::nullopt;
+  return FileIdentity{st.st_dev, st.st_ino, name};
 }
 
 void write_all(int fd, const char* data, std::size_t size, const std::string& shown) {
@@ -166,6 +199,28 @@ std::string temp_folder() {
 }
 
 }  // namespace
+
+void check_distinct_files(const std::vector<NamedFile>& inputs, const std::vector<NamedFile>& outputs) {
+  std::vector<std::pair<const NamedFile*, FileIdentity>> seen;
+  for (const NamedFile& f : inputs) {
+    if (auto id = identity(f.path)) seen.emplace_back(&f, *id);
+  }
+  const std::size_t input_count = seen.size();
+  for (const NamedFile& f : outputs) {
+    const auto id = identity(f.path);
+    if (!id) continue;
+    for (std::size_t i = 0; i < seen.size(); ++i) {
+      if (!(seen[i].second == *id)) continue;
+      const NamedFile& other = *seen[i].first;
+      const bool same_text = other.path == f.path;
+      throw Error(
+          ErrorKind::kInvalidInput, other.option + ", " + f.option,
+          quoted(other.path) + (same_text ? " for both" : " and " + quoted(f.path) + ", one file"),
+          i < input_count ? "an output other than the input " + other.option : "a file of its own for each output");
+    }
+    seen.emplace_back(&f, *id);
+  }
+}
 
 void write_output(const std::string& path, const std::string& content) {
   if (path == "-") {

@@ -2,6 +2,7 @@
 // (lstat first, see write_output); a write never replaces anything that is not a regular file.
 #pragma once
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -14,6 +15,22 @@ class WriteError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// A file the command line names, with the option that names it ("--json", "CONFIG").
+struct NamedFile {
+  std::string option;
+  std::string path;
+};
+
+/// Refuses, before any work, a run in which an output would replace an input or another output
+/// of the same run: throws Error(kInvalidInput) naming both options. Files are compared by
+/// identity, not by the text of their paths: the device and inode after following links, and,
+/// for an output that does not exist yet, its folder's device and inode and its name (what a
+/// dangling link names counts as the output). "-" is standard input or output, not a file, and a
+/// character device (/dev/null) is written through, never replaced, so neither is compared; "-"
+/// twice is checked by the commands. A path that cannot be looked up is left to the read or the
+/// write, which report it.
+void check_distinct_files(const std::vector<NamedFile>& inputs, const std::vector<NamedFile>& outputs);
 
 /// Writes `content` to `path`, or to stdout when path is "-":
 /// - a regular file or a missing path is replaced atomically: a temporary file in the same

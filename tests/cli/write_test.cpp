@@ -20,6 +20,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "run_mpctune.hpp"
 
@@ -313,6 +314,50 @@ TEST_F(Writes, FigureToADeviceIsWrittenThrough) {
   EXPECT_TRUE(S_ISCHR(lstat_mode("/dev/full")));
   EXPECT_TRUE(fs::is_empty(dir_ / "tmp")) << "the copy was left behind";
   EXPECT_EQ(names_in(dir_), (std::set<std::string>{"figure.png", "run", "tmp"}));
+}
+
+// An output never replaces an input or another output of the run (cli/output.hpp,
+// check_distinct_files): one file by identity, whether named by the same text, another path, a
+// link or a dangling link, is refused with exit 2 naming both options, and every file stays as
+// it was. Writing twice through a character device replaces nothing and is allowed.
+TEST_F(Writes, AnOutputNeverReplacesAnInputOrAnotherOutput) {
+  const fs::path config = dir_ / "c.yaml", link = dir_ / "link.yaml", dangling = dir_ / "dangling.json";
+  fs::copy_file(kSource / kConfig, config);
+  fs::create_symlink("c.yaml", link);
+  fs::create_symlink("new.json", dangling);
+  std::ofstream(dir_ / "earlier.h") << "the earlier header\n";
+  const std::string text = slurp(config);
+  struct Case {
+    std::string args, options;
+  };
+  const std::string c = quoted(config);
+  for (const Case& k : std::vector<Case>{
+           {"tune " + c + " --json " + c, "CONFIG, --json"},
+           {"tune " + c + " --csv " + quoted(link), "CONFIG, --csv"},
+           {"tune " + c + " --csv " + quoted(dir_ / "." / "c.yaml"), "CONFIG, --csv"},
+           {"tune " + c + " --header " + quoted(dir_ / "earlier.h") + " --json " + quoted(dir_ / "earlier.h"),
+            "--json, --header"},
+           {"tune " + c + " --json " + quoted(dangling) + " --csv " + quoted(dir_ / "new.json"), "--json, --csv"},
+           {"tune " + c + " --set header.storage=calibration --header " + quoted(dir_ / "g.h") + " --csv " +
+                quoted(dir_ / "g.c"),
+            "--csv, --header's .c"},
+           {"sweep " + c + " --set spec.overshoot=0.1:0.2:2 --json " + quoted(link), "CONFIG, --json"},
+           {"compare " + c + " " + quoted(kSource / kConfig) + " --csv " + c, "CONFIG, --csv"},
+           {"a2l --elf " + c + " --a2l " + quoted(link), "--elf, --a2l"},
+       }) {
+    const RunResult r = mpctune(k.args);
+    EXPECT_EQ(r.exit_code, 2) << k.args << "\n" << r.err;
+    EXPECT_NE(r.err.find("error: " + k.options + ": got"), std::string::npos) << k.args << "\n" << r.err;
+    EXPECT_EQ(slurp(config), text) << k.args;
+    EXPECT_EQ(slurp(dir_ / "earlier.h"), "the earlier header\n") << k.args;
+    EXPECT_TRUE(S_ISLNK(lstat_mode(link)) && S_ISLNK(lstat_mode(dangling))) << k.args;
+    EXPECT_EQ(names_in(dir_), (std::set<std::string>{"c.yaml", "dangling.json", "earlier.h", "link.yaml", "run"}))
+        << k.args;
+  }
+  if (S_ISCHR(lstat_mode("/dev/null"))) {
+    const RunResult r = mpctune("tune " + c + " --json /dev/null --csv /dev/null --quiet");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+  }
 }
 
 }  // namespace
