@@ -19,7 +19,7 @@ bool is_c_identifier(const std::string& s) {
       "protected", "public", "reinterpret_cast", "requires", "static_assert", "static_cast", "template", "this",
       "thread_local", "throw", "true", "try", "typeid", "typename", "using", "virtual", "wchar_t", "xor", "xor_eq"};
   auto letter = [](char ch) { return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z'); };
-  if (s.empty() || !letter(s[0])) return false;
+  if (s.empty() || !letter(s[0]) || s.find("__") != std::string::npos) return false;
   for (const char* k : kKeywords) {
     if (s == k) return false;
   }
@@ -28,20 +28,47 @@ bool is_c_identifier(const std::string& s) {
 
 std::string prefix_expected(const std::string& prefix) {
   return "a C identifier of at most " + std::to_string(kMaxPrefixLength) +
-         " characters (letters, digits and _, "
-         "starting with a letter), so that " +
-         prefix + "_OBSERVER_GAIN and the other symbols stay within " + std::to_string(kMaxIdentifierLength);
+         " characters (letters, digits and _, starting with a letter, not ending with _, no __), outside the "
+         "runtime's MPCTUNE_ and mpctune_ names, so that " +
+         prefix + "_OBSERVER_GAIN and the other symbols stay within " + std::to_string(kMaxIdentifierLength) +
+         " and clash with nothing";
 }
 
 bool is_symbol_prefix(const std::string& prefix) {
-  return is_c_identifier(prefix) && prefix.size() <= kMaxPrefixLength;
+  const std::string upper = upper_case(prefix);
+  const bool runtimes = upper == "MPCTUNE" || upper.rfind("MPCTUNE_", 0) == 0;
+  return is_c_identifier(prefix) && prefix.size() <= kMaxPrefixLength && prefix.back() != '_' && !runtimes;
+}
+
+bool is_special_section(const std::string& s) {
+  // The sections that the tool chain, the loader or the C library give a meaning: code, start-up
+  // code and constructor tables (.init_array runs each word as a function), zero-filled,
+  // uninitialised and thread-local storage, the interrupt vectors, the symbol and relocation
+  // tables, debug information. A name is special when it is one of these or one of these followed
+  // by "." and more (.bss.x, .text.f). .data and .rodata are not: they hold initialised data, and
+  // the start-up code copies .data to RAM.
+  static const char* const kSpecial[] = {
+      ".init",   ".init_array", ".fini",       ".fini_array", ".preinit_array", ".ctors",
+      ".dtors",  ".text",       ".bss",        ".sbss",       ".tbss",          ".tdata",
+      ".got",    ".plt",        ".dynamic",    ".dynsym",     ".dynstr",        ".interp",
+      ".symtab", ".strtab",     ".shstrtab",   ".rel",        ".rela",          ".hash",
+      ".gnu",    ".note",       ".comment",    ".debug",      ".eh_frame",      ".gcc_except_table",
+      ".stack",  ".heap",       ".isr_vector", ".vectors",    ".ARM",           ".noinit"};
+  for (const char* k : kSpecial) {
+    const std::string name = k;
+    if (s == name || (s.size() > name.size() && s.compare(0, name.size(), name) == 0 && s[name.size()] == '.')) {
+      return true;
+    }
+  }
+  return false;
 }
 
 bool is_linker_section(const std::string& s) {
   auto letter = [](char ch) { return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z'); };
   auto digit = [](char ch) { return ch >= '0' && ch <= '9'; };
   return !s.empty() && !digit(s[0]) && std::any_of(s.begin(), s.end(), letter) &&
-         std::all_of(s.begin(), s.end(), [&](char ch) { return letter(ch) || digit(ch) || ch == '_' || ch == '.'; });
+         std::all_of(s.begin(), s.end(), [&](char ch) { return letter(ch) || digit(ch) || ch == '_' || ch == '.'; }) &&
+         !is_special_section(s);
 }
 
 std::string upper_case(const std::string& s) {

@@ -590,7 +590,7 @@ Config read_design(const Node& root, YamlReader& r) {
     r.fail(name, "name", quoted(c.name),
            "a C identifier of at most " + std::to_string(kMaxIdentifierLength) +
                " characters (letters, digits and _, starting with a "
-               "letter; not a C or C++ keyword)");
+               "letter, no __; not a C or C++ keyword)");
   }
   read_plant(r, YamlReader::child(root, "plant"), c);
   if (YamlReader::has(root, "shift")) read_shift(r, YamlReader::child(root, "shift"), c);
@@ -722,7 +722,7 @@ std::vector<SchedulePoint> read_schedule(const Node& root, YamlReader& r, const 
     if (!is_c_identifier(p.name) || p.name.size() > kMaxIdentifierLength) {
       r.fail(name, p.path + ".name", quoted(p.name),
              "a C identifier of at most " + std::to_string(kMaxIdentifierLength) +
-                 " characters (it names the point's "
+                 " characters (letters, digits and _, starting with a letter, no __; it names the point's "
                  "index macro)");
     }
     for (const SchedulePoint& q : points) {

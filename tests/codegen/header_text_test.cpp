@@ -1,7 +1,8 @@
 // Our own check of the emitted header text (docs/header.md, "Checks"), beside cppcheck's MISRA
 // addon: no // comments; every literal of a float header carries f (and none of a double
 // header does); no identifier longer than 31 characters (the significant length C90 guarantees
-// for macro and internal names; MISRA C:2012 rules 5.1 to 5.5); no line over C90's 509
+// for macro and internal names; MISRA C:2012 rules 5.1 to 5.5) and none with __ (reserved in
+// C++); no line over C90's 509
 // characters but the initializer macros; no array of unstated size; and every initializer as
 // long as its size macros say.
 #include <gtest/gtest.h>
@@ -145,6 +146,10 @@ void params_problems(const std::string& name, const std::vector<Token>& value, c
   if (at != value.size()) fail("more after the closing brace");
 }
 
+/// An identifier with __ that the compiler does not provide (those start with _, such as
+/// __attribute__ and __STDC_VERSION__): reserved in C++, never one mpctune emits.
+bool reserved_in_cxx(const std::string& name) { return name[0] != '_' && name.find("__") != std::string::npos; }
+
 /// Every rule broken by a header's text, as "line N: what"; empty for a good header.
 std::vector<std::string> header_problems(const std::string& text) {
   std::vector<std::string> problems;
@@ -159,6 +164,7 @@ std::vector<std::string> header_problems(const std::string& text) {
     const Token& t = tokens[i];
     if (t.kind == Token::kIdentifier && t.text.size() > 31)
       problem(t, "identifier " + t.text + " is longer than 31 characters");
+    if (t.kind == Token::kIdentifier && reserved_in_cxx(t.text)) problem(t, "identifier " + t.text + " holds __");
     if (t.kind == Token::kPunct && t.text == "[" && i + 1 < tokens.size() && tokens[i + 1].text == "]") {
       problem(t, "an array without an explicit size");
     }
@@ -297,6 +303,8 @@ std::vector<std::string> source_problems(const std::string& text) {
     const Token& t = tokens[i];
     if (t.kind == Token::kIdentifier && t.text.size() > 31)
       problems.push_back("identifier " + t.text + " is longer than 31 characters");
+    if (t.kind == Token::kIdentifier && reserved_in_cxx(t.text))
+      problems.push_back("identifier " + t.text + " holds __");
     if (t.text == "=" && i + 1 < tokens.size() && tokens[i + 1].text == "{") inside = true;
     if (!inside || t.kind != Token::kNumber) continue;
     if (t.text.find_first_of(".eE") == std::string::npos) {
@@ -381,6 +389,7 @@ TEST(HeaderText, SourceRuleCatchesEachViolation) {
       {with("0.319257766f, ", ""), "floating literals; the runtime's mpctune_params holds 195"},
       {with("#include", "// a comment\n#include"), "a // comment"},
       {with("  1,\n", "  1, " + std::string(510, ' ') + "\n"), "more than C90's 509 characters"},
+      {with("#include", "static const int x__y = 0;\n#include"), "identifier x__y holds __"},
   };
   for (const auto& [text, expected] : cases) {
     EXPECT_NE(join(source_problems(text)).find(expected), std::string::npos) << expected << "\n"
@@ -399,6 +408,7 @@ TEST(HeaderText, EachRuleCatchesItsViolation) {
       "#define X_KX { 1.0f, 2.0f }\n"
       "#define X_AD { 1.0f, 0.0f, 0.0f, 1 }\n"
       "#define X_A_VERY_LONG_NAME_FOR_A_SINGLE_GAIN 1.0f\n"
+      "#define X__NAME 1.0f\n"
       "extern const float x_q[];\n"
       "/* " +
       std::string(520, 'x') + " */\n";
@@ -406,8 +416,8 @@ TEST(HeaderText, EachRuleCatchesItsViolation) {
   for (const char* expected :
        {"X_FORMAT: size 2.0 is not a plain integer", "line 5: a // comment", "X_KY: 0.5 lacks the f",
         "X_KX: 2 elements; its size macros give 3", "X_AD: 1 is an integer literal",
-        "X_A_VERY_LONG_NAME_FOR_A_SINGLE_GAIN is longer than 31", "line 13: an array without an explicit size",
-        "line 14: 526 characters, more than C90's 509"}) {
+        "X_A_VERY_LONG_NAME_FOR_A_SINGLE_GAIN is longer than 31", "line 14: an array without an explicit size",
+        "line 15: 526 characters, more than C90's 509", "line 13: identifier X__NAME holds __"}) {
     EXPECT_NE(found.find(expected), std::string::npos) << "missing: " << expected << "\nfound:\n" << found;
   }
   std::string as_double = bad;
