@@ -71,9 +71,10 @@ int run_sweep_command(const SweepOptions& o) {
   std::vector<SweepAxis> axes;
   for (const std::string& item : o.set) {
     const Override set = parse_override(item);
-    // A range is two numbers and a count between colons; anything else is one value.
-    if (std::count(set.value.begin(), set.value.end(), ':') == 2 &&
-        set.value.find_first_of(" {}[]") == std::string::npos) {
+    // A value with a colon outside YAML's brackets and quotes is a range: START:STOP:COUNT,
+    // checked as one (a part missing or extra is an error naming the key); anything else is one
+    // value, read as the config would read it.
+    if (set.value.find(':') != std::string::npos && set.value.find_first_of(" {}[]'\"") == std::string::npos) {
       axes.push_back(parse_sweep_axis(set.key, set.value));
     } else {
       fixed.push_back(set);

@@ -228,6 +228,25 @@ struct DocumentStarts : YAML::EventHandler {
 
 }  // namespace
 
+std::optional<long long> parse_whole(const std::string& text, long long lowest, long long highest, std::string* why) {
+  *why = "";
+  if (!is_whole(text)) return std::nullopt;
+  if (has_leading_zero(text)) {
+    *why = " (a leading zero: YAML 1.1 reads it as octal)";
+    return std::nullopt;
+  }
+  const char* begin = text.c_str() + (text[0] == '+' ? 1 : 0);
+  long long value = 0;
+  const auto result = std::from_chars(begin, text.c_str() + text.size(), value);
+  if (result.ec != std::errc() || value < lowest || value > highest) {
+    *why = result.ec != std::errc() ? (text[0] == '-' ? " (too small)" : " (too large)")
+           : value > highest        ? " (too large)"
+                                    : " (too small)";
+    return std::nullopt;
+  }
+  return value;
+}
+
 std::optional<double> parse_decimal(const std::string& text, std::string* why) {
   std::string lower = text;
   std::transform(lower.begin(), lower.end(), lower.begin(),
@@ -283,6 +302,21 @@ bool has_document_marker(const std::string& text) {
   return false;
 }
 
+/// Where a second YAML document of `text` starts, if there is one. Counted with a parser of our
+/// own, stopping at two: yaml-cpp 0.7's LoadAll can loop forever on a stray token between
+/// documents, returning empty ones without end. This second pass over the text took as long as
+/// the Load itself; it runs only where a second document can begin. Throws YAML::Exception.
+std::optional<YAML::Mark> second_document(const std::string& text) {
+  if (!has_document_marker(text)) return std::nullopt;
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts starts;
+  while (starts.marks.size() < 2 && parser.HandleNextDocument(starts)) {
+  }
+  if (starts.marks.size() > 1) return starts.marks[1];
+  return std::nullopt;
+}
+
 }  // namespace
 
 YAML::Node YamlReader::parse(const std::string& text) {
@@ -291,18 +325,7 @@ YAML::Node YamlReader::parse(const std::string& text) {
   std::optional<YAML::Mark> second;  // where a second document starts, if there is one
   try {
     root = YAML::Load(text);
-    // Count documents with a parser of our own, stopping at two: yaml-cpp 0.7's LoadAll can
-    // loop forever on a stray token between documents, returning empty ones without end.
-    // This second pass over the text took as long as the Load itself; it runs only where a
-    // second document can begin.
-    if (has_document_marker(text)) {
-      std::istringstream in(text);
-      YAML::Parser parser(in);
-      DocumentStarts starts;
-      while (starts.marks.size() < 2 && parser.HandleNextDocument(starts)) {
-      }
-      if (starts.marks.size() > 1) second = starts.marks[1];
-    }
+    second = second_document(text);
   } catch (const YAML::Exception& e) {
     throw Error(ErrorKind::kInvalidInput, "YAML syntax error: " + e.msg).at(file(), e.mark.line + 1);
   }
@@ -336,6 +359,9 @@ void YamlReader::apply(YAML::Node& root, const Override& o) {
   try {
     check_limits(o.value, kOverrideSource);
     value = YAML::Load(o.value);
+    if (second_document(o.value)) {
+      refuse(quoted(o.value) + " (a second YAML document)", "one YAML value such as 0.2, [0.5, 0.1] or ipopt");
+    }
   } catch (const YAML::Exception& e) {
     refuse(quoted(o.value) + " (YAML syntax error: " + e.msg + ")", "a YAML value such as 0.2, [0.5, 0.1] or ipopt");
   }
@@ -356,12 +382,15 @@ void YamlReader::apply(YAML::Node& root, const Override& o) {
     for (std::size_t i = bracket; i != std::string::npos && i < segment.size();) {
       const std::size_t close = segment.find(']', i);
       const std::string index = close == std::string::npos ? "" : segment.substr(i + 1, close - i - 1);
-      if (!is_whole(index) || index[0] == '-' || index[0] == '+' || !at.IsSequence() ||
-          std::stoul(index) >= at.size()) {
+      std::string why;
+      const std::optional<long long> k = at.IsSequence() && at.size() > 0
+                                             ? parse_whole(index, 0, static_cast<long long>(at.size()) - 1, &why)
+                                             : std::nullopt;
+      if (!k || index[0] == '+' || index[0] == '-') {
         refuse(quoted(o.key), "[i] only after a list of the file, with 0 <= i < its length");
       }
       path += "[" + index + "]";
-      YAML::Node element = at[std::stoul(index)];
+      YAML::Node element = at[static_cast<std::size_t>(*k)];
       at.reset(element);
       i = close + 1 < segment.size() && segment[close + 1] == '[' ? close + 1 : std::string::npos;
       if (i == std::string::npos && close + 1 != segment.size())
@@ -465,18 +494,10 @@ double YamlReader::number(const YAML::Node& node, const std::string& path) {
 long long YamlReader::whole(const YAML::Node& node, const std::string& path, const char* what, long long lowest,
                             long long highest) {
   const std::string text = scalar_text(node, path, what);
-  if (!is_whole(text) || has_leading_zero(text)) {
-    const bool octal = is_whole(text);
-    fail(node, path, quoted(text) + (octal ? " (a leading zero: YAML 1.1 reads it as octal)" : ""), what);
-  }
-  const char* begin = text.c_str() + (text[0] == '+' ? 1 : 0);
-  long long value = 0;
-  const auto result = std::from_chars(begin, text.c_str() + text.size(), value);
-  if (result.ec != std::errc() || value < lowest || value > highest) {
-    fail(node, path, quoted(text) + (result.ec != std::errc() || value > highest ? " (too large)" : " (too small)"),
-         what);
-  }
-  return value;
+  std::string why;
+  const std::optional<long long> value = parse_whole(text, lowest, highest, &why);
+  if (!value) fail(node, path, quoted(text) + why, what);
+  return *value;
 }
 
 int YamlReader::integer(const YAML::Node& node, const std::string& path) {

@@ -1,7 +1,8 @@
 #include "mpctune/study/parallel.hpp"
 
-#include <charconv>
+#include <climits>
 
+#include "mpctune/config/config.hpp"
 #include "mpctune/core/error.hpp"
 #include "mpctune/core/text.hpp"
 
@@ -24,11 +25,10 @@ void check_jobs(int jobs) { require_jobs(true, jobs, std::to_string(jobs)); }
 int parse_jobs(const std::optional<std::string>& text) {
   if (!text)
     return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, static_cast<unsigned>(kMaxJobs)));
-  int jobs = 0;
-  const char* end = text->data() + text->size();
-  const auto [ptr, ec] = std::from_chars(text->data(), end, jobs);
-  require_jobs(ec == std::errc() && ptr == end, jobs, *text);  // "" does not parse
-  return jobs;
+  std::string why;
+  const std::optional<long long> jobs = parse_whole(*text, 1, kMaxJobs, &why);  // the config's whole numbers
+  require_jobs(jobs.has_value(), 1, *text);
+  return static_cast<int>(*jobs);
 }
 
 }  // namespace mpctune

@@ -72,9 +72,8 @@ SweepAxis parse_sweep_axis(const std::string& key, const std::string& range) {
   std::string why;
   const auto start = parse_decimal(range.substr(0, a), &why);
   const auto stop = parse_decimal(range.substr(a + 1, b - a - 1), &why);
-  const auto count = parse_decimal(range.substr(b + 1), &why);
-  if (!start || !stop || !count || *count < 1 || *count != static_cast<double>(static_cast<long long>(*count)) ||
-      *count > static_cast<double>(kMaxSweepPoints)) {
+  const auto count = parse_whole(range.substr(b + 1), 1, static_cast<long long>(kMaxSweepPoints), &why);
+  if (!start || !stop || !count) {
     throw Error(ErrorKind::kInvalidInput, key, quoted(range), expected).at(kOverrideSource, 0);
   }
   return {key, *start, *stop, static_cast<int>(*count)};
@@ -83,6 +82,30 @@ SweepAxis parse_sweep_axis(const std::string& key, const std::string& range) {
 void run_sweep(const std::string& file, const std::string& text, const std::vector<Override>& fixed,
                const std::vector<SweepAxis>& axes, int jobs, const std::function<void(const SweepRow&)>& on_row) {
   if (axes.empty()) throw Error(ErrorKind::kInvalidInput, "--set", "no KEY=START:STOP:COUNT", "at least one swept key");
+  // A key swept twice would give two columns of one name; a key both swept and set would lose
+  // one of its values. Keys overlap when one is the other or holds it (plant.A and plant.A[0][1]).
+  const auto overlap = [](const std::string& a, const std::string& b) {
+    return key_path_within(a, b) || key_path_within(b, a);
+  };
+  for (std::size_t i = 0; i < axes.size(); ++i) {
+    for (std::size_t j = i + 1; j < axes.size(); ++j) {
+      if (overlap(axes[i].key, axes[j].key)) {
+        throw Error(ErrorKind::kInvalidInput, axes[j].key,
+                    "swept again" + (axes[i].key == axes[j].key ? std::string() : " (within " + axes[i].key + ")"),
+                    "each key swept once")
+            .at(kOverrideSource, 0);
+      }
+    }
+    for (const Override& f : fixed) {
+      if (overlap(axes[i].key, f.key)) {
+        throw Error(ErrorKind::kInvalidInput, f.key,
+                    "a value " + quoted(f.value) + " for a key that is swept" +
+                        (axes[i].key == f.key ? std::string() : " (" + axes[i].key + ")"),
+                    "a key either swept (KEY=START:STOP:COUNT) or set (KEY=VALUE), not both")
+            .at(kOverrideSource, 0);
+      }
+    }
+  }
   check_jobs(jobs);
   std::size_t points = 1;
   for (const SweepAxis& axis : axes) {

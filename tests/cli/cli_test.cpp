@@ -542,7 +542,14 @@ TEST(Cli, SetOverridesAConfigKey) {
         Bad{"observer.gain=9", "mpctune: error: --set: observer.gain: got L E_d = "},
         Bad{"'plant.A[5]=1'", "mpctune: error: --set: plant.A[5]: got 'plant.A[5]'; expected [i] only after a list"},
         Bad{"name.x=1", "mpctune: error: --set: name.x: got 'name.x'; expected name to be a mapping"},
-        Bad{"novalue", "mpctune: error: --set: got 'novalue'; expected KEY=VALUE"}}) {
+        Bad{"novalue", "mpctune: error: --set: got 'novalue'; expected KEY=VALUE"},
+        // An index past any whole number, and a value of two YAML documents (issue 27).
+        Bad{"'plant.A[99999999999999999999999]=1'",
+            "mpctune: error: --set: plant.A[99999999999999999999999]: got 'plant.A[99999999999999999999999]'; expected "
+            "[i] only after a list"},
+        Bad{"'spec.overshoot=0.1\n---\n0.2'",
+            "mpctune: error: --set: spec.overshoot: got '0.1\n---\n0.2' (a second YAML document); expected one YAML "
+            "value"}}) {
     fs::remove(dir / "out.json");
     const RunResult r = mpctune(std::string("tune examples/hdct_1to3_upshift.yaml --json '") +
                                 (dir / "out.json").string() + "' --set " + bad.set);
@@ -551,6 +558,42 @@ TEST(Cli, SetOverridesAConfigKey) {
     const auto error = nlohmann::json::parse(slurp(dir / "out.json"))["error"];
     EXPECT_TRUE(error["file"] == "--set" || error["field"] == "--set") << bad.set << "\n" << error.dump();
   }
+}
+
+// The sweep's ranges in the config's grammar: COUNT a whole number as the config reads one, a
+// range with a part missing or extra named by its key, a key swept twice or swept and set
+// refused naming it; exit 2 and nothing written.
+TEST(Cli, SweepRangesFollowOneGrammar) {
+  const fs::path dir = scratch_dir();
+  const std::string out = (dir / "sweep_grammar.csv").string();
+  struct Bad {
+    const char* sets;
+    const char* message;
+  };
+  for (const Bad& bad : {
+           Bad{"spec.overshoot=0.1:0.2:3.0", "--set: spec.overshoot: got '0.1:0.2:3.0'; expected START:STOP:COUNT"},
+           Bad{"spec.overshoot=0.1:0.2:1e1", "--set: spec.overshoot: got '0.1:0.2:1e1'; expected START:STOP:COUNT"},
+           Bad{"spec.overshoot=0.1:0.2:02", "--set: spec.overshoot: got '0.1:0.2:02'; expected START:STOP:COUNT"},
+           Bad{"spec.overshoot=0.1:0.2", "--set: spec.overshoot: got '0.1:0.2'; expected START:STOP:COUNT"},
+           Bad{"spec.overshoot=0.1:0.2:3:4", "--set: spec.overshoot: got '0.1:0.2:3:4'; expected START:STOP:COUNT"},
+           Bad{"spec.overshoot=0.1:0.2:2 --set spec.overshoot=0.1:0.3:2",
+               "--set: spec.overshoot: got swept again; expected each key swept once"},
+           Bad{"spec.overshoot=0.1:0.2:2 --set spec.overshoot=0.3",
+               "--set: spec.overshoot: got a value '0.3' for a key that is swept; expected a key either swept"},
+           Bad{"plant.inertia=0.01:0.02:2 --set plant=0",
+               "--set: plant: got a value '0' for a key that is swept (plant.inertia); expected a key either swept"},
+       }) {
+    fs::remove(out);
+    const RunResult r =
+        mpctune(std::string("sweep examples/hdct_1to3_upshift.yaml --csv '") + out + "' --set " + bad.sets);
+    EXPECT_EQ(r.exit_code, 2) << bad.sets << "\n" << r.err;
+    EXPECT_NE(r.err.find(std::string("mpctune: error: ") + bad.message), std::string::npos) << bad.sets << "\n"
+                                                                                            << r.err;
+    EXPECT_FALSE(fs::exists(out)) << bad.sets;
+  }
+  // +3 is a whole number in the config (YAML's integers take a sign), and so in a range.
+  const RunResult plus = mpctune("sweep examples/hdct_1to3_upshift.yaml --set spec.overshoot=0.1:0.2:+2 --quiet");
+  EXPECT_EQ(plus.exit_code, 0) << plus.err;
 }
 
 // A sweep's rows equal single runs of the same points, on any number of jobs; a point whose

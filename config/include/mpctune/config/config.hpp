@@ -191,4 +191,9 @@ inline constexpr const char* kDecimalExpected = "a finite decimal number such as
 /// and sets *why to a parenthesized reason (or "").
 std::optional<double> parse_decimal(const std::string& text, std::string* why);
 
+/// Strict whole number: [-+]digits without leading zeros, within [lowest, highest]. The rule for
+/// every whole number mpctune reads: config values, sweep counts, --set indexes, --jobs. On
+/// failure returns nullopt and sets *why to a parenthesized reason (or "").
+std::optional<long long> parse_whole(const std::string& text, long long lowest, long long highest, std::string* why);
+
 }  // namespace mpctune
