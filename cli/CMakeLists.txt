@@ -10,9 +10,15 @@ target_include_directories(mpctune_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mpctune_report PUBLIC mpctune::study nlohmann_json::nlohmann_json PRIVATE fmt::fmt-header-only)
 set_target_properties(mpctune_report PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_executable(mpctune_cli main.cpp compare.cpp output.cpp plot.cpp sweep.cpp elf.cpp a2l.cpp)
+# The readers of the ECU's files (a2l --elf): the A2L grammar and the ELF symbol table, with the
+# atomic writes they share with the program; a library so that the fuzz harnesses link them.
+add_library(mpctune_ecu_files STATIC a2l.cpp elf.cpp output.cpp)
+target_include_directories(mpctune_ecu_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mpctune_ecu_files PUBLIC mpctune::config mpctune::codegen PRIVATE fmt::fmt-header-only)
+
+add_executable(mpctune_cli main.cpp compare.cpp plot.cpp sweep.cpp)
 set_target_properties(mpctune_cli PROPERTIES OUTPUT_NAME mpctune EXPORT_NAME mpctune)
-target_link_libraries(mpctune_cli PRIVATE mpctune_report CLI11::CLI11 mpctune_module_loader)
+target_link_libraries(mpctune_cli PRIVATE mpctune_report mpctune_ecu_files CLI11::CLI11 mpctune_module_loader)
 target_include_directories(mpctune_cli PRIVATE ${PROJECT_SOURCE_DIR}/plot)  # plot_abi.h
 target_compile_definitions(mpctune_cli PRIVATE MPCTUNE_PLOT_MODULE_NAME="$<TARGET_FILE_NAME:mpctune_plot>")
 add_dependencies(mpctune_cli mpctune_plot)

@@ -37,6 +37,12 @@ target_include_directories(mpctune_gentlest_tests PRIVATE ${CMAKE_CURRENT_SOURCE
 target_link_libraries(mpctune_gentlest_tests PRIVATE mpctune::study GTest::gtest_main)
 gtest_discover_tests(mpctune_gentlest_tests DISCOVERY_TIMEOUT 60)
 
+# The readers of mpctune a2l (the A2L grammar, the ELF symbol table) on images and files built
+# to break them.
+add_executable(mpctune_ecu_files_tests unit/ecu_files_test.cpp)
+target_link_libraries(mpctune_ecu_files_tests PRIVATE mpctune_ecu_files GTest::gtest_main)
+gtest_discover_tests(mpctune_ecu_files_tests DISCOVERY_TIMEOUT 60)
+
 # The module loader and the modules' ABI versions, with a module of the wrong version (built as C
 # from the two ABI headers).
 add_library(mpctune_wrong_abi_module MODULE unit/wrong_abi_module.c)
