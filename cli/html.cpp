@@ -79,7 +79,6 @@ std::string scenario_table(const ClosedLoopReport& cl) {
     return t ? readable(*t, 4) : std::string(none);
   };
   for (const ScenarioResult& s : cl.scenarios) {
-    const StepMetrics& m = s.metrics;
     std::string controller = s.scenario.pi ? "PI" : s.scenario.observer ? "MPC with observer" : "MPC";
     if (s.scenario.torque_limit_Nm)
       controller += fmt::format(", |u| &le; {} N m", readable(*s.scenario.torque_limit_Nm));
@@ -89,6 +88,12 @@ std::string scenario_table(const ClosedLoopReport& cl) {
     } else if (s.meets_spec) {
       verdict = *s.meets_spec ? "<td class=\"pass\">pass</td>" : "<td class=\"fail\">fail</td>";
     }
+    if (!s.metrics) {  // diverged: the partial run measures nothing
+      out += fmt::format("<tr><td>{}</td><td>{}</td><td colspan=\"6\">no metrics: the run diverged</td>{}</tr>\n",
+                         escaped(s.scenario.name), controller, verdict);
+      continue;
+    }
+    const StepMetrics& m = *s.metrics;
     out += fmt::format(
         "<tr><td>{}</td><td>{}</td><td class=\"number\">{}</td><td class=\"number\">{}</td>"
         "<td class=\"number\">{}</td><td class=\"number\">{}</td><td class=\"number\">{}</td>"

@@ -111,11 +111,12 @@ Json robustness_json(const RobustnessReport& r) {
   const RobustnessOptions& o = r.options;
   const auto stats = [](const std::optional<RobustStatistics>& st) {
     if (!st) return Json(nullptr);
-    return Json{{"worst_overshoot", st->worst_overshoot},
-                {"p95_overshoot", st->p95_overshoot},
+    return Json{{"worst_overshoot", optional_json(st->worst_overshoot)},
+                {"p95_overshoot", optional_json(st->p95_overshoot)},
                 {"worst_settling_time_s", optional_json(st->worst_settling_time_s)},
                 {"p95_settling_time_s", optional_json(st->p95_settling_time_s)},
-                {"unsettled", st->unsettled}};
+                {"unsettled", st->unsettled},
+                {"diverged", st->diverged}};
   };
   const StabilityMargins& m = r.margins;
   return {{"samples", o.samples},
@@ -166,9 +167,10 @@ void robustness_lines(std::vector<ReportLine>& out, const RobustnessReport& r) {
     line(out, "", "corners of the box: {} of {} meet the spec", r.corners_passed, r.corners.size());
   const auto stats = [&](const char* of, const std::optional<RobustStatistics>& st) {
     if (!st) return;
-    line(out, "", "{}: overshoot worst {}, 95th percentile {}; settling worst {}, 95th percentile {}", of,
-         readable(st->worst_overshoot, 4), readable(st->p95_overshoot, 4), time_text(st->worst_settling_time_s, 4),
-         time_text(st->p95_settling_time_s, 4));
+    const auto overshoot = [](const std::optional<double>& v) { return v ? readable(*v, 4) : "diverged"; };
+    line(out, "", "{}: overshoot worst {}, 95th percentile {}; settling worst {}, 95th percentile {}{}", of,
+         overshoot(st->worst_overshoot), overshoot(st->p95_overshoot), time_text(st->worst_settling_time_s, 4),
+         time_text(st->p95_settling_time_s, 4), st->diverged > 0 ? fmt::format("; {} diverged", st->diverged) : "");
   };
   stats("samples", r.sample_statistics);
   stats("samples and corners", r.all_statistics);
@@ -386,15 +388,21 @@ Json to_json(const Report& r) {
     const ClosedLoopReport& cl = *r.closed_loop;
     Json scenarios = Json::array();
     for (const ScenarioResult& s : cl.scenarios) {
-      const StepMetrics& m = s.metrics;
+      // A run that diverged measured nothing: its metrics are null, diverged_at_s says when.
+      const auto metric = [&](double StepMetrics::*field) {
+        return s.metrics ? Json((*s.metrics).*field) : Json(nullptr);
+      };
+      const auto time = [&](std::optional<double> StepMetrics::*field) {
+        return s.metrics ? optional_json((*s.metrics).*field) : Json(nullptr);
+      };
       scenarios.push_back({{"name", s.scenario.name},
-                           {"overshoot", m.overshoot},
-                           {"settling_time_s", optional_json(m.settling_time_s)},
-                           {"rise_time_s", optional_json(m.rise_time_s)},
-                           {"peak_torque_Nm", m.peak_torque_Nm},
-                           {"iae", m.iae},
-                           {"sync_time_s", optional_json(m.sync_time_s)},
-                           {"ripple", m.ripple},
+                           {"overshoot", metric(&StepMetrics::overshoot)},
+                           {"settling_time_s", time(&StepMetrics::settling_time_s)},
+                           {"rise_time_s", time(&StepMetrics::rise_time_s)},
+                           {"peak_torque_Nm", metric(&StepMetrics::peak_torque_Nm)},
+                           {"iae", metric(&StepMetrics::iae)},
+                           {"sync_time_s", time(&StepMetrics::sync_time_s)},
+                           {"ripple", metric(&StepMetrics::ripple)},
                            {"max_disturbance_change_Nm", optional_json(s.max_disturbance_change_Nm)},
                            {"disturbance_error_bound_Nm", optional_json(s.disturbance_error_bound_Nm)},
                            {"diverged_at_s", optional_json(s.trace.diverged_at_s)},
@@ -611,8 +619,14 @@ std::vector<ReportLine> report_lines(const Report& r) {
     const std::string unit = cl.units == "rpm" ? "rpm" : r.config && r.config->shaft ? "rad/s" : "output units";
     const char* label = "simulation";
     for (const ScenarioResult& s : cl.scenarios) {
-      const StepMetrics& m = s.metrics;
       const char* judged = !s.meets_spec ? "" : *s.meets_spec ? "pass, " : "fail, ";
+      if (!s.metrics) {  // diverged: the partial run measures nothing
+        line(out, label, "{}: {}DIVERGED at {} s, so no metrics", s.scenario.name, judged,
+             readable(*s.trace.diverged_at_s, 4));
+        label = "";
+        continue;
+      }
+      const StepMetrics& m = *s.metrics;
       std::string text =
           fmt::format("{}: {}overshoot {} of the step, {}, rise {}, peak {} N m, IAE {} {} s", s.scenario.name, judged,
                       readable(m.overshoot, 4), settling_text(m.settling_time_s, 4), time_text(m.rise_time_s, 3),
@@ -626,7 +640,6 @@ std::vector<ReportLine> report_lines(const Report& r) {
       if (s.disturbance_error_bound_Nm) {
         text += fmt::format(", disturbance-error bound {} N m", readable(*s.disturbance_error_bound_Nm, 3));
       }
-      if (s.trace.diverged_at_s) text += fmt::format("; DIVERGED at {} s", readable(*s.trace.diverged_at_s, 4));
       line(out, label, "{}", text);
       label = "";
     }
@@ -644,8 +657,9 @@ std::vector<ReportLine> report_lines(const Report& r) {
            "{} at the run's largest speed, how finely it resolves the speed",
            readable(a.overshoot_resolution, 3), readable(kResolutionUlps),
            r.config && !r.config->header_float ? "double" : "float");
-      const StepMetrics& m = cl.scenarios.front().metrics;
-      if (!cl.scenarios.front().trace.diverged_at_s && m.settling_time_s) {
+      const std::optional<StepMetrics>& nominal = cl.scenarios.front().metrics;
+      if (nominal && nominal->settling_time_s) {
+        const StepMetrics& m = *nominal;
         // In samples, as the run is judged: the spec's whole samples less the run's.
         const double T = r.sample_time_s.value_or(0.0);
         const double overshoot = a.overshoot - a.read(m.overshoot);
@@ -709,8 +723,8 @@ CompareRow compare_row(const Report& report) {
     row.r = report.mpc->r;
   }
   if (report.tuning) row.min_prediction_horizon = report.tuning->min_prediction_horizon;
-  if (report.closed_loop) {
-    const StepMetrics& m = report.closed_loop->scenarios.front().metrics;
+  if (report.closed_loop && report.closed_loop->scenarios.front().metrics) {
+    const StepMetrics& m = *report.closed_loop->scenarios.front().metrics;
     row.simulated = true;
     row.overshoot = m.overshoot;
     row.settling_time_s = m.settling_time_s;

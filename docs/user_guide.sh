@@ -239,6 +239,24 @@ writes anything, and never replaces what is not a regular file:
 - A directory: refused with exit 6, and left as it was.
 - `-`: standard output.
 
+No output replaces an input or another output of the same run. Before any work, every output
+is compared with the config (or the configs of `compare`, the image of `a2l --elf`) and with the
+other outputs, by what the file is rather than how its path is written: `c.yaml`, `./c.yaml` and a
+link to it are one file, and so are a dangling link and the file it would create. A clash exits 2
+naming both options, and nothing is written:
+
+```
+$ mpctune tune c.yaml --csv ./c.yaml
+EOF
+cp examples/hdct_1to3_upshift.yaml "$tmp/c.yaml"
+(cd "$tmp" && "$D" tune c.yaml --csv ./c.yaml 2>&1 || true)
+cat <<'EOF'
+```
+
+With `header.storage: calibration`, the `FILE.c` beside `--header FILE.h` is one of the outputs.
+A character device such as `/dev/null` is written into, never replaced, so it may take several
+outputs. `a2l --a2l FILE` is the one option that rewrites its own input, on purpose.
+
 When a write fails, on a full file system say, the command exits 6, the file that was there
 before is left as it was, and no temporary file is left behind. A figure is drawn into a
 temporary file first (next to the file it replaces, or in `$TMPDIR`, else `/tmp`, when it goes
@@ -249,8 +267,9 @@ report a failed write, so a figure that does not end as an SVG or PNG must is su
 
 `--set KEY=VALUE` gives any config key a value for one run, without editing the file. KEY is the
 key's path (`spec.overshoot`, `plant.inertia`, `tuner.backend`, `plant.A[0][1]` for a list
-element); the value is read and checked as if the file held it, and a mistake is reported at
-`--set`:
+element, with a whole-number index within the list); the value is one YAML value, read and
+checked as if the file held it (a second YAML document after `---` is refused), and a mistake is
+reported at `--set`:
 
 ```
 $ mpctune tune examples/hdct_1to3_upshift.yaml --set spec.overshoot=0.2
@@ -263,7 +282,11 @@ cat <<'EOF'
 
 `mpctune sweep` runs the whole chain of `tune` (design, weights, closed loop, verdict) at every
 point of a grid: each `--set KEY=START:STOP:COUNT` sweeps a key over COUNT evenly spaced values
-(rounded to 12 significant digits), and a plain `--set KEY=VALUE` holds one fixed. The points
+(rounded to 12 significant digits), and a plain `--set KEY=VALUE` holds one fixed. A value with
+a colon outside brackets and quotes is a range: START and STOP are decimal numbers and COUNT a
+whole number as the config reads one (`6` or `+6`, not `6.0`, `1e1` or `06`); a range with a part
+missing or extra is exit 2 naming its key. A key swept twice, or swept and also set (`plant`
+and `plant.inertia` count as one key), is exit 2 naming it. The points
 run on every core, or on N threads with `--jobs N` (a whole number from 1 to 1024; anything
 else, such as 0, -1 or a word, is exit 2), and the rows come in grid order, the last key fastest, as they
 are done; memory stays flat in the grid size. A point that fails is a row with its exit code

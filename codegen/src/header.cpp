@@ -225,6 +225,11 @@ std::string spec_text(const GainArtifact& a) {
 std::string simulated_text(const GainArtifact& a, const char* label) {
   std::string simulated;
   for (const SimulatedSummary& m : a.simulated) {
+    if (m.diverged_at_s) {
+      fmt::format_to(std::back_inserter(simulated), " * {:<13}{}: diverged at {} s\n", simulated.empty() ? label : "",
+                     m.scenario, readable(*m.diverged_at_s, 4));
+      continue;
+    }
     fmt::format_to(std::back_inserter(simulated), " * {:<13}{}: overshoot {} of the step, {}, peak torque {} N m\n",
                    simulated.empty() ? label : "", m.scenario, readable(m.overshoot, 4),
                    settling_text(m.settling_time_s, 4), readable(m.peak_torque_Nm, 4));

@@ -43,8 +43,8 @@ int main(int argc, char** argv) {
       if (study.mpc)
         std::cout << ", Np " << study.mpc->prediction_horizon << ", Kx " << study.mpc->gain.Kx << ", Ky "
                   << study.mpc->gain.Ky;
-      if (study.closed_loop)
-        std::cout << ", simulated overshoot " << study.closed_loop->scenarios.front().metrics.overshoot;
+      if (study.closed_loop && study.closed_loop->scenarios.front().metrics)  // none when the run diverged
+        std::cout << ", simulated overshoot " << study.closed_loop->scenarios.front().metrics->overshoot;
       std::cout << "\n";
       if (factor == 1.0) code = study.verdict == mpctune::Verdict::kPass ? 0 : 1;
     }

@@ -132,14 +132,17 @@ ScenarioResult run_scenario(const Config& c, const ClosedLoopSetup& setup, const
   r.trace = simulate(setup, scenario, controller);
   for (double& y : r.trace.output) y *= scale;
   for (double& w : r.trace.target) w *= scale;
-  r.metrics =
-      step_metrics(r.trace, setup.initial_output * scale, spec ? spec->settling_band : 0.02, c.sync_tolerance_rpm);
   if (r.trace.diverged_at_s) {
     r.meets_spec = false;
-  } else if (allowed) {
-    r.meets_spec = allowed->read(r.metrics.overshoot) <= allowed->overshoot + allowed->overshoot_tolerance &&
-                   r.metrics.settling_time_s.has_value() &&
-                   within_samples(*r.metrics.settling_time_s, allowed->settling_time_s + allowed->settling_tolerance_s,
+    return r;
+  }
+  const StepMetrics m =
+      step_metrics(r.trace, setup.initial_output * scale, spec ? spec->settling_band : 0.02, c.sync_tolerance_rpm);
+  r.metrics = m;
+  if (allowed) {
+    r.meets_spec = allowed->read(m.overshoot) <= allowed->overshoot + allowed->overshoot_tolerance &&
+                   m.settling_time_s.has_value() &&
+                   within_samples(*m.settling_time_s, allowed->settling_time_s + allowed->settling_tolerance_s,
                                   setup.discrete.sample_time_s);
   }
   return r;
@@ -186,7 +189,7 @@ ClosedLoopReport run_closed_loop(const Config& c, const Design& d, const MpcGain
   if (nominal.trace.diverged_at_s) {
     report.failure = "the nominal closed loop diverged at t = " + readable(*nominal.trace.diverged_at_s) + " s";
   } else if (const auto& a = report.allowed; a && !*nominal.meets_spec) {
-    const StepMetrics& m = nominal.metrics;
+    const StepMetrics& m = *nominal.metrics;  // a run that did not diverge has its metrics
     report.failure =
         "the nominal closed loop misses the spec: overshoot " + readable(m.overshoot) + " (allowed " +
         readable(a->overshoot + a->overshoot_tolerance) + "), " +

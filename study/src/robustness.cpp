@@ -93,15 +93,16 @@ double nearest_rank(std::vector<double>& v, double p) {
 std::optional<RobustStatistics> statistics(const std::vector<const RobustRun*>& runs) {
   if (runs.empty()) return std::nullopt;
   std::vector<double> overshoot, settling;  // an unsettled run settles at +inf
-  for (const RobustRun* r : runs) {
-    overshoot.push_back(r->metrics.overshoot);
-    settling.push_back(r->metrics.settling_time_s.value_or(HUGE_VAL));
-  }
   RobustStatistics s;
+  for (const RobustRun* r : runs) {
+    overshoot.push_back(r->metrics ? r->metrics->overshoot : HUGE_VAL);
+    settling.push_back(r->metrics ? r->metrics->settling_time_s.value_or(HUGE_VAL) : HUGE_VAL);
+    s.diverged += r->metrics ? 0 : 1;
+  }
   s.unsettled = static_cast<int>(std::count(settling.begin(), settling.end(), HUGE_VAL));
   const auto finite = [](double v) { return std::isfinite(v) ? std::optional<double>(v) : std::nullopt; };
-  s.p95_overshoot = nearest_rank(overshoot, 0.95);
-  s.worst_overshoot = overshoot.back();
+  s.p95_overshoot = finite(nearest_rank(overshoot, 0.95));
+  s.worst_overshoot = finite(overshoot.back());
   s.p95_settling_time_s = finite(nearest_rank(settling, 0.95));
   s.worst_settling_time_s = finite(settling.back());
   return s;
@@ -175,9 +176,12 @@ RobustnessReport run_robustness(const Config& c, const Design& d, const MpcGain&
   if (failed_samples + failed_corners > 0) {
     out.failure = "the robustness study misses the spec: " + std::to_string(out.samples_passed) + " of " +
                   std::to_string(o.samples) + " samples and " + std::to_string(out.corners_passed) + " of " +
-                  std::to_string(out.corners.size()) + " corners meet it (worst overshoot " +
-                  readable(out.all_statistics->worst_overshoot) + ", worst " +
-                  settling_text(out.all_statistics->worst_settling_time_s, kMessageDigits) + ")";
+                  std::to_string(out.corners.size()) + " corners meet it (" +
+                  (out.all_statistics->worst_overshoot
+                       ? "worst overshoot " + readable(*out.all_statistics->worst_overshoot) + ", worst " +
+                             settling_text(out.all_statistics->worst_settling_time_s, kMessageDigits)
+                       : std::to_string(out.all_statistics->diverged) + " diverged") +
+                  ")";
   }
   return out;
 }

@@ -33,7 +33,12 @@ GainArtifact make_artifact(const Config& c, const Design& design, const MpcCheck
   a.observer_gain = closed_loop.observer_gain;
   a.observer_contraction = closed_loop.observer_contraction;
   for (const ScenarioResult& s : closed_loop.scenarios) {
-    a.simulated.push_back({s.scenario.name, s.metrics.overshoot, s.metrics.settling_time_s, s.metrics.peak_torque_Nm});
+    if (s.metrics) {
+      a.simulated.push_back(
+          {s.scenario.name, s.metrics->overshoot, s.metrics->settling_time_s, s.metrics->peak_torque_Nm, std::nullopt});
+    } else {
+      a.simulated.push_back({s.scenario.name, 0.0, std::nullopt, 0.0, s.trace.diverged_at_s});
+    }
   }
   a.float_scalar = c.header_float;
   a.calibration = c.header_calibration;

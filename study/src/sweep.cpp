@@ -39,8 +39,8 @@ SweepRow run_point(const std::string& file, const std::string& text, const std::
     row.reason = study.failure;
     if (study.mpc) row.prediction_horizon = study.mpc->prediction_horizon;
     if (study.tuning) row.min_prediction_horizon = study.tuning->min_prediction_horizon;
-    if (study.closed_loop) {
-      const StepMetrics& m = study.closed_loop->scenarios.front().metrics;
+    if (study.closed_loop && study.closed_loop->scenarios.front().metrics) {  // none when it diverged
+      const StepMetrics& m = *study.closed_loop->scenarios.front().metrics;
       row.overshoot = m.overshoot;
       row.settling_time_s = m.settling_time_s;
       row.peak_torque_Nm = m.peak_torque_Nm;

@@ -341,6 +341,16 @@ TEST(Cli, DivergingScenarioIsReportedNotFatal) {
   EXPECT_TRUE(scenario(j, "hot")["diverged_at_s"].is_number());
   EXPECT_TRUE(scenario(j, "nominal")["diverged_at_s"].is_null());
   EXPECT_FALSE(scenario(j, "hot")["pass"].get<bool>());
+  // A partial run measures nothing: every metric is null (a settling time of 0 would be a lie),
+  // and the text says so beside the time it diverged.
+  for (const char* metric :
+       {"overshoot", "settling_time_s", "rise_time_s", "peak_torque_Nm", "iae", "sync_time_s", "ripple"}) {
+    EXPECT_TRUE(scenario(j, "hot")[metric].is_null()) << metric;
+    EXPECT_FALSE(scenario(j, "nominal")[metric].is_null()) << metric;
+  }
+  const RunResult text = mpctune("sim '" + config.string() + "'");
+  EXPECT_NE(text.out.find("hot: fail, DIVERGED at "), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find(" s, so no metrics\n"), std::string::npos) << text.out;
 }
 
 // At N_c = 1 the centre is mpctune's own computation: the backend does not change a bit of
@@ -974,8 +984,8 @@ TEST(Header, NameShortEnoughForItsSymbols) {
   const std::string message =
       "long_name.yaml:4: name: got 'hdct_sync_1to3_upsh' (19 characters) without a header.prefix; "
       "expected at most 17 characters, or a header.prefix that is a C identifier of at most 17 "
-      "characters (letters, digits and _, starting with a letter), so that "
-      "HDCT_SYNC_1TO3_UPSH_OBSERVER_GAIN and the other symbols stay within 31";
+      "characters (letters, digits and _, starting with a letter, not ending with _, no __), outside the runtime's "
+      "MPCTUNE_ and mpctune_ names, so that HDCT_SYNC_1TO3_UPSH_OBSERVER_GAIN and the other symbols stay within 31";
   for (const std::string& outputs : {" --header '" + header.string() + "'", std::string()}) {
     const RunResult r = mpctune("tune '" + config.string() + "'" + outputs);
     EXPECT_EQ(r.exit_code, 2) << r.err;

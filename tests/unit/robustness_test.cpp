@@ -36,9 +36,12 @@ std::string exact(double v) {
 }
 
 bool same(const RobustRun& a, const RobustRun& b) {
+  const bool same_metrics =
+      a.metrics.has_value() == b.metrics.has_value() &&
+      (!a.metrics || (a.metrics->overshoot == b.metrics->overshoot &&
+                      a.metrics->settling_time_s == b.metrics->settling_time_s && a.metrics->iae == b.metrics->iae));
   return a.inertia_scale == b.inertia_scale && a.damping_scale == b.damping_scale && a.noise_seed == b.noise_seed &&
-         a.metrics.overshoot == b.metrics.overshoot && a.metrics.settling_time_s == b.metrics.settling_time_s &&
-         a.metrics.iae == b.metrics.iae && a.meets_spec == b.meets_spec;
+         same_metrics && a.meets_spec == b.meets_spec;
 }
 
 const char* kBox = "{samples: 40, seed: 7, inertia: 0.3, damping: 0.5, noise_std: 0.5}";
@@ -66,7 +69,7 @@ TEST(Robustness, TheRunsAreTheSameOnAnyNumberOfJobs) {
     if (a.size() != b.size()) return false;
     for (std::size_t i = 0; i < a.size(); ++i) {
       if (!same(a[i], b[i]) || a[i].diverged != b[i].diverged ||
-          a[i].metrics.peak_torque_Nm != b[i].metrics.peak_torque_Nm) {
+          a[i].metrics.value().peak_torque_Nm != b[i].metrics.value().peak_torque_Nm) {
         return false;
       }
     }
@@ -143,12 +146,13 @@ TEST(Robustness, CountsAndPercentilesFollowFromTheRuns) {
   std::vector<double> overshoot, settling;
   int passed = 0;
   for (const RobustRun& run : r.samples) {
-    const bool meets = run.metrics.overshoot <= a.overshoot + a.overshoot_tolerance && run.metrics.settling_time_s &&
-                       *run.metrics.settling_time_s <= a.settling_time_s + a.settling_tolerance_s;
+    const bool meets = run.metrics.value().overshoot <= a.overshoot + a.overshoot_tolerance &&
+                       run.metrics.value().settling_time_s &&
+                       *run.metrics.value().settling_time_s <= a.settling_time_s + a.settling_tolerance_s;
     EXPECT_EQ(run.meets_spec, meets);
     passed += meets;
-    overshoot.push_back(run.metrics.overshoot);
-    settling.push_back(run.metrics.settling_time_s.value_or(1e300));
+    overshoot.push_back(run.metrics.value().overshoot);
+    settling.push_back(run.metrics.value().settling_time_s.value_or(1e300));
   }
   EXPECT_EQ(r.samples_passed, passed);
   EXPECT_GT(passed, 0);
@@ -179,11 +183,11 @@ TEST(Robustness, TheCornersAreTheBoxsVertices) {
 TEST(Robustness, TheUnperturbedRunIsTheNominalOneAndADelayChangesIt) {
   const Study s = study_of("{samples: 0}");
   ASSERT_EQ(s.robustness->corners.size(), 1u);
-  const StepMetrics& nominal = s.closed_loop->scenarios.front().metrics;
-  EXPECT_EQ(s.robustness->corners[0].metrics.overshoot, nominal.overshoot);
-  EXPECT_EQ(s.robustness->corners[0].metrics.iae, nominal.iae);
+  const StepMetrics& nominal = s.closed_loop->scenarios.front().metrics.value();
+  EXPECT_EQ(s.robustness->corners[0].metrics.value().overshoot, nominal.overshoot);
+  EXPECT_EQ(s.robustness->corners[0].metrics.value().iae, nominal.iae);
   const Study late = study_of("{samples: 0, delay_samples: 1}");
-  EXPECT_GT(late.robustness->corners[0].metrics.overshoot, nominal.overshoot);
+  EXPECT_GT(late.robustness->corners[0].metrics.value().overshoot, nominal.overshoot);
 }
 
 // The inertia search returns a boundary: J (1 + d) meets the spec and a little beyond does not,
@@ -226,10 +230,10 @@ TEST(Robustness, Float32RunsTheControllerInFloat) {
   const Study in_float = study_of("{samples: 0, float32: true}", header);
   EXPECT_FALSE(in_double.robustness->float_scalar);
   EXPECT_TRUE(in_float.robustness->float_scalar);
-  const double nominal = in_double.closed_loop->scenarios.front().metrics.iae;
-  EXPECT_EQ(in_double.robustness->corners[0].metrics.iae, nominal);
-  EXPECT_NE(in_float.robustness->corners[0].metrics.iae, nominal);
-  EXPECT_NEAR(in_float.robustness->corners[0].metrics.iae, nominal, 1e-4 * nominal);
+  const double nominal = in_double.closed_loop->scenarios.front().metrics.value().iae;
+  EXPECT_EQ(in_double.robustness->corners[0].metrics.value().iae, nominal);
+  EXPECT_NE(in_float.robustness->corners[0].metrics.value().iae, nominal);
+  EXPECT_NEAR(in_float.robustness->corners[0].metrics.value().iae, nominal, 1e-4 * nominal);
 }
 
 // verify runs the study too, and require fails it; a model plant runs it without the inertia

@@ -73,7 +73,7 @@ std::string number(double v) { return format_number(v); }
 /// settling time.
 void expect_meets(const Study& s, double overshoot, double settling_s, const std::string& what) {
   ASSERT_TRUE(s.closed_loop) << what;
-  const StepMetrics& m = s.closed_loop->scenarios.front().metrics;
+  const StepMetrics& m = s.closed_loop->scenarios.front().metrics.value();
   EXPECT_LE(m.overshoot, overshoot) << what;
   ASSERT_TRUE(m.settling_time_s) << what;
   EXPECT_LE(*m.settling_time_s, settling_s) << what;
@@ -118,7 +118,7 @@ bool some_pair_meets(const PlantCase& p, double overshoot, double settling_s, do
     Config c = load_config("grid.yaml", text).config;
     const Study s = run_study(StudyCommand::kTune, c, false);
     if (s.verdict != Verdict::kPass || !s.closed_loop) continue;
-    const StepMetrics& m = s.closed_loop->scenarios.front().metrics;
+    const StepMetrics& m = s.closed_loop->scenarios.front().metrics.value();
     // spec.poles carries no transient spec, so judge here against the one asked, as verify does.
     const ScenarioResult& r = s.closed_loop->scenarios.front();
     if (overshoot_holds(signed_peak(r.trace.output, r.trace.output.front(), r.trace.target.back()), overshoot) &&
@@ -301,7 +301,7 @@ TEST(SpecGrid, RoundingDecidesTheSignOfASettledLoopsLastSamples) {
     const std::vector<double> first_quarter(tr.output.begin(),
                                             tr.output.begin() + static_cast<long>(tr.output.size() / 4));
     EXPECT_LT(signed_peak(first_quarter, tr.output.front(), tr.target.back()), -1e-6) << pole;
-    const double measured = in_float.closed_loop->scenarios.front().metrics.overshoot;
+    const double measured = in_float.closed_loop->scenarios.front().metrics.value().overshoot;
     EXPECT_LT(measured, 1e-6) << pole;  // rounding, not a loop that overshoots
     above += measured > 0.0 ? 1 : 0;
   }

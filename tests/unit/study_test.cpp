@@ -367,11 +367,11 @@ void expect_same_bits(const Study& a, const Study& b, const std::string& name) {
   for (std::size_t i = 0; i < a.closed_loop->scenarios.size(); ++i) {
     const ScenarioResult &x = a.closed_loop->scenarios[i], &y = b.closed_loop->scenarios[i];
     EXPECT_EQ(x.scenario.name, y.scenario.name);
-    EXPECT_EQ(x.metrics.overshoot, y.metrics.overshoot);
-    EXPECT_EQ(x.metrics.settling_time_s, y.metrics.settling_time_s);
-    EXPECT_EQ(x.metrics.peak_torque_Nm, y.metrics.peak_torque_Nm);
-    EXPECT_EQ(x.metrics.iae, y.metrics.iae);
-    EXPECT_EQ(x.metrics.sync_time_s, y.metrics.sync_time_s);
+    EXPECT_EQ(x.metrics.value().overshoot, y.metrics.value().overshoot);
+    EXPECT_EQ(x.metrics.value().settling_time_s, y.metrics.value().settling_time_s);
+    EXPECT_EQ(x.metrics.value().peak_torque_Nm, y.metrics.value().peak_torque_Nm);
+    EXPECT_EQ(x.metrics.value().iae, y.metrics.value().iae);
+    EXPECT_EQ(x.metrics.value().sync_time_s, y.metrics.value().sync_time_s);
     EXPECT_EQ(x.meets_spec, y.meets_spec);
     EXPECT_EQ(x.trace.output, y.trace.output);
     EXPECT_EQ(x.trace.torque_Nm, y.trace.torque_Nm);

@@ -22,6 +22,7 @@ struct SimulatedSummary {
   double overshoot = 0.0;
   std::optional<double> settling_time_s;
   double peak_torque_Nm = 0.0;
+  std::optional<double> diverged_at_s;  ///< a run that diverged: no metrics above
 };
 
 /// Everything a gain header holds, typed.

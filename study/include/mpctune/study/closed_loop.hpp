@@ -19,8 +19,10 @@ namespace mpctune {
 
 struct ScenarioResult {
   Scenario scenario;
-  Trace trace;          ///< speeds in rpm with a shift, else in the output's own units
-  StepMetrics metrics;  ///< on `trace`: IAE in rpm s with a shift
+  Trace trace;  ///< speeds in rpm with a shift, else in the output's own units
+  /// On `trace`: IAE in rpm s with a shift. None for a run that diverged: a partial trace
+  /// measures nothing (trace.diverged_at_s says when it ended).
+  std::optional<StepMetrics> metrics;
   /// Overshoot and settling within the spec's tolerances; false for a diverged run; unset when
   /// the spec is given as poles (nothing to judge against).
   std::optional<bool> meets_spec;

@@ -20,7 +20,7 @@ namespace mpctune {
 struct RobustRun {
   double inertia_scale = 1.0, damping_scale = 1.0;  ///< the true J and b over the design's
   std::uint32_t noise_seed = 0;                     ///< the run's measurement noise
-  StepMetrics metrics;
+  std::optional<StepMetrics> metrics;               ///< none when the run diverged
   bool diverged = false;
   bool meets_spec = false;  ///< within the nominal run's allowance; without one, not diverged
 };
@@ -28,9 +28,12 @@ struct RobustRun {
 /// Order statistics of the runs: the worst (largest) and the 95th percentile by nearest rank
 /// (the ceil(0.95 n)-th smallest of n). A settling time is unset when that run did not settle.
 struct RobustStatistics {
-  double worst_overshoot = 0.0, p95_overshoot = 0.0;
+  /// A diverged run's overshoot and settling time count as infinite: a statistic that falls on
+  /// one is unset.
+  std::optional<double> worst_overshoot, p95_overshoot;
   std::optional<double> worst_settling_time_s, p95_settling_time_s;
-  int unsettled = 0;  ///< runs without a settling time (then the worst is unset)
+  int unsettled = 0;  ///< runs without a settling time, the diverged ones too (then the worst is unset)
+  int diverged = 0;   ///< runs that diverged
 };
 
 struct RobustnessReport {
