@@ -7,6 +7,7 @@
 #   make test-fuzz       only the fuzz corpus replay
 #   make fuzz   fuzz the config loader and the tune pipeline for FUZZ_SECONDS (default 600);
 #               new inputs go to build/fuzz/corpus, findings to build/fuzz/findings
+#   make fuzz-readers  the same for the ELF and A2L readers of mpctune a2l, FUZZ_SECONDS each
 #   make bench  tuning latency, beside GNU Octave and scipy (docs/performance.md)
 #   make golden rewrite the golden gain headers in tests/golden/ from the examples
 #   make package build the Debian package build/default/mpctune_VERSION_ARCH.deb (CPack)
@@ -29,7 +30,7 @@ DEMO_OUT := build/default/demo
 FUZZ_SECONDS ?= 600
 FUZZ_DIRS := ../../fuzz/regressions ../../examples ../../tests/bad_configs
 
-.PHONY: all deps test-deps bench-deps install-missing demo test test-sanitize test-fuzz fuzz bench golden package clean
+.PHONY: all deps test-deps bench-deps install-missing demo test test-sanitize test-fuzz fuzz fuzz-readers bench golden package clean
 all: demo
 
 deps:
@@ -93,6 +94,16 @@ fuzz: test-deps
 	cd build/fuzz && ./fuzz/mpctune_fuzz_config -max_total_time=$(FUZZ_SECONDS) -timeout=120 \
 	  -rss_limit_mb=4096 -dict=../../fuzz/config.dict -artifact_prefix=findings/ \
 	  -print_final_stats=1 corpus $(FUZZ_DIRS)
+
+# The readers of mpctune a2l, FUZZ_SECONDS each, one after the other (docs/fuzzing.md).
+fuzz-readers: test-deps
+	cmake --preset fuzz
+	cmake --build --preset fuzz
+	mkdir -p build/fuzz/corpus_elf build/fuzz/corpus_a2l build/fuzz/findings_elf build/fuzz/findings_a2l
+	cd build/fuzz && ./fuzz/mpctune_fuzz_elf -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+	  -artifact_prefix=findings_elf/ -print_final_stats=1 corpus_elf ../../fuzz/elf
+	cd build/fuzz && MPCTUNE_FUZZ_ELF=../../fuzz/elf/ecu.elf ./fuzz/mpctune_fuzz_a2l -max_total_time=$(FUZZ_SECONDS) \
+	  -timeout=10 -rss_limit_mb=2048 -artifact_prefix=findings_a2l/ -print_final_stats=1 corpus_a2l ../../fuzz/a2l
 
 bench: bench-deps
 	cmake --preset default

@@ -224,6 +224,32 @@ void BM_SweepGentlest(benchmark::State& state) {
 }
 BENCHMARK(BM_SweepGentlest)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
 
+// A schedule of N points on the demo config, each with its own inertia (1 000 and 10 000):
+// loading it (read_schedule) and tuning every point with the header (run_schedule, 2 threads).
+// items = points; linear in N when the time per item stays the same.
+std::string schedule_text(std::int64_t points) {
+  std::string text = demo_text() + "schedule:\n";
+  for (std::int64_t i = 0; i < points; ++i) {
+    text += "  - name: p" + std::to_string(i) +
+            "\n    plant: {inertia: " + format_number(0.0192 + 1e-7 * static_cast<double>(i)) + "}\n";
+  }
+  return text;
+}
+
+void BM_ScheduleLoad(benchmark::State& state) {
+  const std::string text = schedule_text(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(load_config("schedule.yaml", text, {}).config.schedule.size());
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_ScheduleLoad)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+void BM_ScheduleTune(benchmark::State& state) {
+  const Config config = load_config("schedule.yaml", schedule_text(state.range(0)), {}).config;
+  for (auto _ : state) benchmark::DoNotOptimize(run_schedule(StudyCommand::kTune, config, true, Progress(), 2).size());
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_ScheduleTune)->Arg(1000)->Arg(10000)->UseRealTime()->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

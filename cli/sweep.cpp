@@ -13,6 +13,7 @@
 
 #include "input.hpp"
 #include "mpctune/core/error.hpp"
+#include "mpctune/core/text.hpp"
 #include "mpctune/core/version.hpp"
 #include "mpctune/study/parallel.hpp"
 #include "mpctune/study/sweep.hpp"
@@ -101,6 +102,12 @@ int run_sweep_command(const SweepOptions& o) {
     stride_x = points / static_cast<std::size_t>(axes[0].count);
     stride_y = stride_x / count_y;
     const std::size_t cells = static_cast<std::size_t>(axes[0].count) * count_y;
+    if (cells > kMaxMapCells) {
+      throw Error(ErrorKind::kInvalidInput, "--plot",
+                  mpctune::quoted(o.plot) + " of a map of " + std::to_string(cells) + " cells (" + axes[0].key + " by " +
+                      (axes.size() > 1 ? axes[1].key : std::string("nothing")) + ")",
+                  "at most " + std::to_string(kMaxMapCells) + " cells (fewer values of the first two keys)");
+    }
     map.title = "sweep of " + name;
     map.x_label = axes[0].key;
     map.y_label = axes.size() > 1 ? axes[1].key : "";

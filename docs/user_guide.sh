@@ -289,7 +289,9 @@ missing or extra is exit 2 naming its key. A key swept twice, or swept and also 
 and `plant.inertia` count as one key), is exit 2 naming it. The points
 run on every core, or on N threads with `--jobs N` (a whole number from 1 to 1024; anything
 else, such as 0, -1 or a word, is exit 2), and the rows come in grid order, the last key fastest, as they
-are done; memory stays flat in the grid size. A point that fails is a row with its exit code
+are done; memory stays flat in the grid size. A grid has at most 1 000 000 points (some 8
+minutes on 2 cores), and a map for `--plot` at most 10 000 cells (the values of the first two
+keys); more is exit 2 before any work. A point that fails is a row with its exit code
 and reason, and the sweep exits 0 whatever its points' verdicts. The rows go to standard output
 as CSV, or to `--csv FILE` and `--json FILE`; a progress line goes to standard error when it is
 a terminal (`--quiet` turns it off). `--plot FILE.png` (or `.svg`) draws the feasibility map over

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <map>
 
 #include "mpctune/core/error.hpp"
 #include "mpctune/core/text.hpp"
@@ -516,7 +517,10 @@ void read_robustness(YamlReader& r, const Node& node, Config& c) {
   if (YamlReader::has(node, "samples")) {
     const Node n = YamlReader::child(node, "samples");
     o.samples = r.integer(n, "robustness.samples");
-    if (o.samples < 0) r.fail(n, "robustness.samples", std::to_string(o.samples), "an integer >= 0");
+    if (o.samples < 0 || o.samples > kMaxRobustnessSamples) {
+      r.fail(n, "robustness.samples", std::to_string(o.samples),
+             "a whole number from 0 to " + std::to_string(kMaxRobustnessSamples));
+    }
   }
   if (YamlReader::has(node, "seed")) o.seed = r.uint32(YamlReader::child(node, "seed"), "robustness.seed");
   for (const char* key : {"inertia", "damping"}) {
@@ -696,6 +700,25 @@ bool displaced(const std::string& section, const std::string& key, const Node& o
   return false;
 }
 
+/// Fresh mappings in the memory of the file's own nodes. yaml-cpp (0.7) merges the memory of two
+/// node trees on every assignment between them, copying the set of every node of one into the
+/// other's; a point's config built in fresh nodes from the file's would copy the whole file once
+/// per point, quadratic in the points (56 s for 6 000). Made inside one arena that holds the file,
+/// the merge is a no-op and a point costs its own size. The arena is a sequence: indexing one is
+/// constant time, where a yaml-cpp map looks a key up by converting every key it holds.
+class NodeArena {
+ public:
+  explicit NodeArena(const Node& root) : arena_(YAML::NodeType::Sequence) { arena_.push_back(root); }
+  Node fresh_map() {
+    arena_.push_back(Node(YAML::NodeType::Map));
+    return arena_[++last_];
+  }
+
+ private:
+  Node arena_;
+  std::size_t last_ = 0;  // the index of the last node pushed
+};
+
 /// The schedule: section. Each point is the top level with the point's keys of shift, plant,
 /// spec and mpc in place of the top level's, read by read_design like a file of its own; its
 /// keys' lines are the point's, the inherited ones' the top level's.
@@ -712,6 +735,14 @@ std::vector<SchedulePoint> read_schedule(const Node& root, YamlReader& r, const 
   const Section sections[] = {
       {"shift", kShiftKeys}, {"plant", kPointPlantKeys}, {"spec", kSpecKeys}, {"mpc", kMpcKeys}};
   std::vector<SchedulePoint> points;
+  // What every point inherits of the top level's lines, found once: the loop is linear in the
+  // points (a schedule of 10 000 points loads in seconds, bench/).
+  std::vector<std::pair<std::string, int>> top_lines;
+  for (const auto& [path, line] : r.source().lines()) {
+    if (!key_path_within(path, "schedule")) top_lines.emplace_back(path, line);
+  }
+  std::map<std::string, std::string> upper_names;  // each point's name in upper case: the name
+  NodeArena arena(root);
   for (std::size_t i = 0; i < list.size(); ++i) {
     SchedulePoint p;
     p.path = index_path("schedule", i);
@@ -725,14 +756,13 @@ std::vector<SchedulePoint> read_schedule(const Node& root, YamlReader& r, const 
                  " characters (letters, digits and _, starting with a letter, no __; it names the point's "
                  "index macro)");
     }
-    for (const SchedulePoint& q : points) {
-      if (upper_case(q.name) == upper_case(p.name)) {
-        r.fail(name, p.path + ".name",
-               quoted(p.name) + " again" + (q.name == p.name ? "" : " (as " + quoted(q.name) + " in upper case)"),
-               "a name of its own for each point, also in upper case (it names the point's index macro)");
-      }
+    if (const auto [at, fresh] = upper_names.emplace(upper_case(p.name), p.name); !fresh) {
+      const std::string& q = at->second;
+      r.fail(name, p.path + ".name",
+             quoted(p.name) + " again" + (q == p.name ? "" : " (as " + quoted(q) + " in upper case)"),
+             "a name of its own for each point, also in upper case (it names the point's index macro)");
     }
-    Node merged(YAML::NodeType::Map);
+    Node merged = arena.fresh_map();
     for (const auto& entry : root) {
       const std::string key = entry.first.Scalar();
       if (key != "schedule") merged[key] = entry.second;
@@ -748,7 +778,7 @@ std::vector<SchedulePoint> read_schedule(const Node& root, YamlReader& r, const 
         r.fail(own, own_path, "a plant for a model (A, B, C, E)",
                "no plant: in a point of a model plant (a point may change a shaft's inertia and damping only)");
       }
-      Node values(YAML::NodeType::Map);
+      Node values = arena.fresh_map();
       const Node base = YamlReader::child(root, section.name);
       if (base.IsMap()) {
         for (const auto& entry : base) {
@@ -772,8 +802,8 @@ std::vector<SchedulePoint> read_schedule(const Node& root, YamlReader& r, const 
       return std::any_of(replaced.begin(), replaced.end(),
                          [&](const std::string& key) { return key_path_within(path, key); });
     };
-    for (const auto& [path, line] : r.source().lines()) {
-      if (!key_path_within(path, "schedule") && !is_replaced(path)) source.record(path, line);
+    for (const auto& [path, line] : top_lines) {
+      if (!is_replaced(path)) source.record(path, line);
     }
     const std::string own_prefix = p.path + ".";
     for (const std::string& key : r.source().overrides()) {

@@ -78,7 +78,9 @@ class YamlReader {
 /// keys and list entries.
 inline constexpr int kMaxNestingDepth = 40;
 inline constexpr int kMaxAnchorsAndAliases = 64;
-inline constexpr int kMaxYamlItems = 20000;
+/// 60 000 items: a schedule of 10 000 points with an inertia each holds about 40 000; yaml-cpp
+/// takes about 7 us and 1.5 KB an item (0.4 s and 90 MB at the limit).
+inline constexpr int kMaxYamlItems = 60000;
 
 /// How a value reads in a message: the scalar itself, or "a list" / "a mapping" / "nothing".
 std::string describe(const YAML::Node& node);

@@ -592,6 +592,13 @@ TEST(Cli, SweepRangesFollowOneGrammar) {
                "--set: spec.overshoot: got a value '0.3' for a key that is swept; expected a key either swept"},
            Bad{"plant.inertia=0.01:0.02:2 --set plant=0",
                "--set: plant: got a value '0' for a key that is swept (plant.inertia); expected a key either swept"},
+           // The limits: a grid of more than 1 000 000 points, a map of more than 10 000 cells.
+           Bad{"spec.overshoot=0.1:0.2:2000 --set spec.settling_time_s=0.3:0.5:1000",
+               "--set: got a grid of more than 1000000 points; expected at most 1000000"},
+           Bad{"spec.overshoot=0.1:0.2:200 --set spec.settling_time_s=0.3:0.5:100 --plot map.png",
+               "--plot: got 'map.png' of a map of 20000 cells (spec.overshoot by spec.settling_time_s); expected at "
+               "most "
+               "10000 cells"},
        }) {
     fs::remove(out);
     const RunResult r =
@@ -1250,7 +1257,7 @@ TEST(Cli, HugeInputsAreRefusedBeforeParsing) {
              return s;
            }() +
            "]\n",
-       "more than 20000 YAML items"},
+       "more than 60000 YAML items"},
       {"long_scalar.yaml",
        "name: x\nplant:\n  inertia: 0.1\n  damping: 0.01\n  sample_time_s: " + std::string(900000, '1') + "\n",
        "(900000 characters)"},

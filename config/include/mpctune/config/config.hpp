@@ -21,8 +21,12 @@ namespace mpctune {
 
 /// The robustness: section (docs/config.md, docs/design.md §2.12): what tune, verify and sim
 /// check beyond the nominal plant.
+/// Most Monte Carlo samples of one robustness study: each is a closed-loop run kept in memory
+/// for the statistics (about 40 us and 150 bytes each, so 4 s and 15 MB at the limit).
+inline constexpr int kMaxRobustnessSamples = 100000;
+
 struct RobustnessOptions {
-  int samples = 100;       ///< Monte Carlo samples (0: the corners and the margins only)
+  int samples = 100;       ///< Monte Carlo samples (0: the corners and the margins only; at most kMaxRobustnessSamples)
   std::uint32_t seed = 1;  ///< the samples' random numbers follow from (seed, sample index)
   double inertia = 0.0;    ///< J varies uniformly in [1 - inertia, 1 + inertia] J, in [0, 1)
   double damping = 0.0;    ///< b likewise, in [0, 1)

@@ -28,8 +28,13 @@ struct SweepAxis {
   std::string value_text(int i) const;
 };
 
-/// Most points one sweep may have.
-inline constexpr std::size_t kMaxSweepPoints = 10000000;
+/// Most points one sweep may have: its rows are streamed in flat memory, and at about 0.5 ms a
+/// point on 2 threads a million take some 8 minutes.
+inline constexpr std::size_t kMaxSweepPoints = 1000000;
+
+/// Most cells of a sweep's feasibility map (--plot): one dot and label each, all held in memory
+/// and drawn; a map of 100 by 100 is already past reading.
+inline constexpr std::size_t kMaxMapCells = 10000;
 
 /// Reads "START:STOP:COUNT" (the value of a swept --set) for `key`; throws Error about `key`.
 SweepAxis parse_sweep_axis(const std::string& key, const std::string& range);
