@@ -577,6 +577,7 @@ int run(int argc, char** argv) {
 }  // namespace mpctune::cli
 
 int main(int argc, char** argv) {
+  mpctune::cli::remove_temporary_files_on_signals();
   try {
     return mpctune::cli::run(argc, argv);
   } catch (...) {  // run catches every std::exception; anything else is a bug too

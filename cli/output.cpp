@@ -1,10 +1,12 @@
 #include "output.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -17,6 +19,46 @@
 
 namespace mpctune::cli {
 namespace {
+
+/// The temporary files of the writes in progress, for the signal handler to remove: fixed slots,
+/// so that the handler reads them without allocating or locking (a path too long for a slot, or
+/// more files at once than slots, is simply not removed on a signal).
+constexpr int kTempSlots = 64;
+constexpr std::size_t kTempPathBytes = 4096;
+struct TempSlot {
+  std::atomic<int> state{0};  // 0 free, 1 being filled, 2 holds a path
+  char path[kTempPathBytes];
+};
+TempSlot g_temps[kTempSlots];
+
+void track_temp(const std::string& path) {
+  if (path.size() >= kTempPathBytes) return;
+  for (TempSlot& slot : g_temps) {
+    int free = 0;
+    if (!slot.state.compare_exchange_strong(free, 1)) continue;
+    std::memcpy(slot.path, path.c_str(), path.size() + 1);
+    slot.state.store(2);
+    return;
+  }
+}
+
+void forget_temp(const std::string& path) {
+  for (TempSlot& slot : g_temps) {
+    if (slot.state.load() == 2 && path == slot.path) {
+      slot.state.store(0);
+      return;
+    }
+  }
+}
+
+extern "C" void remove_temps_and_reraise(int signal) {
+  for (TempSlot& slot : g_temps) {
+    if (slot.state.load() == 2) ::unlink(slot.path);
+  }
+  // SA_RESETHAND has restored the default action: the signal, raised again, is delivered when
+  // this handler returns, so the shell sees the program end by it.
+  ::raise(signal);
+}
 
 [[noreturn]] void fail(const std::string& shown, const std::string& what, int error) {
   throw WriteError("cannot write " + shown + ": " + (what.empty() ? "" : what + ": ") + std::strerror(error));
@@ -171,6 +213,7 @@ int create_temp(const std::string& base, const std::string& suffix, const Target
       temp->clear();
       fail(target.shown, "cannot set the mode of " + name, error);
     }
+    track_temp(*temp);
     return fd;
   }
 }
@@ -184,13 +227,16 @@ void rename_over(int fd, const std::string& temp, const Target& target) {
   const int close_error = errno;
   if (!synced || !closed) {
     ::unlink(temp.c_str());
+    forget_temp(temp);
     fail(target.shown, "cannot flush " + temp, synced ? close_error : sync_error);
   }
   if (::rename(temp.c_str(), target.path.c_str()) != 0) {
     const int error = errno;
     ::unlink(temp.c_str());
+    forget_temp(temp);
     fail(target.shown, "cannot rename " + temp + " to it", error);
   }
+  forget_temp(temp);
 }
 
 std::string temp_folder() {
@@ -240,6 +286,7 @@ void write_output(const std::string& path, const std::string& content) {
   } catch (...) {
     ::close(fd);
     ::unlink(temp.c_str());
+    forget_temp(temp);
     throw;
   }
   rename_over(fd, temp, target);
@@ -277,7 +324,18 @@ StagedOutput::StagedOutput(StagedOutput&& other) noexcept
 
 StagedOutput::~StagedOutput() {
   if (fd_ >= 0) ::close(fd_);
-  if (!temp_.empty()) ::unlink(temp_.c_str());
+  if (!temp_.empty()) {
+    ::unlink(temp_.c_str());
+    forget_temp(temp_);
+  }
+}
+
+void remove_temporary_files_on_signals() {
+  struct sigaction action {};
+  action.sa_handler = remove_temps_and_reraise;
+  action.sa_flags = SA_RESETHAND;
+  sigemptyset(&action.sa_mask);
+  for (const int signal : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) ::sigaction(signal, &action, nullptr);
 }
 
 std::string StagedOutput::contents() const {

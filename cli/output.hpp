@@ -32,6 +32,12 @@ struct NamedFile {
 /// write, which report it.
 void check_distinct_files(const std::vector<NamedFile>& inputs, const std::vector<NamedFile>& outputs);
 
+/// Installs handlers for SIGINT, SIGTERM, SIGHUP and SIGPIPE that remove the temporary file of
+/// every write in progress (write_output, write_outputs, StagedOutput), then restore the default
+/// action and raise the signal again, so that the program ends by it and a shell loop sees that.
+/// The outputs already in place are left as they were: a target is only ever renamed over.
+void remove_temporary_files_on_signals();
+
 /// Writes `content` to `path`, or to stdout when path is "-":
 /// - a regular file or a missing path is replaced atomically: a temporary file in the same
 ///   folder, fsync, rename over it; an existing file keeps its permissions (rwx bits, not

@@ -257,6 +257,10 @@ With `header.storage: calibration`, the `FILE.c` beside `--header FILE.h` is one
 A character device such as `/dev/null` is written into, never replaced, so it may take several
 outputs. `a2l --a2l FILE` is the one option that rewrites its own input, on purpose.
 
+SIGINT, SIGTERM, SIGHUP or SIGPIPE during a run (Ctrl-C on a long sweep, say) removes the
+temporary files of the writes in progress and leaves every earlier output as it was; the
+program then ends by the same signal, so a shell loop sees it (exit status 130 for Ctrl-C).
+
 When a write fails, on a full file system say, the command exits 6, the file that was there
 before is left as it was, and no temporary file is left behind. A figure is drawn into a
 temporary file first (next to the file it replaces, or in `$TMPDIR`, else `/tmp`, when it goes

@@ -12,6 +12,7 @@
 #include <atomic>
 #include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -357,6 +358,44 @@ TEST_F(Writes, AnOutputNeverReplacesAnInputOrAnotherOutput) {
   if (S_ISCHR(lstat_mode("/dev/null"))) {
     const RunResult r = mpctune("tune " + c + " --json /dev/null --csv /dev/null --quiet");
     EXPECT_EQ(r.exit_code, 0) << r.err;
+  }
+}
+
+// A signal during a write (a long sweep streaming --csv and --json) ends the program by that
+// signal, as a shell loop expects; the temporary files are gone and the earlier outputs are as
+// they were (cli/output.hpp, remove_temporary_files_on_signals).
+TEST_F(Writes, SignalsLeaveNoTemporaryFile) {
+  const fs::path csv = dir_ / "rows.csv", json = dir_ / "rows.json";
+  std::ofstream(csv) << "the earlier rows\n";
+  for (const int signal : {SIGINT, SIGTERM, SIGHUP}) {
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0) << std::strerror(errno);
+    if (pid == 0) {
+      if (::chdir(MPCTUNE_SOURCE_DIR) != 0) ::_exit(127);
+      const int null = ::open("/dev/null", O_WRONLY);
+      ::dup2(null, 1);
+      ::dup2(null, 2);
+      ::execl(MPCTUNE_EXE, MPCTUNE_EXE, "sweep", kConfig.c_str(), "--set", "spec.overshoot=0.05:0.3:400", "--set",
+              "spec.settling_time_s=0.3:0.6:400", "--csv", csv.c_str(), "--json", json.c_str(), "--quiet",
+              static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    // Once both temporary files exist, the rows are being written: then the signal.
+    const auto temporaries = [&] {
+      int n = 0;
+      for (const std::string& name : names_in(dir_)) n += name.find(".tmp") != std::string::npos;
+      return n;
+    };
+    for (int waited = 0; temporaries() < 2 && waited < 60000; waited += 10) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_EQ(temporaries(), 2) << "the sweep's temporary files never appeared";
+    ASSERT_EQ(::kill(pid, signal), 0);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal) << "status " << status;
+    EXPECT_EQ(names_in(dir_), (std::set<std::string>{"rows.csv", "run"})) << "signal " << signal;
+    EXPECT_EQ(slurp(csv), "the earlier rows\n");
   }
 }
 
