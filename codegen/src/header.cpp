@@ -96,6 +96,9 @@ constexpr const char* kCalibrationTemplate =
  * does not compile. */
 #include "mpctune_runtime.h"
 extern const volatile mpctune_params {P}_CALIBRATION;
+/* The fingerprint of these values, which {source} holds too: it does not compile beside the
+ * header of another run (two runs writing one --header at once, say). */
+#define {P}_RUN_ID {run_id}
 )";
 
 constexpr const char* kSourceTemplate =
@@ -107,8 +110,15 @@ constexpr const char* kSourceTemplate =
  *              each array filled with zeros to MPCTUNE_RT_MAX_N = {max_n}
  * torque limit {limit_text}
  * section      {section} (a GNU C attribute, read by gcc and clang)
+ * run id       {run_id}, the fingerprint of these values, checked against {header}
  */
 #include "{header}"
+
+#ifndef {P}_RUN_ID
+#error "{header} is not the header of this file's run: write both again with mpctune tune"
+#elif {P}_RUN_ID != {run_id}
+#error "{header} is not the header of this file's run: write both again with mpctune tune"
+#endif
 
 const volatile mpctune_params {P}_CALIBRATION __attribute__((section("{section}"))) = {params};
 )";
@@ -266,7 +276,7 @@ std::string render_header(const GainArtifact& a, const HeaderSource& source) {
           ? fmt::format(kCalibrationTemplate, fmt::arg("P", P),
                         fmt::arg("source", comment_safe(calibration_source_name(source.header_file))),
                         fmt::arg("section", a.section), fmt::arg("format", kHeaderFormat),
-                        fmt::arg("scalar", f ? "float" : "double"))
+                        fmt::arg("scalar", f ? "float" : "double"), fmt::arg("run_id", calibration_run_id(a)))
           : fmt::format(kParamsTemplate, fmt::arg("P", P), fmt::arg("observer_state", a.observer_gain ? "on" : "off"),
                         fmt::arg("max_n", kMaxPlantOrder), fmt::arg("limit_example", c_literal(60.0, f)),
                         fmt::arg("format", kHeaderFormat), fmt::arg("scalar", f ? "float" : "double"),
@@ -292,6 +302,14 @@ std::string render_header(const GainArtifact& a, const HeaderSource& source) {
       fmt::arg("kx_unit", shaft ? "rad/s" : "state unit (the last per output unit)"));
 }
 
+std::string calibration_run_id(const GainArtifact& a) {
+  const bool f = a.float_scalar;
+  const std::string values = params_initializer(a, std::to_string(a.discrete.order()), c_literal(a.gain.Ky, f),
+                                                c_literal(a.torque_limit_Nm.value_or(0.0), f), "");
+  // The low 32 bits: C89's unsigned long holds them in the #if of the source file.
+  return "0x" + fingerprint(a.prefix + "\n" + a.section + "\n" + MPCTUNE_VERSION + "\n" + values).substr(8) + "UL";
+}
+
 std::string calibration_source_name(const std::string& header_file) {
   const bool dot_h = header_file.size() > 2 && header_file.compare(header_file.size() - 2, 2, ".h") == 0;
   return dot_h ? header_file.substr(0, header_file.size() - 2) + ".c" : header_file + ".c";
@@ -307,7 +325,7 @@ std::string render_calibration_source(const GainArtifact& a, const HeaderSource&
       fmt::arg("version", MPCTUNE_VERSION), fmt::arg("config", comment_safe(source.file_name)),
       fmt::arg("fingerprint", fingerprint(source.text)), fmt::arg("scalar", f ? "float" : "double"),
       fmt::arg("observer_state", a.observer_gain ? "on" : "off"), fmt::arg("max_n", kMaxPlantOrder),
-      fmt::arg("limit_text", limit_text), fmt::arg("section", a.section),
+      fmt::arg("limit_text", limit_text), fmt::arg("section", a.section), fmt::arg("run_id", calibration_run_id(a)),
       fmt::arg("params", params_initializer(a, std::to_string(a.discrete.order()), c_literal(a.gain.Ky, f),
                                             c_literal(a.torque_limit_Nm.value_or(0.0), f), "  ")));
 }

@@ -1082,6 +1082,46 @@ TEST(Calibration, SectionAndBadInput) {
 
 // Both files or neither: when FILE.c cannot be written (a directory stands there), FILE.h is
 // not written either and no temporary file is left; an existing pair stays as it was.
+// Two runs writing one --header at once may leave one run's FILE.h beside the other's FILE.c:
+// the pair carries the values' run id, and such a mix does not compile (the same run's pair
+// does). The A2L and the DCM carry the same id.
+TEST(Calibration, AMixedPairDoesNotCompile) {
+  const fs::path dir = scratch_dir() / "mixed";
+  fs::create_directories(dir);
+  const auto write = [&](const std::string& set, const std::string& name) {
+    const RunResult r =
+        mpctune("tune examples/hdct_1to3_upshift.yaml --set header.storage=calibration " + set + " --header '" +
+                (dir / (name + ".h")).string() + "' --a2l '" + (dir / (name + ".a2l")).string() + "' --dcm '" +
+                (dir / (name + ".dcm")).string() + "'");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+  };
+  write("", "a");
+  write("--set plant.inertia=0.02", "b");
+  const auto compiles = [&](const std::string& header_of) {
+    fs::copy_file(dir / (header_of + ".h"), dir / "gains.h", fs::copy_options::overwrite_existing);
+    std::string c = slurp(dir / "a.c");
+    c.replace(c.find("#include \"a.h\""), 14, "#include \"gains.h\"");
+    std::ofstream(dir / "gains.c") << c;
+    const std::string command = "cc -std=c99 -c -I'" + (kSource / "runtime").string() + "' '" +
+                                (dir / "gains.c").string() + "' -o '" + (dir / "gains.o").string() + "' 2>'" +
+                                (dir / "cc.err").string() + "'";
+    return std::system(command.c_str()) == 0;
+  };
+  EXPECT_TRUE(compiles("a")) << slurp(dir / "cc.err");
+  EXPECT_FALSE(compiles("b"));
+  EXPECT_NE(slurp(dir / "cc.err").find("a.h is not the header of this file's run"), std::string::npos)
+      << slurp(dir / "cc.err");
+  const auto id_of = [](const std::string& text, const std::string& before) {
+    const std::size_t at = text.find(before);
+    return at == std::string::npos ? std::string("none") : text.substr(at + before.size(), 12);
+  };
+  const std::string id = id_of(slurp(dir / "a.h"), "_RUN_ID ");
+  EXPECT_NE(id, id_of(slurp(dir / "b.h"), "_RUN_ID "));
+  EXPECT_EQ(id_of(slurp(dir / "a.a2l"), "Run id "), id);
+  EXPECT_EQ(id_of(slurp(dir / "a.dcm"), "Run id "), id);
+  EXPECT_EQ(id_of(slurp(dir / "a.c"), "!= "), id);
+}
+
 TEST(Calibration, BothFilesOrNeither) {
   const fs::path dir = scratch_dir() / "pair";
   fs::create_directories(dir / "gains.c");

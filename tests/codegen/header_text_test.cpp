@@ -255,6 +255,13 @@ std::vector<std::string> header_problems(const std::string& text) {
       params_problems(name, value, prefix, macros, format, is_float, check_value, problem);
       continue;
     }
+    if (key == "RUN_ID") {  // calibration storage: a fingerprint, an unsigned hex literal of 32 bits
+      const bool hex = value.size() == 1 && value[0].text.size() == 12 && value[0].text.rfind("0x", 0) == 0 &&
+                       value[0].text.compare(10, 2, "UL") == 0 &&
+                       value[0].text.find_first_not_of("0123456789abcdef", 2) == 10;
+      if (!hex) problems.push_back(name + ": not a run id 0x followed by 8 hex digits and UL");
+      continue;
+    }
     const bool size_macro = key == "FORMAT" || key == "N" || key == "NX" || key == "NP" || key == "NC" ||
                             key == "POINTS" || key.rfind("POINT_", 0) == 0;
     long elements = 0;
@@ -409,6 +416,7 @@ TEST(HeaderText, EachRuleCatchesItsViolation) {
       "#define X_AD { 1.0f, 0.0f, 0.0f, 1 }\n"
       "#define X_A_VERY_LONG_NAME_FOR_A_SINGLE_GAIN 1.0f\n"
       "#define X__NAME 1.0f\n"
+      "#define X_RUN_ID 12\n"
       "extern const float x_q[];\n"
       "/* " +
       std::string(520, 'x') + " */\n";
@@ -416,8 +424,9 @@ TEST(HeaderText, EachRuleCatchesItsViolation) {
   for (const char* expected :
        {"X_FORMAT: size 2.0 is not a plain integer", "line 5: a // comment", "X_KY: 0.5 lacks the f",
         "X_KX: 2 elements; its size macros give 3", "X_AD: 1 is an integer literal",
-        "X_A_VERY_LONG_NAME_FOR_A_SINGLE_GAIN is longer than 31", "line 14: an array without an explicit size",
-        "line 15: 526 characters, more than C90's 509", "line 13: identifier X__NAME holds __"}) {
+        "X_A_VERY_LONG_NAME_FOR_A_SINGLE_GAIN is longer than 31", "line 15: an array without an explicit size",
+        "line 16: 526 characters, more than C90's 509", "line 13: identifier X__NAME holds __",
+        "X_RUN_ID: not a run id 0x followed by 8 hex digits and UL"}) {
     EXPECT_NE(found.find(expected), std::string::npos) << "missing: " << expected << "\nfound:\n" << found;
   }
   std::string as_double = bad;

@@ -102,6 +102,11 @@ for header in "$@"; do
     # the count matches the size macros is checked by the test Header.EmittedTextRules).
     [ -n "$schedule" ] || grep "^#define ${prefix}_[A-Z_]* " "$header" | while read -r _ macro value; do
       case "$macro" in ${prefix}_FORMAT|${prefix}_N|${prefix}_NX|${prefix}_NP|${prefix}_NC) continue ;; esac
+      if [ "$macro" = "${prefix}_RUN_ID" ]; then  # the calibration pair's fingerprint, an unsigned long
+        echo "extern const unsigned long ${prefix,,}_run_id;"
+        echo "const unsigned long ${prefix,,}_run_id = ${prefix}_RUN_ID;"
+        continue
+      fi
       size=""
       if [ "${value:0:1}" = "{" ]; then size="[$(( $(tr -cd , <<< "$value" | wc -c) + 1 ))]"; fi
       object=$(tr 'A-Z' 'a-z' <<< "$macro")

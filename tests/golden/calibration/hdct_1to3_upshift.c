@@ -6,8 +6,15 @@
  *              each array filled with zeros to MPCTUNE_RT_MAX_N = 12
  * torque limit none (0): the nominal scenario has no torque_limit_Nm
  * section      .mpctune_calibration (a GNU C attribute, read by gcc and clang)
+ * run id       0x1f3bdf69UL, the fingerprint of these values, checked against hdct_1to3_upshift.h
  */
 #include "hdct_1to3_upshift.h"
+
+#ifndef HDCT_SYNC_RUN_ID
+#error "hdct_1to3_upshift.h is not the header of this file's run: write both again with mpctune tune"
+#elif HDCT_SYNC_RUN_ID != 0x1f3bdf69UL
+#error "hdct_1to3_upshift.h is not the header of this file's run: write both again with mpctune tune"
+#endif
 
 const volatile mpctune_params HDCT_SYNC_CALIBRATION __attribute__((section(".mpctune_calibration"))) = {
   MPCTUNE_RT_FORMAT_2_FLOAT,

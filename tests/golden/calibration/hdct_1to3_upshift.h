@@ -63,5 +63,8 @@
  * does not compile. */
 #include "mpctune_runtime.h"
 extern const volatile mpctune_params HDCT_SYNC_CALIBRATION;
+/* The fingerprint of these values, which hdct_1to3_upshift.c holds too: it does not compile beside the
+ * header of another run (two runs writing one --header at once, say). */
+#define HDCT_SYNC_RUN_ID 0x1f3bdf69UL
 
 #endif /* HDCT_SYNC_GAINS_H */

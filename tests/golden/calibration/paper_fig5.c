@@ -6,8 +6,15 @@
  *              each array filled with zeros to MPCTUNE_RT_MAX_N = 12
  * torque limit none (0): the nominal scenario has no torque_limit_Nm
  * section      .mpctune_calibration (a GNU C attribute, read by gcc and clang)
+ * run id       0xed019d56UL, the fingerprint of these values, checked against paper_fig5.h
  */
 #include "paper_fig5.h"
+
+#ifndef PAPER_FIG5_RUN_ID
+#error "paper_fig5.h is not the header of this file's run: write both again with mpctune tune"
+#elif PAPER_FIG5_RUN_ID != 0xed019d56UL
+#error "paper_fig5.h is not the header of this file's run: write both again with mpctune tune"
+#endif
 
 const volatile mpctune_params PAPER_FIG5_CALIBRATION __attribute__((section(".mpctune_calibration"))) = {
   MPCTUNE_RT_FORMAT_2_DOUBLE,

@@ -64,5 +64,8 @@
  * does not compile. */
 #include "mpctune_runtime.h"
 extern const volatile mpctune_params PAPER_FIG5_CALIBRATION;
+/* The fingerprint of these values, which paper_fig5.c holds too: it does not compile beside the
+ * header of another run (two runs writing one --header at once, say). */
+#define PAPER_FIG5_RUN_ID 0xed019d56UL
 
 #endif /* PAPER_FIG5_GAINS_H */

@@ -96,6 +96,12 @@ struct PointArtifact {
 /// The points share the prefix, the scalar, the sample time and the plant's order.
 std::string render_schedule_header(const std::vector<PointArtifact>& points, const HeaderSource& source);
 
+/// With storage: calibration, the run id that the header, its source file, the A2L and the DCM
+/// carry: the low 32 bits of the FNV-1a 64 fingerprint of the prefix, the section, the version
+/// and the values, as the C literal 0x........UL. The source file does not compile beside a
+/// header of another id. Deterministic: the same values give the same id.
+std::string calibration_run_id(const GainArtifact& artifact);
+
 /// The source file that goes with a header of storage: calibration: FILE.h gives FILE.c (any
 /// other name gets .c appended).
 std::string calibration_source_name(const std::string& header_file);
