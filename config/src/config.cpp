@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cfloat>
 #include <cmath>
 #include <map>
 
@@ -679,6 +680,20 @@ Config read_design(const Node& root, YamlReader& r) {
     }
   }
   if (!c.header_prefix_given) c.header_prefix = upper_case(c.name);
+  // A scenario's torque limit goes into the runtime's scalar: in float it must be one a float
+  // holds, refused at its own key (not as a header.scalar error of the run).
+  if (c.header_float && YamlReader::has(root, "simulation") &&
+      YamlReader::has(YamlReader::child(root, "simulation"), "scenarios")) {
+    const Node list = YamlReader::child(YamlReader::child(root, "simulation"), "scenarios");
+    for (std::size_t i = 0; i < c.scenarios.size() && i < list.size(); ++i) {
+      const std::optional<double>& limit = c.scenarios[i].torque_limit_Nm;
+      if (limit && (*limit > static_cast<double>(FLT_MAX) || *limit < static_cast<double>(FLT_MIN))) {
+        r.fail(YamlReader::child(list[i], "torque_limit_Nm"),
+               index_path("simulation.scenarios", i) + ".torque_limit_Nm", format_number(*limit),
+               "a limit a float holds (1.2e-38 to 3.4e38 N m) with header.scalar: float");
+      }
+    }
+  }
   if (YamlReader::has(root, "robustness")) read_robustness(r, YamlReader::child(root, "robustness"), c);
   return c;
 }

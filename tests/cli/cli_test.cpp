@@ -330,6 +330,17 @@ TEST(Cli, UnwritablePlotExits6AndWritesNoReport) {
   EXPECT_FALSE(fs::exists(json));
 }
 
+// A folder, as the config file or on standard input, is a read error that says so (it opens as
+// a stream that reads nothing, which the parser would call an empty config).
+TEST(Cli, AFolderIsNotAConfig) {
+  const RunResult file = mpctune("design examples");
+  EXPECT_EQ(file.exit_code, 2);
+  EXPECT_EQ(file.err, "mpctune: error: examples: it is a folder; expected a config file\n");
+  const RunResult in = mpctune("design - < examples");
+  EXPECT_EQ(in.exit_code, 2);
+  EXPECT_EQ(in.err, "mpctune: error: <stdin>: standard input is a folder; expected a config file\n");
+}
+
 // A scenario that diverges is a result: the others are still reported, and sim exits 0.
 TEST(Cli, DivergingScenarioIsReportedNotFatal) {
   const fs::path config =
