@@ -333,7 +333,7 @@ StagedOutput::~StagedOutput() {
 void remove_temporary_files_on_signals() {
   struct sigaction action {};
   action.sa_handler = remove_temps_and_reraise;
-  action.sa_flags = SA_RESETHAND;
+  action.sa_flags = static_cast<int>(SA_RESETHAND);  // an unsigned constant on Linux
   sigemptyset(&action.sa_mask);
   for (const int signal : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) ::sigaction(signal, &action, nullptr);
 }

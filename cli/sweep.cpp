@@ -104,8 +104,8 @@ int run_sweep_command(const SweepOptions& o) {
     const std::size_t cells = static_cast<std::size_t>(axes[0].count) * count_y;
     if (cells > kMaxMapCells) {
       throw Error(ErrorKind::kInvalidInput, "--plot",
-                  mpctune::quoted(o.plot) + " of a map of " + std::to_string(cells) + " cells (" + axes[0].key + " by " +
-                      (axes.size() > 1 ? axes[1].key : std::string("nothing")) + ")",
+                  mpctune::quoted(o.plot) + " of a map of " + std::to_string(cells) + " cells (" + axes[0].key +
+                      " by " + (axes.size() > 1 ? axes[1].key : std::string("nothing")) + ")",
                   "at most " + std::to_string(kMaxMapCells) + " cells (fewer values of the first two keys)");
     }
     map.title = "sweep of " + name;

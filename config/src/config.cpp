@@ -318,15 +318,31 @@ void read_shift(YamlReader& r, const Node& node, Config& c) {
   c.shift = s;
 }
 
+/// Two keys that cannot go together: the error is about the one --set gave when only one came
+/// from --set (so it is placed there, not at a line of the file that lacks it), else `second`.
+[[noreturn]] void conflict(const YamlReader& r, const std::string& first, const std::string& second,
+                           const std::string& expected) {
+  const auto from_set = [&](const std::string& key) {  // the key, or a key within it, given by --set
+    const std::vector<std::string>& set = r.source().overrides();
+    return std::any_of(set.begin(), set.end(), [&](const std::string& k) { return key_path_within(k, key); }) ||
+           r.source().overridden(key);
+  };
+  const bool first_set = from_set(first) && !from_set(second);
+  const std::string& about = first_set ? first : second;
+  const Error e(ErrorKind::kInvalidInput, about, "it together with " + (first_set ? second : first), expected);
+  if (first_set || from_set(second)) throw e.at(kOverrideSource, 0);
+  r.fail_at(about, e.value(), expected);
+}
+
 void read_spec(YamlReader& r, const Node& node, Config& c) {
   r.expect_mapping(node, "spec", kSpecKeys);
   if (YamlReader::has(node, "poles")) {
     for (const char* other : {"overshoot", "settling_time_s", "settling_band", "settling_band_rpm", "settling_rule",
                               "margin", "extra_poles", "extra_pole_factor", "objective"}) {
       if (YamlReader::has(node, other)) {
-        r.fail_at(std::string("spec.") + other, "it together with spec.poles",
-                  "either poles (all of them, given directly) or a transient spec (overshoot, "
-                  "settling_time_s, ...), not both");
+        conflict(r, "spec.poles", std::string("spec.") + other,
+                 "either poles (all of them, given directly) or a transient spec (overshoot, "
+                 "settling_time_s, ...), not both");
       }
     }
     c.design.spec = read_poles(r, YamlReader::child(node, "poles"), "spec.poles");
@@ -337,8 +353,7 @@ void read_spec(YamlReader& r, const Node& node, Config& c) {
   spec.overshoot = r.number(YamlReader::child(node, "overshoot"), "spec.overshoot");
   spec.settling_time_s = r.number(YamlReader::child(node, "settling_time_s"), "spec.settling_time_s");
   if (YamlReader::has(node, "settling_band") && YamlReader::has(node, "settling_band_rpm")) {
-    r.fail_at("spec.settling_band_rpm", "it together with spec.settling_band",
-              "one of the two (a fraction of the step, or rpm)");
+    conflict(r, "spec.settling_band", "spec.settling_band_rpm", "one of the two (a fraction of the step, or rpm)");
   }
   if (YamlReader::has(node, "settling_band")) {
     spec.settling_band = r.number(YamlReader::child(node, "settling_band"), "spec.settling_band");
@@ -633,7 +648,7 @@ Config read_design(const Node& root, YamlReader& r) {
   if (YamlReader::has(root, "step")) {
     const Node st = YamlReader::child(root, "step");
     r.expect_mapping(st, "step", {"initial", "target"});
-    if (c.shift) r.fail_at("step", "it together with shift:", "one of the two (a shift sets the step)");
+    if (c.shift) conflict(r, "shift", "step", "one of the two (a shift sets the step)");
     c.step_initial = YamlReader::has(st, "initial") ? r.number(YamlReader::child(st, "initial"), "step.initial") : 0.0;
     c.step_target = YamlReader::has(st, "target") ? r.number(YamlReader::child(st, "target"), "step.target") : 1.0;
     if (*c.step_initial == *c.step_target) {

@@ -403,7 +403,9 @@ void YamlReader::apply(YAML::Node& root, const Override& o) {
 }
 
 void YamlReader::fail_at(const std::string& path, const std::string& value, const std::string& expected) const {
-  throw Error(ErrorKind::kInvalidInput, path, value, expected).at(file(), line_of(path));
+  const Error e(ErrorKind::kInvalidInput, path, value, expected);
+  if (source_.overridden(path)) throw e.at(kOverrideSource, 0);
+  throw e.at(file(), line_of(path));
 }
 
 int SourceMap::line_of(std::string path) const {

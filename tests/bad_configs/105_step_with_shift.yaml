@@ -1,4 +1,4 @@
-# expect: exit=2 message="step: got it together with shift:"
+# expect: exit=2 message="step: got it together with shift; expected one of the two"
 # A shift already sets the step.
 name: bad_config
 plant:

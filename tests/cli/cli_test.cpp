@@ -563,6 +563,10 @@ TEST(Cli, SetOverridesAConfigKey) {
         Bad{"observer.gain=9", "mpctune: error: --set: observer.gain: got L E_d = "},
         Bad{"'plant.A[5]=1'", "mpctune: error: --set: plant.A[5]: got 'plant.A[5]'; expected [i] only after a list"},
         Bad{"name.x=1", "mpctune: error: --set: name.x: got 'name.x'; expected name to be a mapping"},
+        // A conflict with a key of the file is placed at --set, naming the key --set gave.
+        Bad{"spec.settling_band=0.02",
+            "mpctune: error: --set: spec.settling_band: got it together with spec.settling_band_rpm"},
+        Bad{"step.target=5", "mpctune: error: --set: step: got it together with shift; expected one of the two"},
         Bad{"novalue", "mpctune: error: --set: got 'novalue'; expected KEY=VALUE"},
         // An index past any whole number, and a value of two YAML documents (issue 27).
         Bad{"'plant.A[99999999999999999999999]=1'",
