@@ -57,3 +57,45 @@ for group in file name plant shift spec mpc tuner weights verify observer step s
     gsub(/\|/, "\\|", $5); gsub(/\|/, "\\|", $6)
     printf "| %s | %s | %s | %s | %s |\n", $2, $5, $3, $4, $6 }' "$rows"
 done
+
+# Beyond the config file: each class of mistake on the command line, in the outputs and in the
+# ECU's files, run here on copies in a scratch folder.
+work=$(mktemp -d)
+trap 'rm -f "$rows"; rm -rf "$work"' EXIT
+cp examples/hdct_1to3_upshift.yaml "$work/c.yaml"
+"$mpctune" tune "$work/c.yaml" --set header.storage=calibration --header "$work/cal.h" --a2l "$work/cal.a2l" > /dev/null
+sed 's|^ASAP2_VERSION 1 71$|ASAP2_VERSION 1 71\n/include "master.a2l"|' "$work/cal.a2l" > "$work/master.a2l"
+sed 's|MATRIX_DIM 2 1 1|MATRIX_DIM a 1 1|' "$work/cal.a2l" > "$work/dim.a2l"
+cat <<'HEAD'
+
+## Beyond the config: outputs, the command line and the ECU's files
+
+Each row is a real run, in a folder holding `c.yaml` (a copy of `examples/hdct_1to3_upshift.yaml`)
+and the `cal.a2l` that `tune --a2l` wrote for it. Every one exits 2 and writes nothing; the last
+column names the test that checks the class. A signal during a write, which leaves no temporary
+file (`Writes.SignalsLeaveNoTemporaryFile`), and a calibration source beside another run's
+header, which does not compile (`Calibration.AMixedPairDoesNotCompile`), have no message here.
+
+| command | exit | what mpctune says | checked by |
+|---|---|---|---|
+HEAD
+row() {  # TEST COMMAND...
+  local test=$1 code=0 message
+  shift
+  message=$(cd "$work" && "$mpctune" "$@" 2>&1 >/dev/null) || code=$?
+  message=${message%%$'\n'*}
+  message=${message#mpctune: error: }
+  local shown="mpctune $*"
+  printf '| `%s` | %s | %s | %s |\n' "${shown//|/\\|}" "$code" "${message//|/\\|}" "$test"
+}
+row Writes.AnOutputNeverReplacesAnInputOrAnotherOutput tune c.yaml --json c.yaml
+row Writes.AnOutputNeverReplacesAnInputOrAnotherOutput tune c.yaml --header g.h --json ./g.h
+row Cli.SweepRangesFollowOneGrammar sweep c.yaml --set spec.overshoot=0.1:0.2:3.0
+row Cli.SweepRangesFollowOneGrammar sweep c.yaml --set spec.overshoot=0.1:0.2:2 --set spec.overshoot=0.3
+row Cli.SweepRangesFollowOneGrammar sweep c.yaml --set spec.overshoot=0.1:0.2:200 --set spec.settling_time_s=0.3:0.5:100 --plot map.png
+row Cli.SetOverridesAConfigKey design c.yaml --set 'plant.A[99999999999999999999999]=1'
+row Cli.SetOverridesAConfigKey design c.yaml --set spec.settling_band=0.02
+row Cli.AFolderIsNotAConfig design .
+row Elf.MalformedTablesNameTheFieldAndOffset a2l --elf c.yaml --a2l cal.a2l
+row A2l.WhatMpctuneDoesNotWriteIsRefusedAtItsLine a2l --elf c.yaml --a2l master.a2l
+row A2l.WhatMpctuneDoesNotWriteIsRefusedAtItsLine a2l --elf c.yaml --a2l dim.a2l
