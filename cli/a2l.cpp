@@ -91,10 +91,18 @@ class A2lReader {
       const std::string& key = t[0].text;
       const std::string inside = open.empty() ? "" : open.back().first;
       if (t[0].quoted) fail(i, "a string " + quoted(key) + " where a keyword belongs");
+      // A block opens and ends only as a line's first word, as mpctune writes it: a /begin or
+      // /include further on would hide a block from this reader.
+      for (std::size_t k = 1; k < t.size(); ++k) {
+        if (!t[k].quoted && (t[k].text == "/begin" || t[k].text == "/end" || t[k].text == "/include")) {
+          fail(i, t[k].text + " after " + quoted(key) + " on one line",
+               kExpected + std::string(", one block keyword a line"));
+        }
+      }
       if (key == "/include")
         fail(i, "/include (a master A2L that includes others)", kExpected + std::string(", alone"));
       if (key == "/begin") {
-        if (t.size() < 2) fail(i, "/begin without a block name");
+        if (t.size() < 2 || t[1].quoted) fail(i, "/begin without a block name");
         const std::string& kind = t[1].text;
         const auto parent = block_parents().find(kind);
         if (parent == block_parents().end() || parent->second != inside) {
@@ -114,7 +122,7 @@ class A2lReader {
         continue;
       }
       if (key == "/end") {
-        if (t.size() != 2) fail(i, "/end without exactly one block name");
+        if (t.size() != 2 || t[1].quoted) fail(i, "/end without exactly one block name");
         if (open.empty()) fail(i, "/end " + t[1].text + " without its /begin");
         if (t[1].text != inside) {
           fail(i,
@@ -130,12 +138,15 @@ class A2lReader {
         field(characteristics_.back(), t, i);
       } else if (inside == "RECORD_LAYOUT") {
         if (key != "FNC_VALUES" || t.size() < 3) fail(i, quoted(key) + " in a RECORD_LAYOUT");
-        const std::size_t bytes = t[2].text == "FLOAT32_IEEE" ? 4 : t[2].text == "FLOAT64_IEEE" ? 8 : 0;
+        const std::size_t bytes = t[2].quoted                   ? 0
+                                  : t[2].text == "FLOAT32_IEEE" ? 4
+                                  : t[2].text == "FLOAT64_IEEE" ? 8
+                                                                : 0;
         if (bytes == 0)
           fail(i, "FNC_VALUES of " + quoted(t[2].text), "FLOAT32_IEEE or FLOAT64_IEEE, as mpctune writes");
         layouts_[layout_] = bytes;
       } else if (inside == "MOD_COMMON" && key == "BYTE_ORDER") {
-        if (t.size() != 2 || (t[1].text != "MSB_FIRST" && t[1].text != "MSB_LAST")) {
+        if (t.size() != 2 || t[1].quoted || (t[1].text != "MSB_FIRST" && t[1].text != "MSB_LAST")) {
           fail(i, "BYTE_ORDER " + (t.size() > 1 ? quoted(t[1].text) : std::string("without a value")),
                "MSB_FIRST or MSB_LAST");
         }
@@ -241,7 +252,7 @@ class A2lReader {
         fail(i, key + " of " + c.name + " with the address " + (address.empty() ? "missing" : quoted(address)),
              "an address 0x followed by 1 to 8 hex digits");
       }
-      if (t.size() < 3 || layouts_.count(t[2].text) == 0) {
+      if (t.size() < 3 || t[2].quoted || layouts_.count(t[2].text) == 0) {
         fail(i, key + " of " + c.name + " with the record layout " + (t.size() < 3 ? "missing" : quoted(t[2].text)),
              "a RECORD_LAYOUT defined above it");
       }

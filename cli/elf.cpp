@@ -1,6 +1,7 @@
 #include "elf.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <vector>
 
 #include <fmt/format.h>
@@ -128,6 +129,10 @@ ElfSymbols find_elf_symbols(const std::string& file, const std::string& bytes, c
     if (by_offset[i]->offset < by_offset[i - 1]->offset + by_offset[i - 1]->size) {
       r.fail(by_offset[i]->header, "a symbol table that overlaps another");
     }
+  }
+  if (names_index != 0 && names_index < sections.size() &&
+      !r.inside(sections[names_index].offset, sections[names_index].size)) {
+    r.fail(sections[names_index].header, "a section name table (e_shstrndx) that lies past the end");
   }
   std::size_t longest = 0;
   for (const std::string& n : names) longest = std::max(longest, n.size());

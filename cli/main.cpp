@@ -168,7 +168,7 @@ void run_schedule_command(const Options& o, const LoadedConfig& loaded, Report& 
 
 /// design, tune, verify and sim: the config file, read once, through the study; an error the
 /// study finds is placed at its key's line.
-void run_config_command(const Options& o, Report& report) {
+void run_config_command(const Options& o, Report& report, bool& outputs_checked) {
   report.config_file = config_name(o.config);
   const int jobs = parse_jobs(o.jobs);
   const std::string text = read_config_file(o.config);
@@ -179,7 +179,9 @@ void run_config_command(const Options& o, Report& report) {
   const LoadedConfig loaded = load_config(report.config_file, text, overrides);
   if (loaded.config.header_calibration) {
     check_calibration_header(o.header);
+    outputs_checked = false;  // a clash with FILE.c is a usage error of the outputs: no error JSON either
     check_files(o, true);
+    outputs_checked = true;
   }
   if (!o.a2l.empty() && !loaded.config.header_calibration) {
     throw Error(ErrorKind::kInvalidInput, "--a2l", quoted(o.a2l) + " with header.storage: define",
@@ -544,7 +546,7 @@ int run(int argc, char** argv) {
     if (report.command == "poles") {
       run_poles_command(o, report);
     } else {
-      run_config_command(o, report);
+      run_config_command(o, report, outputs_checked);
     }
     emit(o, report);
     return report.exit_code;

@@ -138,10 +138,15 @@ struct FileIdentity {
   bool operator==(const FileIdentity& o) const { return device == o.device && inode == o.inode && name == o.name; }
 };
 
-/// None for "-", a character device, or a path that cannot be looked up.
-std::optional<FileIdentity> identity(const std::string& path) {
-  if (path.empty() || path == "-") return std::nullopt;
+/// None for a character device, a path that cannot be looked up, and "-" as an output (standard
+/// output); "-" as an input is the regular file standard input reads, if it reads one.
+std::optional<FileIdentity> identity(const std::string& path, bool input) {
+  if (path.empty()) return std::nullopt;
   struct stat st {};
+  if (path == "-") {
+    if (input && ::fstat(STDIN_FILENO, &st) == 0 && S_ISREG(st.st_mode)) return FileIdentity{st.st_dev, st.st_ino, ""};
+    return std::nullopt;
+  }
   if (::stat(path.c_str(), &st) == 0) {
     if (S_ISCHR(st.st_mode)) return std::nullopt;
     return FileIdentity{st.st_dev, st.st_ino, ""};
@@ -197,8 +202,10 @@ int create_temp(const std::string& base, const std::string& suffix, const Target
   static unsigned serial = 0;
   for (int attempt = 0;; ++attempt) {
     *temp = base + ".tmp" + std::to_string(::getpid()) + "-" + std::to_string(serial++) + suffix;
+    track_temp(*temp);  // before it exists: a signal right after the open still removes it
     const int fd = ::open(temp->c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, mode);
     if (fd < 0) {
+      forget_temp(*temp);
       if (errno == EEXIST && attempt < 100) continue;
       const int error = errno;
       const std::string name = *temp;
@@ -209,11 +216,11 @@ int create_temp(const std::string& base, const std::string& suffix, const Target
       const int error = errno;
       ::close(fd);
       ::unlink(temp->c_str());
+      forget_temp(*temp);
       const std::string name = *temp;
       temp->clear();
       fail(target.shown, "cannot set the mode of " + name, error);
     }
-    track_temp(*temp);
     return fd;
   }
 }
@@ -249,11 +256,11 @@ std::string temp_folder() {
 void check_distinct_files(const std::vector<NamedFile>& inputs, const std::vector<NamedFile>& outputs) {
   std::vector<std::pair<const NamedFile*, FileIdentity>> seen;
   for (const NamedFile& f : inputs) {
-    if (auto id = identity(f.path)) seen.emplace_back(&f, *id);
+    if (auto id = identity(f.path, true)) seen.emplace_back(&f, *id);
   }
   const std::size_t input_count = seen.size();
   for (const NamedFile& f : outputs) {
-    const auto id = identity(f.path);
+    const auto id = identity(f.path, false);
     if (!id) continue;
     for (std::size_t i = 0; i < seen.size(); ++i) {
       if (!(seen[i].second == *id)) continue;
@@ -335,7 +342,12 @@ void remove_temporary_files_on_signals() {
   action.sa_handler = remove_temps_and_reraise;
   action.sa_flags = static_cast<int>(SA_RESETHAND);  // an unsigned constant on Linux
   sigemptyset(&action.sa_mask);
-  for (const int signal : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) ::sigaction(signal, &action, nullptr);
+  for (const int signal : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) {
+    // A signal the parent ignores stays ignored: nohup's SIGHUP, a background job's SIGINT.
+    struct sigaction old {};
+    if (::sigaction(signal, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
+    ::sigaction(signal, &action, nullptr);
+  }
 }
 
 std::string StagedOutput::contents() const {

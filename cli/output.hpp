@@ -26,10 +26,10 @@ struct NamedFile {
 /// of the same run: throws Error(kInvalidInput) naming both options. Files are compared by
 /// identity, not by the text of their paths: the device and inode after following links, and,
 /// for an output that does not exist yet, its folder's device and inode and its name (what a
-/// dangling link names counts as the output). "-" is standard input or output, not a file, and a
-/// character device (/dev/null) is written through, never replaced, so neither is compared; "-"
-/// twice is checked by the commands. A path that cannot be looked up is left to the read or the
-/// write, which report it.
+/// dangling link names counts as the output). An input "-" is the regular file standard input
+/// reads, if it reads one; an output "-" is standard output, not compared ("-" twice is checked
+/// by the commands). A character device (/dev/null) is written through, never replaced, so it is
+/// not compared. A path that cannot be looked up is left to the read or the write, which report it.
 void check_distinct_files(const std::vector<NamedFile>& inputs, const std::vector<NamedFile>& outputs);
 
 /// Installs handlers for SIGINT, SIGTERM, SIGHUP and SIGPIPE that remove the temporary file of

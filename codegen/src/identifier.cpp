@@ -47,18 +47,28 @@ bool is_special_section(const std::string& s) {
   // tables, debug information. A name is special when it is one of these or one of these followed
   // by "." and more (.bss.x, .text.f). .data and .rodata are not: they hold initialised data, and
   // the start-up code copies .data to RAM.
-  static const char* const kSpecial[] = {
-      ".init",   ".init_array", ".fini",       ".fini_array", ".preinit_array", ".ctors",
-      ".dtors",  ".text",       ".bss",        ".sbss",       ".tbss",          ".tdata",
-      ".got",    ".plt",        ".dynamic",    ".dynsym",     ".dynstr",        ".interp",
-      ".symtab", ".strtab",     ".shstrtab",   ".rel",        ".rela",          ".hash",
-      ".gnu",    ".note",       ".comment",    ".debug",      ".eh_frame",      ".gcc_except_table",
-      ".stack",  ".heap",       ".isr_vector", ".vectors",    ".ARM",           ".noinit"};
+  static const char* const kSpecial[] = {".init",       ".init_array",    ".fini",
+                                         ".fini_array", ".preinit_array", ".ctors",
+                                         ".dtors",      ".text",          ".bss",
+                                         ".sbss",       ".tbss",          ".tdata",
+                                         ".got",        ".plt",           ".dynamic",
+                                         ".dynsym",     ".dynstr",        ".interp",
+                                         ".symtab",     ".strtab",        ".shstrtab",
+                                         ".rel",        ".rela",          ".hash",
+                                         ".note",       ".comment",       ".stack",
+                                         ".heap",       ".isr_vector",    ".vectors",
+                                         ".ARM",        ".noinit",        ".gcc_except_table",
+                                         ".stab",       ".stabstr"};
   for (const char* k : kSpecial) {
     const std::string name = k;
     if (s == name || (s.size() > name.size() && s.compare(0, name.size(), name) == 0 && s[name.size()] == '.')) {
       return true;
     }
+  }
+  // Families named by a prefix alone: debug information (.debug_info, .zdebug_line), the GNU
+  // tools' own (.gnu.version, .gnu_debuglink), unwinding tables (.eh_frame_hdr).
+  for (const char* prefix : {".debug", ".zdebug", ".gnu", ".eh_frame"}) {
+    if (s.rfind(prefix, 0) == 0) return true;
   }
   return false;
 }

@@ -345,6 +345,7 @@ TEST_F(Writes, AnOutputNeverReplacesAnInputOrAnotherOutput) {
            {"sweep " + c + " --set spec.overshoot=0.1:0.2:2 --json " + quoted(link), "CONFIG, --json"},
            {"compare " + c + " " + quoted(kSource / kConfig) + " --csv " + c, "CONFIG, --csv"},
            {"a2l --elf " + c + " --a2l " + quoted(link), "--elf, --a2l"},
+           {"tune - --json " + c + " < " + c, "CONFIG, --json"},  // standard input reading the config
        }) {
     const RunResult r = mpctune(k.args);
     EXPECT_EQ(r.exit_code, 2) << k.args << "\n" << r.err;
@@ -397,6 +398,30 @@ TEST_F(Writes, SignalsLeaveNoTemporaryFile) {
     EXPECT_EQ(names_in(dir_), (std::set<std::string>{"rows.csv", "run"})) << "signal " << signal;
     EXPECT_EQ(slurp(csv), "the earlier rows\n");
   }
+  // A signal the parent ignores (nohup's SIGHUP) stays ignored: the run goes on.
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0) << std::strerror(errno);
+  if (pid == 0) {
+    ::signal(SIGHUP, SIG_IGN);
+    if (::chdir(MPCTUNE_SOURCE_DIR) != 0) ::_exit(127);
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    ::execl(MPCTUNE_EXE, MPCTUNE_EXE, "sweep", kConfig.c_str(), "--set", "spec.overshoot=0.05:0.3:400", "--set",
+            "spec.settling_time_s=0.3:0.6:400", "--csv", csv.c_str(), "--quiet", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  for (int waited = 0; names_in(dir_).size() < 3 && waited < 60000; waited += 10) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_EQ(::kill(pid, SIGHUP), 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  int status = 0;
+  EXPECT_EQ(::waitpid(pid, &status, WNOHANG), 0) << "an ignored SIGHUP ended the run";
+  ASSERT_EQ(::kill(pid, SIGTERM), 0);
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << "status " << status;
+  EXPECT_EQ(names_in(dir_), (std::set<std::string>{"rows.csv", "run"}));
 }
 
 }  // namespace

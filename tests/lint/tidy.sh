@@ -17,7 +17,8 @@ if [ "${3:-}" = --refuses ]; then
   dir=$(mktemp -d)
   trap 'rm -rf "$dir"' EXIT
   printf 'int probe(int x) {\n  if (x > 0);\n  return x;\n}\n' > "$dir/probe.cpp"
-  if "$tidy" --quiet --checks="$checks" "$dir/probe.cpp" -- -std=c++17 2>/dev/null | grep -q 'bugprone-suspicious-semicolon'; then
+  found=$("$tidy" --quiet --checks="$checks" "$dir/probe.cpp" -- -std=c++17 2>/dev/null || true)
+  if [[ $found == *bugprone-suspicious-semicolon* ]]; then
     echo "refused the probe"
     exit 0
   fi
@@ -35,13 +36,19 @@ PY
 )
 echo "$(echo "$files" | wc -l) files, checks $checks"
 out=$(mktemp)
-trap 'rm -f "$out"' EXIT
-# GCC's -fno-fat-lto-objects (pybind11's flags) is unknown to clang: not a finding.
-echo "$files" | xargs -P "$(nproc)" -n 4 "$tidy" -p "$build" --quiet --checks="$checks" \
-  --extra-arg=-Wno-ignored-optimization-argument > "$out" 2>/dev/null || true
-if grep -q 'warning:\|error:' "$out"; then
+err=$(mktemp)
+trap 'rm -f "$out" "$err"' EXIT
+# The project's own headers are checked too, where the sources include them. GCC's
+# -fno-fat-lto-objects (pybind11's flags) is unknown to clang: not a finding. clang-tidy exits
+# non-zero when it cannot process a file (a compile error): that fails too.
+headers="^$(realpath "$src")/(core|tuner|codegen|config|runtime|study|plot|cli|python)/"
+status=0
+echo "$files" | xargs -P "$(nproc)" -n 4 "$tidy" -p "$build" --quiet --checks="$checks" --header-filter="$headers" \
+  --extra-arg=-Wno-ignored-optimization-argument > "$out" 2> "$err" || status=$?
+if [ "$status" -ne 0 ] || grep -q 'warning:\|error:' "$out"; then
   cat "$out"
-  echo "FAIL: clang-tidy found $(grep -c 'warning:\|error:' "$out")"
+  grep -v ' warnings\? generated\.$' "$err" || true
+  echo "FAIL: clang-tidy exited $status and found $(grep -c 'warning:\|error:' "$out" || true)"
   exit 1
 fi
 echo "no findings"

@@ -275,6 +275,14 @@ TEST(A2l, WhatMpctuneDoesNotWriteIsRefusedAtItsLine) {
            {replaced(t, "\"gain\"", "\"gain"), "cal.a2l:20: --a2l: got a string \" never closed on its line"},
            {t + "/* open\n", "cal.a2l:26: --a2l: got a comment /* never closed"},
            {"", "cal.a2l:1: --a2l: got no CHARACTERISTIC"},
+           // A keyword quoted, or a block keyword after the first word, which would hide a block.
+           {replaced(t, "BYTE_ORDER MSB_LAST", "BYTE_ORDER \"MSB_LAST\""),
+            "cal.a2l:7: --a2l: got BYTE_ORDER 'MSB_LAST'"},
+           {replaced(t, "ASAP2_VERSION 1 71", "ASAP2_VERSION 1 71 /include \"x.a2l\""),
+            "cal.a2l:3: --a2l: got /include after 'ASAP2_VERSION' on one line"},
+           {replaced(t, "    /begin COMPU_METHOD CM_Nm",
+                     "    X /begin CHARACTERISTIC Y \"y\"\n    /begin COMPU_METHOD CM_Nm"),
+            "cal.a2l:12: --a2l: got /begin after 'X' on one line"},
        }) {
     EXPECT_EQ(error_of([&] { fill_a2l("cal.a2l", c.text, "ecu.elf", image); }).rfind(c.message, 0), 0u)
         << c.message << "\n"

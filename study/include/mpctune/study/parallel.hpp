@@ -111,7 +111,8 @@ auto map_in_order(std::size_t count, int jobs, const Work& work)
     -> std::vector<std::decay_t<std::invoke_result_t<const Work&, std::size_t>>> {
   std::vector<std::decay_t<std::invoke_result_t<const Work&, std::size_t>>> out;
   out.reserve(count);
-  for_each_in_order(count, jobs, work, [&](std::size_t, auto&& result) { out.push_back(std::move(result)); });
+  for_each_in_order(count, jobs, work,
+                    [&](std::size_t, auto&& result) { out.push_back(std::forward<decltype(result)>(result)); });
   return out;
 }
 
