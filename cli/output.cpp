@@ -51,6 +51,12 @@ void forget_temp(const std::string& path) {
   }
 }
 
+/// Removes a temporary file that is not to be renamed into place, and forgets it.
+void discard_temp(const std::string& path) {
+  ::unlink(path.c_str());
+  forget_temp(path);
+}
+
 extern "C" void remove_temps_and_reraise(int signal) {
   for (TempSlot& slot : g_temps) {
     if (slot.state.load() == 2) ::unlink(slot.path);
@@ -215,8 +221,7 @@ int create_temp(const std::string& base, const std::string& suffix, const Target
     if (target.exists && ::fchmod(fd, target.mode) != 0) {
       const int error = errno;
       ::close(fd);
-      ::unlink(temp->c_str());
-      forget_temp(*temp);
+      discard_temp(*temp);
       const std::string name = *temp;
       temp->clear();
       fail(target.shown, "cannot set the mode of " + name, error);
@@ -233,14 +238,12 @@ void rename_over(int fd, const std::string& temp, const Target& target) {
   const bool closed = ::close(fd) == 0;
   const int close_error = errno;
   if (!synced || !closed) {
-    ::unlink(temp.c_str());
-    forget_temp(temp);
+    discard_temp(temp);
     fail(target.shown, "cannot flush " + temp, synced ? close_error : sync_error);
   }
   if (::rename(temp.c_str(), target.path.c_str()) != 0) {
     const int error = errno;
-    ::unlink(temp.c_str());
-    forget_temp(temp);
+    discard_temp(temp);
     fail(target.shown, "cannot rename " + temp + " to it", error);
   }
   forget_temp(temp);
@@ -292,8 +295,7 @@ void write_output(const std::string& path, const std::string& content) {
     write_all(fd, content.data(), content.size(), target.shown);
   } catch (...) {
     ::close(fd);
-    ::unlink(temp.c_str());
-    forget_temp(temp);
+    discard_temp(temp);
     throw;
   }
   rename_over(fd, temp, target);
@@ -332,8 +334,7 @@ StagedOutput::StagedOutput(StagedOutput&& other) noexcept
 StagedOutput::~StagedOutput() {
   if (fd_ >= 0) ::close(fd_);
   if (!temp_.empty()) {
-    ::unlink(temp_.c_str());
-    forget_temp(temp_);
+    discard_temp(temp_);
   }
 }
 

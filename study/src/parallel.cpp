@@ -27,7 +27,7 @@ int parse_jobs(const std::optional<std::string>& text) {
     return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, static_cast<unsigned>(kMaxJobs)));
   std::string why;
   const std::optional<long long> jobs = parse_whole(*text, 1, kMaxJobs, &why);  // the config's whole numbers
-  require_jobs(jobs.has_value(), 1, *text);
+  require_jobs(jobs.has_value(), static_cast<int>(jobs.value_or(0)), *text);
   return static_cast<int>(*jobs);
 }
 

@@ -33,12 +33,16 @@ GainArtifact make_artifact(const Config& c, const Design& design, const MpcCheck
   a.observer_gain = closed_loop.observer_gain;
   a.observer_contraction = closed_loop.observer_contraction;
   for (const ScenarioResult& s : closed_loop.scenarios) {
+    SimulatedSummary m;
+    m.scenario = s.scenario.name;
     if (s.metrics) {
-      a.simulated.push_back(
-          {s.scenario.name, s.metrics->overshoot, s.metrics->settling_time_s, s.metrics->peak_torque_Nm, std::nullopt});
+      m.overshoot = s.metrics->overshoot;
+      m.settling_time_s = s.metrics->settling_time_s;
+      m.peak_torque_Nm = s.metrics->peak_torque_Nm;
     } else {
-      a.simulated.push_back({s.scenario.name, 0.0, std::nullopt, 0.0, s.trace.diverged_at_s});
+      m.diverged_at_s = s.trace.diverged_at_s;  // a diverged run measured nothing
     }
+    a.simulated.push_back(m);
   }
   a.float_scalar = c.header_float;
   a.calibration = c.header_calibration;

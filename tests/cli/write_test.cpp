@@ -368,10 +368,11 @@ TEST_F(Writes, AnOutputNeverReplacesAnInputOrAnotherOutput) {
 TEST_F(Writes, SignalsLeaveNoTemporaryFile) {
   const fs::path csv = dir_ / "rows.csv", json = dir_ / "rows.json";
   std::ofstream(csv) << "the earlier rows\n";
-  for (const int signal : {SIGINT, SIGTERM, SIGHUP}) {
+  // A long sweep streaming both files, SIGHUP ignored when asked (as nohup leaves it).
+  const auto start_sweep = [&](bool ignore_hangup) {
     const pid_t pid = ::fork();
-    ASSERT_GE(pid, 0) << std::strerror(errno);
     if (pid == 0) {
+      if (ignore_hangup) ::signal(SIGHUP, SIG_IGN);
       if (::chdir(MPCTUNE_SOURCE_DIR) != 0) ::_exit(127);
       const int null = ::open("/dev/null", O_WRONLY);
       ::dup2(null, 1);
@@ -381,16 +382,24 @@ TEST_F(Writes, SignalsLeaveNoTemporaryFile) {
               static_cast<char*>(nullptr));
       ::_exit(127);
     }
-    // Once both temporary files exist, the rows are being written: then the signal.
-    const auto temporaries = [&] {
-      int n = 0;
-      for (const std::string& name : names_in(dir_)) n += name.find(".tmp") != std::string::npos;
-      return n;
-    };
+    return pid;
+  };
+  // Once both temporary files exist, the rows are being written.
+  const auto temporaries = [&] {
+    int n = 0;
+    for (const std::string& name : names_in(dir_)) n += name.find(".tmp") != std::string::npos;
+    return n;
+  };
+  const auto wait_for_temporaries = [&] {
     for (int waited = 0; temporaries() < 2 && waited < 60000; waited += 10) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
-    ASSERT_EQ(temporaries(), 2) << "the sweep's temporary files never appeared";
+    return temporaries();
+  };
+  for (const int signal : {SIGINT, SIGTERM, SIGHUP}) {
+    const pid_t pid = start_sweep(false);
+    ASSERT_GE(pid, 0) << std::strerror(errno);
+    ASSERT_EQ(wait_for_temporaries(), 2) << "the sweep's temporary files never appeared";
     ASSERT_EQ(::kill(pid, signal), 0);
     int status = 0;
     ASSERT_EQ(::waitpid(pid, &status, 0), pid);
@@ -399,21 +408,9 @@ TEST_F(Writes, SignalsLeaveNoTemporaryFile) {
     EXPECT_EQ(slurp(csv), "the earlier rows\n");
   }
   // A signal the parent ignores (nohup's SIGHUP) stays ignored: the run goes on.
-  const pid_t pid = ::fork();
+  const pid_t pid = start_sweep(true);
   ASSERT_GE(pid, 0) << std::strerror(errno);
-  if (pid == 0) {
-    ::signal(SIGHUP, SIG_IGN);
-    if (::chdir(MPCTUNE_SOURCE_DIR) != 0) ::_exit(127);
-    const int null = ::open("/dev/null", O_WRONLY);
-    ::dup2(null, 1);
-    ::dup2(null, 2);
-    ::execl(MPCTUNE_EXE, MPCTUNE_EXE, "sweep", kConfig.c_str(), "--set", "spec.overshoot=0.05:0.3:400", "--set",
-            "spec.settling_time_s=0.3:0.6:400", "--csv", csv.c_str(), "--quiet", static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  for (int waited = 0; names_in(dir_).size() < 3 && waited < 60000; waited += 10) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
+  ASSERT_EQ(wait_for_temporaries(), 2) << "the sweep's temporary files never appeared";
   ASSERT_EQ(::kill(pid, SIGHUP), 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   int status = 0;

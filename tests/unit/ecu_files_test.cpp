@@ -284,9 +284,8 @@ TEST(A2l, WhatMpctuneDoesNotWriteIsRefusedAtItsLine) {
                      "    X /begin CHARACTERISTIC Y \"y\"\n    /begin COMPU_METHOD CM_Nm"),
             "cal.a2l:12: --a2l: got /begin after 'X' on one line"},
        }) {
-    EXPECT_EQ(error_of([&] { fill_a2l("cal.a2l", c.text, "ecu.elf", image); }).rfind(c.message, 0), 0u)
-        << c.message << "\n"
-        << error_of([&] { fill_a2l("cal.a2l", c.text, "ecu.elf", image); });
+    const std::string message = error_of([&] { fill_a2l("cal.a2l", c.text, "ecu.elf", image); });
+    EXPECT_EQ(message.rfind(c.message, 0), 0u) << c.message << "\n" << message;
   }
 }
 
