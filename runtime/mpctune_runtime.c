@@ -19,15 +19,33 @@ static mpctune_real compensation(const mpctune_params* p) {
   return (bb > MPCTUNE_RT_ZERO) ? (dot(p->bd, p->ed, p->n) / bb) : MPCTUNE_RT_ZERO;
 }
 
-/* The torque after the limit; *u follows a clipped torque (anti-windup: the integrator of the
- * incremental law never runs away from what the motor applies). */
-static mpctune_real limit(const mpctune_params* p, mpctune_real* u, mpctune_real feedforward) {
-  mpctune_real applied = *u - feedforward;
-  const mpctune_real magnitude = (applied < MPCTUNE_RT_ZERO) ? -applied : applied;
-  if ((p->torque_limit_Nm > MPCTUNE_RT_ZERO) && (magnitude > p->torque_limit_Nm)) {
-    applied = (applied > MPCTUNE_RT_ZERO) ? p->torque_limit_Nm : -p->torque_limit_Nm;
-    *u = applied + feedforward;
+/* x clamped into [low, high]. */
+static mpctune_real clamp(mpctune_real x, mpctune_real low, mpctune_real high) {
+  mpctune_real out = x;
+  if (out > high) {
+    out = high;
   }
+  if (out < low) {
+    out = low;
+  }
+  return out;
+}
+
+/* The torque after the limits: the rate window around the last applied torque, then the torque
+ * limits, which win. *u follows a limited torque (anti-windup: the integrator of the incremental
+ * law never runs away from what the motor applies). */
+static mpctune_real limit(const mpctune_params* p, mpctune_state* s, mpctune_real feedforward) {
+  const mpctune_real command = s->u - feedforward;
+  mpctune_real applied = clamp(command, s->applied - s->step_max, s->applied + s->step_max);
+  applied = clamp(applied, p->torque_min_Nm, p->torque_max_Nm);
+  s->command = command;
+  if (applied != command) {
+    s->limited = 1;
+    s->u = applied + feedforward;
+  } else {
+    s->limited = 0;
+  }
+  s->applied = applied;
   return applied;
 }
 
@@ -49,7 +67,14 @@ void mpctune_load(mpctune_params* p, const volatile mpctune_params* calibration)
   load_reals(p->ed, calibration->ed, MPCTUNE_RT_MAX_N);
   load_reals(p->observer_gain, calibration->observer_gain, MPCTUNE_RT_MAX_N);
   p->use_observer = calibration->use_observer;
-  p->torque_limit_Nm = calibration->torque_limit_Nm;
+  p->sample_time_s = calibration->sample_time_s;
+  p->torque_min_Nm = calibration->torque_min_Nm;
+  p->torque_max_Nm = calibration->torque_max_Nm;
+  p->torque_rate_max_Nm_per_s = calibration->torque_rate_max_Nm_per_s;
+  p->measured = calibration->measured;
+  load_reals(p->cm, calibration->cm, MPCTUNE_RT_MAX_N * MPCTUNE_RT_MAX_N);
+  load_reals(p->estimator_gain, calibration->estimator_gain, (MPCTUNE_RT_MAX_N + 1) * MPCTUNE_RT_MAX_N);
+  load_reals(p->estimator_start, calibration->estimator_start, MPCTUNE_RT_MAX_N * (MPCTUNE_RT_MAX_N + 1));
 }
 
 /* Row `point` of a table of rows of `size` entries into to[0 .. size - 1], zeros after it up to
@@ -80,20 +105,46 @@ int mpctune_select(mpctune_params* p, int point, int points, int n, const mpctun
   return result;
 }
 
+/* Whether p's fields are ones mpctune_start runs with. */
+static int valid(const mpctune_params* p) {
+  return ((p->format == MPCTUNE_RT_FORMAT) && (p->n >= 1) && (p->n <= MPCTUNE_RT_MAX_N) && (p->measured >= 0) &&
+          (p->measured <= p->n) && (p->torque_min_Nm <= p->torque_max_Nm) && (p->sample_time_s > MPCTUNE_RT_ZERO) &&
+          (p->torque_rate_max_Nm_per_s > MPCTUNE_RT_ZERO))
+             ? 1
+             : 0;
+}
+
 int mpctune_start(const mpctune_params* p, mpctune_state* s, const mpctune_real* x, mpctune_real torque_Nm) {
   int result = -1;
   s->n = 0;
-  if ((p->format == MPCTUNE_RT_FORMAT) && (p->n >= 1) && (p->n <= MPCTUNE_RT_MAX_N)) {
+  if (valid(p) != 0) {
+    const int n = p->n;
+    const int m = p->measured;
     int i;
-    for (i = 0; i < p->n; ++i) {
-      s->x_prev[i] = x[i];
-      s->predicted[i] = MPCTUNE_RT_ZERO; /* so that a first step at x finds no innovation */
+    for (i = 0; i < n; ++i) {
+      if (m > 0) { /* the estimate ESTIMATOR_START [z; torque], which the first step takes as its prior */
+        int c;
+        mpctune_real sum = p->estimator_start[(i * (m + 1)) + m] * torque_Nm;
+        for (c = 0; c < m; ++c) {
+          sum += p->estimator_start[(i * (m + 1)) + c] * x[c];
+        }
+        s->x_prev[i] = sum;
+        s->predicted[i] = sum;
+      } else {
+        s->x_prev[i] = x[i];
+        s->predicted[i] = MPCTUNE_RT_ZERO; /* so that a first step at x finds no innovation */
+      }
     }
     s->u = torque_Nm;
     s->estimate = MPCTUNE_RT_ZERO; /* z_0 = L x_0, so d_hat_0 = 0 */
     s->compensation = compensation(p);
     s->a_minus_1 = p->ad[0] - MPCTUNE_RT_ONE;
-    s->n = p->n;
+    s->step_max = p->torque_rate_max_Nm_per_s * p->sample_time_s;
+    s->error = MPCTUNE_RT_ZERO;
+    s->command = torque_Nm;
+    s->applied = torque_Nm;
+    s->limited = 0;
+    s->n = n;
     result = 0;
   }
   return result;
@@ -114,7 +165,7 @@ static mpctune_real step_first_order(const mpctune_params* p, mpctune_state* s, 
       (p->use_observer != 0) ? (s->estimate + (p->observer_gain[0] * (dx - s->predicted[0]))) : MPCTUNE_RT_ZERO;
   mpctune_real applied;
   s->u += ((p->ky * w) - (p->kx[1] * y)) - (p->kx[0] * dx); /* eq. 12 */
-  applied = limit(p, &s->u, s->compensation * d_hat);
+  applied = limit(p, s, s->compensation * d_hat);
   /* Without an observer d_hat stays 0 and these two lines are harmless. */
   s->estimate = d_hat;
   s->predicted[0] = ((s->a_minus_1 * x) + (p->bd[0] * applied)) + (p->ed[0] * d_hat);
@@ -142,7 +193,7 @@ static mpctune_real step_general(const mpctune_params* p, mpctune_state* s, mpct
     du -= p->kx[r] * (x[r] - s->x_prev[r]); /* eq. 12 */
   }
   s->u += du;
-  applied = limit(p, &s->u, s->compensation * d_hat);
+  applied = limit(p, s, s->compensation * d_hat);
   if (p->use_observer != 0) {
     for (r = 0; r < n; ++r) {
       mpctune_real change = ((p->bd[r] * applied) + (p->ed[r] * d_hat)) - x[r];
@@ -159,10 +210,55 @@ static mpctune_real step_general(const mpctune_params* p, mpctune_state* s, mpct
   return applied;
 }
 
+/* With an estimator: the prior in s->predicted and s->estimate corrected by the measured z, the
+ * law on the estimate, and the next prior from the torque applied. */
+static mpctune_real step_estimated(const mpctune_params* p, mpctune_state* s, mpctune_real w, const mpctune_real* z,
+                                   mpctune_real y) {
+  const int n = s->n;
+  const int m = p->measured;
+  mpctune_real innovation[MPCTUNE_RT_MAX_N];
+  mpctune_real x[MPCTUNE_RT_MAX_N];
+  mpctune_real du;
+  mpctune_real applied;
+  mpctune_real d_hat = s->estimate;
+  int r;
+  int c;
+  for (r = 0; r < m; ++r) {
+    innovation[r] = z[r] - dot(&p->cm[r * n], s->predicted, n);
+  }
+  for (r = 0; r < n; ++r) {
+    x[r] = s->predicted[r] + dot(&p->estimator_gain[r * m], innovation, m);
+  }
+  d_hat += dot(&p->estimator_gain[n * m], innovation, m);
+  du = (p->ky * w) - (p->kx[n] * y);
+  for (r = 0; r < n; ++r) {
+    du -= p->kx[r] * (x[r] - s->x_prev[r]); /* eq. 12 */
+  }
+  s->u += du;
+  applied = limit(p, s, (p->use_observer != 0) ? (s->compensation * d_hat) : MPCTUNE_RT_ZERO);
+  for (r = 0; r < n; ++r) {
+    mpctune_real prior = (p->bd[r] * applied) + (p->ed[r] * d_hat);
+    for (c = 0; c < n; ++c) {
+      prior += p->ad[(r * n) + c] * x[c];
+    }
+    s->predicted[r] = prior;
+  }
+  for (r = 0; r < n; ++r) {
+    s->x_prev[r] = x[r];
+  }
+  s->estimate = d_hat;
+  return applied;
+}
+
 mpctune_real mpctune_step(const mpctune_params* p, mpctune_state* s, mpctune_real w, const mpctune_real* x,
                           mpctune_real y) {
   mpctune_real applied = MPCTUNE_RT_ZERO; /* for a state that mpctune_start refused (n = 0) */
-  if (s->n == 1) {
+  if (s->n > 0) {
+    s->error = w - y;
+  }
+  if ((s->n > 0) && (p->measured > 0)) {
+    applied = step_estimated(p, s, w, x, y);
+  } else if (s->n == 1) {
     applied = step_first_order(p, s, w, x[0], y);
   } else if (s->n > 1) {
     applied = step_general(p, s, w, x, y);

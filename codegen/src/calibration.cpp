@@ -15,7 +15,8 @@ namespace mpctune {
 namespace {
 
 /// Byte offsets of mpctune_params' fields (runtime/mpctune_runtime.h), in order: format, n, kx,
-/// ky, ad, bd, ed, observer_gain, use_observer, torque_limit_Nm; and the size last.
+/// ky, ad, bd, ed, observer_gain, use_observer, sample_time_s, torque_min_Nm, torque_max_Nm,
+/// torque_rate_max_Nm_per_s, measured, cm, estimator_gain, estimator_start; and the size last.
 std::vector<std::size_t> params_offsets(bool float_scalar) {
   const std::size_t real = float_scalar ? 4 : 8, max_n = kMaxPlantOrder;
   const std::vector<std::pair<std::size_t, std::size_t>> fields = {// size, alignment
@@ -28,7 +29,14 @@ std::vector<std::size_t> params_offsets(bool float_scalar) {
                                                                    {real * max_n, real},
                                                                    {real * max_n, real},
                                                                    {4, 4},
-                                                                   {real, real}};
+                                                                   {real, real},
+                                                                   {real, real},
+                                                                   {real, real},
+                                                                   {real, real},
+                                                                   {4, 4},
+                                                                   {real * max_n * max_n, real},
+                                                                   {real * (max_n + 1) * max_n, real},
+                                                                   {real * max_n * (max_n + 1), real}};
   std::vector<std::size_t> out;
   std::size_t at = 0;
   for (const auto& [size, align] : fields) {
@@ -69,9 +77,14 @@ std::vector<CalibrationParameter> calibration_parameters(const GainArtifact& a) 
       out.back().upper = 2.0 / emitted(a.discrete.Ed(0));
     }
   }
-  if (a.calibration) {
-    add("", "torque_limit_Nm", "limit of the applied torque (0 for none)", "Nm",
-        Eigen::RowVectorXd::Constant(1, a.torque_limit_Nm.value_or(0.0)), false, at[9]);
+  if (a.calibration) {  // the drive's limits; none is the scalar's largest value (MPCTUNE_RT_NO_LIMIT)
+    const auto value = [&](double limit) { return std::clamp(limit, -most, most); };
+    add("", "torque_min_Nm", "least applied torque", "Nm", Eigen::RowVectorXd::Constant(1, value(a.limits.low_Nm)),
+        false, at[10]);
+    add("", "torque_max_Nm", "largest applied torque", "Nm", Eigen::RowVectorXd::Constant(1, value(a.limits.high_Nm)),
+        false, at[11]);
+    add("", "torque_rate_max_Nm_per_s", "largest change of the applied torque per second", "Nm/s",
+        Eigen::RowVectorXd::Constant(1, value(a.limits.rate_Nm_per_s)), false, at[12]);
     out.back().lower = 0.0;
   }
   return out;

@@ -66,6 +66,12 @@ constexpr const char* kTemplate = R"(/* {guard}: MPC gains for {name}, generated
  * the squared torque steps (N m)^2; only their ratio matters. */
 #define {P}_Q {q}
 #define {P}_R {r}
+
+/* The drive's limits that the design keeps, {limits_source}: the torque in N m and
+ * its rate in N m/s, MPCTUNE_RT_NO_LIMIT (runtime/mpctune_runtime.h) where none is given. */
+#define {P}_TORQUE_MIN {torque_min}
+#define {P}_TORQUE_MAX {torque_max}
+#define {P}_TORQUE_RATE {torque_rate}
 {observer}
 {storage}
 #endif /* {guard} */
@@ -74,19 +80,21 @@ constexpr const char* kTemplate = R"(/* {guard}: MPC gains for {name}, generated
 // header.storage: define, the default: the runtime's parameters as an initializer macro.
 constexpr const char* kParamsTemplate =
     R"(/* The reference runtime's mpctune_params (runtime/mpctune_runtime.h), the observer {observer_state},
- * each array filled with zeros to MPCTUNE_RT_MAX_N = {max_n}, with the motor's torque limit in N m
- * (0 for none): static const mpctune_params p = {P}_PARAMS({limit_example});
+ * no estimator (the state measured whole), each array filled with zeros to MPCTUNE_RT_MAX_N = {max_n},
+ * with the limits of the applied torque in N m and of its rate in N m/s:
+ *   static const mpctune_params p = {P}_PARAMS({P}_TORQUE_MIN, {P}_TORQUE_MAX, {P}_TORQUE_RATE);
  * Only a runtime of format {format} in {scalar} defines MPCTUNE_RT_FORMAT_{format}_{SCALAR}: with any other
  * runtime this does not compile. */
-#define {P}_PARAMS(torque_limit_Nm) {params}
+#define {P}_PARAMS(torque_min, torque_max, torque_rate) {params}
 )";
 
 // header.storage: calibration: the parameters in one const volatile struct of the runtime's
 // type, declared here and defined in the source file (kSourceTemplate).
 constexpr const char* kCalibrationTemplate =
-    R"(/* Calibration (header.storage: calibration): KY, KX, the observer gain L and the torque limit
- * are not macros here but the fields ky, kx, observer_gain (with use_observer, 1 for on) and
- * torque_limit_Nm (N m, 0 for none) of one const volatile mpctune_params, {P}_CALIBRATION,
+    R"(/* Calibration (header.storage: calibration): KY, KX, the observer gain L and the limits are
+ * not macros here but the fields ky, kx, observer_gain (with use_observer, 1 for on),
+ * torque_min_Nm, torque_max_Nm and torque_rate_max_Nm_per_s of one const volatile
+ * mpctune_params, {P}_CALIBRATION,
  * which {source} defines with its values in the linker section
  * "{section}",
  * so that a calibration tool can change them while the ECU runs. Copy it at the start of each
@@ -108,7 +116,7 @@ constexpr const char* kSourceTemplate =
  * config       {config} (FNV-1a 64 fingerprint {fingerprint})
  * contents     the reference runtime's mpctune_params in {scalar}, the observer {observer_state},
  *              each array filled with zeros to MPCTUNE_RT_MAX_N = {max_n}
- * torque limit {limit_text}
+ * limits       {limit_text}
  * section      {section} (a GNU C attribute, read by gcc and clang)
  * run id       {run_id}, the fingerprint of these values, checked against {header}
  */
@@ -145,12 +153,16 @@ std::string initializer(const Eigen::MatrixXd& m, bool float_scalar, Eigen::Inde
   return out + " }";
 }
 
+/// The texts of the fields of mpctune_params that are not the design's arrays.
+struct ParamsFields {
+  std::string n, ky, sample_time, torque_min, torque_max, torque_rate;
+};
+
 /// The runtime's whole mpctune_params as an initializer, every field in order, each array filled
 /// with zeros to MPCTUNE_RT_MAX_N = kMaxPlantOrder (equal by a static_assert in
-/// study/src/runtime_mpc.cpp). `n`, `ky` and `limit` are the texts of those fields; with
-/// `wrap`, one field per line (`wrap` before each) and long arrays broken.
-std::string params_initializer(const GainArtifact& a, const std::string& n, const std::string& ky,
-                               const std::string& limit, const char* wrap = nullptr) {
+/// study/src/runtime_mpc.cpp), with no estimator; with `wrap`, one field per line (`wrap`
+/// before each) and long arrays broken.
+std::string params_initializer(const GainArtifact& a, const ParamsFields& t, const char* wrap = nullptr) {
   constexpr Eigen::Index kMax = kMaxPlantOrder;
   const bool f = a.float_scalar;
   const DiscretePlant& d = a.discrete;
@@ -159,17 +171,50 @@ std::string params_initializer(const GainArtifact& a, const std::string& n, cons
   const char* entries = wrap != nullptr ? inner.c_str() : nullptr;
   const std::vector<std::string> fields = {
       fmt::format("MPCTUNE_RT_FORMAT_{}_{}", kHeaderFormat, f ? "FLOAT" : "DOUBLE"),
-      n,
+      t.n,
       initializer(a.gain.Kx, f, kMax + 1, entries),
-      ky,
+      t.ky,
       initializer(d.Ad, f, kMax * kMax, entries),
       initializer(d.Bd, f, kMax, entries),
       initializer(d.Ed, f, kMax, entries),
       initializer(a.observer_gain ? *a.observer_gain : no_observer, f, kMax, entries),
       a.observer_gain ? "1" : "0",
-      limit};
+      t.sample_time,
+      t.torque_min,
+      t.torque_max,
+      t.torque_rate,
+      "MPCTUNE_RT_NO_ESTIMATOR"};  // the state is measured whole
   if (wrap == nullptr) return fmt::format("{{ {} }}", fmt::join(fields, ", "));
   return fmt::format("{{\n{}{}\n}}", wrap, fmt::join(fields, std::string(",\n") + wrap));
+}
+
+/// A limit as C: its literal, or MPCTUNE_RT_NO_LIMIT (negated for a lower one) when infinite.
+std::string limit_literal(double limit, bool float_scalar) {
+  if (std::isfinite(limit)) return c_literal(limit, float_scalar);
+  return limit < 0.0 ? "-MPCTUNE_RT_NO_LIMIT" : "MPCTUNE_RT_NO_LIMIT";
+}
+
+/// limit_literal as a macro's body: in parentheses when negative.
+std::string limit_macro(double limit, bool float_scalar) {
+  const std::string text = limit_literal(limit, float_scalar);
+  return text.front() == '-' ? "(" + text + ")" : text;
+}
+
+/// The fields of the calibration struct, the values themselves.
+ParamsFields calibration_fields(const GainArtifact& a) {
+  const bool f = a.float_scalar;
+  return {std::to_string(a.discrete.order()),     c_literal(a.gain.Ky, f),
+          c_literal(a.discrete.sample_time_s, f), limit_literal(a.limits.low_Nm, f),
+          limit_literal(a.limits.high_Nm, f),     limit_literal(a.limits.rate_Nm_per_s, f)};
+}
+
+/// Where the limits came from, in words.
+std::string limits_text(const GainArtifact& a) {
+  const TorqueLimits none;
+  if (a.limits.low_Nm == none.low_Nm && a.limits.high_Nm == none.high_Nm &&
+      a.limits.rate_Nm_per_s == none.rate_Nm_per_s)
+    return "none: the config has no actuator: section";
+  return "the config's actuator: section";
 }
 
 }  // namespace
@@ -281,7 +326,8 @@ std::string render_header(const GainArtifact& a, const HeaderSource& source) {
                         fmt::arg("max_n", kMaxPlantOrder), fmt::arg("limit_example", c_literal(60.0, f)),
                         fmt::arg("format", kHeaderFormat), fmt::arg("scalar", f ? "float" : "double"),
                         fmt::arg("SCALAR", f ? "FLOAT" : "DOUBLE"),
-                        fmt::arg("params", params_initializer(a, P + "_N", P + "_KY", "(torque_limit_Nm)")));
+                        fmt::arg("params", params_initializer(a, {P + "_N", P + "_KY", P + "_SAMPLE_TIME_S",
+                                                                  "(torque_min)", "(torque_max)", "(torque_rate)"})));
   return fmt::format(
       kTemplate, fmt::arg("guard", P + "_GAINS_H"), fmt::arg("name", a.name), fmt::arg("version", MPCTUNE_VERSION),
       fmt::arg("config", config_name), fmt::arg("fingerprint", fingerprint(source.text)), fmt::arg("plant", plant),
@@ -295,7 +341,9 @@ std::string render_header(const GainArtifact& a, const HeaderSource& source) {
       fmt::arg("ad", initializer(d.Ad, f)), fmt::arg("bd", initializer(d.Bd, f)), fmt::arg("ed", initializer(d.Ed, f)),
       fmt::arg("cd", initializer(d.Cd, f)), fmt::arg("q", initializer(a.q, f)), fmt::arg("r", initializer(a.r, f)),
       fmt::arg("observer", observer), fmt::arg("storage", storage), fmt::arg("state_unit", state_unit),
-      fmt::arg("output_unit", output_unit),
+      fmt::arg("limits_source", limits_text(a)), fmt::arg("torque_min", limit_macro(a.limits.low_Nm, f)),
+      fmt::arg("torque_max", limit_macro(a.limits.high_Nm, f)),
+      fmt::arg("torque_rate", limit_macro(a.limits.rate_Nm_per_s, f)), fmt::arg("output_unit", output_unit),
       fmt::arg("units_line", shaft
                                  ? "Speeds in rad/s, not rpm (rpm = rad/s * 30 / pi): x is the motor speed, y the same."
                                  : "w and y in the model's output unit, x in its state units (those of A, B, C, E)."),
@@ -303,9 +351,7 @@ std::string render_header(const GainArtifact& a, const HeaderSource& source) {
 }
 
 std::string calibration_run_id(const GainArtifact& a) {
-  const bool f = a.float_scalar;
-  const std::string values = params_initializer(a, std::to_string(a.discrete.order()), c_literal(a.gain.Ky, f),
-                                                c_literal(a.torque_limit_Nm.value_or(0.0), f), "");
+  const std::string values = params_initializer(a, calibration_fields(a), "");
   // The low 32 bits: C89's unsigned long holds them in the #if of the source file.
   return "0x" + fingerprint(a.prefix + "\n" + a.section + "\n" + MPCTUNE_VERSION + "\n" + values).substr(8) + "UL";
 }
@@ -317,17 +363,13 @@ std::string calibration_source_name(const std::string& header_file) {
 
 std::string render_calibration_source(const GainArtifact& a, const HeaderSource& source) {
   const bool f = a.float_scalar;
-  const std::string limit_text =
-      a.torque_limit_Nm ? fmt::format("{} N m, the nominal scenario's torque_limit_Nm", readable(*a.torque_limit_Nm))
-                        : "none (0): the nominal scenario has no torque_limit_Nm";
-  return fmt::format(
-      kSourceTemplate, fmt::arg("P", a.prefix), fmt::arg("header", source.header_file),
-      fmt::arg("version", MPCTUNE_VERSION), fmt::arg("config", comment_safe(source.file_name)),
-      fmt::arg("fingerprint", fingerprint(source.text)), fmt::arg("scalar", f ? "float" : "double"),
-      fmt::arg("observer_state", a.observer_gain ? "on" : "off"), fmt::arg("max_n", kMaxPlantOrder),
-      fmt::arg("limit_text", limit_text), fmt::arg("section", a.section), fmt::arg("run_id", calibration_run_id(a)),
-      fmt::arg("params", params_initializer(a, std::to_string(a.discrete.order()), c_literal(a.gain.Ky, f),
-                                            c_literal(a.torque_limit_Nm.value_or(0.0), f), "  ")));
+  return fmt::format(kSourceTemplate, fmt::arg("P", a.prefix), fmt::arg("header", source.header_file),
+                     fmt::arg("version", MPCTUNE_VERSION), fmt::arg("config", comment_safe(source.file_name)),
+                     fmt::arg("fingerprint", fingerprint(source.text)), fmt::arg("scalar", f ? "float" : "double"),
+                     fmt::arg("observer_state", a.observer_gain ? "on" : "off"), fmt::arg("max_n", kMaxPlantOrder),
+                     fmt::arg("limit_text", limits_text(a)), fmt::arg("section", a.section),
+                     fmt::arg("run_id", calibration_run_id(a)),
+                     fmt::arg("params", params_initializer(a, calibration_fields(a), "  ")));
 }
 
 namespace {

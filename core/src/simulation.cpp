@@ -245,20 +245,33 @@ void validate(const ClosedLoopSetup& s, const Scenario& sc) {
   }
 }
 
-PiController::PiController(const PiGains& gains, double sample_time_s, std::optional<double> torque_limit_Nm)
-    : gains_(gains), sample_time_s_(sample_time_s), torque_limit_Nm_(torque_limit_Nm) {}
+TorqueLimits run_limits(const ClosedLoopSetup& setup, const Scenario& scenario) {
+  TorqueLimits limits = setup.drive;
+  if (scenario.torque_limit_Nm) {
+    limits.low_Nm = std::max(limits.low_Nm, -*scenario.torque_limit_Nm);
+    limits.high_Nm = std::min(limits.high_Nm, *scenario.torque_limit_Nm);
+  }
+  return limits;
+}
 
-void PiController::start(const Eigen::VectorXd&, double) { integral_ = 0.0; }
+PiController::PiController(const PiGains& gains, double sample_time_s, const TorqueLimits& limits)
+    : gains_(gains), sample_time_s_(sample_time_s), limits_(limits) {}
+
+void PiController::start(const Eigen::VectorXd&, double torque_Nm) {
+  integral_ = 0.0;
+  applied_ = torque_Nm;
+}
 
 double PiController::step(double w, const Eigen::VectorXd&, double y) {
   const double e = w - y;
   const double candidate = integral_ + e * sample_time_s_;
   const double u = gains_.kp * e + gains_.ki * candidate;
-  if (torque_limit_Nm_ && std::abs(u) > *torque_limit_Nm_) {
-    return std::clamp(u, -*torque_limit_Nm_, *torque_limit_Nm_);  // hold the integral
-  }
-  integral_ = candidate;
-  return u;
+  const double step_max = limits_.rate_Nm_per_s * sample_time_s_;
+  const double applied =
+      std::clamp(std::clamp(u, applied_ - step_max, applied_ + step_max), limits_.low_Nm, limits_.high_Nm);
+  if (applied == u) integral_ = candidate;  // else the sum holds
+  applied_ = applied;
+  return applied;
 }
 
 Eigen::VectorXd initial_state(const ContinuousPlant& plant, double initial_output) {

@@ -14,7 +14,8 @@ int main(void) {
   mpctune_params params;
   mpctune_load(&params, &HDCT_SYNC_CALIBRATION);
 #else
-  static const mpctune_params params = HDCT_SYNC_PARAMS(60.0f); /* a 60 N m motor */
+  /* a motor of -60 to 60 N m whose torque changes by at most 6000 N m/s */
+  static const mpctune_params params = HDCT_SYNC_PARAMS(-60.0f, 60.0f, 6000.0f);
 #endif
   const double J = 0.0192, b = 0.0011, rpm = 3.14159265358979323846 / 30.0;
   const float target = (float)(3058.0 * 10.318 / 27.806 * rpm);

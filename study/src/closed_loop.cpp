@@ -89,6 +89,16 @@ DesignInputs design_inputs(const Config& c, std::optional<int> prediction_horizo
   return inputs;
 }
 
+TorqueLimits drive_limits(const Config& c) {
+  TorqueLimits limits;
+  if (c.actuator) {
+    limits.low_Nm = c.actuator->torque_min_Nm;
+    limits.high_Nm = c.actuator->torque_max_Nm;
+    limits.rate_Nm_per_s = c.actuator->torque_rate_max_Nm_per_s.value_or(HUGE_VAL);
+  }
+  return limits;
+}
+
 ClosedLoopSetup closed_loop_setup(const Config& c, const Design& d, const MpcGain& gain) {
   ClosedLoopSetup setup;
   setup.plant = c.design.plant;
@@ -99,6 +109,7 @@ ClosedLoopSetup closed_loop_setup(const Config& c, const Design& d, const MpcGai
   setup.discrete = d.discrete;
   setup.gain = gain;
   setup.observer_gain = observer_gain(c, d.discrete);
+  setup.drive = drive_limits(c);
   const NominalStep step = nominal_step(c);
   setup.duration_s = step.duration_s;
   setup.initial_output = step.initial_output;
@@ -109,7 +120,8 @@ ClosedLoopSetup closed_loop_setup(const Config& c, const Design& d, const MpcGai
 std::unique_ptr<Controller> make_controller(const ClosedLoopSetup& s, const Scenario& sc, bool float_scalar,
                                             bool calibration) {
   validate(s, sc);  // an observer run has its L, a PI run no observer
-  if (sc.pi) return std::make_unique<PiController>(*sc.pi, s.discrete.sample_time_s, sc.torque_limit_Nm);
+  const TorqueLimits limits = run_limits(s, sc);
+  if (sc.pi) return std::make_unique<PiController>(*sc.pi, s.discrete.sample_time_s, limits);
   const auto emitted = [float_scalar](double v) { return emitted_value(v, float_scalar); };
   RuntimeMpcValues v;
   v.kx = s.gain.Kx.unaryExpr(emitted);
@@ -118,7 +130,10 @@ std::unique_ptr<Controller> make_controller(const ClosedLoopSetup& s, const Scen
   v.bd = s.discrete.Bd.unaryExpr(emitted);
   v.ed = s.discrete.Ed.unaryExpr(emitted);
   if (sc.observer) v.observer_gain = (sc.observer_gain ? *sc.observer_gain : *s.observer_gain).unaryExpr(emitted);
-  if (sc.torque_limit_Nm) v.torque_limit_Nm = emitted(*sc.torque_limit_Nm);
+  v.sample_time_s = emitted(s.discrete.sample_time_s);
+  // A limit as the header writes it; none is the runtime's MPCTUNE_RT_NO_LIMIT
+  const auto emitted_limit = [&](double limit) { return std::isfinite(limit) ? emitted(limit) : limit; };
+  v.limits = {emitted_limit(limits.low_Nm), emitted_limit(limits.high_Nm), emitted_limit(limits.rate_Nm_per_s)};
   v.calibration = calibration;
   return float_scalar ? runtime_float::make_runtime_mpc(v) : runtime_double::make_runtime_mpc(v);
 }

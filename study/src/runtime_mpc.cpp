@@ -6,6 +6,7 @@
 #include "runtime_mpc.hpp"
 
 #include <array>
+#include <cmath>
 #include <stdexcept>
 
 #include "mpctune/codegen/header.hpp"
@@ -32,6 +33,12 @@ namespace {
 
 mpctune_real real(double value) { return static_cast<mpctune_real>(value); }
 
+/// A limit in the runtime's scalar; an infinite one is none.
+mpctune_real limit(double value) {
+  if (std::isfinite(value)) return real(value);
+  return value < 0.0 ? -MPCTUNE_RT_NO_LIMIT : MPCTUNE_RT_NO_LIMIT;
+}
+
 class RuntimeMpc final : public Controller {
  public:
   explicit RuntimeMpc(const RuntimeMpcValues& v) {
@@ -47,7 +54,10 @@ class RuntimeMpc final : public Controller {
       if (v.observer_gain) params_.observer_gain[r] = real((*v.observer_gain)(r));
     }
     params_.use_observer = v.observer_gain ? 1 : 0;
-    params_.torque_limit_Nm = real(v.torque_limit_Nm);
+    params_.sample_time_s = real(v.sample_time_s);
+    params_.torque_min_Nm = limit(v.limits.low_Nm);
+    params_.torque_max_Nm = limit(v.limits.high_Nm);
+    params_.torque_rate_max_Nm_per_s = limit(v.limits.rate_Nm_per_s);
     if (v.calibration) {  // the values sit in calibration memory, and each start reads them
       calibration_ = params_;
       params_ = mpctune_params{};

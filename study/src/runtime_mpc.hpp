@@ -20,7 +20,8 @@ struct RuntimeMpcValues {
   Eigen::MatrixXd ad;                               ///< n x n
   Eigen::VectorXd bd, ed;                           ///< n
   std::optional<Eigen::RowVectorXd> observer_gain;  ///< L; unset: the observer is off
-  double torque_limit_Nm = 0.0;                     ///< 0: no limit
+  double sample_time_s = 0.0;
+  TorqueLimits limits;  ///< an infinite limit is none (the runtime's MPCTUNE_RT_NO_LIMIT)
   /// header.storage: calibration: the values are read by mpctune_load at every start, as the
   /// ECU reads its P_CALIBRATION.
   bool calibration = false;

@@ -47,7 +47,7 @@ GainArtifact make_artifact(const Config& c, const Design& design, const MpcCheck
   a.float_scalar = c.header_float;
   a.calibration = c.header_calibration;
   a.section = c.header_section;
-  a.torque_limit_Nm = scenarios_to_run(c).front().torque_limit_Nm;  // the nominal run's
+  a.limits = drive_limits(c);
   return a;
 }
 

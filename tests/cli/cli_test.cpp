@@ -1240,13 +1240,14 @@ TEST(Dcm, ValuesReadBackToTheHeaderLiterals) {
   EXPECT_GE(compared, 3 + 2 + 5);
 }
 
-// In calibration storage the DCM names the struct's fields, the torque limit with them.
+// In calibration storage the DCM names the struct's fields, the limits with them.
 TEST(Dcm, CalibrationStorageNamesTheFields) {
   const RunResult r = mpctune("tune examples/hdct_1to3_upshift.yaml --set header.storage=calibration --dcm -");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto values = dcm_values(r.out);
   for (const char* field : {"HDCT_SYNC_CALIBRATION.ky", "HDCT_SYNC_CALIBRATION.kx",
-                            "HDCT_SYNC_CALIBRATION.observer_gain", "HDCT_SYNC_CALIBRATION.torque_limit_Nm"}) {
+                            "HDCT_SYNC_CALIBRATION.observer_gain", "HDCT_SYNC_CALIBRATION.torque_min_Nm",
+                            "HDCT_SYNC_CALIBRATION.torque_max_Nm", "HDCT_SYNC_CALIBRATION.torque_rate_max_Nm_per_s"}) {
     EXPECT_EQ(values.count(field), 1u) << field << "\n" << r.out;
   }
   const RunResult fail = mpctune("tune examples/hdct_1to3_upshift.yaml --set mpc.prediction_horizon=3 --dcm '" +
@@ -1271,9 +1272,11 @@ TEST(A2l, NeedsCalibrationStorageAndIsDeterministic) {
   ASSERT_EQ(a.exit_code, 0) << a.err;
   EXPECT_EQ(a.out, b.out);
   EXPECT_EQ(a.out.find("ASAP2_VERSION 1 71"), a.out.find("ASAP2_VERSION"));
-  for (const char* name : {"CHARACTERISTIC HDCT_SYNC_CALIBRATION.ky ", "CHARACTERISTIC HDCT_SYNC_CALIBRATION.kx ",
-                           "CHARACTERISTIC HDCT_SYNC_CALIBRATION.observer_gain ",
-                           "CHARACTERISTIC HDCT_SYNC_CALIBRATION.torque_limit_Nm "}) {
+  for (const char* name :
+       {"CHARACTERISTIC HDCT_SYNC_CALIBRATION.ky ", "CHARACTERISTIC HDCT_SYNC_CALIBRATION.kx ",
+        "CHARACTERISTIC HDCT_SYNC_CALIBRATION.observer_gain ", "CHARACTERISTIC HDCT_SYNC_CALIBRATION.torque_min_Nm ",
+        "CHARACTERISTIC HDCT_SYNC_CALIBRATION.torque_max_Nm ",
+        "CHARACTERISTIC HDCT_SYNC_CALIBRATION.torque_rate_max_Nm_per_s "}) {
     EXPECT_NE(a.out.find(name), std::string::npos) << name;
   }
   // eq. 21 for the shaft: 0 < L < 2 / Ed = 3.84.

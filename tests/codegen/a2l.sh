@@ -28,9 +28,11 @@ for example in hdct_1to3_upshift paper_fig5; do
 int main(void) {
   mpctune_params p;
   mpctune_load(&p, &${prefix}_CALIBRATION);
-  printf("ky %u\nkx %u\nobserver_gain %u\ntorque_limit_Nm %u\nsize %u\n", (unsigned)offsetof(mpctune_params, ky),
-         (unsigned)offsetof(mpctune_params, kx), (unsigned)offsetof(mpctune_params, observer_gain),
-         (unsigned)offsetof(mpctune_params, torque_limit_Nm), (unsigned)sizeof(mpctune_params));
+  printf("ky %u\nkx %u\nobserver_gain %u\ntorque_min_Nm %u\ntorque_max_Nm %u\ntorque_rate_max_Nm_per_s %u\nsize %u\n",
+         (unsigned)offsetof(mpctune_params, ky), (unsigned)offsetof(mpctune_params, kx),
+         (unsigned)offsetof(mpctune_params, observer_gain), (unsigned)offsetof(mpctune_params, torque_min_Nm),
+         (unsigned)offsetof(mpctune_params, torque_max_Nm), (unsigned)offsetof(mpctune_params, torque_rate_max_Nm_per_s),
+         (unsigned)sizeof(mpctune_params));
   return p.n > 0 ? 0 : 1;
 }
 UNIT
@@ -74,5 +76,5 @@ expect_refused() {  # WHAT EXPECTED-MESSAGE SED-SCRIPT
 }
 expect_refused "an unbalanced /begin" "/begin PROJECT is never closed" '/^\/end PROJECT/d'
 expect_refused "an unknown keyword" "unknown keyword SYMBOL_LNK in CHARACTERISTIC" 's/SYMBOL_LINK/SYMBOL_LNK/'
-expect_refused "a missing field" "CHARACTERISTIC: missing field" 's/ RL_FLOAT32 0 CM_Nm 0.0 / RL_FLOAT32 0 CM_Nm 0.0/; s/\(VALUE 0x[0-9A-F]* RL_FLOAT32 0 CM_Nm 0.0\) [^ ]*$/\1/'
-expect_refused "a dangling reference" "CM_Nm_ names no COMPU_METHOD" 's/ RL_FLOAT32 0 CM_Nm 0.0 / RL_FLOAT32 0 CM_Nm_ 0.0 /'
+expect_refused "a missing field" "CHARACTERISTIC: missing field" 's/\(VALUE 0x[0-9A-F]* RL_FLOAT32 0 CM_Nm_s 0.0\) [^ ]*$/\1/'
+expect_refused "a dangling reference" "CM_Nm_x names no COMPU_METHOD" 's/ RL_FLOAT32 0 CM_Nm_s 0.0 / RL_FLOAT32 0 CM_Nm_x 0.0 /'

@@ -92,7 +92,7 @@ cat > "$dir/params.c" <<UNIT
 #include "mpctune_runtime.h"
 #include "$(basename "$header")"
 extern const mpctune_params ${prefix,,}_params;
-const mpctune_params ${prefix,,}_params = ${prefix}_PARAMS($limit);
+const mpctune_params ${prefix,,}_params = ${prefix}_PARAMS(-$limit, $limit, ${prefix}_TORQUE_RATE);
 UNIT
 units="unit params"
 else

@@ -31,8 +31,11 @@ cmake -S "$source/examples/ecu" -B "$work/ecu_cal" -G Ninja -DCMAKE_PREFIX_PATH=
       -DSHIFT_CONFIG="$work/shift.yaml" -DECU_CALIBRATION=ON > /dev/null
 cmake --build "$work/ecu_cal" > "$work/build4.log" || { cat "$work/build4.log"; exit 1; }
 test -f "$work/ecu_cal/gains/hdct_sync_gains.c" || { echo "no calibration source generated"; exit 1; }
-objdump -t "$work/ecu_cal/ecu_demo" | grep -q '\.mpctune_calibration.* HDCT_SYNC_CALIBRATION$' ||
-  { echo "HDCT_SYNC_CALIBRATION is not in .mpctune_calibration"; objdump -t "$work/ecu_cal/ecu_demo" | grep CALIB; exit 1; }
+# The table in a file first: grep -q stops reading at its match, and under pipefail objdump's
+# broken pipe would fail the test.
+objdump -t "$work/ecu_cal/ecu_demo" > "$work/symbols"
+grep -q '\.mpctune_calibration.* HDCT_SYNC_CALIBRATION$' "$work/symbols" ||
+  { echo "HDCT_SYNC_CALIBRATION is not in .mpctune_calibration"; grep CALIB "$work/symbols"; exit 1; }
 "$work/ecu_cal/ecu_demo"
 # Its A2L with the addresses from the built image: every address is the struct's (nm -S) plus
 # the field's offset, every field within the struct's size.
@@ -47,7 +50,7 @@ while read -r addr name offset count; do
   checked=$((checked + 1))
 done < <(awk '/\/begin CHARACTERISTIC/ { name = $3; count = 1 } /^ *(VALUE|VAL_BLK) / { addr = $2 }
               /^ *MATRIX_DIM / { count = $2 * $3 * $4 } /^ *SYMBOL_LINK / { print addr, name, $3, count }' "$work/ecu.a2l")
-[ $checked -eq 4 ] || { echo "$checked characteristics checked, expected 4"; exit 1; }
+[ $checked -eq 6 ] || { echo "$checked characteristics checked, expected 6"; exit 1; }
 echo "consumer with header.storage: calibration built and ran; its A2L's $checked addresses agree with nm -S"
 # examples/study: a C++ program on the installed libraries (mpctune::study and below).
 # With the build's own C++ flags: the libraries of a sanitizer build need its runtime.

@@ -75,10 +75,11 @@ long runtime_max_n() {
   return -1;
 }
 
-/// P_PARAMS(torque_limit_Nm) must be the runtime's mpctune_params in order: the format and
-/// scalar tag, P_N, P_KX, P_KY, P_AD, P_BD, P_ED, P_OBSERVER_GAIN (zeros without an observer),
-/// each array followed by zeros to the runtime's size, the observer flag (1 with an observer)
-/// and the torque limit, the parameter in parentheses.
+/// P_PARAMS(torque_min, torque_max, torque_rate) must be the runtime's mpctune_params in order:
+/// the format and scalar tag, P_N, P_KX, P_KY, P_AD, P_BD, P_ED, P_OBSERVER_GAIN (zeros without
+/// an observer), each array followed by zeros to the runtime's size, the observer flag (1 with
+/// an observer), P_SAMPLE_TIME_S, the three limits, each parameter in parentheses, and the
+/// runtime's MPCTUNE_RT_NO_ESTIMATOR.
 template <class CheckValue, class Problem>
 void params_problems(const std::string& name, const std::vector<Token>& value, const std::string& prefix,
                      const std::map<std::string, std::vector<Token>>& macros, long format, bool is_float,
@@ -133,7 +134,7 @@ void params_problems(const std::string& name, const std::vector<Token>& value, c
   const bool observer = macros.count(prefix + "_OBSERVER_GAIN") > 0;
   const std::string tag = "MPCTUNE_RT_FORMAT_" + std::to_string(format) + (is_float ? "_FLOAT" : "_DOUBLE");
   const std::string flag = observer ? "1" : "0";
-  for (const char* t : {"(", "torque_limit_Nm", ")", "{"})
+  for (const char* t : {"(", "torque_min", ",", "torque_max", ",", "torque_rate", ")", "{"})
     if (!expect(t)) return;
   if (!expect(tag) || !expect(",") || !expect(prefix + "_N") || !expect(",") || !group("KX", max_n + 1, true) ||
       !expect(",") || !expect(prefix + "_KY") || !expect(",") || !group("AD", max_n * max_n, true) || !expect(",") ||
@@ -141,7 +142,9 @@ void params_problems(const std::string& name, const std::vector<Token>& value, c
       !group("OBSERVER_GAIN", max_n, observer) || !expect(",") || !expect(flag) || !expect(",")) {
     return;
   }
-  for (const char* t : {"(", "torque_limit_Nm", ")", "}"})
+  if (!expect(prefix + "_SAMPLE_TIME_S") || !expect(",")) return;
+  for (const char* t : {"(", "torque_min", ")", ",", "(", "torque_max", ")", ",", "(", "torque_rate", ")", ",",
+                        "MPCTUNE_RT_NO_ESTIMATOR", "}"})
     if (!expect(t)) return;
   if (at != value.size()) fail("more after the closing brace");
 }
@@ -292,8 +295,9 @@ std::vector<std::string> header_problems(const std::string& text) {
 /// 31 characters, no line over 509 characters (it has no initializer macro to excuse one), and
 /// its one initializer, the runtime's mpctune_params: the two integer fields (n, use_observer)
 /// and every other number a floating literal with the f of a float file or without it in a
-/// double one, as many as the runtime's arrays hold ((N + 1) + 1 + N*N + 3 N + 1 for N =
-/// MPCTUNE_RT_MAX_N).
+/// double one, or the runtime's MPCTUNE_RT_NO_LIMIT for a limit, as many as the runtime's
+/// arrays and scalars hold ((N + 1) + 1 + N*N + 3 N + 4 for N = MPCTUNE_RT_MAX_N), and then
+/// the runtime's MPCTUNE_RT_NO_ESTIMATOR once.
 std::vector<std::string> source_problems(const std::string& text) {
   std::vector<std::string> problems;
   const bool is_float = text.find("mpctune_params in float") != std::string::npos;
@@ -304,7 +308,7 @@ std::vector<std::string> source_problems(const std::string& text) {
     ++number;
     if (line.size() > 509) problems.push_back("line " + std::to_string(number) + ": more than C90's 509 characters");
   }
-  long integers = 0, reals = 0;
+  long integers = 0, reals = 0, no_estimator = 0;
   bool inside = false;
   for (std::size_t i = 0; i < tokens.size(); ++i) {
     const Token& t = tokens[i];
@@ -313,6 +317,8 @@ std::vector<std::string> source_problems(const std::string& text) {
     if (t.kind == Token::kIdentifier && reserved_in_cxx(t.text))
       problems.push_back("identifier " + t.text + " holds __");
     if (t.text == "=" && i + 1 < tokens.size() && tokens[i + 1].text == "{") inside = true;
+    if (inside && t.text == "MPCTUNE_RT_NO_LIMIT") ++reals;
+    if (inside && t.text == "MPCTUNE_RT_NO_ESTIMATOR") ++no_estimator;
     if (!inside || t.kind != Token::kNumber) continue;
     if (t.text.find_first_of(".eE") == std::string::npos) {
       ++integers;
@@ -325,9 +331,12 @@ std::vector<std::string> source_problems(const std::string& text) {
   }
   const long max_n = runtime_max_n();
   if (integers != 2) problems.push_back(std::to_string(integers) + " integer literals; expected 2 (n, use_observer)");
-  if (reals != (max_n + 1) + 1 + max_n * max_n + 3 * max_n + 1) {
+  if (reals != (max_n + 1) + 1 + max_n * max_n + 3 * max_n + 4) {
     problems.push_back(std::to_string(reals) + " floating literals; the runtime's mpctune_params holds " +
-                       std::to_string((max_n + 1) + 1 + max_n * max_n + 3 * max_n + 1));
+                       std::to_string((max_n + 1) + 1 + max_n * max_n + 3 * max_n + 4));
+  }
+  if (no_estimator != 1) {
+    problems.push_back(std::to_string(no_estimator) + " MPCTUNE_RT_NO_ESTIMATOR; expected 1, the estimator's fields");
   }
   return problems;
 }
@@ -393,7 +402,7 @@ TEST(HeaderText, SourceRuleCatchesEachViolation) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {with("0.319257766f", "0.319257766"), "0.319257766 lacks the f"},
       {with("0.319257766f", "1"), "3 integer literals"},
-      {with("0.319257766f, ", ""), "floating literals; the runtime's mpctune_params holds 195"},
+      {with("0.319257766f, ", ""), "floating literals; the runtime's mpctune_params holds 198"},
       {with("#include", "// a comment\n#include"), "a // comment"},
       {with("  1,\n", "  1, " + std::string(510, ' ') + "\n"), "more than C90's 509 characters"},
       {with("#include", "static const int x__y = 0;\n#include"), "identifier x__y holds __"},
@@ -449,14 +458,15 @@ TEST(HeaderText, ParamsRuleCatchesEachMismatch) {
   };
   const std::string ky = "0.0545527898f";
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {with("MPCTUNE_RT_FORMAT_2_FLOAT", "MPCTUNE_RT_FORMAT_2_DOUBLE"), "expected MPCTUNE_RT_FORMAT_2_FLOAT"},
+      {with("MPCTUNE_RT_FORMAT_3_FLOAT", "MPCTUNE_RT_FORMAT_3_DOUBLE"), "expected MPCTUNE_RT_FORMAT_3_FLOAT"},
       {with("0.319257766f", "0.319257767f"), "KX entry 0 is 0.319257767f; expected 0.319257766f, as in HDCT_SYNC_KX"},
       {with(ky + ", 0.0f, ", ky + ", 0.5f, "), "KX entry 2 is 0.5f; expected a zero"},
       {with(ky + ", 0.0f, ", ky + ", "), "KX: 12 entries; the runtime holds 13"},
       {with("0.999427259f, 0.0f, ", "0.999427259f, 0.0f, 0.0f, "), "AD: 145 entries; the runtime holds 144"},
       {with("2.0f, 0.0f", "2.0, 0.0f"), "HDCT_SYNC_PARAMS: 2.0 lacks the f of a float header"},
-      {with(" }, 1, (torque_limit_Nm)", " }, 0, (torque_limit_Nm)"), "expected 1 at entry"},
-      {with(", (torque_limit_Nm) }", " }"), "expected , at entry"},
+      {with(" }, 1, HDCT_SYNC_SAMPLE_TIME_S", " }, 0, HDCT_SYNC_SAMPLE_TIME_S"), "expected 1 at entry"},
+      {with("(torque_min), (torque_max)", "(torque_max), (torque_min)"), "expected torque_min at entry"},
+      {with(", MPCTUNE_RT_NO_ESTIMATOR }", " }"), "expected , at entry"},
   };
   for (const auto& [found, expected] : cases) {
     EXPECT_NE(found.find("HDCT_SYNC_PARAMS: "), std::string::npos) << found;

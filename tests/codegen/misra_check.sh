@@ -96,7 +96,7 @@ for header in "$@"; do
       echo "}"
     else
       echo "extern const mpctune_params ${prefix,,}_params;"
-      echo "const mpctune_params ${prefix,,}_params = ${prefix}_PARAMS($([ "$scalar" = float ] && echo 60.0f || echo 60.0));"
+      echo "const mpctune_params ${prefix,,}_params = ${prefix}_PARAMS(${prefix}_TORQUE_MIN, ${prefix}_TORQUE_MAX, ${prefix}_TORQUE_RATE);"
     fi
     # Every value macro as a const object of the scalar type; an array sized by its count (that
     # the count matches the size macros is checked by the test Header.EmittedTextRules).

@@ -17,7 +17,7 @@ for header in "$@"; do
   tag=$(grep -o -m1 'MPCTUNE_RT_FORMAT_[0-9]*_[A-Z]*' <(grep "^#define ${prefix}_PARAMS(" "$header") || true)
   [ -n "$tag" ] || { echo "FAIL $name: no format tag in ${prefix}_PARAMS"; status=1; continue; }
   cp "$header" "$dir/"
-  printf '#include "mpctune_runtime.h"\n#include "%s"\nextern const mpctune_params p;\nconst mpctune_params p = %s_PARAMS(0);\n' \
+  printf '#include "mpctune_runtime.h"\n#include "%s"\nextern const mpctune_params p;\nconst mpctune_params p = %s_PARAMS(0, 0, 1);\n' \
     "$name" "$prefix" > "$dir/unit.c"
   cp "$dir/unit.c" "$dir/unit.cpp"
   for runtime_scalar in float double; do

@@ -58,8 +58,15 @@ namespace {
 
 constexpr bool kFloatRuntime = std::is_same_v<mpctune_real, float>;
 
-/// The golden header's parameters, as an ECU initializes them (no torque limit).
-const mpctune_params kGolden = G(PARAMS)(MPCTUNE_RT_ZERO);
+/// The golden header's parameters, as an ECU initializes them, with the limits the header
+/// states (none: the example has no actuator: section).
+const mpctune_params kGolden = G(PARAMS)(G(TORQUE_MIN), G(TORQUE_MAX), G(TORQUE_RATE));
+
+/// A limit in the runtime's scalar, an infinite one MPCTUNE_RT_NO_LIMIT.
+mpctune_real runtime_limit(double limit) {
+  if (std::isfinite(limit)) return static_cast<mpctune_real>(limit);
+  return limit < 0.0 ? -MPCTUNE_RT_NO_LIMIT : MPCTUNE_RT_NO_LIMIT;
+}
 
 /// A row of the header's values (a {...} macro) as doubles.
 template <std::size_t N>
@@ -69,16 +76,19 @@ Eigen::RowVectorXd row(const mpctune_real (&values)[N]) {
 }
 
 /// The runtime with the golden header's P_PARAMS, as the scenario runs it: the observer on or
-/// off, the scenario's own L if it has one, its torque limit.
+/// off, the scenario's own L if it has one, the limits of its run.
 class GoldenRuntime final : public Controller {
  public:
-  explicit GoldenRuntime(const Scenario& sc, const mpctune_params& params = kGolden) : p_(params) {
+  GoldenRuntime(const ClosedLoopSetup& setup, const Scenario& sc, const mpctune_params& params = kGolden) : p_(params) {
     p_.use_observer = sc.observer ? 1 : 0;
     if (sc.observer_gain) {
       for (Eigen::Index i = 0; i < sc.observer_gain->size(); ++i)
         p_.observer_gain[i] = static_cast<mpctune_real>((*sc.observer_gain)(i));
     }
-    p_.torque_limit_Nm = static_cast<mpctune_real>(sc.torque_limit_Nm.value_or(0.0));
+    const TorqueLimits limits = run_limits(setup, sc);
+    p_.torque_min_Nm = runtime_limit(limits.low_Nm);
+    p_.torque_max_Nm = runtime_limit(limits.high_Nm);
+    p_.torque_rate_max_Nm_per_s = runtime_limit(limits.rate_Nm_per_s);
   }
   void start(const Eigen::VectorXd& x, double torque_Nm) override {
     ASSERT_EQ(mpctune_start(&p_, &s_, measured(x), static_cast<mpctune_real>(torque_Nm)), 0);
@@ -103,11 +113,13 @@ class GoldenRuntime final : public Controller {
 /// values, written from docs/design.md §2.9 and §2.10 and not from the runtime:
 ///   du_k = Ky w - Kx [x_k - x_(k-1); y_k],  u_k = u_(k-1) + du_k,
 ///   d_hat_k = L x_k - z_k,  z_(k+1) = z_k + L (Ad x_k + Bd u_k + Ed d_hat_k) - L x_k,  z_0 = L x_0,
-/// the applied torque u_k - Bd^+ Ed d_hat_k, clipped, with u_k set to the clip plus the
-/// compensation (anti-windup), and the applied torque as the u_k of eq. 18.
+/// the applied torque u_k - Bd^+ Ed d_hat_k, clipped first to within T times the rate limit of
+/// the last applied torque (the start torque before the first step) and then to the torque
+/// limits, with u_k set to the clip plus the compensation (anti-windup), and the applied torque
+/// as the u_k of eq. 18.
 class ZFormReference final : public Controller {
  public:
-  explicit ZFormReference(const Scenario& sc) {
+  ZFormReference(const ClosedLoopSetup& setup, const Scenario& sc) : limits_(run_limits(setup, sc)) {
     const mpctune_real kx[] = G(KX), ad[] = G(AD), bd[] = G(BD), ed[] = G(ED), l[] = G(OBSERVER_GAIN);
     kx_ = row(kx);
     ky_ = static_cast<double>(G(KY));
@@ -120,12 +132,13 @@ class ZFormReference final : public Controller {
     else
       L_ = Eigen::RowVectorXd::Zero(n);
     observer_ = sc.observer;
-    limit_ = sc.torque_limit_Nm;
+    step_max_ = limits_.rate_Nm_per_s * static_cast<double>(G(SAMPLE_TIME_S));
     compensation_ = bd_.dot(ed_) / bd_.squaredNorm();
   }
   void start(const Eigen::VectorXd& x, double torque_Nm) override {
     x_prev_ = x;
     u_ = torque_Nm;
+    applied_ = torque_Nm;
     z_ = L_.dot(x);
   }
   double step(double w, const Eigen::VectorXd& x, double y) override {
@@ -133,11 +146,11 @@ class ZFormReference final : public Controller {
     xt << x - x_prev_, y;
     u_ += ky_ * w - kx_.dot(xt);
     d_hat_ = observer_ ? L_.dot(x) - z_ : 0.0;
-    double applied = u_ - compensation_ * d_hat_;
-    if (limit_ && std::abs(applied) > *limit_) {
-      applied = std::clamp(applied, -*limit_, *limit_);
-      u_ = applied + compensation_ * d_hat_;
-    }
+    const double command = u_ - compensation_ * d_hat_;
+    double applied = std::min(std::max(command, applied_ - step_max_), applied_ + step_max_);
+    applied = std::min(std::max(applied, limits_.low_Nm), limits_.high_Nm);
+    if (applied != command) u_ = applied + compensation_ * d_hat_;
+    applied_ = applied;
     if (observer_) z_ += L_.dot(ad_ * x + bd_ * applied + ed_ * d_hat_) - L_.dot(x);
     x_prev_ = x;
     return applied;
@@ -146,11 +159,11 @@ class ZFormReference final : public Controller {
 
  private:
   Eigen::RowVectorXd kx_, L_;
-  double ky_ = 0.0, compensation_ = 0.0, u_ = 0.0, z_ = 0.0, d_hat_ = 0.0;
+  double ky_ = 0.0, compensation_ = 0.0, u_ = 0.0, z_ = 0.0, d_hat_ = 0.0, applied_ = 0.0, step_max_ = 0.0;
   Eigen::MatrixXd ad_;
   Eigen::VectorXd bd_, ed_, x_prev_;
   bool observer_ = false;
-  std::optional<double> limit_;
+  TorqueLimits limits_;
 };
 
 Config example_config() {
@@ -192,28 +205,48 @@ ClosedLoopSetup example_setup(const Config& c) {
 TEST(SoftwareInTheLoop, RuntimeMatchesTheReferenceLaw) {
   const Config c = example_config();
   const ClosedLoopSetup setup = example_setup(c);
-  int limited_samples = 0;
-  for (const Scenario& sc : scenarios(c)) {
-    GoldenRuntime runtime(sc);
-    ZFormReference reference(sc);
-    const Trace a = simulate(setup, sc, runtime), b = simulate(setup, sc, reference);
-    ASSERT_EQ(a.t_s.size(), b.t_s.size()) << sc.name;
-    const double step = std::abs(setup.target_output - setup.initial_output);
-    double peak = 0.0, speed_error = 0.0, torque_error = 0.0, estimate_error = 0.0;
-    for (double u : b.torque_Nm) peak = std::max(peak, std::abs(u));
-    for (std::size_t k = 0; k < a.t_s.size(); ++k) {
-      speed_error = std::max(speed_error, std::abs(a.output[k] - b.output[k]) / step);
-      torque_error = std::max(torque_error, std::abs(a.torque_Nm[k] - b.torque_Nm[k]) / peak);
-      estimate_error = std::max(estimate_error, std::abs(a.estimate_Nm[k] - b.estimate_Nm[k]) / peak);
-      if (sc.torque_limit_Nm && std::abs(b.torque_Nm[k]) == *sc.torque_limit_Nm) ++limited_samples;
+  // The same loop on a drive with asymmetric torque limits and a rate limit that bind.
+  ClosedLoopSetup drive = setup;
+  drive.drive = {-25.0, 2.0, 600.0};  // the nominal run spans -36.5 to 5.6 N m, 8.8 N m in a sample
+  int limited_samples = 0, low_samples = 0, high_samples = 0, rate_samples = 0;
+  for (const ClosedLoopSetup* loop : std::vector<const ClosedLoopSetup*>{&setup, &drive}) {
+    for (const Scenario& sc : scenarios(c)) {
+      GoldenRuntime runtime(*loop, sc);
+      ZFormReference reference(*loop, sc);
+      const Trace a = simulate(*loop, sc, runtime), b = simulate(*loop, sc, reference);
+      ASSERT_EQ(a.t_s.size(), b.t_s.size()) << sc.name;
+      const double step = std::abs(loop->target_output - loop->initial_output);
+      double peak = 0.0, speed_error = 0.0, torque_error = 0.0, estimate_error = 0.0;
+      for (double u : b.torque_Nm) peak = std::max(peak, std::abs(u));
+      const double step_max =
+          loop->drive.rate_Nm_per_s * static_cast<double>(G(SAMPLE_TIME_S));  // as the header holds T
+      for (std::size_t k = 0; k < a.t_s.size(); ++k) {
+        speed_error = std::max(speed_error, std::abs(a.output[k] - b.output[k]) / step);
+        torque_error = std::max(torque_error, std::abs(a.torque_Nm[k] - b.torque_Nm[k]) / peak);
+        estimate_error = std::max(estimate_error, std::abs(a.estimate_Nm[k] - b.estimate_Nm[k]) / peak);
+        if (sc.torque_limit_Nm && std::abs(b.torque_Nm[k]) == *sc.torque_limit_Nm) ++limited_samples;
+        if (b.torque_Nm[k] == loop->drive.low_Nm) ++low_samples;
+        if (b.torque_Nm[k] == loop->drive.high_Nm) ++high_samples;
+        // Runtime and reference keep the rate limit (up to the float's rounding of the window).
+        const double previous = k == 0 ? 0.0 : b.torque_Nm[k - 1];
+        if (k > 0 && std::abs(b.torque_Nm[k] - previous) >= step_max * (1.0 - 1e-9)) ++rate_samples;
+        if (k > 0) {
+          EXPECT_LE(std::abs(a.torque_Nm[k] - a.torque_Nm[k - 1]), step_max * (1.0 + 1e-6) + 1e-6)
+              << sc.name << " " << k;
+        }
+      }
+      EXPECT_LE(speed_error, kTolerance) << sc.name;
+      EXPECT_LE(torque_error, kTolerance) << sc.name;
+      EXPECT_LE(estimate_error, kTolerance) << sc.name;
+      std::cout << sc.name << (loop == &drive ? " on the limited drive" : "") << ": largest difference of speed "
+                << speed_error << " (of the step), torque " << torque_error << ", estimate " << estimate_error
+                << " (of the peak torque)\n";
     }
-    EXPECT_LE(speed_error, kTolerance) << sc.name;
-    EXPECT_LE(torque_error, kTolerance) << sc.name;
-    EXPECT_LE(estimate_error, kTolerance) << sc.name;
-    std::cout << sc.name << ": largest difference of speed " << speed_error << " (of the step), torque " << torque_error
-              << ", estimate " << estimate_error << " (of the peak torque)\n";
   }
   EXPECT_GT(limited_samples, 5) << "the torque limit should act for a while";
+  EXPECT_GT(low_samples, 5) << "the drive's lower limit should act for a while";
+  EXPECT_GT(high_samples, 5) << "the drive's upper limit should act for a while";
+  EXPECT_GT(rate_samples, 5) << "the rate limit should act for a while";
 }
 
 // The study's closed loop for the example (what tune judges and the header's banner reports)
@@ -229,7 +262,7 @@ TEST(SoftwareInTheLoop, StudySimulatesTheHeaderAsWritten) {
   const ClosedLoopSetup setup = closed_loop_setup(c, *study.design, study.mpc->gain);
   ASSERT_EQ(study.closed_loop->scenarios.size(), all.size());
   for (const ScenarioResult& r : study.closed_loop->scenarios) {
-    GoldenRuntime runtime(r.scenario);
+    GoldenRuntime runtime(setup, r.scenario);
     Trace golden = simulate(setup, r.scenario, runtime);
     for (double& y : golden.output) y *= 1.0 / kRadPerSecPerRpm;  // as the study reports it
     EXPECT_EQ(golden.torque_Nm, r.trace.torque_Nm) << r.scenario.name;
@@ -251,7 +284,14 @@ TEST(SoftwareInTheLoop, ParamsHoldTheHeaderValues) {
   EXPECT_EQ(kGolden.n, n);
   EXPECT_EQ(kGolden.ky, G(KY));
   EXPECT_EQ(kGolden.use_observer, 1);
-  EXPECT_EQ(kGolden.torque_limit_Nm, MPCTUNE_RT_ZERO);
+  EXPECT_EQ(kGolden.sample_time_s, G(SAMPLE_TIME_S));
+  EXPECT_EQ(kGolden.torque_min_Nm, -MPCTUNE_RT_NO_LIMIT);
+  EXPECT_EQ(kGolden.torque_max_Nm, MPCTUNE_RT_NO_LIMIT);
+  EXPECT_EQ(kGolden.torque_rate_max_Nm_per_s, MPCTUNE_RT_NO_LIMIT);
+  EXPECT_EQ(kGolden.measured, 0);
+  for (const mpctune_real v : kGolden.cm) EXPECT_EQ(v, MPCTUNE_RT_ZERO);
+  for (const mpctune_real v : kGolden.estimator_gain) EXPECT_EQ(v, MPCTUNE_RT_ZERO);
+  for (const mpctune_real v : kGolden.estimator_start) EXPECT_EQ(v, MPCTUNE_RT_ZERO);
   for (int i = 0; i <= MPCTUNE_RT_MAX_N; ++i) EXPECT_EQ(kGolden.kx[i], i <= n ? kx[i] : MPCTUNE_RT_ZERO) << i;
   for (int i = 0; i < MPCTUNE_RT_MAX_N * MPCTUNE_RT_MAX_N; ++i) {
     EXPECT_EQ(kGolden.ad[i], i < n * n ? ad[i] : MPCTUNE_RT_ZERO) << i;
@@ -263,6 +303,17 @@ TEST(SoftwareInTheLoop, ParamsHoldTheHeaderValues) {
   }
 }
 
+/// Every field of a and b equal.
+bool same_params(const mpctune_params& a, const mpctune_params& b) {
+  const auto same = [](const auto& x, const auto& y) { return std::equal(std::begin(x), std::end(x), std::begin(y)); };
+  return a.format == b.format && a.n == b.n && a.ky == b.ky && a.use_observer == b.use_observer &&
+         a.sample_time_s == b.sample_time_s && a.torque_min_Nm == b.torque_min_Nm &&
+         a.torque_max_Nm == b.torque_max_Nm && a.torque_rate_max_Nm_per_s == b.torque_rate_max_Nm_per_s &&
+         a.measured == b.measured && same(a.kx, b.kx) && same(a.ad, b.ad) && same(a.bd, b.bd) && same(a.ed, b.ed) &&
+         same(a.observer_gain, b.observer_gain) && same(a.cm, b.cm) && same(a.estimator_gain, b.estimator_gain) &&
+         same(a.estimator_start, b.estimator_start);
+}
+
 /// The calibration struct as the ECU reads it, by the runtime's mpctune_load.
 mpctune_params loaded_calibration() {
   mpctune_params p{};
@@ -270,15 +321,15 @@ mpctune_params loaded_calibration() {
   return p;
 }
 
-// header.storage: calibration: the struct holds what P_PARAMS of the define header holds (the
-// nominal run has no torque limit, so 0 there too), field by field, read through volatile.
+// header.storage: calibration: the struct holds what P_PARAMS of the define header holds with
+// the header's limits (none: the example has no actuator), field by field, read through volatile.
 TEST(SoftwareInTheLoop, CalibrationHoldsTheParams) {
   const mpctune_params p = loaded_calibration();
   EXPECT_EQ(p.format, kGolden.format);
   EXPECT_EQ(p.n, kGolden.n);
   EXPECT_EQ(p.ky, kGolden.ky);
   EXPECT_EQ(p.use_observer, kGolden.use_observer);
-  EXPECT_EQ(p.torque_limit_Nm, kGolden.torque_limit_Nm);
+  EXPECT_TRUE(same_params(p, kGolden));
   EXPECT_TRUE(std::equal(std::begin(p.kx), std::end(p.kx), std::begin(kGolden.kx)));
   EXPECT_TRUE(std::equal(std::begin(p.ad), std::end(p.ad), std::begin(kGolden.ad)));
   EXPECT_TRUE(std::equal(std::begin(p.bd), std::end(p.bd), std::begin(kGolden.bd)));
@@ -298,7 +349,7 @@ TEST(SoftwareInTheLoop, StudySimulatesTheCalibrationAsWritten) {
   ASSERT_TRUE(study.artifact && study.artifact->calibration);
   const ClosedLoopSetup setup = closed_loop_setup(c, *study.design, study.mpc->gain);
   for (const ScenarioResult& r : study.closed_loop->scenarios) {
-    GoldenRuntime runtime(r.scenario, loaded_calibration());
+    GoldenRuntime runtime(setup, r.scenario, loaded_calibration());
     Trace golden = simulate(setup, r.scenario, runtime);
     for (double& y : golden.output) y *= 1.0 / kRadPerSecPerRpm;  // as the study reports it
     EXPECT_EQ(golden.torque_Nm, r.trace.torque_Nm) << r.scenario.name;
@@ -333,6 +384,147 @@ TEST(SoftwareInTheLoop, BumplessStart) {
   EXPECT_NEAR(u, 5.0, 1e-5);  // at the target, at rest: no kick
 }
 
+/// The estimator of docs/header.md ("Format 3") as the document writes it, in double: the prior
+/// [x-; d-] = [Ad x + Bd u + Ed d; d], the estimate [x; d] = [x-; d-] + M (z - Cm x-), the law of
+/// eq. 12 on the estimate, the compensation Bd^+ Ed d, the start estimate S [z; torque].
+struct EstimatorReference {
+  Eigen::MatrixXd ad, cm, M, S;
+  Eigen::VectorXd bd, ed;
+  Eigen::RowVectorXd kx;
+  double ky = 0.0;
+  Eigen::VectorXd x_prev, prior;
+  double d = 0.0, u = 0.0;
+  void start(const Eigen::VectorXd& z, double torque) {
+    Eigen::VectorXd zu(z.size() + 1);
+    zu << z, torque;
+    x_prev = prior = S * zu;
+    d = 0.0;
+    u = torque;
+  }
+  double step(double w, const Eigen::VectorXd& z, double y) {
+    const Eigen::Index n = ad.rows();
+    const Eigen::VectorXd innovation = z - cm * prior;
+    const Eigen::VectorXd correction = M * innovation;
+    const Eigen::VectorXd x = prior + correction.head(n);
+    d += correction(n);
+    Eigen::VectorXd xt(n + 1);
+    xt << x - x_prev, y;
+    u += ky * w - kx.dot(xt);
+    const double applied = u - bd.dot(ed) / bd.squaredNorm() * d;
+    prior = ad * x + bd * applied + ed * d;
+    x_prev = x;
+    return applied;
+  }
+};
+
+// With measured outputs the runtime estimates the state and the disturbance as docs/header.md
+// writes it: the torque-lag shaft (states speed and air-gap torque) measured by its speed alone,
+// under a constant 3 N m load, with a steady-state Kalman gain of the augmented plant. The
+// runtime, replaying the speeds of the reference's closed loop, gives its torques (to 1e-10 of
+// the peak in double, 1e-4 in float), and the reference's estimate of the load converges to it.
+TEST(SoftwareInTheLoop, EstimatorMatchesAnIndependentFilter) {
+  const std::string file = "examples/torque_lag_upshift.yaml";
+  std::ifstream in(std::string(MPCTUNE_SOURCE_DIR) + "/" + file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  const Config c = load_config(file, text.str()).config;
+  const Study study = run_study(StudyCommand::kTune, c, false);
+  ASSERT_EQ(study.verdict, Verdict::kPass) << study.failure;
+  const DiscretePlant& plant = study.design->discrete;
+  const Eigen::Index n = plant.order();
+  ASSERT_EQ(n, 2);
+  // The augmented plant [x; d] and its steady-state Kalman gain (current form), by the Riccati
+  // recursion: process noise on the torque and the load, measurement noise on the speed.
+  Eigen::MatrixXd Aa = Eigen::MatrixXd::Identity(n + 1, n + 1);
+  Aa.topLeftCorner(n, n) = plant.Ad;
+  Aa.topRightCorner(n, 1) = plant.Ed;
+  Eigen::MatrixXd Ca = Eigen::MatrixXd::Zero(1, n + 1);
+  Ca(0, 0) = 1.0;
+  const Eigen::MatrixXd Qn = Eigen::Vector3d(1e-4, 1e-2, 1e-2).asDiagonal(), Rn = Eigen::MatrixXd::Constant(1, 1, 1e-4);
+  Eigen::MatrixXd P = Eigen::MatrixXd::Identity(n + 1, n + 1), M;
+  for (int i = 0; i < 2000; ++i) {
+    const Eigen::MatrixXd prior = Aa * P * Aa.transpose() + Qn;
+    M = prior * Ca.transpose() * (Ca * prior * Ca.transpose() + Rn).inverse();
+    P = (Eigen::MatrixXd::Identity(n + 1, n + 1) - M * Ca) * prior;
+  }
+  EstimatorReference ref;
+  ref.ad = plant.Ad;
+  ref.bd = plant.Bd;
+  ref.ed = plant.Ed;
+  ref.cm = Ca.leftCols(n);
+  ref.M = M;
+  ref.S = Eigen::MatrixXd::Identity(n, 2);  // the speed measured, the lag's torque at the start torque
+  ref.kx = study.mpc->gain.Kx;
+  ref.ky = study.mpc->gain.Ky;
+  // The runtime's parameters, the same values in its scalar (the reference takes them back).
+  mpctune_params p{};
+  p.format = MPCTUNE_RT_FORMAT;
+  p.n = static_cast<int>(n);
+  p.measured = 1;
+  p.use_observer = 1;
+  p.sample_time_s = static_cast<mpctune_real>(plant.sample_time_s);
+  p.torque_min_Nm = -MPCTUNE_RT_NO_LIMIT;
+  p.torque_max_Nm = MPCTUNE_RT_NO_LIMIT;
+  p.torque_rate_max_Nm_per_s = MPCTUNE_RT_NO_LIMIT;
+  const auto runtime_value = [](double v) { return static_cast<double>(static_cast<mpctune_real>(v)); };
+  const auto set = [&](mpctune_real* to, Eigen::MatrixXd& m) {  // row-major, and m made the runtime's
+    m = m.unaryExpr(runtime_value).eval();
+    for (Eigen::Index r = 0; r < m.rows(); ++r)
+      for (Eigen::Index k = 0; k < m.cols(); ++k) to[r * m.cols() + k] = static_cast<mpctune_real>(m(r, k));
+  };
+  Eigen::MatrixXd kx = ref.kx, ky = Eigen::MatrixXd::Constant(1, 1, ref.ky), bd = ref.bd.transpose(),
+                  ed = ref.ed.transpose();
+  set(p.kx, kx);
+  set(&p.ky, ky);
+  set(p.ad, ref.ad);
+  set(p.bd, bd);
+  set(p.ed, ed);
+  set(p.cm, ref.cm);
+  set(p.estimator_gain, ref.M);
+  set(p.estimator_start, ref.S);
+  ref.kx = kx;
+  ref.ky = ky(0, 0);
+  ref.bd = bd.transpose();
+  ref.ed = ed.transpose();
+  // The reference's closed loop on the exact discrete plant, from rest at the shift's start.
+  const double w = closed_loop_setup(c, *study.design, study.mpc->gain).target_output;
+  Eigen::VectorXd x =
+      initial_state(c.design.plant, closed_loop_setup(c, *study.design, study.mpc->gain).initial_output);
+  const double load = 3.0;
+  mpctune_state s{};
+  Eigen::VectorXd z(1);
+  z(0) = x(0);
+  ref.start(z, 0.0);
+  const mpctune_real z0[1] = {static_cast<mpctune_real>(z(0))};
+  ASSERT_EQ(mpctune_start(&p, &s, z0, MPCTUNE_RT_ZERO), 0);
+  double peak = 0.0, error = 0.0;
+  std::vector<double> a, b;
+  for (int k = 0; k < 300; ++k) {
+    z(0) = x(0);
+    const mpctune_real zk[1] = {static_cast<mpctune_real>(z(0))};
+    const double u = ref.step(w, z, z(0));
+    const double v =
+        static_cast<double>(mpctune_step(&p, &s, static_cast<mpctune_real>(w), zk, static_cast<mpctune_real>(z(0))));
+    peak = std::max(peak, std::abs(u));
+    a.push_back(u);
+    b.push_back(v);
+    x = plant.Ad * x + plant.Bd * u + plant.Ed * (k >= 100 ? load : 0.0);  // the load from 1 s on
+  }
+  for (std::size_t k = 0; k < a.size(); ++k) error = std::max(error, std::abs(a[k] - b[k]) / peak);
+  EXPECT_LE(error, kFloatRuntime ? 1e-4 : 1e-10);
+  // With float values the filter's model is the plant rounded to float: A_d off by up to 6e-8,
+  // at 300 rad/s 1.8e-5 rad/s a sample that the load estimate absorbs through E_d = 0.52,
+  // 3.5e-5 N m. So the bound is 1e-4 N m there, 1e-6 with the exact double values.
+  const double bound = kFloatRuntime ? 1e-4 : 1e-6;
+  EXPECT_NEAR(ref.d, load, bound) << "the estimate of the load converges to it";
+  EXPECT_NEAR(static_cast<double>(s.estimate), load, bound);
+  EXPECT_NEAR(x(0), w, 1e-3 * std::abs(w)) << "the loop reaches the target under the load";
+  std::cout << "estimator: largest difference of the torque " << error << " of the peak " << peak << " N m\n";
+  // More measured outputs than states is refused.
+  p.measured = 3;
+  EXPECT_EQ(mpctune_start(&p, &s, z0, MPCTUNE_RT_ZERO), -1);
+}
+
 #ifndef MPCTUNE_RT_DOUBLE
 // A gain schedule (examples/four_shift_schedule.yaml, its golden header): the runtime selects a
 // point at the start of each shift with mpctune_select, which copies that point's rows of the
@@ -361,18 +553,9 @@ int select_point(mpctune_params* p, int point) {
 mpctune_params point_params(int i, bool observer) {
   mpctune_params p{};
   p.use_observer = observer ? 1 : 0;
+  p.sample_time_s = FOUR_SHIFT_SAMPLE_TIME_S;
   EXPECT_EQ(select_point(&p, i), 0) << i;
   return p;
-}
-
-/// Every field of a and b equal.
-bool same_params(const mpctune_params& a, const mpctune_params& b) {
-  return a.format == b.format && a.n == b.n && a.ky == b.ky && a.use_observer == b.use_observer &&
-         a.torque_limit_Nm == b.torque_limit_Nm && std::equal(std::begin(a.kx), std::end(a.kx), std::begin(b.kx)) &&
-         std::equal(std::begin(a.ad), std::end(a.ad), std::begin(b.ad)) &&
-         std::equal(std::begin(a.bd), std::end(a.bd), std::begin(b.bd)) &&
-         std::equal(std::begin(a.ed), std::end(a.ed), std::begin(b.ed)) &&
-         std::equal(std::begin(a.observer_gain), std::end(a.observer_gain), std::begin(b.observer_gain));
 }
 
 /// Parameters with every field set to something a selection must overwrite or keep.
@@ -386,13 +569,20 @@ mpctune_params stale_params() {
   std::fill(std::begin(p.bd), std::end(p.bd), mpctune_real{7});
   std::fill(std::begin(p.ed), std::end(p.ed), mpctune_real{7});
   std::fill(std::begin(p.observer_gain), std::end(p.observer_gain), mpctune_real{7});
+  std::fill(std::begin(p.cm), std::end(p.cm), mpctune_real{7});
+  std::fill(std::begin(p.estimator_gain), std::end(p.estimator_gain), mpctune_real{7});
+  std::fill(std::begin(p.estimator_start), std::end(p.estimator_start), mpctune_real{7});
   p.use_observer = 1;
-  p.torque_limit_Nm = 30;
+  p.sample_time_s = 7;
+  p.torque_min_Nm = -30;
+  p.torque_max_Nm = 30;
+  p.torque_rate_max_Nm_per_s = 300;
+  p.measured = 0;
   return p;
 }
 
 // mpctune_select writes the point's rows, zeros after them to the runtime's sizes (as P_PARAMS
-// would), the format and the order; the application's observer switch and torque limit stay.
+// would), the format and the order; the application's observer switch, sample time and limits stay.
 // Without L (a schedule without an observer) the gain is all zero.
 TEST(SoftwareInTheLoop, ScheduleSelectCopiesThePointsRows) {
   const int n = FOUR_SHIFT_N;
@@ -403,7 +593,10 @@ TEST(SoftwareInTheLoop, ScheduleSelectCopiesThePointsRows) {
     EXPECT_EQ(p.n, n);
     EXPECT_EQ(p.ky, kScheduleKy[i]);
     EXPECT_EQ(p.use_observer, 1);
-    EXPECT_EQ(p.torque_limit_Nm, mpctune_real{30});
+    EXPECT_EQ(p.sample_time_s, mpctune_real{7});
+    EXPECT_EQ(p.torque_min_Nm, mpctune_real{-30});
+    EXPECT_EQ(p.torque_max_Nm, mpctune_real{30});
+    EXPECT_EQ(p.torque_rate_max_Nm_per_s, mpctune_real{300});
     for (int k = 0; k <= MPCTUNE_RT_MAX_N; ++k)
       EXPECT_EQ(p.kx[k], k <= n ? kScheduleKx[i][k] : MPCTUNE_RT_ZERO) << i << " " << k;
     for (int k = 0; k < MPCTUNE_RT_MAX_N * MPCTUNE_RT_MAX_N; ++k) {
@@ -475,7 +668,7 @@ TEST(SoftwareInTheLoop, ScheduleTablesHoldWhatEachPointVerified) {
     ASSERT_EQ(study.verdict, Verdict::kPass) << points[i].name << ": " << study.failure;
     const ClosedLoopSetup setup = closed_loop_setup(c.schedule[i].config, *study.design, study.mpc->gain);
     for (const ScenarioResult& r : study.closed_loop->scenarios) {
-      GoldenRuntime runtime(r.scenario, point_params(static_cast<int>(i), false));
+      GoldenRuntime runtime(setup, r.scenario, point_params(static_cast<int>(i), false));
       Trace golden = simulate(setup, r.scenario, runtime);
       for (double& y : golden.output) y *= 1.0 / kRadPerSecPerRpm;  // as the study reports it
       EXPECT_EQ(golden.torque_Nm, r.trace.torque_Nm) << points[i].name << " " << r.scenario.name;
@@ -489,10 +682,13 @@ TEST(SoftwareInTheLoop, ScheduleTablesHoldWhatEachPointVerified) {
 /// applied.
 class ScheduledRuntime final : public Controller {
  public:
-  /// The application's own settings, kept by every selection: no observer, no torque limit.
+  /// The application's own settings, kept by every selection: no observer, no limits.
   ScheduledRuntime() {
     p_.use_observer = 0;
-    p_.torque_limit_Nm = 0;
+    p_.sample_time_s = FOUR_SHIFT_SAMPLE_TIME_S;
+    p_.torque_min_Nm = -MPCTUNE_RT_NO_LIMIT;
+    p_.torque_max_Nm = MPCTUNE_RT_NO_LIMIT;
+    p_.torque_rate_max_Nm_per_s = MPCTUNE_RT_NO_LIMIT;
   }
   void select(int point, double applied_torque_Nm) {
     ASSERT_EQ(select_point(&p_, point), 0);

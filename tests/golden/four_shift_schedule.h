@@ -47,7 +47,7 @@
 #define FOUR_SHIFT_GAINS_H
 
 /* Header format: the symbols below and their meaning (docs/header.md). */
-#define FOUR_SHIFT_FORMAT 2
+#define FOUR_SHIFT_FORMAT 3
 
 /* Sizes (counts): plant order, incremental state [dx; y], and the number of points. */
 #define FOUR_SHIFT_N 1

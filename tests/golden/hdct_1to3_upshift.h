@@ -17,7 +17,7 @@
 #define HDCT_SYNC_GAINS_H
 
 /* Header format: the symbols below and their meaning (docs/header.md). */
-#define HDCT_SYNC_FORMAT 2
+#define HDCT_SYNC_FORMAT 3
 
 /* Sizes (counts): plant order, incremental state [dx; y], and the prediction and control
  * horizons in samples. */
@@ -50,15 +50,22 @@
 #define HDCT_SYNC_Q { 0.000688872242f, 0.000430162676f, 0.000381656864f, 0.000427533523f, 0.000674662704f, 0.0196786802f }
 #define HDCT_SYNC_R { 1.0f }
 
+/* The drive's limits that the design keeps, none: the config has no actuator: section: the torque in N m and
+ * its rate in N m/s, MPCTUNE_RT_NO_LIMIT (runtime/mpctune_runtime.h) where none is given. */
+#define HDCT_SYNC_TORQUE_MIN (-MPCTUNE_RT_NO_LIMIT)
+#define HDCT_SYNC_TORQUE_MAX MPCTUNE_RT_NO_LIMIT
+#define HDCT_SYNC_TORQUE_RATE MPCTUNE_RT_NO_LIMIT
+
 /* Disturbance observer (eq. 18): d_k = L x_k - z_k, the estimated disturbance torque d in
  * N m; OBSERVER_GAIN is L in N m per rad/s; |1 - L ED| = 0.04137 (eq. 21). */
 #define HDCT_SYNC_OBSERVER_GAIN { 2.0f }
 
 /* The reference runtime's mpctune_params (runtime/mpctune_runtime.h), the observer on,
- * each array filled with zeros to MPCTUNE_RT_MAX_N = 12, with the motor's torque limit in N m
- * (0 for none): static const mpctune_params p = HDCT_SYNC_PARAMS(60.0f);
- * Only a runtime of format 2 in float defines MPCTUNE_RT_FORMAT_2_FLOAT: with any other
+ * no estimator (the state measured whole), each array filled with zeros to MPCTUNE_RT_MAX_N = 12,
+ * with the limits of the applied torque in N m and of its rate in N m/s:
+ *   static const mpctune_params p = HDCT_SYNC_PARAMS(HDCT_SYNC_TORQUE_MIN, HDCT_SYNC_TORQUE_MAX, HDCT_SYNC_TORQUE_RATE);
+ * Only a runtime of format 3 in float defines MPCTUNE_RT_FORMAT_3_FLOAT: with any other
  * runtime this does not compile. */
-#define HDCT_SYNC_PARAMS(torque_limit_Nm) { MPCTUNE_RT_FORMAT_2_FLOAT, HDCT_SYNC_N, { 0.319257766f, 0.0545527898f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, HDCT_SYNC_KY, { 0.999427259f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.520684183f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.520684183f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 2.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, 1, (torque_limit_Nm) }
+#define HDCT_SYNC_PARAMS(torque_min, torque_max, torque_rate) { MPCTUNE_RT_FORMAT_3_FLOAT, HDCT_SYNC_N, { 0.319257766f, 0.0545527898f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, HDCT_SYNC_KY, { 0.999427259f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.520684183f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.520684183f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 2.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, 1, HDCT_SYNC_SAMPLE_TIME_S, (torque_min), (torque_max), (torque_rate), MPCTUNE_RT_NO_ESTIMATOR }
 
 #endif /* HDCT_SYNC_GAINS_H */

@@ -18,7 +18,7 @@
 #define PAPER_FIG5_GAINS_H
 
 /* Header format: the symbols below and their meaning (docs/header.md). */
-#define PAPER_FIG5_FORMAT 2
+#define PAPER_FIG5_FORMAT 3
 
 /* Sizes (counts): plant order, incremental state [dx; y], and the prediction and control
  * horizons in samples. */
@@ -51,15 +51,22 @@
 #define PAPER_FIG5_Q { 0.00068887222899988469, 0.0004301626876948029, 0.00038165687122737347, 0.00042753352076326851, 0.00067466270491179205, 0.019678679309296909 }
 #define PAPER_FIG5_R { 1.0 }
 
+/* The drive's limits that the design keeps, none: the config has no actuator: section: the torque in N m and
+ * its rate in N m/s, MPCTUNE_RT_NO_LIMIT (runtime/mpctune_runtime.h) where none is given. */
+#define PAPER_FIG5_TORQUE_MIN (-MPCTUNE_RT_NO_LIMIT)
+#define PAPER_FIG5_TORQUE_MAX MPCTUNE_RT_NO_LIMIT
+#define PAPER_FIG5_TORQUE_RATE MPCTUNE_RT_NO_LIMIT
+
 /* Disturbance observer (eq. 18): d_k = L x_k - z_k, the estimated disturbance torque d in
  * N m; OBSERVER_GAIN is L in N m per rad/s; |1 - L ED| = 0.04137 (eq. 21). */
 #define PAPER_FIG5_OBSERVER_GAIN { 2.0 }
 
 /* The reference runtime's mpctune_params (runtime/mpctune_runtime.h), the observer on,
- * each array filled with zeros to MPCTUNE_RT_MAX_N = 12, with the motor's torque limit in N m
- * (0 for none): static const mpctune_params p = PAPER_FIG5_PARAMS(60.0);
- * Only a runtime of format 2 in double defines MPCTUNE_RT_FORMAT_2_DOUBLE: with any other
+ * no estimator (the state measured whole), each array filled with zeros to MPCTUNE_RT_MAX_N = 12,
+ * with the limits of the applied torque in N m and of its rate in N m/s:
+ *   static const mpctune_params p = PAPER_FIG5_PARAMS(PAPER_FIG5_TORQUE_MIN, PAPER_FIG5_TORQUE_MAX, PAPER_FIG5_TORQUE_RATE);
+ * Only a runtime of format 3 in double defines MPCTUNE_RT_FORMAT_3_DOUBLE: with any other
  * runtime this does not compile. */
-#define PAPER_FIG5_PARAMS(torque_limit_Nm) { MPCTUNE_RT_FORMAT_2_DOUBLE, PAPER_FIG5_N, { 0.3192577576612653, 0.054552790982884597, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }, PAPER_FIG5_KY, { 0.99942724741874966, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }, { 0.52068416477313373, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }, { 0.52068416477313373, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }, { 2.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }, 1, (torque_limit_Nm) }
+#define PAPER_FIG5_PARAMS(torque_min, torque_max, torque_rate) { MPCTUNE_RT_FORMAT_3_DOUBLE, PAPER_FIG5_N, { 0.3192577576612653, 0.054552790982884597, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }, PAPER_FIG5_KY, { 0.99942724741874966, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }, { 0.52068416477313373, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }, { 0.52068416477313373, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }, { 2.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }, 1, PAPER_FIG5_SAMPLE_TIME_S, (torque_min), (torque_max), (torque_rate), MPCTUNE_RT_NO_ESTIMATOR }
 
 #endif /* PAPER_FIG5_GAINS_H */

@@ -18,7 +18,7 @@
 #define PAPER_FIG8_GAINS_H
 
 /* Header format: the symbols below and their meaning (docs/header.md). */
-#define PAPER_FIG8_FORMAT 2
+#define PAPER_FIG8_FORMAT 3
 
 /* Sizes (counts): plant order, incremental state [dx; y], and the prediction and control
  * horizons in samples. */
@@ -51,15 +51,22 @@
 #define PAPER_FIG8_Q { 0.000688872242f, 0.000430162676f, 0.000381656864f, 0.000427533523f, 0.000674662704f, 0.0196786802f }
 #define PAPER_FIG8_R { 1.0f }
 
+/* The drive's limits that the design keeps, none: the config has no actuator: section: the torque in N m and
+ * its rate in N m/s, MPCTUNE_RT_NO_LIMIT (runtime/mpctune_runtime.h) where none is given. */
+#define PAPER_FIG8_TORQUE_MIN (-MPCTUNE_RT_NO_LIMIT)
+#define PAPER_FIG8_TORQUE_MAX MPCTUNE_RT_NO_LIMIT
+#define PAPER_FIG8_TORQUE_RATE MPCTUNE_RT_NO_LIMIT
+
 /* Disturbance observer (eq. 18): d_k = L x_k - z_k, the estimated disturbance torque d in
  * N m; OBSERVER_GAIN is L in N m per rad/s; |1 - L ED| = 0.04137 (eq. 21). */
 #define PAPER_FIG8_OBSERVER_GAIN { 2.0f }
 
 /* The reference runtime's mpctune_params (runtime/mpctune_runtime.h), the observer on,
- * each array filled with zeros to MPCTUNE_RT_MAX_N = 12, with the motor's torque limit in N m
- * (0 for none): static const mpctune_params p = PAPER_FIG8_PARAMS(60.0f);
- * Only a runtime of format 2 in float defines MPCTUNE_RT_FORMAT_2_FLOAT: with any other
+ * no estimator (the state measured whole), each array filled with zeros to MPCTUNE_RT_MAX_N = 12,
+ * with the limits of the applied torque in N m and of its rate in N m/s:
+ *   static const mpctune_params p = PAPER_FIG8_PARAMS(PAPER_FIG8_TORQUE_MIN, PAPER_FIG8_TORQUE_MAX, PAPER_FIG8_TORQUE_RATE);
+ * Only a runtime of format 3 in float defines MPCTUNE_RT_FORMAT_3_FLOAT: with any other
  * runtime this does not compile. */
-#define PAPER_FIG8_PARAMS(torque_limit_Nm) { MPCTUNE_RT_FORMAT_2_FLOAT, PAPER_FIG8_N, { 0.319257766f, 0.0545527898f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, PAPER_FIG8_KY, { 0.999427259f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.520684183f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.520684183f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 2.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, 1, (torque_limit_Nm) }
+#define PAPER_FIG8_PARAMS(torque_min, torque_max, torque_rate) { MPCTUNE_RT_FORMAT_3_FLOAT, PAPER_FIG8_N, { 0.319257766f, 0.0545527898f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, PAPER_FIG8_KY, { 0.999427259f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.520684183f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.520684183f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 2.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, 1, PAPER_FIG8_SAMPLE_TIME_S, (torque_min), (torque_max), (torque_rate), MPCTUNE_RT_NO_ESTIMATOR }
 
 #endif /* PAPER_FIG8_GAINS_H */

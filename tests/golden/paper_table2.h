@@ -16,7 +16,7 @@
 #define PAPER_TABLE2_GAINS_H
 
 /* Header format: the symbols below and their meaning (docs/header.md). */
-#define PAPER_TABLE2_FORMAT 2
+#define PAPER_TABLE2_FORMAT 3
 
 /* Sizes (counts): plant order, incremental state [dx; y], and the prediction and control
  * horizons in samples. */
@@ -49,11 +49,18 @@
 #define PAPER_TABLE2_Q { 0.00228729285f, 0.00142323377f, 0.00125537231f, 0.00139015168f, 0.00212211534f, 0.0190418772f }
 #define PAPER_TABLE2_R { 1.0f }
 
+/* The drive's limits that the design keeps, none: the config has no actuator: section: the torque in N m and
+ * its rate in N m/s, MPCTUNE_RT_NO_LIMIT (runtime/mpctune_runtime.h) where none is given. */
+#define PAPER_TABLE2_TORQUE_MIN (-MPCTUNE_RT_NO_LIMIT)
+#define PAPER_TABLE2_TORQUE_MAX MPCTUNE_RT_NO_LIMIT
+#define PAPER_TABLE2_TORQUE_RATE MPCTUNE_RT_NO_LIMIT
+
 /* The reference runtime's mpctune_params (runtime/mpctune_runtime.h), the observer off,
- * each array filled with zeros to MPCTUNE_RT_MAX_N = 12, with the motor's torque limit in N m
- * (0 for none): static const mpctune_params p = PAPER_TABLE2_PARAMS(60.0f);
- * Only a runtime of format 2 in float defines MPCTUNE_RT_FORMAT_2_FLOAT: with any other
+ * no estimator (the state measured whole), each array filled with zeros to MPCTUNE_RT_MAX_N = 12,
+ * with the limits of the applied torque in N m and of its rate in N m/s:
+ *   static const mpctune_params p = PAPER_TABLE2_PARAMS(PAPER_TABLE2_TORQUE_MIN, PAPER_TABLE2_TORQUE_MAX, PAPER_TABLE2_TORQUE_RATE);
+ * Only a runtime of format 3 in float defines MPCTUNE_RT_FORMAT_3_FLOAT: with any other
  * runtime this does not compile. */
-#define PAPER_TABLE2_PARAMS(torque_limit_Nm) { MPCTUNE_RT_FORMAT_2_FLOAT, PAPER_TABLE2_N, { 0.334320277f, 0.0598289184f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, PAPER_TABLE2_KY, { 0.999427259f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.520684183f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.520684183f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, 0, (torque_limit_Nm) }
+#define PAPER_TABLE2_PARAMS(torque_min, torque_max, torque_rate) { MPCTUNE_RT_FORMAT_3_FLOAT, PAPER_TABLE2_N, { 0.334320277f, 0.0598289184f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, PAPER_TABLE2_KY, { 0.999427259f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.520684183f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.520684183f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, 0, PAPER_TABLE2_SAMPLE_TIME_S, (torque_min), (torque_max), (torque_rate), MPCTUNE_RT_NO_ESTIMATOR }
 
 #endif /* PAPER_TABLE2_GAINS_H */

@@ -15,7 +15,7 @@
 #define TORQUE_LAG_SYNC_GAINS_H
 
 /* Header format: the symbols below and their meaning (docs/header.md). */
-#define TORQUE_LAG_SYNC_FORMAT 2
+#define TORQUE_LAG_SYNC_FORMAT 3
 
 /* Sizes (counts): plant order, incremental state [dx; y], and the prediction and control
  * horizons in samples. */
@@ -48,11 +48,18 @@
 #define TORQUE_LAG_SYNC_Q { 0.0042096735f, 4.95764834e-05f, 2.77520994e-05f, 2.06483728e-05f, 1.70288749e-05f, 1.48613653e-05f, 1.34765714e-05f, 1.2581283e-05f, 1.20286877e-05f, 1.17425561e-05f, 1.16872616e-05f, 1.18559128e-05f, 1.22681777e-05f, 1.29764276e-05f, 1.40840657e-05f, 1.5789632e-05f, 1.84989894e-05f, 2.31599897e-05f, 3.25752226e-05f, 6.01664578e-05f, 0.00105506997f }
 #define TORQUE_LAG_SYNC_R { 1.0f }
 
+/* The drive's limits that the design keeps, none: the config has no actuator: section: the torque in N m and
+ * its rate in N m/s, MPCTUNE_RT_NO_LIMIT (runtime/mpctune_runtime.h) where none is given. */
+#define TORQUE_LAG_SYNC_TORQUE_MIN (-MPCTUNE_RT_NO_LIMIT)
+#define TORQUE_LAG_SYNC_TORQUE_MAX MPCTUNE_RT_NO_LIMIT
+#define TORQUE_LAG_SYNC_TORQUE_RATE MPCTUNE_RT_NO_LIMIT
+
 /* The reference runtime's mpctune_params (runtime/mpctune_runtime.h), the observer off,
- * each array filled with zeros to MPCTUNE_RT_MAX_N = 12, with the motor's torque limit in N m
- * (0 for none): static const mpctune_params p = TORQUE_LAG_SYNC_PARAMS(60.0f);
- * Only a runtime of format 2 in float defines MPCTUNE_RT_FORMAT_2_FLOAT: with any other
+ * no estimator (the state measured whole), each array filled with zeros to MPCTUNE_RT_MAX_N = 12,
+ * with the limits of the applied torque in N m and of its rate in N m/s:
+ *   static const mpctune_params p = TORQUE_LAG_SYNC_PARAMS(TORQUE_LAG_SYNC_TORQUE_MIN, TORQUE_LAG_SYNC_TORQUE_MAX, TORQUE_LAG_SYNC_TORQUE_RATE);
+ * Only a runtime of format 3 in float defines MPCTUNE_RT_FORMAT_3_FLOAT: with any other
  * runtime this does not compile. */
-#define TORQUE_LAG_SYNC_PARAMS(torque_limit_Nm) { MPCTUNE_RT_FORMAT_2_FLOAT, TORQUE_LAG_SYNC_N, { 0.236990258f, 0.0612137243f, 0.0129070757f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, TORQUE_LAG_SYNC_KY, { 0.999427259f, 0.225088432f, 0.0f, 0.135335281f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.295595735f, 0.864664733f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.520684183f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, 0, (torque_limit_Nm) }
+#define TORQUE_LAG_SYNC_PARAMS(torque_min, torque_max, torque_rate) { MPCTUNE_RT_FORMAT_3_FLOAT, TORQUE_LAG_SYNC_N, { 0.236990258f, 0.0612137243f, 0.0129070757f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, TORQUE_LAG_SYNC_KY, { 0.999427259f, 0.225088432f, 0.0f, 0.135335281f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.295595735f, 0.864664733f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.520684183f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, { 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f }, 0, TORQUE_LAG_SYNC_SAMPLE_TIME_S, (torque_min), (torque_max), (torque_rate), MPCTUNE_RT_NO_ESTIMATOR }
 
 #endif /* TORQUE_LAG_SYNC_GAINS_H */

@@ -15,7 +15,7 @@
 #define TWO_INERTIA_SYNC_GAINS_H
 
 /* Header format: the symbols below and their meaning (docs/header.md). */
-#define TWO_INERTIA_SYNC_FORMAT 2
+#define TWO_INERTIA_SYNC_FORMAT 3
 
 /* Sizes (counts): plant order, incremental state [dx; y], and the prediction and control
  * horizons in samples. */
@@ -48,11 +48,18 @@
 #define TWO_INERTIA_SYNC_Q { 1.1267090955699233, 0.86178561526534281, 0.011134484490265984, 0.0044781097493593004, 0.0033386212054337169, 0.0034596383854999819, 0.0039119844713419111, 0.0039260696494548258, 0.0039150173897420301, 0.0052263390986320444, 0.013891133208849098, 0.1494173256683225, 0.0098291328367527304, 0.0028707397508150848, 0.00159348499982825, 0.0012231231208082809, 0.0011392416821528093, 0.0012032796637166251, 0.0014320521189000286, 0.002061620311460731, 0.0042815419604455788, 0.018545827033809401, 0.014730872725902936, 0.003236225702673155, 0.0014624336500269157 }
 #define TWO_INERTIA_SYNC_R { 1.0 }
 
+/* The drive's limits that the design keeps, none: the config has no actuator: section: the torque in N m and
+ * its rate in N m/s, MPCTUNE_RT_NO_LIMIT (runtime/mpctune_runtime.h) where none is given. */
+#define TWO_INERTIA_SYNC_TORQUE_MIN (-MPCTUNE_RT_NO_LIMIT)
+#define TWO_INERTIA_SYNC_TORQUE_MAX MPCTUNE_RT_NO_LIMIT
+#define TWO_INERTIA_SYNC_TORQUE_RATE MPCTUNE_RT_NO_LIMIT
+
 /* The reference runtime's mpctune_params (runtime/mpctune_runtime.h), the observer off,
- * each array filled with zeros to MPCTUNE_RT_MAX_N = 12, with the motor's torque limit in N m
- * (0 for none): static const mpctune_params p = TWO_INERTIA_SYNC_PARAMS(60.0);
- * Only a runtime of format 2 in double defines MPCTUNE_RT_FORMAT_2_DOUBLE: with any other
+ * no estimator (the state measured whole), each array filled with zeros to MPCTUNE_RT_MAX_N = 12,
+ * with the limits of the applied torque in N m and of its rate in N m/s:
+ *   static const mpctune_params p = TWO_INERTIA_SYNC_PARAMS(TWO_INERTIA_SYNC_TORQUE_MIN, TWO_INERTIA_SYNC_TORQUE_MAX, TWO_INERTIA_SYNC_TORQUE_RATE);
+ * Only a runtime of format 3 in double defines MPCTUNE_RT_FORMAT_3_DOUBLE: with any other
  * runtime this does not compile. */
-#define TWO_INERTIA_SYNC_PARAMS(torque_limit_Nm) { MPCTUNE_RT_FORMAT_2_DOUBLE, TWO_INERTIA_SYNC_N, { 1.2186604950486737, 1.9408854367837194, -27.47685496903939, 0.56496959301697225, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }, TWO_INERTIA_SYNC_KY, { 0.85108181517544945, 0.14890614424226903, -24.06902396640816, 0.05717995938903131, 0.94260468811645592, 9.2414505559063969, 0.0092425052031007305, -0.0092414505559063921, 0.8272123303087332, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }, { 0.49232646322097823, 0.010945983892815691, 0.0024969832171628601, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }, { 0.010945983892815687, 0.19577499501094334, -0.00095877017666249763, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }, { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }, 0, (torque_limit_Nm) }
+#define TWO_INERTIA_SYNC_PARAMS(torque_min, torque_max, torque_rate) { MPCTUNE_RT_FORMAT_3_DOUBLE, TWO_INERTIA_SYNC_N, { 1.2186604950486737, 1.9408854367837194, -27.47685496903939, 0.56496959301697225, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }, TWO_INERTIA_SYNC_KY, { 0.85108181517544945, 0.14890614424226903, -24.06902396640816, 0.05717995938903131, 0.94260468811645592, 9.2414505559063969, 0.0092425052031007305, -0.0092414505559063921, 0.8272123303087332, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }, { 0.49232646322097823, 0.010945983892815691, 0.0024969832171628601, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }, { 0.010945983892815687, 0.19577499501094334, -0.00095877017666249763, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }, { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }, 0, TWO_INERTIA_SYNC_SAMPLE_TIME_S, (torque_min), (torque_max), (torque_rate), MPCTUNE_RT_NO_ESTIMATOR }
 
 #endif /* TWO_INERTIA_SYNC_GAINS_H */

@@ -4,20 +4,20 @@
  * config       hdct_1to3_upshift.yaml (FNV-1a 64 fingerprint db45edea9a376663)
  * contents     the reference runtime's mpctune_params in float, the observer on,
  *              each array filled with zeros to MPCTUNE_RT_MAX_N = 12
- * torque limit none (0): the nominal scenario has no torque_limit_Nm
+ * limits       none: the config has no actuator: section
  * section      .mpctune_calibration (a GNU C attribute, read by gcc and clang)
- * run id       0x1f3bdf69UL, the fingerprint of these values, checked against hdct_1to3_upshift.h
+ * run id       0x073484e8UL, the fingerprint of these values, checked against hdct_1to3_upshift.h
  */
 #include "hdct_1to3_upshift.h"
 
 #ifndef HDCT_SYNC_RUN_ID
 #error "hdct_1to3_upshift.h is not the header of this file's run: write both again with mpctune tune"
-#elif HDCT_SYNC_RUN_ID != 0x1f3bdf69UL
+#elif HDCT_SYNC_RUN_ID != 0x073484e8UL
 #error "hdct_1to3_upshift.h is not the header of this file's run: write both again with mpctune tune"
 #endif
 
 const volatile mpctune_params HDCT_SYNC_CALIBRATION __attribute__((section(".mpctune_calibration"))) = {
-  MPCTUNE_RT_FORMAT_2_FLOAT,
+  MPCTUNE_RT_FORMAT_3_FLOAT,
   1,
   { 0.319257766f, 0.0545527898f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f,
       0.0f, 0.0f, 0.0f, 0.0f, 0.0f },
@@ -47,5 +47,9 @@ const volatile mpctune_params HDCT_SYNC_CALIBRATION __attribute__((section(".mpc
   { 2.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f,
       0.0f, 0.0f, 0.0f, 0.0f },
   1,
-  0.0f
+  0.00999999978f,
+  -MPCTUNE_RT_NO_LIMIT,
+  MPCTUNE_RT_NO_LIMIT,
+  MPCTUNE_RT_NO_LIMIT,
+  MPCTUNE_RT_NO_ESTIMATOR
 };

@@ -17,7 +17,7 @@
 #define HDCT_SYNC_GAINS_H
 
 /* Header format: the symbols below and their meaning (docs/header.md). */
-#define HDCT_SYNC_FORMAT 2
+#define HDCT_SYNC_FORMAT 3
 
 /* Sizes (counts): plant order, incremental state [dx; y], and the prediction and control
  * horizons in samples. */
@@ -48,23 +48,30 @@
 #define HDCT_SYNC_Q { 0.000688872242f, 0.000430162676f, 0.000381656864f, 0.000427533523f, 0.000674662704f, 0.0196786802f }
 #define HDCT_SYNC_R { 1.0f }
 
+/* The drive's limits that the design keeps, none: the config has no actuator: section: the torque in N m and
+ * its rate in N m/s, MPCTUNE_RT_NO_LIMIT (runtime/mpctune_runtime.h) where none is given. */
+#define HDCT_SYNC_TORQUE_MIN (-MPCTUNE_RT_NO_LIMIT)
+#define HDCT_SYNC_TORQUE_MAX MPCTUNE_RT_NO_LIMIT
+#define HDCT_SYNC_TORQUE_RATE MPCTUNE_RT_NO_LIMIT
+
 /* Disturbance observer (eq. 18): d_k = L x_k - z_k, the estimated disturbance torque d in
  * N m; observer_gain (below) is L in N m per rad/s; |1 - L ED| = 0.04137 (eq. 21). */
 
-/* Calibration (header.storage: calibration): KY, KX, the observer gain L and the torque limit
- * are not macros here but the fields ky, kx, observer_gain (with use_observer, 1 for on) and
- * torque_limit_Nm (N m, 0 for none) of one const volatile mpctune_params, HDCT_SYNC_CALIBRATION,
+/* Calibration (header.storage: calibration): KY, KX, the observer gain L and the limits are
+ * not macros here but the fields ky, kx, observer_gain (with use_observer, 1 for on),
+ * torque_min_Nm, torque_max_Nm and torque_rate_max_Nm_per_s of one const volatile
+ * mpctune_params, HDCT_SYNC_CALIBRATION,
  * which hdct_1to3_upshift.c defines with its values in the linker section
  * ".mpctune_calibration",
  * so that a calibration tool can change them while the ECU runs. Copy it at the start of each
  * shift:
  *   mpctune_params p;  mpctune_load(&p, &HDCT_SYNC_CALIBRATION);
- * Its values are for a runtime of format 2 in float: with any other runtime, hdct_1to3_upshift.c
+ * Its values are for a runtime of format 3 in float: with any other runtime, hdct_1to3_upshift.c
  * does not compile. */
 #include "mpctune_runtime.h"
 extern const volatile mpctune_params HDCT_SYNC_CALIBRATION;
 /* The fingerprint of these values, which hdct_1to3_upshift.c holds too: it does not compile beside the
  * header of another run (two runs writing one --header at once, say). */
-#define HDCT_SYNC_RUN_ID 0x1f3bdf69UL
+#define HDCT_SYNC_RUN_ID 0x073484e8UL
 
 #endif /* HDCT_SYNC_GAINS_H */

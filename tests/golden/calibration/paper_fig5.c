@@ -4,20 +4,20 @@
  * config       paper_fig5.yaml (FNV-1a 64 fingerprint d4fc21d7a30f5365)
  * contents     the reference runtime's mpctune_params in double, the observer on,
  *              each array filled with zeros to MPCTUNE_RT_MAX_N = 12
- * torque limit none (0): the nominal scenario has no torque_limit_Nm
+ * limits       none: the config has no actuator: section
  * section      .mpctune_calibration (a GNU C attribute, read by gcc and clang)
- * run id       0xed019d56UL, the fingerprint of these values, checked against paper_fig5.h
+ * run id       0x42b48928UL, the fingerprint of these values, checked against paper_fig5.h
  */
 #include "paper_fig5.h"
 
 #ifndef PAPER_FIG5_RUN_ID
 #error "paper_fig5.h is not the header of this file's run: write both again with mpctune tune"
-#elif PAPER_FIG5_RUN_ID != 0xed019d56UL
+#elif PAPER_FIG5_RUN_ID != 0x42b48928UL
 #error "paper_fig5.h is not the header of this file's run: write both again with mpctune tune"
 #endif
 
 const volatile mpctune_params PAPER_FIG5_CALIBRATION __attribute__((section(".mpctune_calibration"))) = {
-  MPCTUNE_RT_FORMAT_2_DOUBLE,
+  MPCTUNE_RT_FORMAT_3_DOUBLE,
   1,
   { 0.3192577576612653, 0.054552790982884597, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
       0.0, 0.0, 0.0, 0.0, 0.0 },
@@ -47,5 +47,9 @@ const volatile mpctune_params PAPER_FIG5_CALIBRATION __attribute__((section(".mp
   { 2.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
       0.0, 0.0, 0.0, 0.0 },
   1,
-  0.0
+  0.01,
+  -MPCTUNE_RT_NO_LIMIT,
+  MPCTUNE_RT_NO_LIMIT,
+  MPCTUNE_RT_NO_LIMIT,
+  MPCTUNE_RT_NO_ESTIMATOR
 };

@@ -18,7 +18,7 @@
 #define PAPER_FIG5_GAINS_H
 
 /* Header format: the symbols below and their meaning (docs/header.md). */
-#define PAPER_FIG5_FORMAT 2
+#define PAPER_FIG5_FORMAT 3
 
 /* Sizes (counts): plant order, incremental state [dx; y], and the prediction and control
  * horizons in samples. */
@@ -49,23 +49,30 @@
 #define PAPER_FIG5_Q { 0.00068887222899988469, 0.0004301626876948029, 0.00038165687122737347, 0.00042753352076326851, 0.00067466270491179205, 0.019678679309296909 }
 #define PAPER_FIG5_R { 1.0 }
 
+/* The drive's limits that the design keeps, none: the config has no actuator: section: the torque in N m and
+ * its rate in N m/s, MPCTUNE_RT_NO_LIMIT (runtime/mpctune_runtime.h) where none is given. */
+#define PAPER_FIG5_TORQUE_MIN (-MPCTUNE_RT_NO_LIMIT)
+#define PAPER_FIG5_TORQUE_MAX MPCTUNE_RT_NO_LIMIT
+#define PAPER_FIG5_TORQUE_RATE MPCTUNE_RT_NO_LIMIT
+
 /* Disturbance observer (eq. 18): d_k = L x_k - z_k, the estimated disturbance torque d in
  * N m; observer_gain (below) is L in N m per rad/s; |1 - L ED| = 0.04137 (eq. 21). */
 
-/* Calibration (header.storage: calibration): KY, KX, the observer gain L and the torque limit
- * are not macros here but the fields ky, kx, observer_gain (with use_observer, 1 for on) and
- * torque_limit_Nm (N m, 0 for none) of one const volatile mpctune_params, PAPER_FIG5_CALIBRATION,
+/* Calibration (header.storage: calibration): KY, KX, the observer gain L and the limits are
+ * not macros here but the fields ky, kx, observer_gain (with use_observer, 1 for on),
+ * torque_min_Nm, torque_max_Nm and torque_rate_max_Nm_per_s of one const volatile
+ * mpctune_params, PAPER_FIG5_CALIBRATION,
  * which paper_fig5.c defines with its values in the linker section
  * ".mpctune_calibration",
  * so that a calibration tool can change them while the ECU runs. Copy it at the start of each
  * shift:
  *   mpctune_params p;  mpctune_load(&p, &PAPER_FIG5_CALIBRATION);
- * Its values are for a runtime of format 2 in double: with any other runtime, paper_fig5.c
+ * Its values are for a runtime of format 3 in double: with any other runtime, paper_fig5.c
  * does not compile. */
 #include "mpctune_runtime.h"
 extern const volatile mpctune_params PAPER_FIG5_CALIBRATION;
 /* The fingerprint of these values, which paper_fig5.c holds too: it does not compile beside the
  * header of another run (two runs writing one --header at once, say). */
-#define PAPER_FIG5_RUN_ID 0xed019d56UL
+#define PAPER_FIG5_RUN_ID 0x42b48928UL
 
 #endif /* PAPER_FIG5_GAINS_H */

@@ -32,7 +32,7 @@ struct CalibrationParameter {
 std::size_t params_size(bool float_scalar);
 
 /// The calibratable parameters of `artifact`, in the header's order: KY, KX, the observer gain
-/// (with an observer) and, in calibration storage, the torque limit.
+/// (with an observer) and, in calibration storage, the torque limits and the rate limit.
 std::vector<CalibrationParameter> calibration_parameters(const GainArtifact& artifact);
 
 /// The text of a value as the header writes it, without the f suffix of a float header: it

@@ -13,6 +13,7 @@
 #include "mpctune/core/design.hpp"
 #include "mpctune/core/plant.hpp"
 #include "mpctune/core/poles.hpp"
+#include "mpctune/core/simulation.hpp"
 
 namespace mpctune {
 
@@ -43,10 +44,12 @@ struct GainArtifact {
   std::optional<Eigen::RowVectorXd> observer_gain;  ///< L, with its contraction |1 - L Ed|
   std::optional<double> observer_contraction;
   std::vector<SimulatedSummary> simulated;
-  bool float_scalar = true;               ///< header.scalar: float, else double
-  bool calibration = false;               ///< header.storage: calibration: the parameters in a struct, not macros
-  std::string section;                    ///< header.section: the calibration struct's linker section
-  std::optional<double> torque_limit_Nm;  ///< the calibration struct's limit: the nominal run's
+  bool float_scalar = true;  ///< header.scalar: float, else double
+  bool calibration = false;  ///< header.storage: calibration: the parameters in a struct, not macros
+  std::string section;       ///< header.section: the calibration struct's linker section
+  /// The drive's limits (actuator:) the design keeps: P_TORQUE_MIN_NM, P_TORQUE_MAX_NM and
+  /// P_TORQUE_RATE_MAX_NM_PER_S, and the calibration struct's; infinite: MPCTUNE_RT_NO_LIMIT.
+  TorqueLimits limits;
 };
 
 /// The config the header came from, for its banner: the file's base name and its bytes (for
@@ -59,10 +62,11 @@ struct HeaderSource {
   std::string header_file;
 };
 
-/// The header's format version, P_FORMAT: 2 since the header carries P_FORMAT and P_PARAMS (the
-/// headers before had neither). The runtime reads one format (MPCTUNE_RT_FORMAT_VERSION); the
+/// The header's format version, P_FORMAT: 3 since mpctune_params holds the torque and rate
+/// limits and the estimator (2 had one symmetric torque limit; 1, before P_FORMAT and
+/// P_PARAMS, had neither). The runtime reads one format (MPCTUNE_RT_FORMAT_VERSION); the
 /// study's build of the runtime checks at compile time that the two are equal.
-inline constexpr int kHeaderFormat = 2;
+inline constexpr int kHeaderFormat = 3;
 
 /// A file name as a comment may hold it: `*`, `\` and every character outside printable ASCII
 /// become `_`.

@@ -6,6 +6,7 @@
 // mpctune::study), or the discrete PI baseline (PiController, here).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -55,6 +56,14 @@ struct Scenario {
   std::optional<PiGains> pi;                        ///< the PI baseline instead of the MPC
 };
 
+/// The limits the controller holds the applied torque to (the runtime's clamp, with
+/// anti-windup): the drive's (actuator:), which a scenario's torque_limit_Nm may lower. The torque
+/// limits win over the rate.
+struct TorqueLimits {
+  double low_Nm = -HUGE_VAL, high_Nm = HUGE_VAL;  ///< [N m]
+  double rate_Nm_per_s = HUGE_VAL;                ///< max |u_k - u_(k-1)| / T, the first from the start torque [N m/s]
+};
+
 /// What all scenarios of one design share. simulate() uses the plant and the run's numbers;
 /// the gain and L are for the MPC controller that drives it.
 struct ClosedLoopSetup {
@@ -63,6 +72,7 @@ struct ClosedLoopSetup {
   DiscretePlant discrete;                           ///< discretize(plant, T): the nominal runs integrate with it
   MpcGain gain;                                     ///< the MPC's gain
   std::optional<Eigen::RowVectorXd> observer_gain;  ///< L (1 x n), required by observer runs
+  TorqueLimits drive;                               ///< the drive's limits (actuator:), none by default
   double initial_output = 0.0;                      ///< y at t = 0 (omega_0 for a shift) [output units]
   double target_output = 1.0;                       ///< w (omega_T for a shift)
   double duration_s = 2.0;
@@ -96,19 +106,23 @@ class Controller {
   virtual double estimate() const { return 0.0; }
 };
 
-/// The PI baseline u_k = kp e_k + ki T sum_(j <= k) e_j on e = w - y, in double. With a torque
-/// limit the torque is clipped and the sum holds while it is (conditional integration).
+/// The limits of `scenario`'s run: the setup's drive limits, lowered by its torque_limit_Nm.
+TorqueLimits run_limits(const ClosedLoopSetup& setup, const Scenario& scenario);
+
+/// The PI baseline u_k = kp e_k + ki T sum_(j <= k) e_j on e = w - y, in double. Within limits
+/// the torque is clipped and the sum holds while it is (conditional integration).
 class PiController final : public Controller {
  public:
-  PiController(const PiGains& gains, double sample_time_s, std::optional<double> torque_limit_Nm);
+  PiController(const PiGains& gains, double sample_time_s, const TorqueLimits& limits);
   void start(const Eigen::VectorXd& x, double torque_Nm) override;
   double step(double w, const Eigen::VectorXd& x, double y) override;
 
  private:
   PiGains gains_;
   double sample_time_s_;
-  std::optional<double> torque_limit_Nm_;
+  TorqueLimits limits_;
   double integral_ = 0.0;  ///< T sum e_j
+  double applied_ = 0.0;   ///< the last torque applied
 };
 
 /// Most samples one run may have (duration_s / T).

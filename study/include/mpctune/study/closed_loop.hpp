@@ -70,6 +70,10 @@ double speed_resolution(const ClosedLoopSetup& setup, bool float_scalar);
 /// closed_loop rule predicts.
 NominalStep nominal_step(const Config& config);
 
+/// The drive's limits of the config's actuator: section (none without one), which the runtime
+/// is given.
+TorqueLimits drive_limits(const Config& config);
+
 /// What rules out the chosen design at the horizon below the one auto takes (closed_loop rule,
 /// N_c = 1): mpctune's simplex finds no diagonal weights for its gain there.
 struct HorizonBelow {
