@@ -543,13 +543,20 @@ std::vector<ReportLine> report_lines(const Report& r) {
       }
     }
     if (const auto& g = r.gentler) {
-      const char* unit = g->objective == DesignObjective::kPeakTorqueRate ? "N m/s" : "N m";
-      line(out, "gentler",
-           "a longer horizon admits a gentler design: from Np = {} one needs a {} of {} {}, {} % less "
-           "than this horizon's {} {} (mpc.prediction_horizon: auto takes it)",
-           g->prediction_horizon, g->objective == DesignObjective::kPeakTorqueRate ? "peak torque rate" : "peak",
-           readable(g->value), unit, readable(100.0 * (1.0 - g->value / g->here_value), 3), readable(g->here_value),
-           unit);
+      const char* unit = objective_unit(g->objective);
+      if (g->objective == DesignObjective::kDelayMargin) {
+        line(out, "gentler",
+             "a longer horizon admits a design with a larger delay margin: from Np = {} one has {} {}, against "
+             "this horizon's {} {} (mpc.prediction_horizon: auto takes it)",
+             g->prediction_horizon, readable(g->value), unit, readable(g->here_value), unit);
+      } else {
+        line(out, "gentler",
+             "a longer horizon admits a gentler design: from Np = {} one needs a {} of {} {}, {} % less "
+             "than this horizon's {} {} (mpc.prediction_horizon: auto takes it)",
+             g->prediction_horizon, g->objective == DesignObjective::kPeakTorqueRate ? "peak torque rate" : "peak",
+             readable(g->value), unit, readable(100.0 * (1.0 - g->value / g->here_value), 3), readable(g->here_value),
+             unit);
+      }
     }
     if (c.placed_by_weights) {
       const Poles extra(c.chosen.poles.begin() + 2, c.chosen.poles.end());

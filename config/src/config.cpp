@@ -372,8 +372,8 @@ void read_spec(YamlReader& r, const Node& node, Config& c) {
                        "closed_loop, envelope, damped_envelope or classic");
   }
   if (YamlReader::has(node, "objective")) {
-    spec.objective =
-        choice(r, node, "objective", "spec.objective", design_objective_from_string, "peak_torque or peak_torque_rate");
+    spec.objective = choice(r, node, "objective", "spec.objective", design_objective_from_string,
+                            "peak_torque, peak_torque_rate or delay_margin");
     if (spec.rule != SettlingRule::kClosedLoop) {
       r.fail(YamlReader::child(node, "objective"), "spec.objective",
              std::string(to_string(spec.objective)) + " with settling_rule: " + to_string(spec.rule),

@@ -5,6 +5,7 @@
 
 #include "mpctune/core/ackermann.hpp"
 #include "mpctune/core/error.hpp"
+#include "mpctune/core/margins.hpp"
 #include "mpctune/core/text.hpp"
 #include "mpctune/core/units.hpp"
 
@@ -290,7 +291,7 @@ class Searcher {
   bool exact_no_overshoot() const { return exact_no_overshoot_; }
   double allowed_settling() const { return allowed_settling_; }
   // A lower bound when the prediction stopped early.
-  double cost(const ClosedLoopCandidate& c) const { return objective_value(c.predicted, objective_); }
+  double cost(const ClosedLoopCandidate& c) const { return objective_cost(c, objective_); }
 
   /// Every line, the spec's own damping first: its design is usually a good bound for the others.
   LineSearch run(const TransientSpec& spec, double formula_zeta) {
@@ -332,6 +333,9 @@ class Searcher {
     } else {
       c.poles.insert(c.poles.end(), extra_.begin(), extra_.end());
       c.K = placer_.gain(c.poles);
+    }
+    if (objective_ == DesignObjective::kDelayMargin && c.K.allFinite()) {
+      c.delay_margin_s = stability_margins(model_, c.K, T_).delay_margin_s.value_or(HUGE_VAL);
     }
     // A run whose overshoot already passes the allowed one has failed: it stops there (with an
     // overshoot of 0, at a sample beyond the target by more than rounding).
@@ -461,9 +465,12 @@ class Searcher {
       return meets;
     };
     // Up from half the envelope formula's frequency to the first design that meets the spec.
-    std::optional<double> unrealized_at;  // the last try that met the spec, not realized
-    double unrealized_cost = 0.0;         // its cost
-    std::optional<double> slow_at;        // the last try that missed the spec
+    // The last try that met the spec, not realized (a flag and a value: gcc 12 takes an optional's
+    // value here for uninitialized)
+    bool unrealized = false;
+    double unrealized_at = 0.0;
+    double unrealized_cost = 0.0;   // its cost
+    std::optional<double> slow_at;  // the last try that missed the spec
     double slow_cost = 0.0;
     while (!try_at(w)) {
       if (last_inadmissible_) {
@@ -512,14 +519,15 @@ class Searcher {
         slow_cost = fail_cost;
       }
       if (last_unrealized_) {
+        unrealized = true;
         unrealized_at = w;
         unrealized_cost = fail_cost;
-      } else if (unrealized_at) {
+      } else if (unrealized) {
         // A design the weights do not realize, then a faster one that misses the spec: the
         // designs between may do both, in a window narrower than the step (an overshoot of 0
         // leaves one between too slow and too fast). Bisect for one; the slow end of the
         // window then bounds the bracket below, for the bisection after this loop.
-        double lo = *unrealized_at, hi = w, lo_cost = unrealized_cost;
+        double lo = unrealized_at, hi = w, lo_cost = unrealized_cost;
         while (hi / lo - 1.0 > kFrequencyPrecision) {
           const double mid = std::sqrt(lo * hi);
           if (try_at(mid)) break;
@@ -535,7 +543,7 @@ class Searcher {
           fail_cost = lo_cost;
           break;
         }
-        unrealized_at.reset();
+        unrealized = false;
       }
       if (w >= top || fail_cost >= best_cost_) break;  // the rest of the line costs more torque
       w = std::min(top, w * kFrequencyStep);
@@ -713,6 +721,47 @@ ClosedLoopChoice choose(std::vector<ClosedLoopCandidate> found, const Searcher& 
 
 }  // namespace
 
+double objective_value(const ClosedLoopCandidate& c, DesignObjective objective) {
+  switch (objective) {
+    case DesignObjective::kPeakTorqueRate:
+      return c.predicted.peak_torque_rate_Nm_per_s;
+    case DesignObjective::kDelayMargin:
+      return c.delay_margin_s;
+    case DesignObjective::kPeakTorque:
+      break;
+  }
+  return c.predicted.peak_torque_Nm;
+}
+
+double objective_cost(const ClosedLoopCandidate& c, DesignObjective objective) {
+  const double value = objective_value(c, objective);
+  return objective == DesignObjective::kDelayMargin ? -value : value;
+}
+
+const char* objective_words(DesignObjective objective) {
+  switch (objective) {
+    case DesignObjective::kPeakTorqueRate:
+      return "smallest peak torque rate";
+    case DesignObjective::kDelayMargin:
+      return "largest delay margin";
+    case DesignObjective::kPeakTorque:
+      break;
+  }
+  return "smallest peak torque";
+}
+
+const char* objective_unit(DesignObjective objective) {
+  switch (objective) {
+    case DesignObjective::kPeakTorqueRate:
+      return "N m/s";
+    case DesignObjective::kDelayMargin:
+      return "s";
+    case DesignObjective::kPeakTorque:
+      break;
+  }
+  return "N m";
+}
+
 bool keeps_actuator(const ContinuousPlant& plant, const DiscretePlant& d, const NominalStep& run,
                     ClosedLoopCandidate& c) {
   if (!run.actuator) return true;
@@ -764,11 +813,9 @@ ClosedLoopSearch closed_loop_search(const ContinuousPlant& plant, const Discrete
       : realizable ? " and that diagonal weights realize" + (realized_where.empty() ? "" : " " + realized_where)
                    : "";
   const std::string limits = run.actuator ? " and the actuator's limits" : "";
-  const std::string least =
-      spec.objective == DesignObjective::kPeakTorqueRate ? "smallest peak torque rate" : "smallest peak torque";
-  choice.why = "the least aggressive (" + least + ") design that meets the spec" + limits + realized + ", over the " +
-               std::to_string(s.found.size()) + " of " + std::to_string(s.lines) +
-               " damping ratios searched that have one";
+  choice.why = std::string("the least aggressive (") + objective_words(spec.objective) +
+               ") design that meets the spec" + limits + realized + ", over the " + std::to_string(s.found.size()) +
+               " of " + std::to_string(s.lines) + " damping ratios searched that have one";
   if (choice_test) {
     choice.why +=
         choice.choice_passed

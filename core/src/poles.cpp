@@ -45,11 +45,20 @@ std::optional<SettlingRule> settling_rule_from_string(const std::string& text) {
 }
 
 const char* to_string(DesignObjective objective) {
-  return objective == DesignObjective::kPeakTorqueRate ? "peak_torque_rate" : "peak_torque";
+  switch (objective) {
+    case DesignObjective::kPeakTorqueRate:
+      return "peak_torque_rate";
+    case DesignObjective::kDelayMargin:
+      return "delay_margin";
+    case DesignObjective::kPeakTorque:
+      break;
+  }
+  return "peak_torque";
 }
 
 std::optional<DesignObjective> design_objective_from_string(const std::string& text) {
-  for (DesignObjective objective : {DesignObjective::kPeakTorque, DesignObjective::kPeakTorqueRate}) {
+  for (DesignObjective objective :
+       {DesignObjective::kPeakTorque, DesignObjective::kPeakTorqueRate, DesignObjective::kDelayMargin}) {
     if (text == to_string(objective)) return objective;
   }
   return std::nullopt;

@@ -114,7 +114,7 @@ Design design_within_actuator(const Config& c, std::optional<int> horizon, const
 
 /// What the spec's objective measures of the design's predicted nominal step.
 double objective_of(const Design& d, DesignObjective objective) {
-  return objective_value(d.closed_loop->chosen.predicted, objective);
+  return objective_cost(d.closed_loop->chosen, objective);
 }
 
 /// The design at `horizon`, or the search's refusal; a refusal by the actuator's limits is
@@ -178,8 +178,9 @@ Design design_of(const Config& c, HorizonChoice& out) {
                                                 std::to_string(widest_np) + " (mpc.prediction_horizon: auto takes it)");
   }
   if (objective_of(*widest.design, objective) < objective_of(*here.design, objective)) {
-    out.gentler = Study::GentlerDesign{widest_np, objective, objective_of(*widest.design, objective),
-                                       objective_of(*here.design, objective)};
+    out.gentler =
+        Study::GentlerDesign{widest_np, objective, objective_value(widest.design->closed_loop->chosen, objective),
+                             objective_value(here.design->closed_loop->chosen, objective)};
   }
   return std::move(*here.design);
 }

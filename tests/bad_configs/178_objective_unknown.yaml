@@ -1,5 +1,5 @@
-# expect: exit=2 message="spec.objective: got 'smooth'; expected peak_torque or peak_torque_rate"
-# The design's objective is one of two named measures of its predicted step.
+# expect: exit=2 message="spec.objective: got 'smooth'; expected peak_torque, peak_torque_rate or delay_margin"
+# The design's objective is one of three named measures: two of its predicted step, one of its loop.
 name: bad_config
 plant:
   inertia: 0.0192

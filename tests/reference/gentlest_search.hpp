@@ -264,6 +264,55 @@ inline Gain mpc_gain(const Plant1& p, const std::vector<double>& q, double r = 1
   return {numerator(0) / denominator, numerator(1) / denominator};
 }
 
+/// The delay margin of the loop broken at the plant input, L(z) = K (zI - At)^-1 Bt with
+/// At = [a 0; a 1], Bt = [b; b] (the incremental model [x_k - x_(k-1); y_k]): over the
+/// frequencies w in (0, pi/T] where |L(e^(jwT))| = 1, the least phase margin (pi + arg L, taken
+/// in [0, 2 pi)) over w [s]; infinity when |L| never crosses 1. The crossings are bracketed on
+/// 2 000 frequencies evenly spaced in ln w from 1e-7 pi/T to pi/T and bisected 60 times.
+inline double delay_margin(const Plant1& p, const Gain& K) {
+  using C = std::complex<double>;
+  const auto loop = [&](double w) {
+    const C z = std::polar(1.0, w * p.T);
+    // (zI - At)^-1 Bt for the lower-triangular At: the first entry b / (z - a), then
+    // (a * first + b) / (z - 1).
+    const C first = p.b / (z - p.a);
+    const C second = (p.a * first + p.b) / (z - 1.0);
+    return K.k1 * first + K.ky * second;
+  };
+  const double top = kPi / p.T, bottom = 1e-7 * top;
+  const int count = 2000;
+  double best = std::numeric_limits<double>::infinity();
+  double w_before = bottom, f_before = std::abs(loop(bottom)) - 1.0;
+  for (int i = 1; i <= count; ++i) {
+    const double w = i == count ? top : bottom * std::exp(std::log(top / bottom) * i / count);
+    const double f = std::abs(loop(w)) - 1.0;
+    if ((f_before > 0.0) != (f > 0.0)) {
+      double lo = w_before, hi = w;
+      for (int k = 0; k < 60; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        if ((std::abs(loop(mid)) - 1.0 > 0.0) == (f_before > 0.0)) {
+          lo = mid;
+        } else {
+          hi = mid;
+        }
+      }
+      const double at = 0.5 * (lo + hi);
+      double phase = kPi + std::arg(loop(at));
+      if (phase < 0.0) phase += 2.0 * kPi;
+      best = std::min(best, phase / at);
+    }
+    w_before = w;
+    f_before = f;
+  }
+  return best;
+}
+
+/// The largest delay margin over the designs of a coarse grid of pole pairs (`points` per axis,
+/// the grid of gentlest() below, both families) whose step meets the spec and whose gain diagonal
+/// weights realize at Np = np_bound; 0 when none does. A grid search, so it bounds the best
+/// margin from below.
+inline double largest_delay_margin(const Plant1& p, const Step& s, const Spec& spec, int np_bound, int points);
+
 struct Best {
   bool found = false;
   double peak_torque_Nm = 0.0;
@@ -488,6 +537,29 @@ inline Best gentlest(const Plant1& p, const Step& s, const Spec& spec, int np_bo
   best.z2 = winner.z2;
   best.K = place(p, winner.z1, winner.z2);
   best.np = smallest_np(p, best.K, np_bound);
+  return best;
+}
+
+inline double largest_delay_margin(const Plant1& p, const Step& s, const Spec& spec, int np_bound, int points) {
+  using detail::Family;
+  const double lo_u = std::log(1e-5), hi_u = std::log(7.0);
+  const double lo_v = std::log(1e-5), hi_v = std::log(kPi / 2);
+  const double du = (hi_u - lo_u) / points, dv = (hi_v - lo_v) / points;
+  double best = 0.0;
+  for (const Family f : {Family::complex_pair, Family::real_pair}) {
+    for (int i = 0; i < points; ++i) {
+      for (int j = f == Family::real_pair ? i : 0; j < points; ++j) {
+        std::complex<double> z1, z2;
+        const double u = lo_u + du / 2 + i * du;
+        const double v = f == Family::real_pair ? lo_u + du / 2 + j * du : lo_v + dv / 2 + j * dv;
+        if (!detail::poles_at(f, u, v, z1, z2)) continue;
+        const Gain K = place(p, z1, z2);
+        if (!meets(predict(p, K, s), s, spec, p.T)) continue;
+        const double margin = delay_margin(p, K);
+        if (margin > best && realizable(p, K, np_bound)) best = margin;
+      }
+    }
+  }
   return best;
 }
 

@@ -631,4 +631,42 @@ TEST(GentlestReference, MpctuneTakesTheGentlestRealizableDesign) {
   }
 }
 
+// spec.objective: delay_margin: the design mpctune takes meets the spec, is realized at the
+// horizon auto names, and has a delay margin (by the reference's own computation, which agrees
+// with mpctune's to 1e-6) no less than the largest of any realizable design on a 120 x 120 grid
+// of pole pairs, within 1 % (mpctune searches lines of damping to 1e-4 in frequency, the grid is
+// coarser: either may be a little below the true optimum).
+TEST(GentlestReference, MpctuneTakesTheRealizableDesignOfLargestDelayMargin) {
+  for (const ShiftCase& c : {kShiftCases[0], kShiftCases[2]}) {
+    std::string yaml = config_of(c);
+    yaml.replace(yaml.find("settling_rule: closed_loop"), 26, "settling_rule: closed_loop, objective: delay_margin");
+    const mpctune::Config config = mpctune::load_config("gentlest.yaml", yaml).config;
+    const mpctune::Study s = mpctune::run_study(mpctune::StudyCommand::kDesign, config, false);
+    ASSERT_EQ(s.verdict, mpctune::Verdict::kPass) << c.name << ": " << s.failure;
+    ASSERT_TRUE(s.design && s.design->closed_loop && s.auto_prediction_horizon) << c.name;
+    const mpctune::ClosedLoopCandidate& chosen = s.design->closed_loop->chosen;
+    const Gain K{chosen.K(0), chosen.K(1)};
+    const Plant1 plant = gentlest_ref::shaft(c.inertia, c.damping, c.sample_time_s);
+    const double target_rpm = c.motor_rpm * c.to_ratio / c.from_ratio;
+    const Step step{c.motor_rpm * kRadPerRpm, target_rpm * kRadPerRpm, 2.0};
+    const Spec spec{c.overshoot, c.settling_time_s, c.band_rpm / std::abs(target_rpm - c.motor_rpm)};
+    EXPECT_TRUE(gentlest_ref::meets(gentlest_ref::predict(plant, K, step), step, spec, plant.T)) << c.name;
+    double distance = 0.0;
+    EXPECT_TRUE(closed_form_realizable(plant, K, *s.auto_prediction_horizon, &distance)) << c.name;
+    const double margin = gentlest_ref::delay_margin(plant, K);
+    EXPECT_NEAR(chosen.delay_margin_s, margin, 1e-6 * margin) << c.name;
+    const double grid = gentlest_ref::largest_delay_margin(plant, step, spec, 60, 120);
+    std::cout << "[ reference ] " << c.name << ": mpctune's delay margin " << text(margin, 8) << " s, the grid's best "
+              << text(grid, 8) << " s\n";
+    EXPECT_GT(grid, 0.0) << c.name;
+    EXPECT_GE(margin, grid * 0.99) << c.name;
+    // And the default objective's design has no larger margin than this one.
+    const mpctune::Study torque = mpctune::run_study(mpctune::StudyCommand::kDesign,
+                                                     mpctune::load_config("gentlest.yaml", config_of(c)).config, false);
+    ASSERT_TRUE(torque.design && torque.design->closed_loop) << c.name;
+    const Eigen::RowVectorXd& k = torque.design->closed_loop->chosen.K;
+    EXPECT_LE(gentlest_ref::delay_margin(plant, Gain{k(0), k(1)}), margin * (1.0 + 1e-9)) << c.name;
+  }
+}
+
 }  // namespace

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <functional>
 #include <optional>
 #include <string>
@@ -99,6 +100,9 @@ struct ClosedLoopCandidate {
   /// may leave [torque_low_Nm, torque_high_Nm] and which the limits keep room for [N m].
   double disturbance_torque_Nm = 0.0;
   double extra_pole_radius = 0.0;  ///< placed by the weights: the bound on the other poles, |z| <= this
+  /// With spec.objective: delay_margin, the loop's delay margin (stability_margins; HUGE_VAL when
+  /// no delay destabilizes it) [s]; else NaN, not computed.
+  double delay_margin_s = std::nan("");
 };
 
 /// Whether the controller realizes the gain K on `model` (the MPC's weights reach only some
@@ -144,10 +148,20 @@ struct ClosedLoopChoice {
   std::string why;                 ///< the choice in words
 };
 
-/// What spec.objective measures of a step: its peak torque, or its peak torque rate.
-inline double objective_value(const StepMetrics& step, DesignObjective objective) {
-  return objective == DesignObjective::kPeakTorqueRate ? step.peak_torque_rate_Nm_per_s : step.peak_torque_Nm;
-}
+/// What spec.objective measures of a design: its predicted step's peak torque [N m] or peak
+/// torque rate [N m/s], or its delay margin [s].
+double objective_value(const ClosedLoopCandidate& c, DesignObjective objective);
+
+/// What the search minimizes: objective_value, or minus it for the delay margin (the largest
+/// margin is the best).
+double objective_cost(const ClosedLoopCandidate& c, DesignObjective objective);
+
+/// How a report names the objective's best design: "smallest peak torque", "smallest peak
+/// torque rate", "largest delay margin".
+const char* objective_words(DesignObjective objective);
+
+/// The unit of objective_value: "N m", "N m/s" or "s".
+const char* objective_unit(DesignObjective objective);
 
 /// Whether the design c keeps `run.actuator` (true without limits), as the search asks of every
 /// design: its nominal step and the run with no step from the same start, and room for the

@@ -37,6 +37,7 @@ std::optional<SettlingRule> settling_rule_from_string(const std::string& text);
 enum class DesignObjective {
   kPeakTorque,      ///< max |u_k| of the predicted nominal step
   kPeakTorqueRate,  ///< max |u_k - u_(k-1)| / T, the first from the start torque
+  kDelayMargin,     ///< the largest delay margin of the loop (stability_margins), not the least
 };
 const char* to_string(DesignObjective objective);
 std::optional<DesignObjective> design_objective_from_string(const std::string& text);

@@ -52,7 +52,7 @@ struct Study {
   struct GentlerDesign {
     int prediction_horizon = 0;  ///< the smallest Np that realizes it
     DesignObjective objective = DesignObjective::kPeakTorque;
-    double value = 0.0;       ///< its objective: peak torque [N m] or peak torque rate [N m/s]
+    double value = 0.0;       ///< its objective_value: peak torque [N m], peak torque rate [N m/s] or delay margin [s]
     double here_value = 0.0;  ///< that of the design at the given Np
   };
   std::optional<GentlerDesign> gentler;
