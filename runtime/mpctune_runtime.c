@@ -223,13 +223,17 @@ static mpctune_real step_estimated(const mpctune_params* p, mpctune_state* s, mp
   mpctune_real d_hat = s->estimate;
   int r;
   int c;
+  int row = 0; /* the first entry of row r */
   for (r = 0; r < m; ++r) {
-    innovation[r] = z[r] - dot(&p->cm[r * n], s->predicted, n);
+    innovation[r] = z[r] - dot(&p->cm[row], s->predicted, n);
+    row += n;
   }
+  row = 0;
   for (r = 0; r < n; ++r) {
-    x[r] = s->predicted[r] + dot(&p->estimator_gain[r * m], innovation, m);
+    x[r] = s->predicted[r] + dot(&p->estimator_gain[row], innovation, m);
+    row += m;
   }
-  d_hat += dot(&p->estimator_gain[n * m], innovation, m);
+  d_hat += dot(&p->estimator_gain[row], innovation, m); /* the last row, the disturbance's */
   du = (p->ky * w) - (p->kx[n] * y);
   for (r = 0; r < n; ++r) {
     du -= p->kx[r] * (x[r] - s->x_prev[r]); /* eq. 12 */

@@ -96,8 +96,46 @@ bool overshoot_holds(double peak, double overshoot) {
   return overshoot < kPredictionGuard ? peak <= overshoot - kPredictionGuard : std::max(0.0, peak) <= overshoot;
 }
 
-/// The independent search: some pole pair of this grid whose tune passes with no tolerance.
-bool some_pair_meets(const PlantCase& p, double overshoot, double settling_s, double band) {
+/// The drive's limits a design must keep, for the independent search: its nominal run's torque
+/// strictly inside [low, high] (a sample on a limit may be the clamp's) and its change per
+/// sample, the first from the start torque 0, strictly below rate T.
+struct DriveLimits {
+  double low = -HUGE_VAL, high = HUGE_VAL, rate = HUGE_VAL;
+};
+
+bool keeps(const std::vector<double>& torque_Nm, const DriveLimits& limits, double T) {
+  double before = 0.0;
+  for (const double u : torque_Nm) {
+    if (!(u > limits.low && u < limits.high && std::abs(u - before) < limits.rate * T)) return false;
+    before = u;
+  }
+  return true;
+}
+
+/// The torques of the run with no step from the shift's start (the target is the start speed),
+/// under the gain K on the exact discrete plant: u_k = u_(k-1) + Ky (w - y_k) - Kx' [x_k -
+/// x_(k-1)] from x_(-1) = x_0, u_(-1) = 0. The torque is affine in the step, so a design keeps
+/// limits for every step between 0 and the shift's when this run and the shift's both do.
+std::vector<double> no_step_torques(const Config& c, const Eigen::RowVectorXd& K) {
+  const DiscretePlant d = discretize(c.design.plant, c.design.sample_time_s);
+  const double y0 = c.shift->motor_speed_rpm * kRadPerSecPerRpm;
+  const Eigen::Index n = d.Ad.rows();
+  Eigen::VectorXd x = initial_state(c.design.plant, y0), previous = x;
+  double u = 0.0;
+  std::vector<double> torques;
+  for (int k = 0; k <= static_cast<int>(std::lround(c.duration_s / d.sample_time_s)); ++k) {
+    u += K(n) * (y0 - d.Cd.dot(x)) - K.head(n).dot(x - previous);
+    torques.push_back(u);
+    previous = x;
+    x = d.Ad * x + d.Bd * u;
+  }
+  return torques;
+}
+
+/// The independent search: some pole pair of this grid whose tune passes with no tolerance (and
+/// whose nominal run keeps `limits`).
+bool some_pair_meets(const PlantCase& p, double overshoot, double settling_s, double band,
+                     const DriveLimits& limits = {}) {
   std::vector<std::pair<std::complex<double>, std::complex<double>>> pairs;
   for (int i = 1; i <= 24; ++i) {
     const double radius = 0.05 + 0.94 * i / 24.0;
@@ -108,8 +146,6 @@ bool some_pair_meets(const PlantCase& p, double overshoot, double settling_s, do
     }
     for (int j = 1; j < i; j += 3) pairs.push_back({radius, 0.05 + 0.94 * j / 24.0});
   }
-  const std::string limits = "  overshoot: " + number(overshoot) + "\n  settling_time_s: " + number(settling_s) +
-                             "\n  settling_band: " + number(band) + "\n";
   for (const auto& [a, b] : pairs) {
     std::string poles =
         "[[" + number(a.real()) + ", " + number(a.imag()) + "], [" + number(b.real()) + ", " + number(b.imag()) + "]";
@@ -122,7 +158,8 @@ bool some_pair_meets(const PlantCase& p, double overshoot, double settling_s, do
     // spec.poles carries no transient spec, so judge here against the one asked, as verify does.
     const ScenarioResult& r = s.closed_loop->scenarios.front();
     if (overshoot_holds(signed_peak(r.trace.output, r.trace.output.front(), r.trace.target.back()), overshoot) &&
-        m.settling_time_s && *m.settling_time_s <= settling_s) {
+        m.settling_time_s && *m.settling_time_s <= settling_s && keeps(r.trace.torque_Nm, limits, p.sample_time_s) &&
+        keeps(no_step_torques(c, s.mpc->gain.Kx), limits, p.sample_time_s)) {
       // The band: recompute the settling time with the spec's band from the trace.
       const StepMetrics banded = step_metrics(r.trace, r.trace.output.front(), band, std::nullopt);
       if (banded.settling_time_s && *banded.settling_time_s <= settling_s) return true;
@@ -280,6 +317,75 @@ TEST(SpecGrid, EverySpecPassesWithNoToleranceOrNoDesignMeetsIt) {
   RecordProperty("placed_excess_percent", std::to_string(100.0 * placed_excess));
   EXPECT_GT(passed, 0);
   EXPECT_GT(confirmed, 0) << "the independent search finds none of the designs the rule finds: it would prove nothing";
+}
+
+// Actuator limits that bind (issue 25): on the shafts, each spec is tuned once without limits,
+// then with the torque limited to 0.7 of what that design needs on either side, with the rate
+// limited to 0.7 of its rate, and with the upper torque limit halfway between the torque that
+// holds the start speed against the damping and the design's rebound above it. A torque below the gentlest
+// design's needs leaves no design (it is the least peak torque there is), so tune refuses it (exit 3), and the
+// independent pair search finds no pair that meets the spec inside the limits either. A rate limit may leave another
+// design: then tune passes with no tolerance, and the run keeps the limits; else the pair search confirms the refusal.
+TEST(SpecGrid, BindingActuatorLimitsAreKeptOrNoDesignKeepsThem) {
+  int refused = 0, kept = 0, searchable = 0;
+  for (const PlantCase& p : {kPlants[0], kPlants[1]}) {
+    for (const double overshoot : {0.0, 0.15}) {
+      const double ts = 40 * p.sample_time_s, band = 0.02;
+      const std::string spec = "  overshoot: " + number(overshoot) + "\n  settling_time_s: " + number(ts) +
+                               "\n  settling_band: " + number(band) + "\n";
+      const Study free = tune(config_text(p, spec));
+      ASSERT_EQ(free.verdict, Verdict::kPass) << p.name << " " << free.failure;
+      const ClosedLoopCandidate& gentlest = free.design->closed_loop->chosen;
+      // The pair search can find a design of this spec at all (else its "none" would prove nothing).
+      if (some_pair_meets(p, overshoot, ts, band)) ++searchable;
+      for (const int kind : {0, 1, 2}) {  // the torque on both sides, the rate, the torque's rebound side
+        const bool rate_only = kind == 1;
+        DriveLimits limits;
+        std::string actuator = "actuator:\n";
+        if (kind == 2) {  // the upshift's torque is negative; its rebound above what holds the start speed is halved
+          const std::vector<double> hold =
+              no_step_torques(load_config("grid.yaml", config_text(p, spec)).config, gentlest.K);
+          const double holding = *std::max_element(hold.begin(), hold.end());
+          limits.high = holding + 0.5 * (gentlest.torque_high_Nm - holding);
+          actuator += "  torque_max_Nm: " + number(limits.high) + "\n";
+        } else if (rate_only) {
+          limits.rate = 0.7 * gentlest.predicted.peak_torque_rate_Nm_per_s;
+          actuator += "  torque_rate_max_Nm_per_s: " + number(limits.rate) + "\n";
+        } else {
+          limits.low = 0.7 * std::min(gentlest.torque_low_Nm, -1e-3);
+          limits.high = 0.7 * std::max(gentlest.torque_high_Nm, 1e-3);
+          actuator += "  torque_min_Nm: " + number(limits.low) + "\n  torque_max_Nm: " + number(limits.high) + "\n";
+        }
+        const std::string what = std::string(p.name) + " overshoot " + number(overshoot) +
+                                 (kind == 0   ? ", torque limited"
+                                  : kind == 1 ? ", rate limited"
+                                              : ", rebound limited");
+        const Study s = tune(config_text(p, spec) + actuator);
+        if (s.verdict == Verdict::kPass) {
+          EXPECT_NE(kind, 0) << what << ": a torque below the gentlest design's needs was met";
+          EXPECT_GE(s.design->closed_loop->chosen.predicted.peak_torque_Nm, gentlest.predicted.peak_torque_Nm)
+              << what << ": a design within limits needs less than the gentlest without them";
+          expect_meets(s, overshoot, ts, what);
+          const Trace& nominal = s.closed_loop->scenarios.front().trace;
+          EXPECT_TRUE(keeps(nominal.torque_Nm, limits, p.sample_time_s)) << what << ": the run leaves the limits";
+          ++kept;
+          continue;
+        }
+        EXPECT_EQ(s.verdict, Verdict::kInfeasible) << what << ": " << s.failure;
+        EXPECT_NE(s.failure.find("actuator"), std::string::npos) << what << ": " << s.failure;
+        EXPECT_FALSE(some_pair_meets(p, overshoot, ts, band, limits))
+            << what << " was refused (" << s.failure << "), but a pole pair of the test's own grid keeps the limits";
+        ++refused;
+      }
+    }
+  }
+  RecordProperty("refused", refused);
+  RecordProperty("kept", kept);
+  std::cout << refused << " refused, " << kept << " kept; the pair search finds a design without limits for "
+            << searchable << " of the 4 specs\n";
+  EXPECT_GE(refused, 4) << "every torque limit below the gentlest design's needs is refused";
+  EXPECT_GE(searchable, 2);
+  EXPECT_GE(kept, 1) << "no binding limit left a design: the test would show refusals only";
 }
 
 // Why overshoot 0 is read with the guard: loops with a double real pole at 0.8, 0.85 and 0.9 on
