@@ -8,7 +8,7 @@
 #include "mpctune_runtime.h"
 
 int main(int argc, char** argv) {
-  static const mpctune_params params = HDCT_SYNC_PARAMS(60.0f);
+  static const mpctune_params params = HDCT_SYNC_PARAMS(-60.0f, 60.0f, 6000.0f);
   const long steps = argc > 1 ? atol(argv[1]) : 1000;
   volatile float sink = 0.0f;
   float x[1] = {320.0f};

@@ -19,16 +19,10 @@ static mpctune_real compensation(const mpctune_params* p) {
   return (bb > MPCTUNE_RT_ZERO) ? (dot(p->bd, p->ed, p->n) / bb) : MPCTUNE_RT_ZERO;
 }
 
-/* x clamped into [low, high]. */
+/* x clamped into [low, high] (written so that a compiler can use min and max instructions). */
 static mpctune_real clamp(mpctune_real x, mpctune_real low, mpctune_real high) {
-  mpctune_real out = x;
-  if (out > high) {
-    out = high;
-  }
-  if (out < low) {
-    out = low;
-  }
-  return out;
+  const mpctune_real below = (x > high) ? high : x;
+  return (below < low) ? low : below;
 }
 
 /* The torque after the limits: the rate window around the last applied torque, then the torque
@@ -38,12 +32,8 @@ static mpctune_real limit(const mpctune_params* p, mpctune_state* s, mpctune_rea
   const mpctune_real command = s->u - feedforward;
   mpctune_real applied = clamp(command, s->applied - s->step_max, s->applied + s->step_max);
   applied = clamp(applied, p->torque_min_Nm, p->torque_max_Nm);
-  s->command = command;
   if (applied != command) {
-    s->limited = 1;
     s->u = applied + feedforward;
-  } else {
-    s->limited = 0;
   }
   s->applied = applied;
   return applied;
@@ -141,9 +131,7 @@ int mpctune_start(const mpctune_params* p, mpctune_state* s, const mpctune_real*
     s->a_minus_1 = p->ad[0] - MPCTUNE_RT_ONE;
     s->step_max = p->torque_rate_max_Nm_per_s * p->sample_time_s;
     s->error = MPCTUNE_RT_ZERO;
-    s->command = torque_Nm;
     s->applied = torque_Nm;
-    s->limited = 0;
     s->n = n;
     result = 0;
   }
@@ -216,8 +204,6 @@ static mpctune_real step_estimated(const mpctune_params* p, mpctune_state* s, mp
                                    mpctune_real y) {
   const int n = s->n;
   const int m = p->measured;
-  mpctune_real innovation[MPCTUNE_RT_MAX_N];
-  mpctune_real x[MPCTUNE_RT_MAX_N];
   mpctune_real du;
   mpctune_real applied;
   mpctune_real d_hat = s->estimate;
@@ -225,30 +211,32 @@ static mpctune_real step_estimated(const mpctune_params* p, mpctune_state* s, mp
   int c;
   int row = 0; /* the first entry of row r */
   for (r = 0; r < m; ++r) {
-    innovation[r] = z[r] - dot(&p->cm[row], s->predicted, n);
+    s->innovation[r] = z[r] - dot(&p->cm[row], s->predicted, n);
     row += n;
   }
   row = 0;
-  for (r = 0; r < n; ++r) {
-    x[r] = s->predicted[r] + dot(&p->estimator_gain[row], innovation, m);
+  for (r = 0; r < n; ++r) { /* the prior becomes the estimate, in place */
+    s->predicted[r] += dot(&p->estimator_gain[row], s->innovation, m);
     row += m;
   }
-  d_hat += dot(&p->estimator_gain[row], innovation, m); /* the last row, the disturbance's */
+  d_hat += dot(&p->estimator_gain[row], s->innovation, m); /* the last row, the disturbance's */
   du = (p->ky * w) - (p->kx[n] * y);
   for (r = 0; r < n; ++r) {
-    du -= p->kx[r] * (x[r] - s->x_prev[r]); /* eq. 12 */
+    du -= p->kx[r] * (s->predicted[r] - s->x_prev[r]); /* eq. 12 */
   }
   s->u += du;
   applied = limit(p, s, (p->use_observer != 0) ? (s->compensation * d_hat) : MPCTUNE_RT_ZERO);
   for (r = 0; r < n; ++r) {
+    s->x_prev[r] = s->predicted[r];
+  }
+  row = 0;
+  for (r = 0; r < n; ++r) { /* the next prior, from the estimate now in x_prev */
     mpctune_real prior = (p->bd[r] * applied) + (p->ed[r] * d_hat);
     for (c = 0; c < n; ++c) {
-      prior += p->ad[(r * n) + c] * x[c];
+      prior += p->ad[row + c] * s->x_prev[c];
     }
     s->predicted[r] = prior;
-  }
-  for (r = 0; r < n; ++r) {
-    s->x_prev[r] = x[r];
+    row += n;
   }
   s->estimate = d_hat;
   return applied;
@@ -256,18 +244,18 @@ static mpctune_real step_estimated(const mpctune_params* p, mpctune_state* s, mp
 
 mpctune_real mpctune_step(const mpctune_params* p, mpctune_state* s, mpctune_real w, const mpctune_real* x,
                           mpctune_real y) {
-  mpctune_real applied = MPCTUNE_RT_ZERO; /* for a state that mpctune_start refused (n = 0) */
-  if (s->n > 0) {
-    s->error = w - y;
-  }
-  if ((s->n > 0) && (p->measured > 0)) {
-    applied = step_estimated(p, s, w, x, y);
-  } else if (s->n == 1) {
+  mpctune_real applied = MPCTUNE_RT_ZERO;  /* for a state that mpctune_start refused (n = 0) */
+  if ((s->n == 1) && (p->measured == 0)) { /* the shaft, first: it runs every sample */
     applied = step_first_order(p, s, w, x[0], y);
+  } else if ((s->n > 0) && (p->measured > 0)) {
+    applied = step_estimated(p, s, w, x, y);
   } else if (s->n > 1) {
     applied = step_general(p, s, w, x, y);
   } else {
     /* not started: no torque */
+  }
+  if (s->n > 0) {
+    s->error = w - y;
   }
   return applied;
 }

@@ -100,19 +100,18 @@ typedef struct {
 } mpctune_params;
 
 typedef struct {
-  mpctune_real x_prev[MPCTUNE_RT_MAX_N];    /* the previous state, measured or estimated */
-  mpctune_real u;                           /* the incremental law's output u_(k-1) */
-  mpctune_real estimate;                    /* the disturbance estimate d_hat_k */
-  mpctune_real predicted[MPCTUNE_RT_MAX_N]; /* the observer's predicted x_(k+1) - x_k, or the estimator's prior */
-  mpctune_real compensation;                /* B_d^+ E_d, computed by mpctune_start */
-  mpctune_real a_minus_1;                   /* A_d - 1 for a first-order plant (start) */
-  mpctune_real step_max;                    /* the rate limit per sample [N m] (start) */
-  /* What a calibration tool measures: the last sample's speed error w - y, the law's torque
-   * before the limits, the torque applied, and 1 when a limit changed it. */
+  mpctune_real x_prev[MPCTUNE_RT_MAX_N];     /* the previous state, measured or estimated */
+  mpctune_real u;                            /* the incremental law's output u_(k-1) */
+  mpctune_real estimate;                     /* the disturbance estimate d_hat_k */
+  mpctune_real predicted[MPCTUNE_RT_MAX_N];  /* the observer's predicted x_(k+1) - x_k, or the estimator's prior */
+  mpctune_real innovation[MPCTUNE_RT_MAX_N]; /* the estimator's last z - CM x-, m entries */
+  mpctune_real compensation;                 /* B_d^+ E_d, computed by mpctune_start */
+  mpctune_real a_minus_1;                    /* A_d - 1 for a first-order plant (start) */
+  mpctune_real step_max;                     /* the rate limit per sample [N m] (start) */
+  /* What a calibration tool measures: the last sample's speed error w - y and the torque applied
+   * (the command to the motor). */
   mpctune_real error;
-  mpctune_real command;
   mpctune_real applied;
-  int limited;
   int n; /* the plant order, 0 when not started */
 } mpctune_state;
 
