@@ -177,7 +177,9 @@ class A2lReader {
         throw Error(ErrorKind::kInvalidInput, "--elf",
                     fmt::format("{} of {} bytes in {}", *c.symbol, s->second.size, quoted(elf_name)),
                     fmt::format("at least {} bytes for {} ({} at offset {}): an image built with the header's runtime "
-                                "and scalar",
+                                "and scalar, by an ABI that lays mpctune_params out as the A2L does (int and enum of "
+                                "4 bytes, each real aligned to its size; i386 aligns a double to 4 bytes, and FILE.c "
+                                "then stops the build at P_LAYOUT)",
                                 c.offset + bytes, c.name, *c.count, c.offset));
       }
       const std::uint64_t address = s->second.address + c.offset;

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "mpctune/codegen/calibration.hpp"
 #include "mpctune/core/error.hpp"
 #include "mpctune/core/metrics.hpp"
 #include "mpctune/core/text.hpp"
@@ -120,6 +121,8 @@ constexpr const char* kSourceTemplate =
  * section      {section} (a GNU C attribute, read by gcc and clang)
  * run id       {run_id}, the fingerprint of these values, checked against {header}
  */
+#include <stddef.h>
+
 #include "{header}"
 
 #ifndef {P}_RUN_ID
@@ -128,6 +131,10 @@ constexpr const char* kSourceTemplate =
 #error "{header} is not the header of this file's run: write both again with mpctune tune"
 #endif
 
+/* The layout of {P}_CALIBRATION that the A2L of this run assumes: int and the enum of 4 bytes,
+ * each real aligned to its size. A compiler whose ABI lays mpctune_params out otherwise (i386's
+ * aligns a double to 4 bytes) stops on these lines, with an array of negative size. */
+{layout}
 const volatile mpctune_params {P}_CALIBRATION __attribute__((section("{section}"))) = {params};
 )";
 
@@ -206,6 +213,34 @@ ParamsFields calibration_fields(const GainArtifact& a) {
   return {std::to_string(a.discrete.order()),     c_literal(a.gain.Ky, f),
           c_literal(a.discrete.sample_time_s, f), limit_literal(a.limits.low_Nm, f),
           limit_literal(a.limits.high_Nm, f),     limit_literal(a.limits.rate_Nm_per_s, f)};
+}
+
+/// The declarations that check at compile time that mpctune_params has the size and the offsets
+/// the A2L assumes: an array of size 1 when they hold, of negative size (a compile error) when
+/// not, P_LAYOUT_1 for the size and the first offsets, P_LAYOUT_2 and on for the others, each
+/// line within C90's 509 characters. Each follows a cppcheck suppression of MISRA C:2012 rule
+/// 10.4: offsetof is a size_t, which cppcheck's addon takes for signed (docs/header.md, "MISRA").
+std::string layout_checks(const GainArtifact& a) {
+  std::vector<std::string> tests = {fmt::format("(sizeof(mpctune_params) == {}u)", params_size(a.float_scalar))};
+  for (const CalibrationParameter& p : calibration_parameters(a)) {
+    tests.push_back(
+        fmt::format("(offsetof(mpctune_params, {}) == {}u)", p.name.substr(p.name.find('.') + 1), p.offset));
+  }
+  std::string out;
+  std::size_t next = 0;
+  for (int line = 1; next < tests.size(); ++line) {
+    std::vector<std::string> these;
+    std::size_t length = 0;
+    while (next < tests.size() && (these.empty() || length + tests[next].size() < 400)) {
+      length += tests[next].size() + 4;
+      these.push_back(tests[next++]);
+    }
+    out += fmt::format(
+        "/* cppcheck-suppress misra-c2012-10.4 ; offsetof is a size_t */\nextern const char {}_LAYOUT_{}[({}) ? 1 : "
+        "-1];\n",
+        a.prefix, line, fmt::join(these, " && "));
+  }
+  return out;
 }
 
 /// Where the limits came from, in words.
@@ -368,7 +403,7 @@ std::string render_calibration_source(const GainArtifact& a, const HeaderSource&
                      fmt::arg("fingerprint", fingerprint(source.text)), fmt::arg("scalar", f ? "float" : "double"),
                      fmt::arg("observer_state", a.observer_gain ? "on" : "off"), fmt::arg("max_n", kMaxPlantOrder),
                      fmt::arg("limit_text", limits_text(a)), fmt::arg("section", a.section),
-                     fmt::arg("run_id", calibration_run_id(a)),
+                     fmt::arg("run_id", calibration_run_id(a)), fmt::arg("layout", layout_checks(a)),
                      fmt::arg("params", params_initializer(a, calibration_fields(a), "  ")));
 }
 

@@ -1137,6 +1137,47 @@ TEST(Calibration, AMixedPairDoesNotCompile) {
   EXPECT_EQ(id_of(slurp(dir / "a.c"), "!= "), id);
 }
 
+// FILE.c checks at compile time the layout that the A2L assumes: the size of mpctune_params and
+// the offset of every field the A2L names, the same offsets as its SYMBOL_LINKs. It compiles as
+// C89 where the layout holds, and a layout that differs (here the double struct packed to
+// 2 bytes, as an ABI that aligns a double below its size would lay it out) stops the build on
+// the P_LAYOUT_1 line.
+TEST(Calibration, TheLayoutTheA2lAssumesIsCheckedAtCompileTime) {
+  const fs::path dir = scratch_dir() / "layout";
+  fs::create_directories(dir);
+  for (const char* example : {"hdct_1to3_upshift", "paper_fig5"}) {
+    const std::string name = example;
+    const RunResult r = mpctune("tune examples/" + name + ".yaml --set header.storage=calibration --header '" +
+                                (dir / (name + ".h")).string() + "' --a2l '" + (dir / (name + ".a2l")).string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string source = slurp(dir / (name + ".c")), a2l = slurp(dir / (name + ".a2l"));
+    int links = 0;
+    for (std::size_t at = a2l.find("/begin CHARACTERISTIC "); at != std::string::npos;
+         at = a2l.find("/begin CHARACTERISTIC ", at + 1)) {
+      const std::size_t field = a2l.find('.', at) + 1, end = a2l.find(' ', field);
+      const std::size_t link = a2l.find("SYMBOL_LINK ", at), offset = a2l.find(' ', a2l.find('"', link + 13)) + 1;
+      const std::string check = "(offsetof(mpctune_params, " + a2l.substr(field, end - field) +
+                                ") == " + a2l.substr(offset, a2l.find('\n', offset) - offset) + "u)";
+      EXPECT_NE(source.find(check), std::string::npos) << name << ": " << check << "\n" << source;
+      ++links;
+    }
+    EXPECT_EQ(links, 6) << name;
+    const bool is_double = name == "paper_fig5";
+    const auto compiles = [&](const std::string& flags) {
+      const std::string command = "cc -std=c89 -pedantic -Werror -c " + flags +
+                                  (is_double ? " -DMPCTUNE_RT_DOUBLE" : "") + " -I'" + (kSource / "runtime").string() +
+                                  "' '" + (dir / (name + ".c")).string() + "' -o '" + (dir / "gains.o").string() +
+                                  "' 2>'" + (dir / "cc.err").string() + "'";
+      return std::system(command.c_str()) == 0;
+    };
+    EXPECT_TRUE(compiles("")) << name << ": " << slurp(dir / "cc.err");
+    if (is_double) {
+      EXPECT_FALSE(compiles("-fpack-struct=2")) << name;
+      EXPECT_NE(slurp(dir / "cc.err").find("PAPER_FIG5_LAYOUT_1"), std::string::npos) << slurp(dir / "cc.err");
+    }
+  }
+}
+
 TEST(Calibration, BothFilesOrNeither) {
   const fs::path dir = scratch_dir() / "pair";
   fs::create_directories(dir / "gains.c");

@@ -8,6 +8,8 @@
  * section      .mpctune_calibration (a GNU C attribute, read by gcc and clang)
  * run id       0x073484e8UL, the fingerprint of these values, checked against hdct_1to3_upshift.h
  */
+#include <stddef.h>
+
 #include "hdct_1to3_upshift.h"
 
 #ifndef HDCT_SYNC_RUN_ID
@@ -15,6 +17,12 @@
 #elif HDCT_SYNC_RUN_ID != 0x073484e8UL
 #error "hdct_1to3_upshift.h is not the header of this file's run: write both again with mpctune tune"
 #endif
+
+/* The layout of HDCT_SYNC_CALIBRATION that the A2L of this run assumes: int and the enum of 4 bytes,
+ * each real aligned to its size. A compiler whose ABI lays mpctune_params out otherwise (i386's
+ * aligns a double to 4 bytes) stops on these lines, with an array of negative size. */
+/* cppcheck-suppress misra-c2012-10.4 ; offsetof is a size_t */
+extern const char HDCT_SYNC_LAYOUT_1[((sizeof(mpctune_params) == 2632u) && (offsetof(mpctune_params, ky) == 60u) && (offsetof(mpctune_params, kx) == 8u) && (offsetof(mpctune_params, observer_gain) == 736u) && (offsetof(mpctune_params, torque_min_Nm) == 792u) && (offsetof(mpctune_params, torque_max_Nm) == 796u) && (offsetof(mpctune_params, torque_rate_max_Nm_per_s) == 800u)) ? 1 : -1];
 
 const volatile mpctune_params HDCT_SYNC_CALIBRATION __attribute__((section(".mpctune_calibration"))) = {
   MPCTUNE_RT_FORMAT_3_FLOAT,

@@ -8,6 +8,8 @@
  * section      .mpctune_calibration (a GNU C attribute, read by gcc and clang)
  * run id       0x42b48928UL, the fingerprint of these values, checked against paper_fig5.h
  */
+#include <stddef.h>
+
 #include "paper_fig5.h"
 
 #ifndef PAPER_FIG5_RUN_ID
@@ -15,6 +17,12 @@
 #elif PAPER_FIG5_RUN_ID != 0x42b48928UL
 #error "paper_fig5.h is not the header of this file's run: write both again with mpctune tune"
 #endif
+
+/* The layout of PAPER_FIG5_CALIBRATION that the A2L of this run assumes: int and the enum of 4 bytes,
+ * each real aligned to its size. A compiler whose ABI lays mpctune_params out otherwise (i386's
+ * aligns a double to 4 bytes) stops on these lines, with an array of negative size. */
+/* cppcheck-suppress misra-c2012-10.4 ; offsetof is a size_t */
+extern const char PAPER_FIG5_LAYOUT_1[((sizeof(mpctune_params) == 5256u) && (offsetof(mpctune_params, ky) == 112u) && (offsetof(mpctune_params, kx) == 8u) && (offsetof(mpctune_params, observer_gain) == 1464u) && (offsetof(mpctune_params, torque_min_Nm) == 1576u) && (offsetof(mpctune_params, torque_max_Nm) == 1584u) && (offsetof(mpctune_params, torque_rate_max_Nm_per_s) == 1592u)) ? 1 : -1];
 
 const volatile mpctune_params PAPER_FIG5_CALIBRATION __attribute__((section(".mpctune_calibration"))) = {
   MPCTUNE_RT_FORMAT_3_DOUBLE,
