@@ -161,9 +161,9 @@ void run_schedule_command(const Options& o, const LoadedConfig& loaded, Report& 
   if (o.header.empty() || !report.failure.empty()) return;  // a header only when every point passed
   std::vector<PointArtifact> artifacts;
   for (const PointStudy& p : points) artifacts.push_back({p.name, *p.study.artifact});
-  report.header_text =
-      render_schedule_header(artifacts, {std::filesystem::path(report.config_file).filename().string(),
-                                         report.config_text, std::filesystem::path(o.header).filename().string()});
+  report.header_text = render_schedule_header(
+      artifacts, {std::filesystem::path(report.config_file).filename().string(), report.config_text,
+                  std::filesystem::path(o.header).filename().string(), o.set});
 }
 
 /// design, tune, verify and sim: the config file, read once, through the study; an error the
@@ -199,7 +199,7 @@ void run_config_command(const Options& o, Report& report, bool& outputs_checked)
     report.exit_code = exit_code(report.verdict);
     if (report.artifact) {
       const HeaderSource source{std::filesystem::path(report.config_file).filename().string(), text,
-                                std::filesystem::path(o.header).filename().string()};
+                                std::filesystem::path(o.header).filename().string(), o.set};
       report.header_text = render_header(*report.artifact, source);
       if (report.artifact->calibration && !o.header.empty()) {
         report.calibration_text = render_calibration_source(*report.artifact, source);

@@ -224,6 +224,7 @@ Json to_json(const Report& r) {
   j["tool"] = {{"name", "mpctune"}, {"version", MPCTUNE_VERSION}};
   j["command"] = r.command;
   j["config"] = r.config_file.empty() ? Json(nullptr) : Json(r.config_file);
+  j["set"] = r.overrides;  // the --set arguments, in order, that the run applied to the config
   j["name"] = r.config ? Json(r.config->name) : Json(nullptr);
   j["exit_code"] = r.exit_code;
   j["verdict"] = r.failure.empty() ? "pass" : "fail";
@@ -442,6 +443,7 @@ Json error_json(const Report& r, const Error& e, int exit_code) {
   j["tool"] = {{"name", "mpctune"}, {"version", MPCTUNE_VERSION}};
   j["command"] = r.command;
   j["config"] = r.config_file.empty() ? Json(nullptr) : Json(r.config_file);
+  j["set"] = r.overrides;
   j["exit_code"] = exit_code;
   j["verdict"] = "error";
   j["error"] = {{"kind", e.kind() == ErrorKind::kInfeasible ? "infeasible" : "invalid_input"},

@@ -99,8 +99,10 @@ py::dict run(const LoadedSource& c, StudyCommand command, bool header) {
       report.exit_code = cli::exit_code(report.verdict);
       if (report.artifact) {
         // The header as NAME_gains.h, which a calibration source file includes by that name.
+        std::vector<std::string> overrides;  // as --set KEY=VALUE would give them
+        for (const Override& o : c.overrides) overrides.push_back(o.key + "=" + o.value);
         const HeaderSource source{std::filesystem::path(c.file).filename().string(), c.text,
-                                  c.loaded.config.name + "_gains.h"};
+                                  c.loaded.config.name + "_gains.h", overrides};
         report.header_text = render_header(*report.artifact, source);
         if (report.artifact->calibration) report.calibration_text = render_calibration_source(*report.artifact, source);
       }

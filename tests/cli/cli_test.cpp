@@ -1137,6 +1137,42 @@ TEST(Calibration, AMixedPairDoesNotCompile) {
   EXPECT_EQ(id_of(slurp(dir / "a.c"), "!= "), id);
 }
 
+// The artifacts say what made them: the fingerprint covers the config's bytes and the --set
+// arguments, the regenerate line repeats them (a */ in a value cannot end the comment), and the
+// JSON records them. Two runs that differ only in a --set value carry different fingerprints.
+TEST(Header, TheFingerprintCoversTheSetArguments) {
+  const fs::path dir = scratch_dir() / "traced";
+  fs::create_directories(dir);
+  const auto run = [&](const std::string& set, const std::string& name) {
+    const RunResult r = mpctune("tune examples/hdct_1to3_upshift.yaml " + set + " --header '" +
+                                (dir / (name + ".h")).string() + "' --dcm '" + (dir / (name + ".dcm")).string() +
+                                "' --json '" + (dir / (name + ".json")).string() + "'");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+  };
+  run("", "plain");
+  run("--set 'spec.settling_time_s=0.2 # */ a comment' --set mpc.prediction_horizon=40", "set");
+  run("--set 'spec.settling_time_s=0.25' --set mpc.prediction_horizon=40", "other");
+  const auto fingerprint_of = [&](const std::string& name) {
+    const std::string text = slurp(dir / (name + ".h"));
+    const std::size_t at = text.find("fingerprint ");
+    return at == std::string::npos ? std::string("none") : text.substr(at + 12, 16);
+  };
+  EXPECT_NE(fingerprint_of("plain"), fingerprint_of("set"));
+  EXPECT_NE(fingerprint_of("set"), fingerprint_of("other"));
+  const std::string header = slurp(dir / "set.h");
+  EXPECT_NE(header.find(" * regenerate with: mpctune tune hdct_1to3_upshift.yaml --set 'spec.settling_time_s=0.2 # _/ "
+                        "a comment' --set 'mpc.prediction_horizon=40' --header <this file>\n"),
+            std::string::npos)
+      << header;
+  EXPECT_EQ(header.find("*/"), header.find("*/\n#ifndef")) << "the banner ends at its own */ only";
+  EXPECT_NE(slurp(dir / "set.dcm").find(fingerprint_of("set")), std::string::npos);
+  const nlohmann::json j = nlohmann::json::parse(slurp(dir / "set.json"));
+  EXPECT_EQ(j["set"], nlohmann::json::array({"spec.settling_time_s=0.2 # */ a comment", "mpc.prediction_horizon=40"}));
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir / "plain.json"))["set"], nlohmann::json::array());
+  // The plain run's banner names no --set.
+  EXPECT_EQ(slurp(dir / "plain.h").find("--set"), std::string::npos);
+}
+
 // FILE.c checks at compile time the layout that the A2L assumes: the size of mpctune_params and
 // the offset of every field the A2L names, the same offsets as its SYMBOL_LINKs. It compiles as
 // C89 where the layout holds, and a layout that differs (here the double struct packed to

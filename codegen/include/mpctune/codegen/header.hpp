@@ -52,15 +52,25 @@ struct GainArtifact {
   TorqueLimits limits;
 };
 
-/// The config the header came from, for its banner: the file's base name and its bytes (for
-/// the fingerprint).
+/// The config the header came from, for its banner: the file's base name, its bytes and the
+/// --set arguments the run applied to it (for the fingerprint and the regenerate line).
 struct HeaderSource {
   std::string file_name;
   std::string text;
   /// The header's own base name: with storage: calibration the header names the source file
   /// (calibration_source_name) and the source file includes the header by it.
   std::string header_file;
+  std::vector<std::string> overrides;  ///< --set KEY=VALUE, in order
 };
+
+/// The fingerprint of the effective config: FNV-1a 64 of the file's bytes followed, for each
+/// --set argument in order, by a NUL byte and the argument (a config holds no NUL byte, so two
+/// sources with other bytes or other arguments differ).
+std::string source_fingerprint(const HeaderSource& source);
+
+/// What the artifacts' comments name as their source: "c.yaml", or "c.yaml --set 'K=V' ..."
+/// with each argument single-quoted for a shell ('\'' for a quote), made comment_safe.
+std::string source_command(const HeaderSource& source);
 
 /// The header's format version, P_FORMAT: 3 since mpctune_params holds the torque and rate
 /// limits and the estimator (2 had one symmetric torque limit; 1, before P_FORMAT and
