@@ -128,7 +128,7 @@ std::string render_a2l(const GainArtifact& a, const HeaderSource& source) {
       "/begin PROJECT {0} \"mpctune calibration of {4}\"\n"
       "  /begin MODULE {0} \"the const volatile {0}_CALIBRATION in section {5}\"\n"
       "    /begin MOD_COMMON \"\"\n"
-      "      BYTE_ORDER MSB_LAST\n"
+      "      BYTE_ORDER {9}\n"
       "      ALIGNMENT_FLOAT32_IEEE 4\n"
       "      ALIGNMENT_FLOAT64_IEEE 8\n"
       "    /end MOD_COMMON\n"
@@ -136,7 +136,7 @@ std::string render_a2l(const GainArtifact& a, const HeaderSource& source) {
       "      FNC_VALUES 1 {7} COLUMN_DIR DIRECT\n"
       "    /end RECORD_LAYOUT\n",
       a.prefix, MPCTUNE_VERSION, source_command(source), source_fingerprint(source), a.name, a.section, layout, type,
-      calibration_run_id(a));
+      calibration_run_id(a), a.big_endian ? "MSB_FIRST" : "MSB_LAST");
   // One COMPU_METHOD per unit, named after it: IDENTICAL, the value is the physical value.
   std::vector<std::string> units;
   for (const CalibrationParameter& p : parameters) {

@@ -667,7 +667,7 @@ Config read_design(const Node& root, YamlReader& r) {
   if (const auto* spec = std::get_if<TransientSpec>(&c.design.spec)) cover_the_spec(r, root, *spec, c);
   if (YamlReader::has(root, "header")) {
     const Node h = YamlReader::child(root, "header");
-    r.expect_mapping(h, "header", {"scalar", "prefix", "storage", "section"});
+    r.expect_mapping(h, "header", {"scalar", "prefix", "storage", "section", "byte_order"});
     if (YamlReader::has(h, "scalar")) {
       c.header_float = either(r, h, "scalar", "header.scalar", "float", "double");
     }
@@ -681,6 +681,9 @@ Config read_design(const Node& root, YamlReader& r) {
     }
     if (YamlReader::has(h, "storage")) {
       c.header_calibration = !either(r, h, "storage", "header.storage", "define", "calibration");
+    }
+    if (YamlReader::has(h, "byte_order")) {
+      c.header_big_endian = !either(r, h, "byte_order", "header.byte_order", "little", "big");
     }
     if (YamlReader::has(h, "section")) {
       const Node section = YamlReader::child(h, "section");

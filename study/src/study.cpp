@@ -47,6 +47,7 @@ GainArtifact make_artifact(const Config& c, const Design& design, const MpcCheck
   a.float_scalar = c.header_float;
   a.calibration = c.header_calibration;
   a.section = c.header_section;
+  a.big_endian = c.header_big_endian;
   a.limits = drive_limits(c);
   return a;
 }

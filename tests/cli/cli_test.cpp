@@ -1356,6 +1356,10 @@ TEST(A2l, NeedsCalibrationStorageAndIsDeterministic) {
         "CHARACTERISTIC HDCT_SYNC_CALIBRATION.torque_rate_max_Nm_per_s "}) {
     EXPECT_NE(a.out.find(name), std::string::npos) << name;
   }
+  EXPECT_NE(a.out.find("      BYTE_ORDER MSB_LAST\n"), std::string::npos) << "little endian by default";
+  const RunResult big = mpctune(args + " --set header.byte_order=big");
+  ASSERT_EQ(big.exit_code, 0) << big.err;
+  EXPECT_NE(big.out.find("      BYTE_ORDER MSB_FIRST\n"), std::string::npos) << big.out;
   // eq. 21 for the shaft: 0 < L < 2 / Ed = 3.84.
   EXPECT_NE(a.out.find("VAL_BLK 0x00000000 RL_FLOAT32 0 CM_Nm_s_rad 0.0 3.841099973201707\n"), std::string::npos)
       << a.out;

@@ -47,6 +47,7 @@ struct GainArtifact {
   bool float_scalar = true;  ///< header.scalar: float, else double
   bool calibration = false;  ///< header.storage: calibration: the parameters in a struct, not macros
   std::string section;       ///< header.section: the calibration struct's linker section
+  bool big_endian = false;   ///< header.byte_order: big, the ECU's byte order the A2L states
   /// The drive's limits (actuator:) the design keeps: P_TORQUE_MIN_NM, P_TORQUE_MAX_NM and
   /// P_TORQUE_RATE_MAX_NM_PER_S, and the calibration struct's; infinite: MPCTUNE_RT_NO_LIMIT.
   TorqueLimits limits;

@@ -95,6 +95,7 @@ struct Config {
   bool header_prefix_given = false;
   bool header_calibration = false;              ///< header.storage: calibration (else define, the default)
   std::string header_section;                   ///< header.section (calibration only; kDefaultCalibrationSection)
+  bool header_big_endian = false;               ///< header.byte_order: big (the A2L's BYTE_ORDER), else little
   std::optional<RobustnessOptions> robustness;  ///< the robustness: section, when present
   /// The schedule: section (docs/config.md), its points in the file's order; empty without one.
   /// A point's own config has no schedule.
