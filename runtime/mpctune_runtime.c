@@ -4,6 +4,16 @@
 
 #include "mpctune_runtime.h"
 
+/* No fused multiply-add: each product and sum rounds on its own, as in mpctune's simulation of
+ * this source, so that an ECU with FMA (Cortex-M4F, Cortex-A7, PowerPC, x86 with FMA) computes
+ * the same bits. gcc ignores the standard pragma, and clang rejects gcc's under -Werror, so
+ * clang is tested first (docs/header.md, "Bit-exact arithmetic"). */
+#if defined(__clang__)
+#pragma STDC FP_CONTRACT OFF
+#elif defined(__GNUC__)
+#pragma GCC optimize("fp-contract=off")
+#endif
+
 static mpctune_real dot(const mpctune_real* a, const mpctune_real* b, int n) {
   mpctune_real sum = MPCTUNE_RT_ZERO;
   int i;

@@ -156,6 +156,11 @@ add_test(NAME codegen.scalar_mismatch_refused
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/codegen/scalar_mismatch.sh
                  ${CMAKE_CURRENT_SOURCE_DIR}/golden/hdct_1to3_upshift.h ${CMAKE_CURRENT_SOURCE_DIR}/golden/paper_fig5.h)
 
+# The runtime has no fused multiply-add where gcc (gnu11, an x86 with FMA) and clang would
+# contract, and would have without its pragmas.
+add_test(NAME codegen.no_fused_multiply_add COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/codegen/no_fma.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(codegen.no_fused_multiply_add PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
+
 # Software in the loop: the C runtime with a golden header's P_PARAMS against an independent
 # reference of the law, and against the study's own closed loop, float and double; and with the
 # same example's calibration struct (header.storage: calibration), the .c built in.
