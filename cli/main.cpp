@@ -48,7 +48,7 @@ struct Options {
   bool quiet = false;               // no readable report and no progress line
   bool verbose = false;             // every stage on standard error, with its time
   // poles
-  std::string overshoot, settling_time, sample_time, band = "0.02", rule = "envelope";
+  std::string overshoot, settling_time, sample_time, band = format_number(kDefaultSettlingBand), rule = "envelope";
 };
 
 /// What a long run is doing, on standard error: with --verbose every stage as a line with the
@@ -420,7 +420,8 @@ int run(int argc, char** argv) {
       ->type_name("FLOAT");
   poles->add_option("--settling-time", o.settling_time, "settling time [s]")->required()->type_name("FLOAT");
   poles->add_option("--sample-time", o.sample_time, "sample time [s]")->required()->type_name("FLOAT");
-  poles->add_option("--band", o.band, "settling band, a fraction of the step (default 0.02)")->type_name("FLOAT");
+  poles->add_option("--band", o.band, "settling band, a fraction of the step (default " + o.band + ")")
+      ->type_name("FLOAT");
   poles->add_option("--rule", o.rule, "envelope (default), damped_envelope or classic")->type_name("RULE");
   add_common(poles, false);
   SweepOptions sweep_options;

@@ -151,8 +151,8 @@ ScenarioResult run_scenario(const Config& c, const ClosedLoopSetup& setup, const
     r.meets_spec = false;
     return r;
   }
-  const StepMetrics m =
-      step_metrics(r.trace, setup.initial_output * scale, spec ? spec->settling_band : 0.02, c.sync_tolerance_rpm);
+  const StepMetrics m = step_metrics(r.trace, setup.initial_output * scale,
+                                     spec ? spec->settling_band : kDefaultSettlingBand, c.sync_tolerance_rpm);
   r.metrics = m;
   if (allowed) {
     r.meets_spec = allowed->read(m.overshoot) <= allowed->overshoot + allowed->overshoot_tolerance &&
@@ -176,7 +176,7 @@ ClosedLoopReport run_closed_loop(const Config& c, const Design& d, const MpcGain
   const double scale = c.shift ? 1.0 / kRadPerSecPerRpm : 1.0;  // display units per output unit
   report.units = c.shift ? "rpm" : "output";
   const auto* spec = std::get_if<TransientSpec>(&c.design.spec);
-  const double band = spec ? spec->settling_band : 0.02;
+  const double band = spec ? spec->settling_band : kDefaultSettlingBand;
   const double T = d.discrete.sample_time_s;
   if (spec) {
     report.allowed = ClosedLoopReport::Allowed{

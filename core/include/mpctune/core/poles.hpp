@@ -42,10 +42,14 @@ enum class DesignObjective {
 const char* to_string(DesignObjective objective);
 std::optional<DesignObjective> design_objective_from_string(const std::string& text);
 
+/// The settling band of a spec that names none, and of a run judged without a spec: 2 % of the
+/// step (the paper's).
+inline constexpr double kDefaultSettlingBand = 0.02;
+
 struct TransientSpec {
   double overshoot = 0.0;                                    ///< delta, a fraction in [0, 1); 0 means zeta = 1
   double settling_time_s = 0.0;                              ///< t_s > 0 [s]
-  double settling_band = 0.02;                               ///< beta, a fraction of the step in (0, 1)
+  double settling_band = kDefaultSettlingBand;               ///< beta, a fraction of the step in (0, 1)
   SettlingRule rule = SettlingRule::kEnvelope;               ///< a config's default is kClosedLoop
   DesignObjective objective = DesignObjective::kPeakTorque;  ///< the closed_loop rule's
 };
