@@ -75,7 +75,8 @@ cat <<'EOF'
 
 The A2L file (ASAP2 1.71) tells the calibration tool where each parameter is, its type (a
 `RECORD_LAYOUT` for the float), its unit (a `COMPU_METHOD`) and its limits: the observer gain
-may go from 0 to 2/E_d = 3.84, the range of eq. 21 in which the estimate converges. Its
+may go from just above 0 to just below 2/E_d = 3.84, the open range of eq. 21 in which the
+estimate converges. Its
 addresses are 0 until the ECU is linked; `mpctune a2l` then fills them in from the image's
 symbol table (the struct's address plus each field's offset), rewriting the file atomically.
 Here the ECU is a stand-in program that loads the struct and prints what it would run with:

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cfloat>
+#include <cmath>
 #include <iterator>
 #include <utility>
 
@@ -71,10 +72,18 @@ std::vector<CalibrationParameter> calibration_parameters(const GainArtifact& a) 
   add("KX", "kx", "state gain KX of eq. 12 on [x_k - x_(k-1); y_k]", per, a.gain.Kx, true, at[2]);
   if (a.observer_gain) {
     add("OBSERVER_GAIN", "observer_gain", "disturbance observer gain L of eq. 18", per, *a.observer_gain, true, at[7]);
-    // eq. 21: |1 - L Ed| < 1, for a first-order plant 0 < L < 2 / Ed.
+    // eq. 21: |1 - L Ed| < 1, for a first-order plant 0 < L < 2 / Ed, an open interval: the
+    // limits are the scalar's values strictly inside it, its smallest normal value and the
+    // largest below 2 / Ed (both ends would leave the estimate without contraction).
     if (a.discrete.order() == 1 && a.discrete.Ed(0) > 0.0) {
-      out.back().lower = 0.0;
-      out.back().upper = 2.0 / emitted(a.discrete.Ed(0));
+      const double bound = 2.0 / emitted(a.discrete.Ed(0));
+      double upper = emitted(bound);
+      while (upper >= bound) {
+        upper = a.float_scalar ? static_cast<double>(std::nextafter(static_cast<float>(upper), 0.0f))
+                               : std::nextafter(upper, 0.0);
+      }
+      out.back().lower = a.float_scalar ? static_cast<double>(FLT_MIN) : DBL_MIN;
+      out.back().upper = upper;
     }
   }
   if (a.calibration) {  // the drive's limits; none is the scalar's largest value (MPCTUNE_RT_NO_LIMIT)
@@ -109,8 +118,15 @@ std::string render_dcm(const GainArtifact& a, const HeaderSource& source) {
     for (const double v : p.values) values.push_back(value_text(v, a.float_scalar));
     const std::string head =
         p.array ? fmt::format("FESTWERTEBLOCK {} {}", p.name, values.size()) : "FESTWERT " + p.name;
-    fmt::format_to(std::back_inserter(out), "\n{}\n   LANGNAME \"{}\"\n   EINHEIT_W \"{}\"\n   WERT {}\nEND\n", head,
-                   p.description, p.unit, fmt::join(values, " "));
+    fmt::format_to(std::back_inserter(out), "\n{}\n   LANGNAME \"{}\"\n   EINHEIT_W \"{}\"\n", head, p.description,
+                   p.unit);
+    // A block's values on WERT lines of at most kDcmValuesPerLine, as calibration tools export them.
+    for (std::size_t at = 0; at < values.size(); at += kDcmValuesPerLine) {
+      const auto first = values.begin() + static_cast<std::ptrdiff_t>(at);
+      const auto last = values.begin() + static_cast<std::ptrdiff_t>(std::min(values.size(), at + kDcmValuesPerLine));
+      fmt::format_to(std::back_inserter(out), "   WERT {}\n", fmt::join(first, last, " "));
+    }
+    out += "END\n";
   }
   return out;
 }

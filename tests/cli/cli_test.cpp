@@ -1260,7 +1260,9 @@ std::map<std::string, std::vector<std::string>> dcm_values(const std::string& te
       out[name].reserve(count);
       out[name].push_back(std::to_string(count));  // first: the stated count
     } else if (word == "WERT") {
-      for (std::string v; words >> v;) out[name].push_back(v);
+      std::size_t on_line = 0;
+      for (std::string v; words >> v; ++on_line) out[name].push_back(v);
+      EXPECT_LE(on_line, 6u) << name << ": a WERT line of more than six values";
     } else if (word == "END") {
       name.clear();
     } else {
@@ -1360,8 +1362,9 @@ TEST(A2l, NeedsCalibrationStorageAndIsDeterministic) {
   const RunResult big = mpctune(args + " --set header.byte_order=big");
   ASSERT_EQ(big.exit_code, 0) << big.err;
   EXPECT_NE(big.out.find("      BYTE_ORDER MSB_FIRST\n"), std::string::npos) << big.out;
-  // eq. 21 for the shaft: 0 < L < 2 / Ed = 3.84.
-  EXPECT_NE(a.out.find("VAL_BLK 0x00000000 RL_FLOAT32 0 CM_Nm_s_rad 0.0 3.841099973201707\n"), std::string::npos)
+  // eq. 21 for the shaft: 0 < L < 2 / Ed = 3.841099973, the float values strictly inside.
+  EXPECT_NE(a.out.find("VAL_BLK 0x00000000 RL_FLOAT32 0 CM_Nm_s_rad 1.1754943508222875e-38 3.841099739074707\n"),
+            std::string::npos)
       << a.out;
   const RunResult missing = mpctune("a2l --elf /nonexistent.elf --a2l x.a2l");
   EXPECT_EQ(missing.exit_code, 2);

@@ -39,8 +39,12 @@ std::vector<CalibrationParameter> calibration_parameters(const GainArtifact& art
 /// reads back to the header's literal exactly in the header's scalar.
 std::string value_text(double value, bool float_scalar);
 
+/// The most values on one WERT line of a DCM block.
+inline constexpr std::size_t kDcmValuesPerLine = 6;
+
 /// The DAMOS DCM file (KONSERVIERUNG_FORMAT 2.0) of the calibratable parameters: FESTWERT for
-/// one value, FESTWERTEBLOCK for a block, each with its unit (EINHEIT_W). No timestamp.
+/// one value, FESTWERTEBLOCK for a block (its values on WERT lines of at most
+/// kDcmValuesPerLine), each with its unit (EINHEIT_W). No timestamp.
 std::string render_dcm(const GainArtifact& artifact, const HeaderSource& source);
 
 /// The ASAP2 1.71 description of the calibratable parameters (calibration storage only): one
