@@ -50,7 +50,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::string header;
   try {
     study = mpctune::run_study(mpctune::StudyCommand::kTune, loaded->config, true);
-    if (study.artifact) header = mpctune::render_header(*study.artifact, {"fuzz.yaml", text, "fuzz_gains.h"});
+    if (study.artifact) header = mpctune::render_header(*study.artifact, {"fuzz.yaml", text, "fuzz_gains.h", {}});
   } catch (const mpctune::Error&) {
     return 0;  // invalid input (or a core refusal), reported with its message
   }

@@ -37,15 +37,21 @@ static mpctune_real clamp(mpctune_real x, mpctune_real low, mpctune_real high) {
 
 /* The torque after the limits: the rate window around the last applied torque, then the torque
  * limits, which win. *u follows a limited torque (anti-windup: the integrator of the incremental
- * law never runs away from what the motor applies). */
+ * law never runs away from what the motor applies). A torque that is not a number (a NaN among
+ * the inputs) passes no comparison: the last applied torque is held, and the law goes on from it. */
 static mpctune_real limit(const mpctune_params* p, mpctune_state* s, mpctune_real feedforward) {
   const mpctune_real command = s->u - feedforward;
   mpctune_real applied = clamp(command, s->applied - s->step_max, s->applied + s->step_max);
   applied = clamp(applied, p->torque_min_Nm, p->torque_max_Nm);
-  if (applied != command) {
-    s->u = applied + feedforward;
+  if ((applied >= p->torque_min_Nm) && (applied <= p->torque_max_Nm)) {
+    if (applied != command) {
+      s->u = applied + feedforward;
+    }
+    s->applied = applied;
+  } else {
+    applied = s->applied;
+    s->u = applied;
   }
-  s->applied = applied;
   return applied;
 }
 
@@ -142,6 +148,7 @@ int mpctune_start(const mpctune_params* p, mpctune_state* s, const mpctune_real*
     s->step_max = p->torque_rate_max_Nm_per_s * p->sample_time_s;
     s->error = MPCTUNE_RT_ZERO;
     s->applied = torque_Nm;
+    s->measured = m;
     s->n = n;
     result = 0;
   }
@@ -213,7 +220,7 @@ static mpctune_real step_general(const mpctune_params* p, mpctune_state* s, mpct
 static mpctune_real step_estimated(const mpctune_params* p, mpctune_state* s, mpctune_real w, const mpctune_real* z,
                                    mpctune_real y) {
   const int n = s->n;
-  const int m = p->measured;
+  const int m = s->measured; /* as mpctune_start checked it */
   mpctune_real du;
   mpctune_real applied;
   mpctune_real d_hat = s->estimate;
@@ -255,9 +262,9 @@ static mpctune_real step_estimated(const mpctune_params* p, mpctune_state* s, mp
 mpctune_real mpctune_step(const mpctune_params* p, mpctune_state* s, mpctune_real w, const mpctune_real* x,
                           mpctune_real y) {
   mpctune_real applied = MPCTUNE_RT_ZERO;  /* for a state that mpctune_start refused (n = 0) */
-  if ((s->n == 1) && (p->measured == 0)) { /* the shaft, first: it runs every sample */
+  if ((s->n == 1) && (s->measured == 0)) { /* the shaft, first: it runs every sample */
     applied = step_first_order(p, s, w, x[0], y);
-  } else if ((s->n > 0) && (p->measured > 0)) {
+  } else if ((s->n > 0) && (s->measured > 0)) {
     applied = step_estimated(p, s, w, x, y);
   } else if (s->n > 1) {
     applied = step_general(p, s, w, x, y);

@@ -17,6 +17,8 @@
 #ifndef MPCTUNE_RUNTIME_H
 #define MPCTUNE_RUNTIME_H
 
+#include <float.h>
+
 /* The gain header format this runtime reads (a header's P_FORMAT). mpctune_format has one
  * value, MPCTUNE_RT_FORMAT: this format in this scalar type. */
 #define MPCTUNE_RT_FORMAT_VERSION 3
@@ -32,18 +34,18 @@
 typedef double mpctune_real;
 #define MPCTUNE_RT_ZERO 0.0
 #define MPCTUNE_RT_ONE 1.0
-/* No limit (the largest double): a torque limit or a rate limit of this never engages. */
+/* No limit (the largest double, <float.h>'s): a torque limit or a rate limit of this never engages. */
 /* cppcheck-suppress misra-c2012-2.5 ; for the application (docs/header.md, "MISRA") */
-#define MPCTUNE_RT_NO_LIMIT 1.7976931348623157e308
+#define MPCTUNE_RT_NO_LIMIT DBL_MAX
 typedef enum { MPCTUNE_RT_FORMAT_3_DOUBLE = MPCTUNE_RT_FORMAT_VERSION } mpctune_format;
 #define MPCTUNE_RT_FORMAT MPCTUNE_RT_FORMAT_3_DOUBLE
 #else
 typedef float mpctune_real;
 #define MPCTUNE_RT_ZERO 0.0f
 #define MPCTUNE_RT_ONE 1.0f
-/* No limit (the largest float): a torque limit or a rate limit of this never engages. */
+/* No limit (the largest float, <float.h>'s): a torque limit or a rate limit of this never engages. */
 /* cppcheck-suppress misra-c2012-2.5 ; for the application (docs/header.md, "MISRA") */
-#define MPCTUNE_RT_NO_LIMIT 3.40282347e38f
+#define MPCTUNE_RT_NO_LIMIT FLT_MAX
 typedef enum { MPCTUNE_RT_FORMAT_3_FLOAT = MPCTUNE_RT_FORMAT_VERSION } mpctune_format;
 #define MPCTUNE_RT_FORMAT MPCTUNE_RT_FORMAT_3_FLOAT
 #endif
@@ -112,7 +114,8 @@ typedef struct {
    * (the command to the motor). */
   mpctune_real error;
   mpctune_real applied;
-  int n; /* the plant order, 0 when not started */
+  int measured; /* the estimator's measured outputs, as mpctune_start checked them */
+  int n;        /* the plant order, 0 when not started */
 } mpctune_state;
 
 /* Starts (or restarts) a controller from the measured state x (n entries; with an estimator the

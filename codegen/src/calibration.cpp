@@ -94,7 +94,7 @@ std::vector<CalibrationParameter> calibration_parameters(const GainArtifact& a) 
         false, at[11]);
     add("", "torque_rate_max_Nm_per_s", "largest change of the applied torque per second", "Nm/s",
         Eigen::RowVectorXd::Constant(1, value(a.limits.rate_Nm_per_s)), false, at[12]);
-    out.back().lower = 0.0;
+    out.back().lower = a.float_scalar ? static_cast<double>(FLT_MIN) : DBL_MIN;  // above 0, as mpctune_start asks
   }
   return out;
 }

@@ -269,13 +269,24 @@ std::string source_fingerprint(const HeaderSource& source) {
 }
 
 std::string source_command(const HeaderSource& source) {
-  std::string out = source.file_name;
+  std::string out = comment_safe(source.file_name);
   for (const std::string& o : source.overrides) {
+    // Single quotes for a shell, a quote inside as '"'"'; a character a comment may not hold
+    // (outside printable ASCII) becomes _, and */ becomes * / so that it cannot end the comment.
     std::string quoted = "'";
-    for (const char ch : o) quoted += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+    for (const char ch : o) {
+      const auto code = static_cast<unsigned char>(ch);
+      if (ch == '\'') {
+        quoted += "'\"'\"'";
+      } else if (ch == '/' && !quoted.empty() && quoted.back() == '*') {
+        quoted += " /";
+      } else {
+        quoted += code < 0x20 || code > 0x7e ? '_' : ch;
+      }
+    }
     out += " --set " + quoted + "'";
   }
-  return comment_safe(out);
+  return out;
 }
 
 std::string fingerprint(const std::string& text) {

@@ -1160,7 +1160,7 @@ TEST(Header, TheFingerprintCoversTheSetArguments) {
   EXPECT_NE(fingerprint_of("plain"), fingerprint_of("set"));
   EXPECT_NE(fingerprint_of("set"), fingerprint_of("other"));
   const std::string header = slurp(dir / "set.h");
-  EXPECT_NE(header.find(" * regenerate with: mpctune tune hdct_1to3_upshift.yaml --set 'spec.settling_time_s=0.2 # _/ "
+  EXPECT_NE(header.find(" * regenerate with: mpctune tune hdct_1to3_upshift.yaml --set 'spec.settling_time_s=0.2 # * / "
                         "a comment' --set 'mpc.prediction_horizon=40' --header <this file>\n"),
             std::string::npos)
       << header;

@@ -76,5 +76,5 @@ expect_refused() {  # WHAT EXPECTED-MESSAGE SED-SCRIPT
 }
 expect_refused "an unbalanced /begin" "/begin PROJECT is never closed" '/^\/end PROJECT/d'
 expect_refused "an unknown keyword" "unknown keyword SYMBOL_LNK in CHARACTERISTIC" 's/SYMBOL_LINK/SYMBOL_LNK/'
-expect_refused "a missing field" "CHARACTERISTIC: missing field" 's/\(VALUE 0x[0-9A-F]* RL_FLOAT32 0 CM_Nm_s 0.0\) [^ ]*$/\1/'
-expect_refused "a dangling reference" "CM_Nm_x names no COMPU_METHOD" 's/ RL_FLOAT32 0 CM_Nm_s 0.0 / RL_FLOAT32 0 CM_Nm_x 0.0 /'
+expect_refused "a missing field" "CHARACTERISTIC: missing field" 's/\(VALUE 0x[0-9A-F]* RL_FLOAT32 0 CM_Nm_s [^ ]*\) [^ ]*$/\1/'
+expect_refused "a dangling reference" "CM_Nm_x names no COMPU_METHOD" 's/ RL_FLOAT32 0 CM_Nm_s / RL_FLOAT32 0 CM_Nm_x /'

@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
+#include <limits>
 #include <sstream>
 #include <type_traits>
 
@@ -382,6 +384,49 @@ TEST(SoftwareInTheLoop, BumplessStart) {
   mpctune_start(&kGolden, &state, x, 5);
   const double u = static_cast<double>(mpctune_step(&kGolden, &state, speed, x, speed));
   EXPECT_NEAR(u, 5.0, 1e-5);  // at the target, at rest: no kick
+}
+
+// mpctune_start refuses limits and sizes the runtime cannot run with (a NaN among them, which
+// passes no comparison); a NaN among a step's inputs holds the torque applied last, and the next
+// step with numbers goes on from it.
+TEST(SoftwareInTheLoop, StartRefusesWhatTheRuntimeCannotRun) {
+  const mpctune_real x[1] = {static_cast<mpctune_real>(300)};
+  const mpctune_real nan = std::numeric_limits<mpctune_real>::quiet_NaN();
+  mpctune_state s{};
+  const auto start = [&](const std::function<void(mpctune_params&)>& change) {
+    mpctune_params p = kGolden;
+    change(p);
+    return mpctune_start(&p, &s, x, MPCTUNE_RT_ZERO);
+  };
+  EXPECT_EQ(start([](mpctune_params&) {}), 0);
+  EXPECT_EQ(start([](mpctune_params& p) {
+              p.torque_min_Nm = 5;
+              p.torque_max_Nm = 4;
+            }),
+            -1);
+  EXPECT_EQ(start([&](mpctune_params& p) { p.torque_min_Nm = nan; }), -1);
+  EXPECT_EQ(start([&](mpctune_params& p) { p.torque_max_Nm = nan; }), -1);
+  EXPECT_EQ(start([](mpctune_params& p) { p.sample_time_s = 0; }), -1);
+  EXPECT_EQ(start([&](mpctune_params& p) { p.sample_time_s = nan; }), -1);
+  EXPECT_EQ(start([](mpctune_params& p) { p.torque_rate_max_Nm_per_s = 0; }), -1);
+  EXPECT_EQ(start([&](mpctune_params& p) { p.torque_rate_max_Nm_per_s = nan; }), -1);
+  EXPECT_EQ(start([](mpctune_params& p) { p.measured = -1; }), -1);
+  EXPECT_EQ(start([](mpctune_params& p) { p.measured = p.n + 1; }), -1);
+  EXPECT_EQ(start([](mpctune_params& p) { p.n = MPCTUNE_RT_MAX_N + 1; }), -1);
+  EXPECT_EQ(s.n, 0) << "a refused start leaves a state that gives no torque";
+  // A NaN speed: the torque applied last is held, then the law goes on from it.
+  mpctune_params p = kGolden;
+  p.torque_min_Nm = -50;
+  p.torque_max_Nm = 50;
+  ASSERT_EQ(mpctune_start(&p, &s, x, MPCTUNE_RT_ZERO), 0);
+  const mpctune_real w = static_cast<mpctune_real>(118.8);
+  const mpctune_real first = mpctune_step(&p, &s, w, x, x[0]);
+  const mpctune_real bad[1] = {nan};
+  EXPECT_EQ(mpctune_step(&p, &s, w, bad, nan), first);
+  const mpctune_real next = mpctune_step(&p, &s, w, x, x[0]);
+  EXPECT_TRUE(std::isfinite(static_cast<double>(next)));
+  EXPECT_GE(next, p.torque_min_Nm);
+  EXPECT_LE(next, p.torque_max_Nm);
 }
 
 /// The estimator of docs/header.md ("Format 3") as the document writes it, in double: the prior

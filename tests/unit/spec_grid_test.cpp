@@ -327,7 +327,7 @@ TEST(SpecGrid, EverySpecPassesWithNoToleranceOrNoDesignMeetsIt) {
 // independent pair search finds no pair that meets the spec inside the limits either. A rate limit may leave another
 // design: then tune passes with no tolerance, and the run keeps the limits; else the pair search confirms the refusal.
 TEST(SpecGrid, BindingActuatorLimitsAreKeptOrNoDesignKeepsThem) {
-  int refused = 0, kept = 0, searchable = 0;
+  int refused = 0, kept = 0, searchable = 0, confirmed = 0;
   for (const PlantCase& p : {kPlants[0], kPlants[1]}) {
     for (const double overshoot : {0.0, 0.15}) {
       const double ts = 40 * p.sample_time_s, band = 0.02;
@@ -337,7 +337,8 @@ TEST(SpecGrid, BindingActuatorLimitsAreKeptOrNoDesignKeepsThem) {
       ASSERT_EQ(free.verdict, Verdict::kPass) << p.name << " " << free.failure;
       const ClosedLoopCandidate& gentlest = free.design->closed_loop->chosen;
       // The pair search can find a design of this spec at all (else its "none" would prove nothing).
-      if (some_pair_meets(p, overshoot, ts, band)) ++searchable;
+      const bool search_finds = some_pair_meets(p, overshoot, ts, band);
+      if (search_finds) ++searchable;
       for (const int kind : {0, 1, 2}) {  // the torque on both sides, the rate, the torque's rebound side
         const bool rate_only = kind == 1;
         DriveLimits limits;
@@ -376,13 +377,15 @@ TEST(SpecGrid, BindingActuatorLimitsAreKeptOrNoDesignKeepsThem) {
         EXPECT_FALSE(some_pair_meets(p, overshoot, ts, band, limits))
             << what << " was refused (" << s.failure << "), but a pole pair of the test's own grid keeps the limits";
         ++refused;
+        if (search_finds) ++confirmed;  // a refusal the search could have contradicted
       }
     }
   }
   RecordProperty("refused", refused);
   RecordProperty("kept", kept);
-  std::cout << refused << " refused, " << kept << " kept; the pair search finds a design without limits for "
-            << searchable << " of the 4 specs\n";
+  std::cout << refused << " refused (" << confirmed << " of them where the pair search finds designs without limits), "
+            << kept << " kept; the pair search finds a design without limits for " << searchable << " of the 4 specs\n";
+  EXPECT_GE(confirmed, 4) << "too few refusals the independent search could have contradicted";
   EXPECT_GE(refused, 4) << "every torque limit below the gentlest design's needs is refused";
   EXPECT_GE(searchable, 2);
   EXPECT_GE(kept, 1) << "no binding limit left a design: the test would show refusals only";

@@ -48,8 +48,8 @@ struct GainArtifact {
   bool calibration = false;  ///< header.storage: calibration: the parameters in a struct, not macros
   std::string section;       ///< header.section: the calibration struct's linker section
   bool big_endian = false;   ///< header.byte_order: big, the ECU's byte order the A2L states
-  /// The drive's limits (actuator:) the design keeps: P_TORQUE_MIN_NM, P_TORQUE_MAX_NM and
-  /// P_TORQUE_RATE_MAX_NM_PER_S, and the calibration struct's; infinite: MPCTUNE_RT_NO_LIMIT.
+  /// The drive's limits (actuator:) the design keeps: P_TORQUE_MIN, P_TORQUE_MAX and
+  /// P_TORQUE_RATE, and the calibration struct's; infinite: MPCTUNE_RT_NO_LIMIT.
   TorqueLimits limits;
 };
 
@@ -70,7 +70,8 @@ struct HeaderSource {
 std::string source_fingerprint(const HeaderSource& source);
 
 /// What the artifacts' comments name as their source: "c.yaml", or "c.yaml --set 'K=V' ..."
-/// with each argument single-quoted for a shell ('\'' for a quote), made comment_safe.
+/// with each argument single-quoted for a shell ('"'"' for a quote inside), every character
+/// outside printable ASCII as _ and */ as * / (a comment may hold neither).
 std::string source_command(const HeaderSource& source);
 
 /// The header's format version, P_FORMAT: 3 since mpctune_params holds the torque and rate
