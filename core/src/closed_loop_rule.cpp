@@ -738,29 +738,31 @@ double objective_cost(const ClosedLoopCandidate& c, DesignObjective objective) {
   return objective == DesignObjective::kDelayMargin ? -value : value;
 }
 
-const char* objective_words(DesignObjective objective) {
+namespace {
+
+/// How a report names each objective's best design, and the unit of its value.
+struct ObjectiveText {
+  const char* words;
+  const char* unit;
+};
+
+ObjectiveText objective_text(DesignObjective objective) {
   switch (objective) {
     case DesignObjective::kPeakTorqueRate:
-      return "smallest peak torque rate";
+      return {"smallest peak torque rate", "N m/s"};
     case DesignObjective::kDelayMargin:
-      return "largest delay margin";
+      return {"largest delay margin", "s"};
     case DesignObjective::kPeakTorque:
       break;
   }
-  return "smallest peak torque";
+  return {"smallest peak torque", "N m"};
 }
 
-const char* objective_unit(DesignObjective objective) {
-  switch (objective) {
-    case DesignObjective::kPeakTorqueRate:
-      return "N m/s";
-    case DesignObjective::kDelayMargin:
-      return "s";
-    case DesignObjective::kPeakTorque:
-      break;
-  }
-  return "N m";
-}
+}  // namespace
+
+const char* objective_words(DesignObjective objective) { return objective_text(objective).words; }
+
+const char* objective_unit(DesignObjective objective) { return objective_text(objective).unit; }
 
 bool keeps_actuator(const ContinuousPlant& plant, const DiscretePlant& d, const NominalStep& run,
                     ClosedLoopCandidate& c) {
